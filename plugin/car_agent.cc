@@ -12,7 +12,8 @@ CarAgent::CarAgent(const PluginConfig& config, int index)
       perturbation_(config.pref_perturbation),
       localizer_(config.localization, 0),
       perception_(Perception::Create(config.perception)),
-      controller_(AckermannController::Create(config.car)) {}
+      controller_(AckermannController::Create(config.car)),
+      self_velocity_command_(config.self_velocity_command) {}
 
 void CarAgent::Reset(uint64_t seed) {
   localizer_.Reset(seed * 7919u + static_cast<uint64_t>(index_) * 104729u + 1u);
@@ -21,6 +22,7 @@ void CarAgent::Reset(uint64_t seed) {
   controller_.Reset();
   estimate_ = {};
   at_goal_ = false;
+  last_command_ = {};
 }
 
 void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
@@ -30,7 +32,7 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
   if (NormSq(estimate_.pose.position - agent_.goal) <= goal_radius_ * goal_radius_) at_goal_ = true;
   SelfState self;
   self.position = estimate_.pose.position;
-  self.velocity = estimate_.velocity;
+  self.velocity = self_velocity_command_ ? last_command_ : estimate_.velocity;
   self.heading = estimate_.pose.heading;
   self.goal = agent_.goal;
   self.at_goal = at_goal_;
@@ -45,6 +47,7 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
 }
 
 AckermannCommand CarAgent::Act(Vec2 velocity_command, double dt) {
+  last_command_ = ClampNorm(velocity_command, sensing_.max_speed);
   return controller_.Compute({estimate_.pose.heading}, velocity_command, dt);
 }
 

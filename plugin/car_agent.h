@@ -36,7 +36,7 @@ class CarAgent {
   void Perceive(const CarMeasurement& m, LocalView& view);
 
   // Turns the planner's velocity command into the car's command (dt = the control period).
-  AckermannCommand Act(Vec2 velocity_command, double dt);
+  AckermannCommand Act(Vec2 velocity_command, double dt);  // remembers the command (sensing/self_velocity)
 
   const AgentConfig& agent() const { return agent_; }
   const PoseEstimate& estimate() const { return estimate_; }
@@ -55,6 +55,8 @@ class CarAgent {
   AckermannController controller_;
   PoseEstimate estimate_;
   bool at_goal_ = false;
+  bool self_velocity_command_ = false;
+  Vec2 last_command_;
 };
 
 }  // namespace swarmnav

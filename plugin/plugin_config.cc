@@ -144,7 +144,7 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   CheckKnown(keys, "swarmnav/perception/",
              {"range_min", "break_distance", "break_factor", "min_fit_points", "min_radius", "max_radius",
               "segment_radius", "max_segment_discs", "gate", "alpha", "beta", "radius_gain", "velocity_gate", "max_misses",
-              "static_speed", "max_speed", "classification", "robot_radius"});
+              "static_speed", "move_distance", "max_speed", "classification", "robot_radius"});
   p.range_max = c.lidar_range;
   r.Scalar("swarmnav/perception/range_min", p.range_min);
   r.Scalar("swarmnav/perception/break_distance", p.break_distance);
@@ -161,6 +161,7 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   r.Scalar("swarmnav/perception/velocity_gate", p.velocity_gate);
   r.Integer("swarmnav/perception/max_misses", p.max_misses);
   r.Scalar("swarmnav/perception/static_speed", p.static_speed);
+  r.Scalar("swarmnav/perception/move_distance", p.move_distance);
   r.Scalar("swarmnav/perception/max_speed", p.max_speed);
   if (const std::string* k = r.Text("swarmnav/perception/classification")) {
     if (*k == "non_reciprocal")
@@ -187,7 +188,15 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   ValidateLocalizationParams(c.localization, keys.source + ": swarmnav/localization");
 
   // What the planner senses: Table I's m, r_max (= the LiDAR range), R_c, and the car's v_max.
-  CheckKnown(keys, "swarmnav/sensing/", {"max_neighbors", "radius", "max_speed", "pref_perturbation"});
+  CheckKnown(keys, "swarmnav/sensing/", {"max_neighbors", "radius", "max_speed", "pref_perturbation", "self_velocity"});
+  if (const std::string* k = r.Text("swarmnav/sensing/self_velocity")) {
+    if (*k == "measured")
+      c.self_velocity_command = false;
+    else if (*k == "command")
+      c.self_velocity_command = true;
+    else
+      throw InputError(r.Where("swarmnav/sensing/self_velocity") + " must be measured or command (got '" + *k + "')");
+  }
   r.Scalar("swarmnav/sensing/pref_perturbation", c.pref_perturbation);
   if (!(c.pref_perturbation >= 0.0)) throw InputError(r.Where("swarmnav/sensing/pref_perturbation") + " must be >= 0");
   c.sensing = SensingParams::FromTable(c.planner_config.table);

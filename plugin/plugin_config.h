@@ -56,6 +56,11 @@ struct PluginConfig {
   // random offset, uniform in a disc of this radius (RVO2's examples do the same): it breaks the exact
   // symmetry of scenes like the 4-car circle, in which every ORCA car otherwise stops in the centre.
   double pref_perturbation = 0.05;
+  // swarmnav/sensing/self_velocity (text): the velocity the planner is told the car has. "measured"
+  // (the localiser's estimate) or "command" (the planner's own previous command, as in the 2-D world,
+  // where a robot's velocity is its last command; eq. (6) then accumulates Δv even while the car's
+  // steering catches up).
+  bool self_velocity_command = false;
   Config planner_config;                 // Table I defaults, world.dt = 1/control_rate
   // swarmnav/orca/time_horizon, swarmnav/orca/time_horizon_obstacle [s]: ORCA's τ for robots and for
   // obstacles; ≤ 0 (the default) keeps OrcaParams::FromConfig's values.

@@ -28,6 +28,7 @@ void ValidatePerceptionParams(const PerceptionParams& p, const std::string& sour
   if (p.max_misses < 0) bad("max_misses", "must be >= 0");
   if (!(p.velocity_gate >= 0.0) || !finite(p.velocity_gate)) bad("velocity_gate", "must be >= 0");
   if (!(p.static_speed >= 0.0) || !finite(p.static_speed)) bad("static_speed", "must be >= 0");
+  if (!(p.move_distance >= 0.0) || !finite(p.move_distance)) bad("move_distance", "must be >= 0");
   if (!(p.max_speed > 0.0) || !finite(p.max_speed)) bad("max_speed", "must be > 0");
   if (!(p.robot_radius_min >= 0.0) || !(p.robot_radius_max >= p.robot_radius_min))
     bad("robot_radius_min/robot_radius_max", "must satisfy 0 <= min <= max");
@@ -62,7 +63,7 @@ const std::vector<Neighbor>& Perception::Update(const LidarScan& scan, const Pos
     Neighbor n;
     n.position = t.position;
     n.radius = t.radius;
-    const bool moving = t.hits >= 2 && Norm(t.velocity) >= params_.static_speed;
+    const bool moving = t.hits >= 2 && t.moved && Norm(t.velocity) >= params_.static_speed;
     if (!moving) {
       n.kind = Neighbor::Kind::kStaticObstacle;
     } else {

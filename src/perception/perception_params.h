@@ -57,6 +57,13 @@ struct PerceptionParams {
   double velocity_gate = 0.15;
   int max_misses = 3;         // a track not seen for more scans than this is dropped
   double static_speed = 0.05; // a track slower than this is reported as a kStaticObstacle [m/s]
+  // A track is a moving object only once its filtered centre has left the place it was first seen by
+  // more than this [m]; until then it is a kStaticObstacle with zero velocity, whatever its filtered
+  // velocity says. Centre jitter of a static disc (ray crossings, ±1 cm localisation noise seen from 3 m
+  // with 0.01 rad heading noise) gave two-point velocities up to 0.8 m/s in the MuJoCo scenes, and a
+  // policy reading those sees every pillar walking about. A pedestrian at 0.3 m/s crosses 0.2 m in
+  // 0.7 s. 0 restores the velocity-only test.
+  double move_distance = 0.2;
   double max_speed = 1.0;     // estimated speeds are clamped to this (cars 0.6, walkers 0.3) [m/s]
 
   // --- classification ---

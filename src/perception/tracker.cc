@@ -59,6 +59,7 @@ void Tracker::Update(const std::vector<Disc>& detections, double time) {
       if (dt > 0.0 && !jump) t.velocity += innovation * (params_.beta / dt);
     }
     t.velocity = ClampNorm(t.velocity, params_.max_speed);
+    if (!t.moved && Norm(t.position - t.origin) > params_.move_distance) t.moved = true;
     t.radius += params_.radius_gain * (z.radius - t.radius);
     ++t.hits;
     t.misses = 0;
@@ -70,6 +71,7 @@ void Tracker::Update(const std::vector<Disc>& detections, double time) {
     Track t;
     t.id = next_id_++;
     t.position = detections[j].centre;
+    t.origin = t.position;
     t.radius = detections[j].radius;
     t.hits = 1;
     t.stamp = time;

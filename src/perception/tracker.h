@@ -17,6 +17,8 @@ struct Track {
   int hits = 0;        // scans the object was seen in
   int misses = 0;      // consecutive scans it was not seen in
   double stamp = 0.0;  // time of the last update [s]
+  Vec2 origin;         // where the track was first seen [m]
+  bool moved = false;  // latched once the filtered centre has left `origin` by more than move_distance
 };
 
 // Greedy nearest-neighbour association with a gate, then a constant-velocity alpha-beta filter.
@@ -27,6 +29,7 @@ struct Track {
 //   update   second sighting: v = (z − x)/dt (two-point initiation), x = z;
 //            later:           ε = z − x̂, x = x̂ + α ε, v = v + (β/dt) ε;   r ← r + γ (r_z − r);
 //            when |ε| (or |z − x| at the second sighting) exceeds velocity_gate, v is left unchanged;
+//   moved    latched once |x − origin| > move_distance (origin = first detection);
 //   unmatched detections start tracks (v = 0); tracks missed more than max_misses scans are dropped
 //   (the others coast on their prediction).
 class Tracker {

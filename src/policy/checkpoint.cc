@@ -39,9 +39,13 @@ std::string ConfigJson(const PolicyConfig& pc) {
   j["stages"] = json::array();
   for (const StageParams& s : pc.stages)
     j["stages"].push_back({{"name", s.name}, {"epochs", s.epochs}, {"robots", {s.robots_min, s.robots_max}},
-                           {"obstacles", {s.obstacles_min, s.obstacles_max}}, {"map_size", {s.map_min, s.map_max}},
+                           {"obstacles", {s.obstacles_min, s.obstacles_max}},
+                           {"static_obstacles", {s.statics_min, s.statics_max}}, {"map_size", {s.map_min, s.map_max}},
                            {"layouts", s.layouts}, {"use_ap", s.use_ap}, {"lr_scale", s.lr_scale},
-                           {"anneal_lr", s.anneal_lr.value_or(tr.anneal_lr)}});
+                           {"anneal_lr", s.anneal_lr.value_or(tr.anneal_lr)},
+                           {"envs", s.envs > 0 ? s.envs : tr.envs},
+                           {"collision_penalty", s.collision_penalty > 0 ? s.collision_penalty
+                                                 : tr.collision_penalty > 0 ? tr.collision_penalty : t.g}});
   return j.dump();
 }
 
@@ -56,6 +60,7 @@ void WriteSidecar(const std::string& checkpoint_path, const CheckpointMeta& m) {
   j["seed"] = m.seed;
   j["commit"] = m.commit;
   j["config_source"] = m.config_source;
+  if (!m.init_from.empty()) j["init_from"] = m.init_from;
   j["config"] = json::parse(m.config_json);
   j["trainer"] = {{"stage", m.stage}, {"stage_epoch", m.stage_epoch}, {"total_epochs", m.total_epochs},
                   {"env_steps", m.env_steps}, {"best_success", m.best_success}, {"rng_state", m.rng_state}};
@@ -97,8 +102,12 @@ CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
     field = "commit";
     m.commit = j.value("commit", "unknown");
     m.config_source = j.value("config_source", "");
+    m.init_from = j.value("init_from", "");
     field = "config";
     m.config_json = j.value("config", json::object()).dump();
+    field = "config.table_i.v_max";
+    if (j.contains("config") && j["config"].contains("table_i") && j["config"]["table_i"].contains("v_max"))
+      m.trained_v_max = j["config"]["table_i"]["v_max"].get<double>();
     field = "trainer";
     if (j.contains("trainer")) {
       const json& t = j["trainer"];

@@ -23,7 +23,9 @@ struct CheckpointMeta {
   uint64_t seed = 0;
   std::string commit = "unknown";
   std::string config_source;
+  std::string init_from;            // checkpoint the run started from (train --init), "" if none
   std::string config_json = "{}";  // table_i, world, training and stages as trained (JSON text)
+  double trained_v_max = 0.0;       // config.table_i.v_max as trained: the policy's speed frame (0 = absent)
   // Trainer counters (for --resume).
   int stage = 0, stage_epoch = 0, total_epochs = 0;
   long long env_steps = 0;

@@ -92,24 +92,51 @@ TEST(Perception, UsesCarPoseAndSensorOffset) {
 // exact to < 1 mm, so the two-point initiation at the second scan already gives v within
 // 2·0.001/0.1 = 0.02 m/s, and the alpha-beta filter keeps it there (noise-free constant velocity is its
 // fixed point). Checked after 3 scans within 0.05 m/s. A track seen once is static (velocity unknown).
+// On the fine ring the centre is exact, so from the second sighting on the track sits on the true
+// centre and moves 0.03 m per scan: it leaves its first position by more than move_distance = 0.2 m
+// at scan 7 (0.21 m), and is a moving (kDynamicObstacle) object from then on, before that static.
 TEST(Perception, TracksVelocityOfMovingDisc) {
   Perception p = Default();
   const Vec2 start{1.5, -0.5}, v{0.3, 0.0};
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k <= 8; ++k) {
     const double t = 0.1 * k;
     const auto& n = p.Update(Scan(360, Pose2{}, {{start + v * t, 0.15}}), Pose2{}, t);
     ASSERT_EQ(n.size(), 1u);
-    if (k == 0) {
-      EXPECT_EQ(n[0].kind, Neighbor::Kind::kStaticObstacle);
-      EXPECT_EQ(n[0].velocity, Vec2{});
+    if (k < 7) {
+      EXPECT_EQ(n[0].kind, Neighbor::Kind::kStaticObstacle) << k;
+      EXPECT_EQ(n[0].velocity, Vec2{}) << k;
+    } else {
+      EXPECT_EQ(n[0].kind, Neighbor::Kind::kDynamicObstacle) << k;  // default: moving objects are non-reciprocal
     }
   }
   const Neighbor n = p.neighbors()[0];
   EXPECT_NEAR(n.velocity.x, 0.3, 0.05);
   EXPECT_NEAR(n.velocity.y, 0.0, 0.05);
-  EXPECT_EQ(n.kind, Neighbor::Kind::kDynamicObstacle);  // default: every moving object is non-reciprocal
   ASSERT_EQ(p.tracks().size(), 1u);
-  EXPECT_EQ(p.tracks()[0].hits, 3);
+  EXPECT_EQ(p.tracks()[0].hits, 9);
+}
+
+// A static disc whose detected centre jitters by ±0.1 m across the ray (a coarse fit, localisation
+// noise) never left the 0.2 m circle around where it was first seen: it stays a kStaticObstacle with zero
+// velocity at every scan. With move_distance = 0 the second sighting's two-point velocity is
+// 0.1 m / 0.1 s = 1 m/s (|z − x| = 0.1 ≤ velocity_gate 0.15), and it is reported as moving.
+TEST(Perception, JitteringStaticDiscStaysStatic) {
+  for (double move : {0.2, 0.0}) {
+    PerceptionParams params;
+    params.move_distance = move;
+    Perception p = Perception::Create(params);
+    bool ever_moving = false;
+    for (int k = 0; k < 20; ++k) {
+      const Vec2 c{2.0, k % 2 == 0 ? 0.0 : 0.1};
+      const auto& n = p.Update(Scan(360, Pose2{}, {{c, 0.3}}), Pose2{}, 0.1 * k);
+      ASSERT_EQ(n.size(), 1u);
+      if (n[0].kind != Neighbor::Kind::kStaticObstacle) ever_moving = true;
+      if (move > 0.0) {
+        EXPECT_EQ(n[0].velocity, Vec2{}) << k;
+      }
+    }
+    EXPECT_EQ(ever_moving, move == 0.0) << move;
+  }
 }
 
 // The same disc on the 72-ray ring: single-scan centres are off by up to 0.068 m (see above) and the
@@ -200,7 +227,7 @@ TEST(Perception, ClassifiesByRadiusWhenAsked) {
   params.classification = NeighborClassification::kByRadius;
   Perception p = Perception::Create(params);
   const Vec2 v{0.0, 0.3};
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 9; ++k) {  // both have moved 0.24 m > move_distance
     const double t = 0.1 * k;
     p.Update(Scan(360, Pose2{}, {{Vec2{1.5, 0.0} + v * t, 0.18}, {Vec2{-1.5, 0.0} + v * t, 0.08}}), Pose2{}, t);
   }
@@ -248,6 +275,7 @@ TEST(Perception, CreateRefusesBadParams) {
   refuses([](PerceptionParams& q) { q.range_max = 0.0; });
   refuses([](PerceptionParams& q) { q.range_min = 5.0; });
   refuses([](PerceptionParams& q) { q.alpha = 0.0; });
+  refuses([](PerceptionParams& q) { q.move_distance = -0.1; });
   refuses([](PerceptionParams& q) { q.beta = 2.0; });
   refuses([](PerceptionParams& q) { q.max_radius = 0.01; });
   refuses([](PerceptionParams& q) { q.min_fit_points = 2; });

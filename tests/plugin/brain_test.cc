@@ -50,6 +50,27 @@ TEST(CarAgent, BuildsTheLocalViewFromTheScan) {
   EXPECT_NEAR(a.Act({0.6, 0.0}, 0.1).speed, 0.05, 1e-12);
 }
 
+// sensing/self_velocity: "measured" reports the localiser's velocity (here the measurement's 0.1 m/s),
+// "command" the previous command clamped to the car's v_max: (0.9, 0) → (0.6, 0).
+TEST(CarAgent, SelfVelocityIsMeasuredOrTheLastCommand) {
+  for (bool command : {false, true}) {
+    PluginConfig c = TwoCarConfig();
+    c.self_velocity_command = command;
+    CarAgent a(c, 0);
+    a.Reset(1);
+    LocalView view;
+    CarMeasurement m = At(0.0, {0, 0}, 0.0, {});
+    m.velocity = {0.1, 0.0};
+    a.Perceive(m, view);
+    EXPECT_EQ(view.self.velocity, command ? Vec2{} : (Vec2{0.1, 0.0}));
+    a.Act({0.9, 0.0}, 0.1);
+    m.time = 0.1;
+    a.Perceive(m, view);
+    EXPECT_NEAR(view.self.velocity.x, command ? 0.6 : 0.1, 1e-12) << command;
+    EXPECT_NEAR(view.self.velocity.y, 0.0, 1e-12);
+  }
+}
+
 // Within goal_radius = 0.2 of the goal the agent latches "at goal" (v_pref = 0) and keeps it when it
 // is pushed out again (as the 2-D world's robots do).
 TEST(CarAgent, LatchesAtGoal) {

@@ -73,6 +73,12 @@ TEST(PluginConfig, RefusesMissingAndBadKeysNamingThem) {
   k.text["swarmnav/perception/classification"] = "cars";
   EXPECT_NE(message(k).find("classification"), std::string::npos);
   k = MinimalKeys();
+  k.text["swarmnav/sensing/self_velocity"] = "guessed";
+  EXPECT_NE(message(k).find("swarmnav/sensing/self_velocity"), std::string::npos);
+  k = MinimalKeys();
+  k.numeric["swarmnav/perception/move_distance"] = {-1.0};
+  EXPECT_NE(message(k).find("move_distance"), std::string::npos);
+  k = MinimalKeys();
   k.numeric["swarmnav/car/wheelbase"] = {0.0};
   EXPECT_NE(message(k).find("wheelbase"), std::string::npos);
 }
@@ -91,6 +97,10 @@ TEST(PluginConfig, OptionsOverrideKeys) {
   const PluginConfig d = PluginConfigFromKeys(k);
   EXPECT_EQ(d.perception.classification, NeighborClassification::kByRadius);
   EXPECT_EQ(d.perception.robot_radius_max, 0.3);
+  EXPECT_FALSE(d.self_velocity_command);  // default: the localiser's measured velocity
+  ApplyOptions("sensing/self_velocity=command;perception/move_distance=0.3", k);
+  EXPECT_TRUE(PluginConfigFromKeys(k).self_velocity_command);
+  EXPECT_EQ(PluginConfigFromKeys(k).perception.move_distance, 0.3);
   EXPECT_THROW(ApplyOptions("planner", k), InputError);
   ApplyOptions("orca/time_horizon=3", k);
   EXPECT_EQ(PluginConfigFromKeys(k).orca_time_horizon, 3.0);

@@ -213,6 +213,38 @@ TEST(Checkpoint, RoundTripsBitExactly) {
   EXPECT_EQ(LoadPolicyPlanner(path, config)->name(), "rl-rvo");
 }
 
+// The policy reads velocities in its training frame (the sidecar's table_i.v_max = 1.5 m/s). A caller
+// whose config says v_max = 0.6 (the MuJoCo cars) gets the speed frame k = 1.5 / 0.6 = 2.5: a robot at
+// rest with no neighbours sees exactly the observation it would see at 1.5 m/s (v = 0·k, v_des of
+// length 1.5), so the network's answer a is the same and the command is a / 2.5.
+TEST(Checkpoint, SidecarVmaxSetsTheSpeedFrame) {
+  const std::string dir = TempDir("frame");
+  torch::manual_seed(3);
+  NetworkParams p;
+  p.gru_hidden = 6;
+  p.actor_hidden = 8;
+  p.critic_hidden = 4;
+  ActorCritic net(p, kSelfDim, kSurDim, 5);
+  CheckpointMeta meta = TestMeta(p, 5);
+  meta.config_json = R"({"table_i": {"v_max": 1.5}})";
+  const std::string path = dir + "/f.pt";
+  SaveCheckpoint(path, net, meta);
+  EXPECT_EQ(ReadSidecar(path).trained_v_max, 1.5);
+  LocalView view;
+  view.self.goal = {4.0, 1.0};
+  Config fast, slow;
+  slow.table.v_max = 0.6;
+  slow.table.v_min = -0.6;
+  Vec2 a, b;
+  view.max_speed = 1.5;
+  LoadPolicyPlanner(path, fast)->Plan(std::span<const LocalView>(&view, 1), std::span<Vec2>(&a, 1));
+  view.max_speed = 0.6;
+  LoadPolicyPlanner(path, slow)->Plan(std::span<const LocalView>(&view, 1), std::span<Vec2>(&b, 1));
+  ASSERT_GT(Norm(a), 1e-3);
+  EXPECT_NEAR(b.x, a.x / 2.5, 1e-9);
+  EXPECT_NEAR(b.y, a.y / 2.5, 1e-9);
+}
+
 TEST(Checkpoint, LayoutMismatchIsRejected) {
   const std::string dir = TempDir("layout");
   NetworkParams p;
