@@ -28,12 +28,16 @@ SWARMNAV_COMMAND("train", "Train the SwarmNav (or RL-RVO) policy with PPO and th
       ->capture_default_str();
   sub.add_option("--out", o->out_dir, "output directory (train.csv, last.pt, best-<stage>.pt, final.pt)")->required();
   sub.add_option("--seed", o->seed, "training seed")->capture_default_str();
-  sub.add_flag("--resume", o->resume, "continue from <out>/last.pt");
+  auto* resume = sub.add_flag("--resume", o->resume, "continue from <out>/last.pt");
+  sub.add_option("--init", o->init_checkpoint,
+                 "start from this checkpoint's weights (fine-tuning: the config's stages from stage 1, fresh optimiser)")
+      ->excludes(resume);
   sub.add_option("--threads", o->threads, "torch and evaluation threads")->capture_default_str();
   sub.add_flag("--quiet", o->quiet, "no per-epoch progress on stderr");
   return [o] {
     TrainOptions opt = *o;
     opt.config_path = ResolveDataPath(opt.config_path);
+    if (!opt.init_checkpoint.empty()) opt.init_checkpoint = ResolveDataPath(opt.init_checkpoint);
     opt.commit = GitCommit();
     const TrainResult r = RunTraining(opt);
     const EpochStats* last = r.epochs.empty() ? nullptr : &r.epochs.back();

@@ -2,6 +2,7 @@
 
 #include "core/yaml_fields.h"
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <set>
@@ -48,7 +49,11 @@ Config LoadConfig(const std::string& path) {
               {{"dt", num(w.dt)}, {"robot_radius", num(w.robot_radius)}, {"obstacle_radius", num(w.obstacle_radius)},
                {"obstacle_speed_min", num(w.obstacle_speed_min)}, {"obstacle_speed_max", num(w.obstacle_speed_max)},
                {"obstacle_turn_mean", num(w.obstacle_turn_mean)}, {"time_limit_factor", num(w.time_limit_factor)},
-               {"time_limit_slack", num(w.time_limit_slack)}});
+               {"time_limit_slack", num(w.time_limit_slack)},
+               {"dynamics", [&](const YAML::Node& n, const std::string& f) { w.dynamics = yaml_fields::As<std::string>(n, path, f); }},
+               {"car_max_speed", num(w.car_max_speed)}, {"car_max_yaw_rate", num(w.car_max_yaw_rate)},
+               {"car_max_accel", num(w.car_max_accel)}, {"car_wheelbase", num(w.car_wheelbase)},
+               {"car_max_steer", num(w.car_max_steer)}, {"car_max_steer_rate", num(w.car_max_steer_rate)}});
   ValidateConfig(c);
   return c;
 }
@@ -77,6 +82,14 @@ void ValidateConfig(const Config& c) {
     Fail(s, "world.obstacle_speed_min", "must be in [0, obstacle_speed_max]");
   positive(w.obstacle_turn_mean, "world.obstacle_turn_mean");
   positive(w.time_limit_factor, "world.time_limit_factor");
+  if (w.dynamics != "holonomic" && w.dynamics != "ackermann")
+    Fail(s, "world.dynamics", "must be holonomic or ackermann (got '" + w.dynamics + "')");
+  positive(w.car_max_speed, "world.car_max_speed");
+  positive(w.car_max_yaw_rate, "world.car_max_yaw_rate");
+  positive(w.car_max_accel, "world.car_max_accel");
+  positive(w.car_wheelbase, "world.car_wheelbase");
+  if (!(w.car_max_steer > 0.0 && w.car_max_steer < M_PI / 2)) Fail(s, "world.car_max_steer", "must be in (0, pi/2)");
+  positive(w.car_max_steer_rate, "world.car_max_steer_rate");
 }
 
 }  // namespace swarmnav

@@ -43,6 +43,21 @@ struct WorldParams {
   // false: overlaps are only counted (World::overlap_steps) and everyone keeps moving — for
   // benchmarks such as RVO2's 250-agent circle that report steps until all arrive.
   bool stop_on_collision = true;
+  // Robot dynamics. "holonomic" (the paper's 2-D world): a robot's velocity is its command (eq. 6
+  // clamp). "ackermann": each robot is a kinematic bicycle driven by the plugin's AckermannController
+  // (control/ackermann_controller.h) with the car's limits below, so policies can be trained and
+  // evaluated under the MuJoCo cars' dynamics (speed ≤ car_max_speed, |ω| ≤ car_max_yaw_rate,
+  // |a| ≤ car_max_accel, steering ≤ car_max_steer at car_max_steer_rate, no sideways motion).
+  std::string dynamics = "holonomic";
+  double car_max_speed = 0.6;      // [m/s]
+  double car_max_yaw_rate = 1.1;   // [rad/s]
+  double car_max_accel = 0.5;      // [m/s²]
+  double car_wheelbase = 0.2;      // [m]
+  double car_max_steer = 0.4173;   // bicycle-model steering limit of the shipped car [rad]
+  double car_max_steer_rate = 3.0; // [rad/s]
+  bool ackermann() const { return dynamics == "ackermann"; }
+  // The robots' speed limit: table_i.v_max when holonomic, car_max_speed when ackermann.
+  double MaxSpeed(double table_v_max) const { return ackermann() ? car_max_speed : table_v_max; }
 };
 
 struct Config {

@@ -21,7 +21,8 @@ uint64_t TrialSeed(uint64_t seed, int trial) {
 
 double SwarmStepper::Step(World& world, Planner& planner) {
   const int n = static_cast<int>(world.robots().size());
-  const SensingParams sensing = SensingParams::FromTable(world.config().table);
+  SensingParams sensing = SensingParams::FromTable(world.config().table);
+  sensing.max_speed = world.config().world.MaxSpeed(sensing.max_speed);
   commands_.assign(n, Vec2{});
   index_.clear();
   size_t count = 0;

@@ -124,6 +124,7 @@ PolicyConfig LoadPolicyConfig(const std::string& path) {
                {"epochs", Into(file, s.epochs)},
                {"robots", [&](const YAML::Node& v, const std::string& f) { ReadRange(v, file, f, s.robots_min, s.robots_max); }},
                {"obstacles", [&](const YAML::Node& v, const std::string& f) { ReadRange(v, file, f, s.obstacles_min, s.obstacles_max); }},
+               {"static_obstacles", [&](const YAML::Node& v, const std::string& f) { ReadRange(v, file, f, s.statics_min, s.statics_max); }},
                {"map_size", [&](const YAML::Node& v, const std::string& f) { ReadRange(v, file, f, s.map_min, s.map_max); }},
                {"layouts", [&](const YAML::Node& v, const std::string& f) {
                   if (!v.IsSequence() || v.size() == 0) Fail(file, f, "expected a non-empty list");
@@ -132,17 +133,24 @@ PolicyConfig LoadPolicyConfig(const std::string& path) {
                 }},
                {"use_ap", Into(file, s.use_ap)},
                {"lr_scale", Into(file, s.lr_scale)},
+               {"envs", Into(file, s.envs)},
+               {"collision_penalty", Into(file, s.collision_penalty)},
                {"anneal_lr", [&](const YAML::Node& v, const std::string& f) { s.anneal_lr = As<bool>(v, file, f); }},
                {"eval_layout", Into(file, s.eval_layout)},
                {"eval_map", Into(file, s.eval_map)},
                {"eval_robots", [&](const YAML::Node& v, const std::string& f) { s.eval_robots = As<int>(v, file, f); have_eval_robots = true; }},
-               {"eval_obstacles", [&](const YAML::Node& v, const std::string& f) { s.eval_obstacles = As<int>(v, file, f); have_eval_obstacles = true; }}});
+               {"eval_obstacles", [&](const YAML::Node& v, const std::string& f) { s.eval_obstacles = As<int>(v, file, f); have_eval_obstacles = true; }},
+               {"eval_static_obstacles", Into(file, s.eval_static_obstacles)}});
       if (!have_eval_robots) s.eval_robots = s.robots_max;
       if (!have_eval_obstacles) s.eval_obstacles = s.obstacles_max;
       Check(s.epochs >= 1, file, sec + ".epochs", "must be >= 1");
       Check(s.lr_scale > 0, file, sec + ".lr_scale", "must be > 0");
+      Check(s.envs >= 0, file, sec + ".envs", "must be >= 1 (or absent)");
+      Check(s.collision_penalty == -1.0 || s.collision_penalty > 0, file, sec + ".collision_penalty", "must be > 0");
       Check(s.robots_min >= 1, file, sec + ".robots", "must be >= 1");
       Check(s.obstacles_min >= 0, file, sec + ".obstacles", "must be >= 0");
+      Check(s.statics_min >= 0, file, sec + ".static_obstacles", "must be >= 0");
+      Check(s.eval_static_obstacles >= 0, file, sec + ".eval_static_obstacles", "must be >= 0");
       Check(s.map_min > 0, file, sec + ".map_size", "must be > 0");
       for (const std::string& l : s.layouts)
         Check(l == "circle" || l == "random", file, sec + ".layouts", "unknown layout '" + l + "'");

@@ -54,15 +54,18 @@ struct StageParams {
   int epochs = 0;
   int robots_min = 4, robots_max = 4;
   int obstacles_min = 0, obstacles_max = 0;
+  int statics_min = 0, statics_max = 0;  // static discs (radius 0.2–0.4 m, world/scenario.h)
   double map_min = 10.0, map_max = 10.0;
   std::vector<std::string> layouts = {"circle"};
   bool use_ap = false;  // adds r_ap of eq. (12) (goal-region amplification)
   double lr_scale = 1.0;            // both learning rates × this in this stage
   std::optional<bool> anneal_lr;    // overrides training.anneal_lr in this stage
+  int envs = 0;                     // > 0: overrides training.envs in this stage
+  double collision_penalty = -1.0;  // > 0: overrides training.collision_penalty in this stage
   // The periodic evaluation of this stage (and the choice of the best checkpoint).
   std::string eval_layout = "circle";
   double eval_map = 10.0;
-  int eval_robots = 4, eval_obstacles = 0;
+  int eval_robots = 4, eval_obstacles = 0, eval_static_obstacles = 0;
 };
 
 struct PolicyConfig {

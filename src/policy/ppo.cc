@@ -56,6 +56,7 @@ CheckpointMeta MakeMeta(const PolicyConfig& pc, const TrainOptions& opt, int sta
   m.seed = opt.seed;
   m.commit = opt.commit;
   m.config_source = pc.base.source;
+  m.init_from = opt.init_checkpoint;
   m.config_json = ConfigJson(pc);
   m.stage = stage;
   m.stage_epoch = stage_epoch;
@@ -75,6 +76,7 @@ EvalResult Evaluate(ActorCritic& net, const PolicyConfig& pc, const StageParams&
   spec.scenario.map_size = stage.eval_map;
   spec.scenario.robots = stage.eval_robots;
   spec.scenario.dynamic_obstacles = stage.eval_obstacles;
+  spec.scenario.static_obstacles = stage.eval_static_obstacles;
   spec.trials = trials;
   spec.seed = 0x5eed0000ULL;
   spec.threads = threads;
@@ -110,6 +112,17 @@ TrainResult RunTraining(const TrainOptions& opt) {
   long long env_steps = 0;
   double best = -1.0;
   ActorCritic net(pc.network, kSelfDim, kSurDim, table.m);
+  if (!opt.init_checkpoint.empty()) {
+    if (opt.resume) throw InputError("--init and --resume exclude each other");
+    CheckpointMeta meta;
+    net = LoadCheckpoint(opt.init_checkpoint, &meta);
+    CheckLayout(meta, table, opt.init_checkpoint);
+    const NetworkParams& n = meta.network;
+    if (n.gru_hidden != pc.network.gru_hidden || n.actor_hidden != pc.network.actor_hidden ||
+        n.critic_hidden != pc.network.critic_hidden)
+      throw InputError(SidecarPath(opt.init_checkpoint) + ": network: sizes differ from " + opt.config_path +
+                       "'s network section");
+  }
   if (opt.resume) {
     CheckpointMeta meta;
     net = LoadCheckpoint(last_path, &meta);
@@ -147,7 +160,8 @@ TrainResult RunTraining(const TrainOptions& opt) {
   for (int si = start_stage; si < static_cast<int>(pc.stages.size()); ++si) {
     const StageParams& stage = pc.stages[si];
     const bool last_stage = si + 1 == static_cast<int>(pc.stages.size());
-    VecEnv env(pc.base, stage, hp.envs, rng(), hp.action_clip, hp.collision_penalty);
+    VecEnv env(pc.base, stage, stage.envs > 0 ? stage.envs : hp.envs, rng(), hp.action_clip,
+               stage.collision_penalty > 0 ? stage.collision_penalty : hp.collision_penalty);
     const int A = env.slots();
     torch::Tensor obs_buf = torch::zeros({T, A, D});
     torch::Tensor act_buf = torch::zeros({T, A, 2});

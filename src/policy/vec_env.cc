@@ -15,6 +15,20 @@ void PolicyObservation(const SelfState& self, std::span<const Neighbor> candidat
   FlattenObservation(obs, out);
 }
 
+SelfState ScaledPolicyObservation(SelfState self, std::span<const Neighbor> candidates, double k,
+                                  const TableI& table, std::span<float> out, std::vector<NeighborFeature>& features,
+                                  std::vector<Neighbor>& scaled) {
+  if (k == 1.0) {
+    PolicyObservation(self, candidates, table, out, features);
+    return self;
+  }
+  self.velocity *= k;
+  scaled.assign(candidates.begin(), candidates.end());
+  for (Neighbor& nb : scaled) nb.velocity *= k;
+  PolicyObservation(self, scaled, table, out, features);
+  return self;
+}
+
 Vec2 ApplyAction(Vec2 velocity, float ax, float ay, double mu, double clip) {
   const double cx = std::clamp(static_cast<double>(ax), -clip, clip);
   const double cy = std::clamp(static_cast<double>(ay), -clip, clip);
@@ -30,6 +44,7 @@ VecEnv::VecEnv(const Config& config, const StageParams& stage, int envs, uint64_
       obs_dim_(kSelfDim + config.table.m * kSurDim),
       action_clip_(action_clip),
       collision_penalty_(collision_penalty),
+      frame_(SpeedFrameScale(config.table, config.world.MaxSpeed(config.table.v_max))),
       rng_(seed) {
   worlds_.resize(envs_);
   obs_.assign(static_cast<size_t>(slots()) * obs_dim_, 0.0f);
@@ -46,6 +61,9 @@ void VecEnv::Reset(int e) {
                       : std::uniform_real_distribution<double>(stage_.map_min, stage_.map_max)(rng_);
   spec.robots = std::uniform_int_distribution<int>(stage_.robots_min, stage_.robots_max)(rng_);
   spec.dynamic_obstacles = std::uniform_int_distribution<int>(stage_.obstacles_min, stage_.obstacles_max)(rng_);
+  // Drawn only when the stage has static discs, so stages without them replay exactly as before.
+  if (stage_.statics_max > 0)
+    spec.static_obstacles = std::uniform_int_distribution<int>(stage_.statics_min, stage_.statics_max)(rng_);
   const uint64_t scenario_seed = rng_(), world_seed = rng_();
   worlds_[e] = std::make_unique<World>(MakeScenario(spec, config_, scenario_seed), config_, world_seed);
   for (int k = 0; k < slots_per_env_; ++k) {
@@ -66,7 +84,7 @@ void VecEnv::ObserveWorld(int e) {
       continue;
     }
     w.Perceive(k, candidates_);
-    PolicyObservation(w.Self(k), candidates_, config_.table, out, features_);
+    ScaledPolicyObservation(w.Self(k), candidates_, frame_, config_.table, out, features_, scaled_);
   }
 }
 
@@ -81,7 +99,8 @@ void VecEnv::Step(std::span<const float> actions, std::vector<float>& rewards, s
     for (int k = 0; k < n; ++k) {
       const int s = e * slots_per_env_ + k;
       if (active_[s])
-        velocities_[k] = ApplyAction(w.robots()[k].velocity, actions[2 * s], actions[2 * s + 1], t.mu, action_clip_);
+        velocities_[k] =
+            ApplyAction(w.robots()[k].velocity * frame_, actions[2 * s], actions[2 * s + 1], t.mu, action_clip_) / frame_;
     }
     const StepEvents ev = w.Step(velocities_);
     const bool timeout = w.time() >= w.scenario().time_limit - 1e-9;
@@ -99,9 +118,8 @@ void VecEnv::Step(std::span<const float> actions, std::vector<float>& rewards, s
       const bool collided = std::find(ev.collided.begin(), ev.collided.end(), k) != ev.collided.end();
       std::span<float> out(obs_.data() + static_cast<size_t>(s) * obs_dim_, obs_dim_);
       w.Perceive(k, candidates_);
-      PolicyObservation(w.Self(k), candidates_, t, out, features_);
       RewardInput in;
-      in.self = w.Self(k);
+      in.self = ScaledPolicyObservation(w.Self(k), candidates_, frame_, t, out, features_, scaled_);
       in.features = features_;
       in.dynamic_obstacles = obstacle_pos_;
       in.dynamic_radii = obstacle_radii_;

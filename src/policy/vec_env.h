@@ -22,6 +22,20 @@ namespace swarmnav {
 void PolicyObservation(const SelfState& self, std::span<const Neighbor> candidates, const TableI& table,
                        std::span<float> out, std::vector<NeighborFeature>& features);
 
+// The speed frame: a robot whose speed limit `max_speed` differs from the policy's training v_max (a
+// 0.6 m/s car running a policy trained at 1.5 m/s) is seen in a time-scaled world: every velocity is
+// multiplied by k = v_max / max_speed, positions stay, so geometry, cones and orderings are those the
+// policy was trained on (times to collision shrink by k); the chosen velocity is divided by k again.
+inline double SpeedFrameScale(const TableI& table, double max_speed) {
+  return max_speed > 0.0 ? table.v_max / max_speed : 1.0;
+}
+
+// PolicyObservation in the speed frame k (k = 1: unchanged). Returns `self` with its velocity scaled
+// (what the reward sees); `scaled` is scratch space for the scaled candidates.
+SelfState ScaledPolicyObservation(SelfState self, std::span<const Neighbor> candidates, double k,
+                                  const TableI& table, std::span<float> out, std::vector<NeighborFeature>& features,
+                                  std::vector<Neighbor>& scaled);
+
 // v^{t+1} = v^t + μ · clip(a, ±clip) (eq. 6); the world then clamps it to [v_min, v_max] and |v| ≤ v_max.
 Vec2 ApplyAction(Vec2 velocity, float ax, float ay, double mu, double clip);
 
@@ -55,13 +69,14 @@ class VecEnv {
   StageParams stage_;
   int envs_, slots_per_env_, obs_dim_;
   double action_clip_, collision_penalty_;
+  double frame_;  // speed frame k: table v_max / the robots' speed limit (1 unless Ackermann dynamics)
   std::mt19937_64 rng_;
   std::vector<std::unique_ptr<World>> worlds_;
   std::vector<float> obs_;
   std::vector<uint8_t> active_;
   std::vector<double> returns_;
   EpisodeStats stats_;
-  std::vector<Neighbor> candidates_;
+  std::vector<Neighbor> candidates_, scaled_;
   std::vector<NeighborFeature> features_;
   std::vector<Vec2> velocities_, obstacle_pos_;
   std::vector<double> obstacle_radii_;

@@ -18,7 +18,7 @@ void ValidateSpec(const ScenarioSpec& spec) {
 void SetTimeLimit(Scenario& s, const Config& c) {
   double longest = 0.0;
   for (const Robot& r : s.robots) longest = std::max(longest, Norm(r.goal - r.start));
-  s.time_limit = c.world.time_limit_factor * longest / c.table.v_max + c.world.time_limit_slack;
+  s.time_limit = c.world.time_limit_factor * longest / c.world.MaxSpeed(c.table.v_max) + c.world.time_limit_slack;
 }
 
 namespace {
@@ -73,6 +73,25 @@ Scenario MakeScenario(const ScenarioSpec& spec, const Config& c, uint64_t seed) 
       const Vec2 start = FromPolar(half, a);
       s.robots.push_back(MakeRobot(start, -start, c));
       taken.push_back(start);
+    }
+    // Static discs in the inner disc of radius 0.6·L/2 (as the MuJoCo scene generator places them),
+    // clear of starts, goals and each other. No random numbers are drawn when there are none, so
+    // circle scenarios without static discs are unchanged.
+    std::uniform_real_distribution<double> unit(0.0, 1.0), rad(0.2, 0.4);
+    const double inner = 0.6 * half;
+    auto draw_inner = [&](std::mt19937_64& g) {
+      const double r = inner * std::sqrt(unit(g)), a = 2.0 * M_PI * unit(g);
+      return FromPolar(r, a);
+    };
+    std::vector<Vec2> placed = taken;
+    for (const Robot& r : s.robots) placed.push_back(r.goal);
+    for (int i = 0; i < spec.static_obstacles; ++i) {
+      StaticObstacle o;
+      o.shape = StaticObstacle::Shape::kDisc;
+      o.radius = rad(rng);
+      o.center = Place(draw_inner, placed, o.radius + 0.6, rng);
+      placed.push_back(o.center);
+      s.static_obstacles.push_back(o);
     }
   } else {  // random
     std::uniform_real_distribution<double> u(-half + c.world.robot_radius, half - c.world.robot_radius);

@@ -14,7 +14,7 @@ struct ScenarioSpec {
   double map_size = 10.0;         // L [m]
   int robots = 10;
   int dynamic_obstacles = 0;
-  int static_obstacles = 0;  // discs of radius 0.2–0.4 m placed away from starts and goals (random layout)
+  int static_obstacles = 0;  // discs of radius 0.2–0.4 m placed away from starts and goals
 };
 
 // Throws InputError for robots < 1, map_size ≤ 0, negative obstacle counts or an unknown layout.

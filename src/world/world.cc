@@ -19,6 +19,17 @@ double StaticObstacle::Distance(Vec2 p) const { return Norm(p - ClosestPoint(p))
 
 World::World(Scenario scenario, Config config, uint64_t seed)
     : s_(std::move(scenario)), config_(std::move(config)), rng_(seed), grid_(std::max(config_.table.r_max, 1.0)) {
+  if (config_.world.ackermann()) {
+    AckermannParams p;
+    p.max_speed = config_.world.car_max_speed;
+    p.max_yaw_rate = config_.world.car_max_yaw_rate;
+    p.max_accel = config_.world.car_max_accel;
+    p.wheelbase = config_.world.car_wheelbase;
+    p.max_steer = config_.world.car_max_steer;
+    p.max_steer_rate = config_.world.car_max_steer_rate;
+    const AckermannController car = AckermannController::Create(p);
+    cars_.assign(s_.robots.size(), car);
+  }
   robot_pos_.resize(s_.robots.size());
   for (size_t i = 0; i < s_.robots.size(); ++i) robot_pos_[i] = s_.robots[i].position;
   grid_.Build(robot_pos_);
@@ -70,6 +81,18 @@ StepEvents World::Step(std::span<const Vec2> velocities) {
     Robot& r = s_.robots[i];
     if (!r.active()) {
       r.velocity = {};
+      continue;
+    }
+    if (!cars_.empty()) {
+      // Kinematic bicycle: the controller turns the command into speed and steering; integrate the
+      // yaw at the step's midpoint.
+      const Vec2 command = i < velocities.size() ? velocities[i] : Vec2{};
+      const AckermannCommand u = cars_[i].Compute({r.heading}, command, dt);
+      const double mid = r.heading + 0.5 * u.yaw_rate * dt;
+      r.position += FromPolar(u.speed, mid) * dt;
+      r.heading = WrapAngle(r.heading + u.yaw_rate * dt);
+      r.velocity = FromPolar(u.speed, r.heading);
+      r.path_length += std::abs(u.speed) * dt;
       continue;
     }
     const Vec2 v = i < velocities.size() ? ClampVelocity(velocities[i], config_.table) : Vec2{};

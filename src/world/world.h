@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "control/ackermann_controller.h"
 #include "core/config.h"
 #include "core/observation.h"
 #include "world/entities.h"
@@ -43,7 +44,10 @@ class World {
   void Perceive(int i, std::vector<Neighbor>& out, double range = -1.0) const;
 
   // One step of dt. `velocities[i]` is robot i's commanded velocity v^{t+1}; it is clamped per component
-  // to [v_min, v_max] and in norm to v_max (eq. 6), ignored for inactive robots. Then every body moves,
+  // to [v_min, v_max] and in norm to v_max (eq. 6), ignored for inactive robots. Under
+  // world.dynamics = ackermann the command goes through the robot's AckermannController instead and
+  // the robot moves as a kinematic bicycle (heading = the car's yaw, velocity along it, reversing
+  // allowed). Then every body moves,
   // collisions (centre distance < sum of physical radii) freeze the robots involved, and robots within
   // R_goal of their goal arrive and stop.
   StepEvents Step(std::span<const Vec2> velocities);
@@ -75,6 +79,7 @@ class World {
   long long overlap_steps_ = 0;
   SpatialGrid grid_;
   std::vector<Vec2> robot_pos_;
+  std::vector<AckermannController> cars_;  // one per robot under world.dynamics = ackermann
   mutable std::vector<int> query_;
 };
 

@@ -43,6 +43,28 @@ TEST(Scenario, RandomLayoutSeparatesStarts) {
       EXPECT_GE(Norm(s.robots[i].start - s.robots[j].start), 0.8 - 1e-9);
 }
 
+// Circle static discs: radius in [0.2, 0.4], centre in the inner disc of radius 0.6·L/2 = 1.5 m, at
+// least radius + 0.6 m from every start, goal and earlier disc (the MuJoCo generator's rule).
+TEST(Scenario, CircleStaticDiscsInTheInnerDiscClearOfStartsAndGoals) {
+  const Config c;
+  const Scenario s = MakeScenario({"circle", 5.0, 4, 2, 4}, c, 11);
+  ASSERT_EQ(s.static_obstacles.size(), 4u);
+  for (size_t i = 0; i < s.static_obstacles.size(); ++i) {
+    const StaticObstacle& o = s.static_obstacles[i];
+    EXPECT_GE(o.radius, 0.2);
+    EXPECT_LE(o.radius, 0.4);
+    EXPECT_LE(Norm(o.center), 1.5 + 1e-9);
+    for (const Robot& r : s.robots) {
+      EXPECT_GE(Norm(o.center - r.start), o.radius + 0.6 - 1e-9);
+      EXPECT_GE(Norm(o.center - r.goal), o.radius + 0.6 - 1e-9);
+    }
+    for (size_t j = 0; j < i; ++j)
+      EXPECT_GE(Norm(o.center - s.static_obstacles[j].center), o.radius + 0.6 - 1e-9);
+  }
+  const Scenario none = MakeScenario({"circle", 10.0, 10, 5, 0}, c, 7);
+  EXPECT_TRUE(none.static_obstacles.empty());
+}
+
 TEST(Scenario, RejectsBadSpecs) {
   const Config c;
   EXPECT_THROW(MakeScenario({"circle", 10.0, 0, 0, 0}, c, 1), InputError);
