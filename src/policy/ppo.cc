@@ -103,7 +103,6 @@ TrainResult RunTraining(const TrainOptions& opt) {
   torch::set_num_threads(opt.threads);
   torch::manual_seed(opt.seed);
   namespace fs = std::filesystem;
-  fs::create_directories(opt.out_dir);
   const std::string last_path = (fs::path(opt.out_dir) / "last.pt").string();
 
   // ---- network, optimiser (two learning rates: l_a for encoder + actor, l_v for the critic) ----
@@ -113,7 +112,7 @@ TrainResult RunTraining(const TrainOptions& opt) {
   double best = -1.0;
   ActorCritic net(pc.network, kSelfDim, kSurDim, table.m);
   if (!opt.init_checkpoint.empty()) {
-    if (opt.resume) throw InputError("--init and --resume exclude each other");
+    if (opt.resume) throw InputError("--init " + opt.init_checkpoint + " and --resume exclude each other");
     CheckpointMeta meta;
     net = LoadCheckpoint(opt.init_checkpoint, &meta);
     CheckLayout(meta, table, opt.init_checkpoint);
@@ -145,6 +144,7 @@ TrainResult RunTraining(const TrainOptions& opt) {
   if (opt.resume) LoadOptimizer(last_path, optimizer);
   const std::vector<torch::Tensor> actor_params = ActorParameters(net), critic_params = CriticParameters(net);
 
+  fs::create_directories(opt.out_dir);  // only once the inputs have been read and checked
   const std::string csv_path = (fs::path(opt.out_dir) / "train.csv").string();
   const bool new_csv = !opt.resume || !fs::exists(csv_path);
   std::ofstream csv(csv_path, new_csv ? std::ios::trunc : std::ios::app);

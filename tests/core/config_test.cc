@@ -43,6 +43,17 @@ TEST(Config, RejectsBadInputNamingFileAndField) {
   ExpectError(WriteTemp("sn_section.yaml", "tabel_i:\n  m: 5\n"), "tabel_i: unknown section");
   ExpectError(WriteTemp("sn_syntax.yaml", "table_i: [1, 2\n"), "line");
   ExpectError("/nonexistent/swarmnav.yaml", "cannot open");
+  ExpectError(WriteTemp("sn_dyn.yaml", "world:\n  dynamics: tank\n"), "world.dynamics: must be holonomic or ackermann");
+  ExpectError(WriteTemp("sn_steer.yaml", "world:\n  car_max_steer: 2\n"), "world.car_max_steer: must be in (0, pi/2)");
+}
+
+TEST(Config, CarConfigSelectsAckermannDynamicsAndTheCarSpeedLimit) {
+  const Config c = LoadConfig(SWARMNAV_SOURCE_DIR "/models/configs/swarmnav_car.yaml");
+  EXPECT_TRUE(c.world.ackermann());
+  EXPECT_EQ(c.world.MaxSpeed(c.table.v_max), 0.6);  // the car's limit, not Table I's 1.5
+  const Config paper = LoadConfig(SWARMNAV_SOURCE_DIR "/models/configs/swarmnav.yaml");
+  EXPECT_FALSE(paper.world.ackermann());
+  EXPECT_EQ(paper.world.MaxSpeed(paper.table.v_max), 1.5);
 }
 
 }  // namespace

@@ -113,6 +113,38 @@ TEST(PolicyConfig, RangesParse) {
   EXPECT_EQ(pc.stages[0].eval_robots, 6);  // defaults to the stage's largest count
   EXPECT_EQ(pc.stages[0].lr_scale, 1.0);
   EXPECT_FALSE(pc.stages[0].anneal_lr.has_value());
+  EXPECT_EQ(pc.stages[0].statics_max, 0);
+  EXPECT_EQ(pc.stages[0].envs, 0);                  // absent: training.envs
+  EXPECT_EQ(pc.stages[0].collision_penalty, -1.0);  // absent: training.collision_penalty
+}
+
+TEST(PolicyConfig, StageOverridesParse) {
+  const std::string dir = TempDir("over");
+  const std::string path = WriteFile(dir, "o.yaml",
+                                     "stages:\n  - epochs: 3\n    static_obstacles: [1, 4]\n    envs: 16\n"
+                                     "    collision_penalty: 100\n    lr_scale: 0.3\n    anneal_lr: true\n"
+                                     "    eval_static_obstacles: 2\n");
+  const PolicyConfig pc = LoadPolicyConfig(path);
+  ASSERT_EQ(pc.stages.size(), 1u);
+  const StageParams& s = pc.stages[0];
+  EXPECT_EQ(s.statics_min, 1);
+  EXPECT_EQ(s.statics_max, 4);
+  EXPECT_EQ(s.envs, 16);
+  EXPECT_EQ(s.collision_penalty, 100.0);
+  EXPECT_EQ(s.lr_scale, 0.3);
+  ASSERT_TRUE(s.anneal_lr.has_value());
+  EXPECT_TRUE(*s.anneal_lr);
+  EXPECT_EQ(s.eval_static_obstacles, 2);
+  const std::string bad = WriteFile(dir, "b.yaml", "stages:\n  - epochs: 3\n    collision_penalty: -5\n");
+  try {
+    LoadPolicyConfig(bad);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("collision_penalty"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(LoadPolicyConfig(WriteFile(dir, "c.yaml", "stages:\n  - epochs: 3\n    static_obstacles: [3, 1]\n")),
+               InputError);
 }
 
 TEST(Action, Eq6IncrementWithClip) {
@@ -357,6 +389,36 @@ TEST(Training, TinyRunMovesTheLossAndIsDeterministic) {
   opt.resume = true;
   const TrainResult r = RunTraining(opt);
   EXPECT_EQ(r.epochs.size(), 0u);
+
+  // --init starts from a checkpoint's weights: with a vanishing learning rate the fine-tuned network
+  // stays where the checkpoint left it (Adam moves a weight by at most ~lr per step), far from a fresh one.
+  const std::string frozen =
+      std::string(kTinyConfig).replace(std::string(kTinyConfig).find("epochs: 3"), 9, "epochs: 1\n    lr_scale: 1.0e-12");
+  TrainOptions init = opt;
+  init.config_path = WriteFile(dir, "frozen.yaml", frozen);
+  init.out_dir = dir + "/init";
+  init.resume = false;
+  init.init_checkpoint = a.final_checkpoint;
+  const TrainResult ri = RunTraining(init);
+  ASSERT_EQ(ri.epochs.size(), 1u);
+  ActorCritic tuned = LoadCheckpoint(ri.final_checkpoint);
+  for (const auto& kv : trained->named_parameters())
+    EXPECT_TRUE(torch::allclose(kv.value(), tuned->named_parameters()[kv.key()], 0.0, 1e-8)) << kv.key();
+  EXPECT_NE(ReadSidecar(ri.final_checkpoint).init_from, "");
+  // --init with --resume, or with a checkpoint of other network sizes, is refused before anything is written.
+  init.out_dir = dir + "/refused";
+  init.resume = true;
+  EXPECT_THROW(RunTraining(init), InputError);
+  init.resume = false;
+  init.config_path = WriteFile(dir, "wider.yaml",
+                               std::string(kTinyConfig).replace(std::string(kTinyConfig).find("gru_hidden: 8"), 13, "gru_hidden: 12"));
+  try {
+    RunTraining(init);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("network"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir + "/refused"));
 }
 
 }  // namespace

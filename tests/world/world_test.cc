@@ -48,6 +48,43 @@ TEST(World, IntegratesAndArrives) {
   EXPECT_EQ(w.status(), TrialStatus::kRunning);
 }
 
+Config CarConfig() {
+  Config c;
+  c.world.dynamics = "ackermann";  // car limits: 0.6 m/s, 0.5 m/s², wheelbase 0.2 m, steer 0.4173 rad at 3 rad/s
+  return c;
+}
+
+TEST(World, AckermannCarAcceleratesAtItsLimit) {
+  // From rest, heading 0, command (0.6, 0): the speed grows by a·dt = 0.05 per step, no steering.
+  World w(TwoRobots({0, 0}, {5, 0}, {0, 5}, {5, 5}), CarConfig(), 1);
+  const std::vector<Vec2> cmd = {{0.6, 0.0}, {0.0, 0.0}};
+  const double speeds[] = {0.05, 0.10, 0.15};
+  for (double v : speeds) {
+    w.Step(cmd);
+    EXPECT_NEAR(w.robots()[0].velocity.x, v, kEps);
+    EXPECT_NEAR(w.robots()[0].velocity.y, 0.0, kEps);
+  }
+  EXPECT_NEAR(w.robots()[0].position.x, 0.005 + 0.010 + 0.015, kEps);
+  EXPECT_NEAR(w.robots()[0].path_length, 0.03, kEps);
+  EXPECT_EQ(w.robots()[1].position, (Vec2{0, 5}));  // a zero command keeps a car parked
+}
+
+TEST(World, AckermannCarCannotMoveSideways) {
+  // Command (0, 0.6) at heading 0: heading error π/2, target speed 0.6·0.3 = 0.18 (min_speed_fraction),
+  // reached at 0.05 after one step; the steering moves 3 rad/s · 0.1 s = 0.3 rad toward the limit.
+  // Yaw rate ω = v·tan(δ)/L = 0.05·tan(0.3)/0.2; the car turns by ω·dt and drives along the mid heading.
+  World w(TwoRobots({0, 0}, {0, 5}, {3, 3}, {5, 5}), CarConfig(), 1);
+  const std::vector<Vec2> cmd = {{0.0, 0.6}, {0.0, 0.0}};
+  w.Step(cmd);
+  const double omega = 0.05 * std::tan(0.3) / 0.2;  // 0.077336
+  const Robot& r = w.robots()[0];
+  EXPECT_NEAR(r.heading, omega * 0.1, kEps);
+  EXPECT_NEAR(r.position.x, 0.005 * std::cos(0.5 * omega * 0.1), kEps);
+  EXPECT_NEAR(r.position.y, 0.005 * std::sin(0.5 * omega * 0.1), kEps);
+  EXPECT_NEAR(Norm(r.velocity), 0.05, kEps);
+  EXPECT_NEAR(Angle(r.velocity), omega * 0.1, kEps);  // along the body, never sideways
+}
+
 TEST(World, HeadOnCollisionFreezesBothAndFailsTheTrial) {
   // Centres 0.5 apart, closing at 2 m/s: after one step 0.3 < 0.2 + 0.2.
   World w(TwoRobots({0, 0}, {5, 0}, {0.5, 0}, {-5, 0}), Config{}, 1);
