@@ -81,7 +81,8 @@ RolloutResult RunRollout(const RolloutOptions& o) {
       const Vec2 p = host->TruePose(i).position;
       // Path length sampled at the control rate: per physics step, the chassis' mm-scale vibration on
       // its wheels would add up to more than the distance travelled.
-      if (host->controlled_last_step()) {
+      // The path ends at the goal: a parked car's braking and settling are not part of it.
+      if (host->controlled_last_step() && !r.agents[i].reached) {
         if (r.control_steps > 1) r.agents[i].path_length += Norm(p - last[i]);  // xpos is valid after step 1
         last[i] = p;
       }

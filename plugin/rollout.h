@@ -36,7 +36,7 @@ struct AgentResult {
   std::string name;
   bool reached = false;
   double arrival_time = -1.0;  // [s], < 0 when not reached
-  double path_length = 0.0;    // [m] of the chassis centre (ground truth, sampled at the control rate)
+  double path_length = 0.0;    // [m] of the chassis centre up to its arrival (ground truth, control rate)
   double average_speed = 0.0;  // path length / (arrival time, or the run's duration)
   int collisions = 0;
 };

@@ -7,6 +7,11 @@
 
 namespace swarmnav {
 
+namespace {
+// A reversing car keeps reversing for commands up to this × reverse_max_command.
+constexpr double kReverseExitFactor = 1.5;
+}  // namespace
+
 AckermannController AckermannController::Create(const AckermannParams& params) {
   ValidateAckermannParams(params);
   return AckermannController(params);
@@ -28,7 +33,9 @@ AckermannCommand AckermannController::Compute(const AckermannState& car, Vec2 co
   if (stopping) {
     reversing = state_.speed < 0.0;
   } else if (reversing) {
-    reversing = std::abs(e) >= 0.5 * M_PI && demand <= p.reverse_max_command;
+    // Both thresholds have hysteresis: a command that hovers around reverse_max_command or reverse_angle
+    // would otherwise flip the car between forward and reverse, undoing each half of a three-point turn.
+    reversing = std::abs(e) >= 0.5 * M_PI && demand <= kReverseExitFactor * p.reverse_max_command;
   } else {
     reversing = std::abs(e) >= p.reverse_angle && demand <= p.reverse_max_command;
   }

@@ -38,7 +38,7 @@ class AckermannController {
 
   // One control step of length dt > 0 for the world-frame velocity command u = (vx, vy):
   //  1. heading error e = wrap(atan2 u − θ); reverse (σ = −1) when |e| ≥ reverse_angle and
-  //     |u| ≤ reverse_max_command; keep reversing until |e| < π/2 or |u| > reverse_max_command.
+  //     |u| ≤ reverse_max_command; keep reversing until |e| < π/2 or |u| > 1.5·reverse_max_command.
   //     The travel direction's error is e_σ = e (forward) or wrap(e − π) (reverse).
   //  2. target speed v* = σ·min(|u|·max(cos e_σ, min_speed_fraction), v_max or v_reverse);
   //     0 when |u| < stop_speed.

@@ -139,6 +139,12 @@ TEST(AckermannController, ReversesWhenTheGoalIsBehindAndSlow) {
   // … but does not start it.
   AckermannController fresh = Default();
   EXPECT_FALSE(fresh.Compute({0.0}, FromPolar(0.2, 100.0 * M_PI / 180.0), kDt).reversing);
+  // The command's speed has hysteresis too: once reversing, |u| = 0.4 (> 0.3, ≤ 1.5·0.3 = 0.45) keeps
+  // reversing, |u| = 0.5 ends it; a fresh controller does not reverse for 0.4.
+  EXPECT_TRUE(c.Compute({0.0}, {-0.4, 0.0}, kDt).reversing);
+  EXPECT_FALSE(c.Compute({0.0}, {-0.5, 0.0}, kDt).reversing);
+  AckermannController fresh2 = Default();
+  EXPECT_FALSE(fresh2.Compute({0.0}, {-0.4, 0.0}, kDt).reversing);
 }
 
 TEST(AckermannController, FastCommandBehindTurnsAroundForward) {

@@ -104,5 +104,20 @@ TEST(SwarmBrain, PlansEveryCarWithTheInjectedPlanner) {
   EXPECT_THROW(SwarmBrain(c, nullptr), InputError);
 }
 
+// A car within goal_radius of its goal parks: its command is zero whatever the planner says, and the
+// controller brakes from the measured state; the other car still drives.
+TEST(SwarmBrain, ParksACarAtItsGoal) {
+  const PluginConfig c = TwoCarConfig();
+  SwarmBrain brain(c, MakeDefaultPlanner(c));
+  brain.Reset(1);
+  std::vector<CarMeasurement> m{At(0.0, {1.9, 0.05}, 0.0, {}), At(0.0, {2.0, 3.0}, M_PI, {})};
+  std::vector<AckermannCommand> out;
+  brain.Step(m, out);
+  EXPECT_TRUE(brain.agent(0).at_goal());
+  EXPECT_EQ(brain.velocity_command(0), Vec2{});
+  EXPECT_EQ(out[0].speed, 0.0);
+  EXPECT_GT(Norm(brain.velocity_command(1)), 0.5);
+}
+
 }  // namespace
 }  // namespace swarmnav
