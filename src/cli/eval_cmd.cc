@@ -83,7 +83,7 @@ SWARMNAV_COMMAND("eval", "Run trials of one method and write metrics (JSON)", []
   sub.add_option("--map", a->spec.scenario.map_size, "map side L [m]")->capture_default_str();
   sub.add_option("--robots", a->spec.scenario.robots, "number of robots")->capture_default_str();
   sub.add_option("--obstacles", a->spec.scenario.dynamic_obstacles, "dynamic obstacles")->capture_default_str();
-  sub.add_option("--static-obstacles", a->spec.scenario.static_obstacles, "static discs (random layout)")
+  sub.add_option("--static-obstacles", a->spec.scenario.static_obstacles, "static discs (random: anywhere clear; circle: inside the circle)")
       ->capture_default_str();
   sub.add_option("--trials", a->spec.trials, "independent trials")->capture_default_str();
   sub.add_option("--seed", a->spec.seed, "base seed (trial k uses a seed derived from it)")->capture_default_str();

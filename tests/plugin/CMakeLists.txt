@@ -4,3 +4,10 @@ add_executable(plugin_test plugin_config_test.cc brain_test.cc host_test.cc c_ap
 target_link_libraries(plugin_test PRIVATE swarmnav_plugin swarmnav_mujoco GTest::gtest_main)
 target_compile_definitions(plugin_test PRIVATE SWARMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(plugin_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugin)
+# The shipped policy in the loop (links libtorch through swarmnav_policy, so it is its own binary).
+if(SWARMNAV_WITH_TORCH)
+  add_executable(plugin_policy_test policy_rollout_test.cc)
+  target_link_libraries(plugin_policy_test PRIVATE swarmnav_plugin swarmnav_policy ${TORCH_LIBRARIES} GTest::gtest_main)
+  target_compile_definitions(plugin_policy_test PRIVATE SWARMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(plugin_policy_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugin ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+endif()

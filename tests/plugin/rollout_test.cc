@@ -1,7 +1,8 @@
-// Scene regression: short headless rollouts with ORCA (the learned policy is not wired in yet) and
-// LiDAR-only perception, asserting success (every car at its goal) and zero collisions for fixed seeds.
-// The seeds are ones for which the run succeeds today; plugin/README.md lists the success rate over
-// seeds 1..20 per scene, which is not 100% for ORCA on Ackermann cars.
+// Scene regression with ORCA: short headless rollouts with LiDAR-only perception, asserting success
+// (every car at its goal) and zero collisions for fixed seeds. The seeds are ones for which the run
+// succeeds today, sensor noise off (`swarmnav rollout-table --planner orca --seeds 20` lists them); ORCA
+// on Ackermann cars fails most seeds of the corridor and circle scenes (media/realworld_orca.md).
+// The shipped learned policy's scene regression is tests/plugin/policy_rollout_test.cc.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -39,10 +40,11 @@ TEST(SceneRollout, RealRandom) {
   for (uint64_t seed : {1, 2}) ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_random.xml", seed));
 }
 
-TEST(SceneRollout, RealCircleStatic) { ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_circle_static.xml", 2)); }
+TEST(SceneRollout, RealCorridor) { ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_corridor.xml", 2)); }
+TEST(SceneRollout, RealCircleStatic) { ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_circle_static.xml", 5)); }
 
 TEST(SceneRollout, RealCirclePedestrians) {
-  ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_circle_pedestrians.xml", 5));
+  ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_circle_pedestrians.xml", 8));
 }
 
 // A scene written elsewhere with the documented keys (here: the generator with 2 cars, other goals)

@@ -168,12 +168,17 @@ torch::Tensor RandomObs(int batch, int m) {
   return obs;
 }
 
+NetworkParams SmallNetwork(int gru, int actor, int critic) {
+  NetworkParams p;
+  p.gru_hidden = gru;
+  p.actor_hidden = actor;
+  p.critic_hidden = critic;
+  return p;
+}
+
 TEST(FastPolicy, MatchesTorchForward) {
   torch::manual_seed(3);
-  NetworkParams p;
-  p.gru_hidden = 12;
-  p.actor_hidden = 20;
-  p.critic_hidden = 10;
+  const NetworkParams p = SmallNetwork(12, 20, 10);
   const int m = 5;
   ActorCritic net(p, kSelfDim, kSurDim, m);
   // Move the LayerNorm and biases off their defaults so every weight matters.
@@ -217,10 +222,7 @@ CheckpointMeta TestMeta(const NetworkParams& p, int m) {
 TEST(Checkpoint, RoundTripsBitExactly) {
   const std::string dir = TempDir("ckpt");
   torch::manual_seed(5);
-  NetworkParams p;
-  p.gru_hidden = 6;
-  p.actor_hidden = 7;
-  p.critic_hidden = 5;
+  const NetworkParams p = SmallNetwork(6, 7, 5);
   ActorCritic net(p, kSelfDim, kSurDim, 5);
   const std::string path = dir + "/a.pt";
   SaveCheckpoint(path, net, TestMeta(p, 5));
@@ -252,10 +254,7 @@ TEST(Checkpoint, RoundTripsBitExactly) {
 TEST(Checkpoint, SidecarVmaxSetsTheSpeedFrame) {
   const std::string dir = TempDir("frame");
   torch::manual_seed(3);
-  NetworkParams p;
-  p.gru_hidden = 6;
-  p.actor_hidden = 8;
-  p.critic_hidden = 4;
+  const NetworkParams p = SmallNetwork(6, 8, 4);
   ActorCritic net(p, kSelfDim, kSurDim, 5);
   CheckpointMeta meta = TestMeta(p, 5);
   meta.config_json = R"({"table_i": {"v_max": 1.5}})";
@@ -279,10 +278,7 @@ TEST(Checkpoint, SidecarVmaxSetsTheSpeedFrame) {
 
 TEST(Checkpoint, LayoutMismatchIsRejected) {
   const std::string dir = TempDir("layout");
-  NetworkParams p;
-  p.gru_hidden = 4;
-  p.actor_hidden = 4;
-  p.critic_hidden = 4;
+  const NetworkParams p = SmallNetwork(4, 4, 4);
   ActorCritic net(p, kSelfDim, kSurDim, 5);
   const std::string path = dir + "/b.pt";
   SaveCheckpoint(path, net, TestMeta(p, 5));
