@@ -60,18 +60,19 @@ training:
   reward_scale: 0.1   # rewards × 0.1 before GAE keeps the value loss O(1)
   collision_penalty: 50  # |r_c| in training (Table I: g = 6); see src/policy/README.md
   action_clip: 1.5
-  eval_every: 25
-  eval_trials: 20
+  eval_every: 20
+  eval_trials: 200
   checkpoint_every: 25
 # Staged curriculum (Sec. IV-F), randomised so the policy learns avoidance rather than one circle
 # pattern: stage 1 = robots only (Table I's n_1 = 4 up to 8, circle and random layouts, 6-10 m maps,
 # r_rvo + r_g + r_c); stage 2 = 8 to n_2 = 10 robots with 3 to n_3 = 5 dynamic obstacles, 10 m map, 2/3
 # circle, + r_ap (goal-region amplification), continuing from stage 1. Epoch counts are ours (Table I's
-# e_1 = 1000, e_2 = 2000 do not fit the one-hour budget on 2 cores). Stages 3 and 4 (ours) fine-tune on
-# denser obstacles (5-10, then 5-8) at 0.5 and 0.3 × the learning rate, each annealed to 0: after stage 2
-# the robots no longer collide with each other, but a single robot among 5 obstacles still collided in
-# 4 of 100 circles (checkpoint of stage-2 epoch 375). Evaluation during stages 2-4 (and best-<stage>.pt)
-# uses the circle, 10 m, 10 robots, 5 obstacles. The shipped models/policies/swarmnav.pt is best-stage4.pt.
+# e_1 = 1000, e_2 = 2000 do not fit the one-hour budget on 2 cores). Stages 3-6 (ours) fine-tune on
+# denser obstacles at falling learning rates, each annealed to 0: after stage 2 the robots no longer
+# collide with each other, but a single robot among 5 obstacles still collided in 4 of 100 circles
+# (checkpoint of stage-2 epoch 375). Stages 5 and 6 double the collision penalty (100). Evaluation
+# during stages 2-6 (and best-<stage>.pt) uses the circle, 10 m, 10 robots, 5 obstacles. The shipped
+# models/policies/swarmnav.pt is final.pt (the end of stage 6); src/policy/README.md has the runs.
 stages:
   - name: stage1
     epochs: 100
@@ -110,5 +111,29 @@ stages:
     use_ap: true
     lr_scale: 0.3
     anneal_lr: true
+    eval_robots: 10
+    eval_obstacles: 5
+  - name: stage5
+    epochs: 300
+    robots: [8, 10]
+    obstacles: [5, 8]
+    map_size: 10
+    layouts: [circle, circle, random]
+    use_ap: true
+    lr_scale: 0.3
+    anneal_lr: true
+    collision_penalty: 100
+    eval_robots: 10
+    eval_obstacles: 5
+  - name: stage6
+    epochs: 200
+    robots: [8, 10]
+    obstacles: [5, 8]
+    map_size: 10
+    layouts: [circle, circle, random]
+    use_ap: true
+    lr_scale: 0.1
+    anneal_lr: true
+    collision_penalty: 100
     eval_robots: 10
     eval_obstacles: 5
