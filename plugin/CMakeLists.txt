@@ -10,3 +10,13 @@ target_link_libraries(swarmnav_plugin PUBLIC swarmnav_sim swarmnav_perception sw
 add_library(swarmnav_mujoco SHARED c_api.cc)
 target_link_libraries(swarmnav_mujoco PRIVATE swarmnav_plugin)
 target_include_directories(swarmnav_mujoco PUBLIC ${PROJECT_SOURCE_DIR})
+
+# The learned policy in the plugin (with libtorch): swarmnav_plugin_policy holds the factory that loads
+# the scene's checkpoint; libswarmnav_mujoco.so and the CLI use it.
+if(TARGET swarmnav_policy)
+  add_library(swarmnav_plugin_policy STATIC policy_factory.cc)
+  target_link_libraries(swarmnav_plugin_policy PUBLIC swarmnav_plugin swarmnav_policy)
+  target_compile_definitions(swarmnav_plugin_policy PRIVATE SWARMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(swarmnav_mujoco PRIVATE swarmnav_plugin_policy)
+  target_compile_definitions(swarmnav_mujoco PRIVATE SWARMNAV_WITH_TORCH=1)
+endif()

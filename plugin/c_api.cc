@@ -6,6 +6,9 @@
 #include <string>
 
 #include "plugin/mujoco_host.h"
+#ifdef SWARMNAV_WITH_TORCH
+#include "plugin/policy_factory.h"
+#endif
 
 struct swarmnav_handle {
   std::unique_ptr<swarmnav::MujocoHost> host;
@@ -27,6 +30,9 @@ swarmnav_handle* swarmnav_attach(mjModel* m, mjData* d, const char* options, cha
     auto h = std::make_unique<swarmnav_handle>();
     swarmnav::HostOptions opt;
     opt.options = options ? options : "";
+#ifdef SWARMNAV_WITH_TORCH
+    opt.planner_factory = swarmnav::MakePolicyOrDefaultPlanner;  // swarmnav / rl-rvo load the scene's policy
+#endif
     h->host = swarmnav::MujocoHost::Attach(m, d, opt);
     if (error && error_size > 0) error[0] = '\0';
     return h.release();

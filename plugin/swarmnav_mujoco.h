@@ -22,8 +22,10 @@ extern "C" {
 typedef struct swarmnav_handle swarmnav_handle;
 
 /* Reads the configuration, binds the cars' sensors and actuators and builds one planner (orca, rvo or
- * pca; a learned policy needs the C++ API's planner factory). Returns NULL on failure with a message in
- * error (naming the file/key), which may be NULL. */
+ * pca, or the learned policy for "swarmnav" / "rl-rvo" when the library was built with libtorch: the
+ * checkpoint the scene's swarmnav/policy key names, relative paths looked up in the working directory,
+ * then $SWARMNAV_ROOT, then the source tree). Returns NULL on failure with a message in error (naming
+ * the file/key), which may be NULL. */
 swarmnav_handle* swarmnav_attach(mjModel* m, mjData* d, const char* options, char* error, int error_size);
 
 /* One physics step with the plugin in the loop (mj_step1, control when due, mj_step2).

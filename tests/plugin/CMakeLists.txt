@@ -1,13 +1,20 @@
 # The MuJoCo plugin: configuration parsing, the car in the loop, host isolation, the C ABI, and short
 # rollouts of the real-world scenes (models/scenes/real_*.xml) with fixed seeds.
-add_executable(plugin_test plugin_config_test.cc brain_test.cc host_test.cc c_api_test.cc rollout_test.cc)
-target_link_libraries(plugin_test PRIVATE swarmnav_plugin swarmnav_mujoco GTest::gtest_main)
+add_executable(plugin_test plugin_config_test.cc brain_test.cc host_test.cc rollout_test.cc)
+target_link_libraries(plugin_test PRIVATE swarmnav_plugin GTest::gtest_main)
 target_compile_definitions(plugin_test PRIVATE SWARMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(plugin_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugin)
-# The shipped policy in the loop (links libtorch through swarmnav_policy, so it is its own binary).
+# The shipped policy in the loop and the C ABI (libswarmnav_mujoco.so links libtorch for the policy),
+# in their own binary so that plugin_test starts without libtorch.
 if(SWARMNAV_WITH_TORCH)
-  add_executable(plugin_policy_test policy_rollout_test.cc)
-  target_link_libraries(plugin_policy_test PRIVATE swarmnav_plugin swarmnav_policy ${TORCH_LIBRARIES} GTest::gtest_main)
+  add_executable(plugin_policy_test policy_rollout_test.cc c_api_test.cc)
+  target_link_libraries(plugin_policy_test PRIVATE swarmnav_plugin swarmnav_policy swarmnav_mujoco ${TORCH_LIBRARIES} GTest::gtest_main)
   target_compile_definitions(plugin_policy_test PRIVATE SWARMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(plugin_policy_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugin ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+endif()
+if(NOT SWARMNAV_WITH_TORCH)
+  add_executable(plugin_capi_test c_api_test.cc)
+  target_link_libraries(plugin_capi_test PRIVATE swarmnav_plugin swarmnav_mujoco GTest::gtest_main)
+  target_compile_definitions(plugin_capi_test PRIVATE SWARMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(plugin_capi_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugin)
 endif()

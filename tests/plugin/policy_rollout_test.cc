@@ -6,8 +6,12 @@
 // media/realworld_swarmnav.md (not 100%: see issue #5).
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "plugin/rollout.h"
+#include "plugin/swarmnav_mujoco.h"
 #include "policy/policy_planner.h"
+#include "sim/mj_model.h"
 #include "test_scenes.h"
 
 namespace swarmnav {
@@ -48,6 +52,29 @@ TEST(PolicySceneRollout, RealCirclePedestrians) {
 }
 // real_corridor: no seed of 1..20 succeeds with the policy today (media/realworld_swarmnav.md, issue #5),
 // so there is no fixed seed to hold it to; the ORCA test holds the corridor scene to one that does.
+
+// Any MuJoCo host gets the policy through the C ABI: libswarmnav_mujoco.so loads the checkpoint the
+// scene names. Stepping the circle with two pedestrians for 30 s with the options of seed 1 brings every
+// car to its goal, as RunRollout does for that seed.
+TEST(PluginCApiPolicy, TheSceneCheckpointDrivesTheCarsToTheirGoals) {
+  MjModelPtr m = LoadModel(testing::kRoot + "/models/scenes/real_circle_pedestrians.xml");
+  MjDataPtr d = MakeData(m.get());
+  char err[512] = "untouched";
+  const std::string options = std::string("planner=swarmnav;seed=1;") + kNoise;
+  swarmnav_handle* h = swarmnav_attach(m.get(), d.get(), options.c_str(), err, sizeof err);
+  ASSERT_NE(h, nullptr) << err;
+  while (d->time < 30.0) ASSERT_EQ(swarmnav_step(h), 0) << swarmnav_error(h);
+  for (int i = 0; i < swarmnav_agents(h); ++i) EXPECT_EQ(swarmnav_at_goal(h, i), 1) << "car " << i;
+  swarmnav_detach(h);
+}
+
+TEST(PluginCApiPolicy, AMissingCheckpointIsRefusedNamingTheFile) {
+  MjModelPtr m = LoadModel(testing::kRoot + "/models/scenes/real_random.xml");
+  MjDataPtr d = MakeData(m.get());
+  char err[512] = "";
+  EXPECT_EQ(swarmnav_attach(m.get(), d.get(), "planner=swarmnav;policy=/nonexistent/p.pt", err, sizeof err), nullptr);
+  EXPECT_NE(std::string(err).find("/nonexistent/p"), std::string::npos) << err;
+}
 
 }  // namespace
 }  // namespace swarmnav

@@ -1,0 +1,21 @@
+// The plugin's planner factory with the learned policy: "swarmnav" and "rl-rvo" load the checkpoint the
+// scene names (swarmnav/policy, or the host option policy=FILE; default models/policies/<method>.pt),
+// every other name goes to MakeDefaultPlanner. Built only with libtorch (target swarmnav_plugin_policy);
+// libswarmnav_mujoco.so and the CLI use it when it exists.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "plugin/planner_factory.h"
+
+namespace swarmnav {
+
+// A relative checkpoint path is looked up as given (the working directory), then under $SWARMNAV_ROOT,
+// then under the source tree this library was built from; absolute paths are used as they are. The
+// loader refuses a missing or mismatched checkpoint with an InputError naming the file.
+std::string ResolvePolicyPath(const std::string& path);
+
+std::unique_ptr<Planner> MakePolicyOrDefaultPlanner(const PluginConfig& config);
+
+}  // namespace swarmnav
