@@ -50,6 +50,7 @@
     <numeric name="swarmnav/control_rate" data="10"/>
     <numeric name="swarmnav/time_limit" data="76.6666667"/>
     <numeric name="swarmnav/goal_radius" data="0.2"/>
+    <text name="swarmnav/planner" data="swarmnav"/>
     <text name="swarmnav/policy" data="models/policies/swarmnav_statics.pt"/>
     <text name="swarmnav/agents" data="car0 car1 car2 car3 car4 car5 car6 car7 car8 car9"/>
     <numeric name="swarmnav/goal/car0" data="-5 0"/>

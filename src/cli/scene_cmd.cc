@@ -33,6 +33,7 @@ std::function<int()> SetupScene(CLI::App& sub) {
   sub.add_option("--pedestrian-speed", a->spec.pedestrian_speed, "[m/s]")->capture_default_str();
   sub.add_option("--pedestrian-radius", a->spec.pedestrian_radius, "[m]")->capture_default_str();
   sub.add_option("--control-rate", a->spec.control_rate, "policy/sensor rate [Hz]")->capture_default_str();
+  sub.add_option("--planner", a->spec.planner, "planner recorded in the scene (swarmnav, rl-rvo, orca, rvo, pca)")->capture_default_str();
   sub.add_option("--policy", a->spec.policy, "policy file recorded in the scene")->capture_default_str();
   sub.add_option("--car", a->urdf, "car URDF")->capture_default_str();
   sub.add_option("--rays", a->rays, "LiDAR rays over 360 deg")->capture_default_str();
@@ -52,7 +53,7 @@ std::function<int()> SetupScene(CLI::App& sub) {
       swarmnav::ValidateCarSpec(car);
       // The header comment records the options that shape the scene (not -o or --car).
       std::string cmd = swarmnav::SceneCommand(a->spec);
-      for (const char* opt : {"--pedestrian-speed", "--pedestrian-radius", "--control-rate", "--policy", "--rays",
+      for (const char* opt : {"--pedestrian-speed", "--pedestrian-radius", "--control-rate", "--planner", "--policy", "--rays",
                               "--range", "--noise"})
         if (sub.count(opt) > 0) cmd += std::string(" ") + opt + " " + sub.get_option(opt)->as<std::string>();
       a->spec.command = cmd;

@@ -230,6 +230,8 @@ void ValidateSceneSpec(const SceneSpec& s) {
   if (!(s.map_size > 0.0)) throw InputError("--map: must be > 0");
   if (s.layout != "circle" && s.layout != "random" && s.layout != "corridor")
     throw InputError("--layout: unknown layout '" + s.layout + "' (expected circle, random or corridor)");
+  if (s.planner != "swarmnav" && s.planner != "rl-rvo" && s.planner != "orca" && s.planner != "rvo" && s.planner != "pca")
+    throw InputError("--planner: unknown planner '" + s.planner + "' (expected swarmnav, rl-rvo, orca, rvo or pca)");
   if (s.walk != "random" && s.walk != "waypoints")
     throw InputError("--walk: unknown mode '" + s.walk + "' (expected random or waypoints)");
   if (!(s.pedestrian_speed > 0.0)) throw InputError("--pedestrian-speed: must be > 0");
@@ -274,6 +276,7 @@ std::string SceneXml(const SceneSpec& spec, const CarSpec& car) {
      << "    <numeric name=\"swarmnav/control_rate\" data=\"" << Num(spec.control_rate) << "\"/>\n"
      << "    <numeric name=\"swarmnav/time_limit\" data=\"" << Num(time_limit) << "\"/>\n"
      << "    <numeric name=\"swarmnav/goal_radius\" data=\"" << Num(kGoalRadius) << "\"/>\n"
+     << "    <text name=\"swarmnav/planner\" data=\"" << XmlEscape(spec.planner) << "\"/>\n"
      << "    <text name=\"swarmnav/policy\" data=\"" << XmlEscape(spec.policy) << "\"/>\n"
      << "    <text name=\"swarmnav/agents\" data=\"" << Join(cars) << "\"/>\n";
   for (int i = 0; i < spec.cars; ++i)

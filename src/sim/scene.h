@@ -21,6 +21,7 @@ struct SceneSpec {
   double pedestrian_speed = 0.3;  // [m/s] (Sec. V-C)
   double pedestrian_radius = 0.15;  // [m]
   double control_rate = 10.0;     // [Hz] policy/sensor rate (the real cars' 10 Hz localisation)
+  std::string planner = "swarmnav";  // swarmnav/planner: what the plugin runs unless the host says otherwise
   std::string policy = "models/policies/swarmnav_statics.pt";  // the MuJoCo scenes' policy (src/policy/README.md)
   std::string command;            // the command line that generated the scene, for the header comment
 };

@@ -116,7 +116,7 @@ TEST(PluginHost, TwoScenesInOneProcessDoNotInterfere) {
   auto run_alone = [&]() {
     MjModelPtr m = LoadModel(scene);
     MjDataPtr d = MakeData(m.get());
-    auto h = MujocoHost::Attach(m.get(), d.get(), HostOptions{scene, "seed=4"});
+    auto h = MujocoHost::Attach(m.get(), d.get(), HostOptions{scene, "planner=orca;seed=4"});
     mj_forward(m.get(), d.get());
     std::vector<Pose2> out;
     for (int i = 0; i < h->brain().size(); ++i) out.push_back(h->TruePose(i));  // start
@@ -127,8 +127,8 @@ TEST(PluginHost, TwoScenesInOneProcessDoNotInterfere) {
   const std::vector<Pose2> alone = run_alone();
   MjModelPtr ma = LoadModel(scene), mb = LoadModel(scene);
   MjDataPtr da = MakeData(ma.get()), db = MakeData(mb.get());
-  auto a = MujocoHost::Attach(ma.get(), da.get(), HostOptions{scene, "seed=4"});
-  auto b = MujocoHost::Attach(mb.get(), db.get(), HostOptions{scene, "seed=4"});
+  auto a = MujocoHost::Attach(ma.get(), da.get(), HostOptions{scene, "planner=orca;seed=4"});
+  auto b = MujocoHost::Attach(mb.get(), db.get(), HostOptions{scene, "planner=orca;seed=4"});
   while (da->time < 3.0) {
     a->Step();
     b->Step();

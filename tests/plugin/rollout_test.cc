@@ -19,6 +19,7 @@ namespace {
 RolloutResult RunScene(const std::string& scene, uint64_t seed, double seconds = 30.0) {
   RolloutOptions o;
   o.scene = scene;
+  o.planner = "orca";  // the scenes name the learned policy; this file is the ORCA regression
   o.seed = seed;
   o.seconds = seconds;
   return RunRollout(o);
