@@ -5,17 +5,14 @@
 #pragma once
 
 #include <memory>
-#include <string>
 
 #include "plugin/planner_factory.h"
 
 namespace swarmnav {
 
-// A relative checkpoint path is looked up as given (the working directory), then under $SWARMNAV_ROOT,
-// then under the source tree this library was built from; absolute paths are used as they are. The
-// loader refuses a missing or mismatched checkpoint with an InputError naming the file.
-std::string ResolvePolicyPath(const std::string& path);
-
+// A relative checkpoint path is looked up by ResolveDataPath (core/data_path.h: the working directory,
+// then $SWARMNAV_ROOT, then the source tree). The loader refuses a missing or mismatched checkpoint
+// with an InputError naming the file.
 std::unique_ptr<Planner> MakePolicyOrDefaultPlanner(const PluginConfig& config);
 
 }  // namespace swarmnav

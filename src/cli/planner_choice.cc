@@ -1,6 +1,5 @@
 #include "cli/planner_choice.h"
 
-#include <filesystem>
 #include <sstream>
 
 #include "planners/factory.h"
@@ -9,13 +8,6 @@
 #endif
 
 namespace swarmnav::cli {
-
-std::string ResolveDataPath(const std::string& rel) {
-  namespace fs = std::filesystem;
-  if (rel.empty() || fs::exists(rel) || fs::path(rel).is_absolute()) return rel;
-  const fs::path alt = fs::path(SWARMNAV_SOURCE_DIR) / rel;
-  return fs::exists(alt) ? alt.string() : rel;
-}
 
 std::vector<std::string> SplitList(const std::string& s) {
   std::vector<std::string> out;
@@ -27,10 +19,6 @@ std::vector<std::string> SplitList(const std::string& s) {
 }
 
 Config LoadCliConfig(const std::string& path) { return LoadConfig(ResolveDataPath(path)); }
-
-std::string DefaultPolicyPath(const std::string& method) {
-  return method == "rl-rvo" ? "models/policies/rl_rvo.pt" : "models/policies/swarmnav.pt";
-}
 
 PlannerFactory MakePlannerFactory(const std::string& method, const std::string& policy_path, const Config& config) {
   if (method == "swarmnav" || method == "rl-rvo") {

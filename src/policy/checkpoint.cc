@@ -43,9 +43,8 @@ std::string ConfigJson(const PolicyConfig& pc) {
                            {"static_obstacles", {s.statics_min, s.statics_max}}, {"map_size", {s.map_min, s.map_max}},
                            {"layouts", s.layouts}, {"use_ap", s.use_ap}, {"lr_scale", s.lr_scale},
                            {"anneal_lr", s.anneal_lr.value_or(tr.anneal_lr)},
-                           {"envs", s.envs > 0 ? s.envs : tr.envs},
-                           {"collision_penalty", s.collision_penalty > 0 ? s.collision_penalty
-                                                 : tr.collision_penalty > 0 ? tr.collision_penalty : t.g}});
+                           {"envs", pc.stage_envs(s)},
+                           {"collision_penalty", pc.stage_collision_penalty(s) > 0 ? pc.stage_collision_penalty(s) : t.g}});
   return j.dump();
 }
 

@@ -75,6 +75,12 @@ struct PolicyConfig {
   std::vector<StageParams> stages;
   double lr_actor() const { return training.lr_actor > 0 ? training.lr_actor : base.table.l_a; }
   double lr_critic() const { return training.lr_critic > 0 ? training.lr_critic : base.table.l_v; }
+  // A stage's worlds and collision penalty: its own override, else the training section's (a penalty
+  // <= 0 there means Table I's g).
+  int stage_envs(const StageParams& s) const { return s.envs > 0 ? s.envs : training.envs; }
+  double stage_collision_penalty(const StageParams& s) const {
+    return s.collision_penalty > 0 ? s.collision_penalty : training.collision_penalty;
+  }
 };
 
 // Reads `path` (core sections through LoadConfig, then network/training/stages). Unknown keys, wrong

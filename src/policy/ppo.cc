@@ -160,8 +160,7 @@ TrainResult RunTraining(const TrainOptions& opt) {
   for (int si = start_stage; si < static_cast<int>(pc.stages.size()); ++si) {
     const StageParams& stage = pc.stages[si];
     const bool last_stage = si + 1 == static_cast<int>(pc.stages.size());
-    VecEnv env(pc.base, stage, stage.envs > 0 ? stage.envs : hp.envs, rng(), hp.action_clip,
-               stage.collision_penalty > 0 ? stage.collision_penalty : hp.collision_penalty);
+    VecEnv env(pc.base, stage, pc.stage_envs(stage), rng(), hp.action_clip, pc.stage_collision_penalty(stage));
     const int A = env.slots();
     torch::Tensor obs_buf = torch::zeros({T, A, D});
     torch::Tensor act_buf = torch::zeros({T, A, 2});

@@ -10,7 +10,7 @@
 
 #include "plugin/rollout.h"
 #include "plugin/swarmnav_mujoco.h"
-#include "policy/policy_planner.h"
+#include "plugin/policy_factory.h"
 #include "sim/mj_model.h"
 #include "test_scenes.h"
 
@@ -26,10 +26,7 @@ RolloutResult RunPolicy(const std::string& scene, uint64_t seed) {
   o.seed = seed;
   o.seconds = 30.0;
   o.extra_options = kNoise;
-  // The policy the scene names in its swarmnav/policy key (relative to the repository root).
-  o.planner_factory = [](const PluginConfig& pc) {
-    return LoadPolicyPlanner(testing::kRoot + "/" + pc.policy, pc.planner_config);
-  };
+  o.planner_factory = MakePolicyOrDefaultPlanner;  // the policy the scene names in swarmnav/policy
   return RunRollout(o);
 }
 
