@@ -27,7 +27,11 @@ std::string ConfigJson(const PolicyConfig& pc) {
   j["world"] = {{"dt", w.dt}, {"robot_radius", w.robot_radius}, {"obstacle_radius", w.obstacle_radius},
                 {"obstacle_speed_min", w.obstacle_speed_min}, {"obstacle_speed_max", w.obstacle_speed_max},
                 {"obstacle_turn_mean", w.obstacle_turn_mean}, {"time_limit_factor", w.time_limit_factor},
-                {"time_limit_slack", w.time_limit_slack}};
+                {"time_limit_slack", w.time_limit_slack}, {"dynamics", w.dynamics}};
+  if (w.ackermann())
+    j["world"].update({{"car_max_speed", w.car_max_speed}, {"car_max_yaw_rate", w.car_max_yaw_rate},
+                       {"car_max_accel", w.car_max_accel}, {"car_wheelbase", w.car_wheelbase},
+                       {"car_max_steer", w.car_max_steer}, {"car_max_steer_rate", w.car_max_steer_rate}});
   const TrainingParams& tr = pc.training;
   j["training"] = {{"method", tr.method}, {"envs", tr.envs}, {"rollout_steps", tr.rollout_steps},
                    {"gamma", tr.gamma}, {"gae_lambda", tr.gae_lambda}, {"update_epochs", tr.update_epochs},
