@@ -13,6 +13,8 @@ CarAgent::CarAgent(const PluginConfig& config, int index)
       localizer_(config.localization, 0),
       perception_(Perception::Create(config.perception)),
       controller_(AckermannController::Create(config.car)),
+      approach_(GoalApproach::Create(config.approach, config.car, config.rear_axle_x)),
+      escape_(StuckEscape::Create(config.escape)),
       self_velocity_command_(config.self_velocity_command) {}
 
 void CarAgent::Reset(uint64_t seed) {
@@ -20,6 +22,8 @@ void CarAgent::Reset(uint64_t seed) {
   rng_.seed(seed * 6151u + static_cast<uint64_t>(index_) * 3571u + 2u);
   perception_.Reset();
   controller_.Reset();
+  approach_.Reset();
+  escape_.Reset();
   estimate_ = {};
   at_goal_ = false;
   last_command_ = {};
@@ -34,7 +38,8 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
   self.position = estimate_.pose.position;
   self.velocity = self_velocity_command_ ? last_command_ : estimate_.velocity;
   self.heading = estimate_.pose.heading;
-  self.goal = agent_.goal;
+  // The planner steers for the goal, or for StuckEscape's substitute while it resolves a deadlock.
+  self.goal = at_goal_ ? agent_.goal : escape_.Goal(m.time, self.position, agent_.goal);
   self.at_goal = at_goal_;
   MakeLocalView(self, perception_.neighbors(), sensing_, view);
   if (perturbation_ > 0.0 && !at_goal_) {
@@ -47,6 +52,11 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
 }
 
 AckermannCommand CarAgent::Act(Vec2 velocity_command, double dt) {
+  if (!at_goal_) {
+    if (auto manoeuvre = approach_.Compute(estimate_.pose.position, estimate_.pose.heading, agent_.goal,
+                                           goal_radius_, perception_.neighbors()))
+      velocity_command = *manoeuvre;
+  }
   last_command_ = ClampNorm(velocity_command, sensing_.max_speed);
   return controller_.Compute({estimate_.pose.heading}, velocity_command, dt);
 }

@@ -7,9 +7,11 @@
 #include <vector>
 
 #include "control/ackermann_controller.h"
+#include "control/goal_approach.h"
 #include "perception/localization.h"
 #include "perception/perception.h"
 #include "planners/planner.h"
+#include "planners/stuck_escape.h"
 #include "plugin/plugin_config.h"
 
 namespace swarmnav {
@@ -35,8 +37,12 @@ class CarAgent {
   // once the estimated position comes within goal_radius of the goal.
   void Perceive(const CarMeasurement& m, LocalView& view);
 
-  // Turns the planner's velocity command into the car's command (dt = the control period).
-  AckermannCommand Act(Vec2 velocity_command, double dt);  // remembers the command (sensing/self_velocity)
+  // Turns the planner's velocity command into the car's command (dt = the control period). Near the
+  // goal, GoalApproach may substitute a manoeuvre command; last_command() is what was used.
+  AckermannCommand Act(Vec2 velocity_command, double dt);
+  Vec2 last_command() const { return last_command_; }
+  ApproachManoeuvre manoeuvre() const { return approach_.manoeuvre(); }
+  const StuckEscape& escape() const { return escape_; }
 
   const AgentConfig& agent() const { return agent_; }
   const PoseEstimate& estimate() const { return estimate_; }
@@ -53,6 +59,8 @@ class CarAgent {
   Localizer localizer_;
   Perception perception_;
   AckermannController controller_;
+  GoalApproach approach_;
+  StuckEscape escape_;
   PoseEstimate estimate_;
   bool at_goal_ = false;
   bool self_velocity_command_ = false;

@@ -138,6 +138,25 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   r.Scalar("swarmnav/control/max_reverse_speed", car.max_reverse_speed);
   r.Scalar("swarmnav/control/stop_speed", car.stop_speed);
   ValidateAckermannParams(car, keys.source + ": swarmnav/car, swarmnav/control");
+  CheckKnown(keys, "swarmnav/approach/", {"radius", "speed", "behind_angle", "drive_radius", "drive_speed", "clearance", "sweep",
+                                          "half_length"});
+  r.Scalar("swarmnav/approach/radius", c.approach.radius);
+  r.Scalar("swarmnav/approach/speed", c.approach.speed);
+  r.Scalar("swarmnav/approach/behind_angle", c.approach.behind_angle);
+  r.Scalar("swarmnav/approach/drive_radius", c.approach.drive_radius);
+  r.Scalar("swarmnav/approach/drive_speed", c.approach.drive_speed);
+  r.Scalar("swarmnav/approach/clearance", c.approach.clearance);
+  r.Scalar("swarmnav/approach/sweep", c.approach.sweep);
+  r.Scalar("swarmnav/approach/half_length", c.approach.half_length);
+  GoalApproach::Create(c.approach, car, c.rear_axle_x, keys.source + ": <custom> key swarmnav/approach");
+  CheckKnown(keys, "swarmnav/escape/", {"stuck_time", "progress", "escape_time", "angle", "distance", "min_goal_distance"});
+  r.Scalar("swarmnav/escape/stuck_time", c.escape.stuck_time);
+  r.Scalar("swarmnav/escape/progress", c.escape.progress);
+  r.Scalar("swarmnav/escape/escape_time", c.escape.escape_time);
+  r.Scalar("swarmnav/escape/angle", c.escape.angle);
+  r.Scalar("swarmnav/escape/distance", c.escape.distance);
+  r.Scalar("swarmnav/escape/min_goal_distance", c.escape.min_goal_distance);
+  StuckEscape::Create(c.escape, keys.source + ": <custom> key swarmnav/escape");
 
   // Perception.
   PerceptionParams& p = c.perception;

@@ -9,11 +9,13 @@
 #include <vector>
 
 #include "control/ackermann_params.h"
+#include "control/goal_approach.h"
 #include "core/config.h"
 #include "core/vec2.h"
 #include "perception/localization.h"
 #include "perception/perception_params.h"
 #include "planners/planner.h"
+#include "planners/stuck_escape.h"
 
 namespace swarmnav {
 
@@ -44,6 +46,8 @@ struct PluginConfig {
   double lidar_noise = 0.0;              // swarmnav/lidar/noise [m]
   double rear_axle_x = 0.0;              // swarmnav/car/rear_axle_x: rear axle in the chassis frame [m]
   AckermannParams car;                   // swarmnav/car/* and swarmnav/control/*
+  GoalApproachParams approach;           // swarmnav/approach/* (control/goal_approach.h; radius 0 = off)
+  StuckEscapeParams escape;              // swarmnav/escape/* (planners/stuck_escape.h; stuck_time 0 = off)
   PerceptionParams perception;           // swarmnav/perception/*
   LocalizationParams localization;       // swarmnav/localization/*
   // swarmnav/sensing/*: what the planner is given. range = the LiDAR's r_max, radius = Table I's R_c,

@@ -26,7 +26,10 @@ void SwarmBrain::Step(std::span<const CarMeasurement> measurements, std::vector<
     if (agents_[i].at_goal()) velocities_[i] = {};
   commands.resize(agents_.size());
   const double dt = 1.0 / config_.control_rate;
-  for (size_t i = 0; i < agents_.size(); ++i) commands[i] = agents_[i].Act(velocities_[i], dt);
+  for (size_t i = 0; i < agents_.size(); ++i) {
+    commands[i] = agents_[i].Act(velocities_[i], dt);
+    velocities_[i] = agents_[i].last_command();  // what the controller got (a goal-approach manoeuvre, say)
+  }
 }
 
 }  // namespace swarmnav

@@ -1,3 +1,4 @@
 add_library(swarmnav_planners STATIC
-  planner.cc factory.cc linear_program.cc orca_planner.cc sampled_obstacle.cc rvo_planner.cc pca_planner.cc)
+  planner.cc factory.cc linear_program.cc orca_planner.cc sampled_obstacle.cc rvo_planner.cc pca_planner.cc
+  stuck_escape.cc)
 target_link_libraries(swarmnav_planners PUBLIC swarmnav_world)

@@ -81,6 +81,28 @@ TEST(PluginConfig, RefusesMissingAndBadKeysNamingThem) {
   k = MinimalKeys();
   k.numeric["swarmnav/car/wheelbase"] = {0.0};
   EXPECT_NE(message(k).find("wheelbase"), std::string::npos);
+  k = MinimalKeys();
+  k.numeric["swarmnav/approach/speed"] = {0.5};  // above control/reverse_max_command (0.3)
+  EXPECT_NE(message(k).find("scene.xml: <custom> key swarmnav/approach/speed"), std::string::npos);
+  k = MinimalKeys();
+  k.numeric["swarmnav/approach/radiuss"] = {0.5};  // typo
+  EXPECT_NE(message(k).find("swarmnav/approach/radiuss"), std::string::npos);
+  k = MinimalKeys();
+  k.numeric["swarmnav/escape/angle"] = {4.0};
+  EXPECT_NE(message(k).find("scene.xml: <custom> key swarmnav/escape/angle"), std::string::npos);
+}
+
+TEST(PluginConfig, ReadsApproachAndEscapeKeys) {
+  CustomKeys k = MinimalKeys();
+  k.numeric["swarmnav/approach/radius"] = {0.8};
+  k.numeric["swarmnav/approach/drive_radius"] = {0.5};
+  k.numeric["swarmnav/escape/stuck_time"] = {0.0};
+  const PluginConfig c = PluginConfigFromKeys(k);
+  EXPECT_EQ(c.approach.radius, 0.8);
+  EXPECT_EQ(c.approach.drive_radius, 0.5);
+  EXPECT_EQ(c.approach.speed, 0.2);  // default
+  EXPECT_EQ(c.escape.stuck_time, 0.0);
+  EXPECT_EQ(c.escape.distance, 1.5);  // default
 }
 
 TEST(PluginConfig, OptionsOverrideKeys) {
