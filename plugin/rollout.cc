@@ -54,6 +54,9 @@ RolloutResult RunRollout(const RolloutOptions& o) {
 
   const auto wall_start = std::chrono::steady_clock::now();
   int reached = 0;
+  for (int k = 0; k < host->pedestrians(); ++k) r.pedestrians.push_back(host->PedestrianName(k));
+  std::vector<Vec2> last_pedestrian(host->pedestrians());
+  std::vector<double> last_heading(host->pedestrians(), 0.0);
   if (o.on_step) {
     mj_forward(model.get(), data.get());  // body poses of the initial state for the first frame
     o.on_step(model.get(), data.get());
@@ -75,6 +78,15 @@ RolloutResult RunRollout(const RolloutOptions& o) {
         // The state the controller saw (sensor time, before this step's integration).
         r.trajectory.push_back({cm[i].time, i, cm[i].pose.position.x, cm[i].pose.position.y, cm[i].pose.heading,
                                 cmd.x, cmd.y, cm[i].velocity.x, cm[i].velocity.y, ack.speed, ack.steering});
+      }
+      const double period = 1.0 / cfg.control_rate;
+      for (int k = 0; k < host->pedestrians(); ++k) {
+        const Vec2 p = host->PedestrianPosition(k);
+        const Vec2 v = r.control_steps > 1 ? (p - last_pedestrian[k]) / period : Vec2{};
+        const double heading = Norm(v) > 1e-6 ? Angle(v) : (r.control_steps > 1 ? last_heading[k] : 0.0);
+        r.trajectory.push_back({cm.empty() ? t : cm[0].time, k, p.x, p.y, heading, 0, 0, v.x, v.y, 0, 0, true});
+        last_pedestrian[k] = p;
+        last_heading[k] = heading;
       }
     }
     for (int i = 0; i < n; ++i) {
@@ -153,11 +165,12 @@ void WriteRollout(const RolloutResult& r, const std::string& dir) {
 
   std::ostringstream traj;
   traj << std::setprecision(6) << std::fixed;
-  traj << "time,agent,x,y,heading,cmd_vx,cmd_vy,vx,vy,speed,steering\n";
+  traj << "time,agent,x,y,heading,cmd_vx,cmd_vy,vx,vy,speed,steering,kind\n";
   for (const auto& row : r.trajectory)
-    traj << row.time << "," << r.agents[row.agent].name << "," << row.x << "," << row.y << "," << row.heading << ","
-         << row.cmd_vx << "," << row.cmd_vy << "," << row.vx << "," << row.vy << "," << row.speed << ","
-         << row.steering << "\n";
+    traj << row.time << "," << (row.pedestrian ? r.pedestrians[row.agent] : r.agents[row.agent].name) << ","
+         << row.x << "," << row.y << "," << row.heading << "," << row.cmd_vx << "," << row.cmd_vy << "," << row.vx
+         << "," << row.vy << "," << row.speed << "," << row.steering << "," << (row.pedestrian ? "pedestrian" : "car")
+         << "\n";
   WriteAtomically(d / "trajectories.csv", traj.str());
 
   std::ostringstream ev;

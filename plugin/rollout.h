@@ -57,13 +57,17 @@ struct RolloutResult {
   std::vector<AgentResult> agents;
   std::vector<RolloutEvent> events;
   // Trajectory rows at every control step: time, agent, x, y, heading, commanded (planner) vx vy,
-  // achieved vx vy, Ackermann speed and steering.
+  // achieved vx vy, Ackermann speed and steering. Pedestrian rows (pedestrian = true, agent indexes
+  // `pedestrians`) have the true position, the velocity over the last control period, its direction as
+  // heading, and zeros for the command, speed and steering.
   struct Row {
     double time;
     int agent;
     double x, y, heading, cmd_vx, cmd_vy, vx, vy, speed, steering;
+    bool pedestrian = false;
   };
   std::vector<Row> trajectory;
+  std::vector<std::string> pedestrians;  // names, in the order of swarmnav/pedestrians
 };
 
 // Loads the scene, attaches the plugin, steps until `seconds` (or all arrived) and measures. A collision

@@ -16,19 +16,30 @@ Replay Replay::FromCsv(const mjModel* m, const std::string& path) {
   const int c_t = csv.RequireColumn("time"), c_a = csv.RequireColumn("agent");
   const int c_x = csv.RequireColumn("x"), c_y = csv.RequireColumn("y");
   const int c_h = csv.Column("heading") >= 0 ? csv.Column("heading") : csv.RequireColumn("yaw");
+  const int c_kind = csv.Column("kind");
   Replay r;
   std::map<std::string, size_t> index;
   for (size_t row = 0; row < csv.rows(); ++row) {
     const std::string& name = csv.Text(row, c_a);
     auto [it, inserted] = index.try_emplace(name, r.tracks_.size());
-    if (inserted) {
+    if (inserted && c_kind >= 0 && csv.Text(row, c_kind) == "pedestrian") {
+      const int body = mj_name2id(m, mjOBJ_BODY, name.c_str());
+      const int jx = mj_name2id(m, mjOBJ_JOINT, (name + "_x").c_str());
+      const int jy = mj_name2id(m, mjOBJ_JOINT, (name + "_y").c_str());
+      if (body < 0 || jx < 0 || jy < 0 || m->jnt_type[jx] != mjJNT_SLIDE || m->jnt_type[jy] != mjJNT_SLIDE)
+        throw InputError(path + ": pedestrian '" + name + "': no body " + name + " with slide joints " + name +
+                         "_x and " + name + "_y");
+      Track tr{name, m->jnt_qposadr[jx], true, m->jnt_qposadr[jy], m->body_pos[3 * body], m->body_pos[3 * body + 1],
+               {}, {}, {}, {}};
+      r.tracks_.push_back(std::move(tr));
+    } else if (inserted) {
       int body = mj_name2id(m, mjOBJ_BODY, (name + "_chassis").c_str());
       if (body < 0) body = mj_name2id(m, mjOBJ_BODY, name.c_str());
       if (body < 0) throw InputError(path + ": agent '" + name + "': no body " + name + "_chassis or " + name);
       const int j = m->body_jntadr[body];
       if (j < 0 || m->jnt_type[j] != mjJNT_FREE)
         throw InputError(path + ": agent '" + name + "': its body has no free joint to replay");
-      r.tracks_.push_back({name, m->jnt_qposadr[j], {}, {}, {}, {}});
+      r.tracks_.push_back({name, m->jnt_qposadr[j], false, 0, 0.0, 0.0, {}, {}, {}, {}});
     }
     Track& tr = r.tracks_[it->second];
     const double t = csv.Number(row, c_t), h = csv.Number(row, c_h);
@@ -61,6 +72,11 @@ void Replay::Apply(double t, const mjModel* m, mjData* d) const {
     const double x = tr.x[k0] + w * (tr.x[k1] - tr.x[k0]);
     const double y = tr.y[k0] + w * (tr.y[k1] - tr.y[k0]);
     const double h = tr.heading[k0] + w * (tr.heading[k1] - tr.heading[k0]);
+    if (tr.pedestrian) {
+      d->qpos[tr.qpos] = x - tr.x0;
+      d->qpos[tr.qpos_y] = y - tr.y0;
+      continue;
+    }
     mjtNum* q = d->qpos + tr.qpos;
     q[0] = x;
     q[1] = y;

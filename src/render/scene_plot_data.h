@@ -1,5 +1,5 @@
 // What a trajectory plot needs from a SwarmNav MuJoCo scene: the map size, each car's goal and the
-// static obstacles (the rollout's trajectory CSV holds only the cars' poses).
+// static obstacles (the rollout's trajectory CSV holds the cars' and pedestrians' poses only).
 #pragma once
 
 #include <mujoco/mujoco.h>

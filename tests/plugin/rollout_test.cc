@@ -79,9 +79,33 @@ TEST(SceneRollout, WritesTrajectoriesEventsAndMetrics) {
   std::ifstream t(dir + "/trajectories.csv");
   int lines = 0;
   for (std::string line; std::getline(t, line);) ++lines;
-  EXPECT_EQ(lines, 1 + 80);
+  EXPECT_EQ(lines, 1 + 80);  // real_random has no pedestrians
   EXPECT_TRUE(std::filesystem::exists(dir + "/events.csv"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/metrics.json.tmp"));
+}
+
+TEST(SceneRollout, WritesPedestrianRows) {
+  // 1 s of the pedestrian scene: 10 control steps × (4 cars + 2 pedestrians) rows. ped0's first row is
+  // its start, models/scenes/real_circle_pedestrians.xml (0.359298916, 0.414881595), at rest.
+  const RolloutResult r = RunScene(testing::kRoot + "/models/scenes/real_circle_pedestrians.xml", 1, 1.0);
+  ASSERT_EQ(r.pedestrians, (std::vector<std::string>{"ped0", "ped1"}));
+  const std::string dir = testing::ScratchDir() + "/rollout_ped";
+  std::filesystem::remove_all(dir);
+  WriteRollout(r, dir);
+  std::ifstream t(dir + "/trajectories.csv");
+  std::string header;
+  std::getline(t, header);
+  EXPECT_EQ(header, "time,agent,x,y,heading,cmd_vx,cmd_vy,vx,vy,speed,steering,kind");
+  int cars = 0, pedestrians = 0;
+  std::string first_ped0;
+  for (std::string line; std::getline(t, line);) {
+    if (line.ends_with(",car")) ++cars;
+    if (line.ends_with(",pedestrian")) ++pedestrians;
+    if (first_ped0.empty() && line.find(",ped0,") != std::string::npos) first_ped0 = line;
+  }
+  EXPECT_EQ(cars, 40);
+  EXPECT_EQ(pedestrians, 20);
+  EXPECT_EQ(first_ped0, "0.000000,ped0,0.359299,0.414882,0.000000,0.000000,0.000000,0.000000,0.000000,0.000000,0.000000,pedestrian");
 }
 
 }  // namespace

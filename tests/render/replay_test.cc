@@ -44,6 +44,31 @@ TEST(Replay, InterpolatesPosesLinearly) {
   EXPECT_NEAR(d->xpos[3 * box + 0], -1.0, 1e-12);
 }
 
+TEST(Replay, MovesPedestriansAlongTheirSlides) {
+  // real_circle_pedestrians.xml: ped0 starts at (0.359298916, 0.414881595); its slides ped0_x, ped0_y
+  // hold the displacement from there. Recorded (0.359298916, 0.414881595) at t = 0 and (1.359298916,
+  // −0.585118405) at t = 2: at t = 1 it is half-way, displaced by (0.5, −0.5).
+  char err[1000] = "";
+  testing::ModelPtr m(mj_loadXML((std::string(SWARMNAV_SOURCE_DIR) + "/models/scenes/real_circle_pedestrians.xml").c_str(),
+                                 nullptr, err, sizeof err));
+  ASSERT_NE(m, nullptr) << err;
+  testing::DataPtr d(mj_makeData(m.get()));
+  const fs::path csv = testing::FreshDir("replay_ped") / "t.csv";
+  std::ofstream(csv) << "time,agent,x,y,heading,kind\n0,ped0,0.359298916,0.414881595,0,pedestrian\n"
+                        "2,ped0,1.359298916,-0.585118405,-0.785,pedestrian\n";
+  const Replay r = Replay::FromCsv(m.get(), csv.string());
+  r.Apply(1.0, m.get(), d.get());
+  const int jx = mj_name2id(m.get(), mjOBJ_JOINT, "ped0_x"), jy = mj_name2id(m.get(), mjOBJ_JOINT, "ped0_y");
+  EXPECT_NEAR(d->qpos[m->jnt_qposadr[jx]], 0.5, 1e-9);
+  EXPECT_NEAR(d->qpos[m->jnt_qposadr[jy]], -0.5, 1e-9);
+  const int body = mj_name2id(m.get(), mjOBJ_BODY, "ped0");
+  EXPECT_NEAR(d->xpos[3 * body + 0], 0.859298916, 1e-9);
+  EXPECT_NEAR(d->xpos[3 * body + 1], -0.085118405, 1e-9);
+  // A "pedestrian" row for a body without the slides is refused, naming it.
+  std::ofstream(csv) << "time,agent,x,y,heading,kind\n0,car0,0,0,0,pedestrian\n";
+  EXPECT_THROW(Replay::FromCsv(m.get(), csv.string()), InputError);
+}
+
 TEST(Replay, RefusesUnknownAgentsAndMissingColumns) {
   auto m = testing::LoadTestModel("red_box.xml");
   const fs::path dir = testing::FreshDir("replay_bad");
