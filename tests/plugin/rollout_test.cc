@@ -62,6 +62,28 @@ TEST(SceneRollout, OtherSceneRunsWithoutCodeChanges) {
   }
 }
 
+// GoalApproach in MuJoCo. One car at (2.5, 0) facing −x; its goal (2.45, −0.35) is, in the car frame,
+// (0.05, 0.35): 0.18 m from the centre of the left full-lock circle ((−0.1, 0.451), bicycle limit
+// 0.4173 rad → R = 0.2/tan 0.4173 = 0.451 m; the chassis centre circles it at ρ = 0.462 m), so driving
+// forward the car passes the goal 0.28 m away at best, beyond the 0.2 m goal radius. Backing out first,
+// it arrives; with the manoeuvres off it circles for the whole 15 s.
+TEST(SceneRollout, GoalInsideTheTurningCircleIsReachedByBackingOut) {
+  const std::string path = testing::WriteScene("one_car.xml", testing::GeneratedSceneXml("circle", 1));
+  RolloutOptions o;
+  o.scene = path;
+  o.planner = "orca";
+  o.seconds = 15.0;
+  o.extra_options = "goal/car0=2.45 -0.35";
+  const RolloutResult with = RunRollout(o);
+  ASSERT_EQ(with.agents.size(), 1u);
+  EXPECT_TRUE(with.success);
+  EXPECT_TRUE(with.agents[0].reached);
+  o.extra_options += ";approach/radius=0;approach/drive_radius=0";
+  const RolloutResult without = RunRollout(o);
+  EXPECT_FALSE(without.agents[0].reached);
+  EXPECT_EQ(without.collisions, 0);
+}
+
 TEST(SceneRollout, WritesTrajectoriesEventsAndMetrics) {
   const RolloutResult r = RunScene(testing::kRoot + "/models/scenes/real_random.xml", 1, 2.0);
   const std::string dir = testing::ScratchDir() + "/rollout_out";
