@@ -79,7 +79,7 @@ SWARMNAV_COMMAND("eval", "Run trials of one method and write metrics (JSON)", []
   sub.add_option("--method", a->method, "orca | rvo | pca | swarmnav | rl-rvo")->capture_default_str();
   sub.add_option("--policy", a->policy, "checkpoint for swarmnav / rl-rvo (default models/policies/<method>.pt)");
   sub.add_option("--config", a->config, "YAML config")->capture_default_str();
-  sub.add_option("--layout", a->spec.scenario.layout, "circle | random")->capture_default_str();
+  sub.add_option("--layout", a->spec.scenario.layout, "circle | random | corridor")->capture_default_str();
   sub.add_option("--map", a->spec.scenario.map_size, "map side L [m]")->capture_default_str();
   sub.add_option("--robots", a->spec.scenario.robots, "number of robots")->capture_default_str();
   sub.add_option("--obstacles", a->spec.scenario.dynamic_obstacles, "dynamic obstacles")->capture_default_str();

@@ -153,8 +153,8 @@ PolicyConfig LoadPolicyConfig(const std::string& path) {
       Check(s.eval_static_obstacles >= 0, file, sec + ".eval_static_obstacles", "must be >= 0");
       Check(s.map_min > 0, file, sec + ".map_size", "must be > 0");
       for (const std::string& l : s.layouts)
-        Check(l == "circle" || l == "random", file, sec + ".layouts", "unknown layout '" + l + "'");
-      Check(s.eval_layout == "circle" || s.eval_layout == "random", file, sec + ".eval_layout", "unknown layout");
+        Check(l == "circle" || l == "random" || l == "corridor", file, sec + ".layouts", "unknown layout '" + l + "'");
+      Check(s.eval_layout == "circle" || s.eval_layout == "random" || s.eval_layout == "corridor", file, sec + ".eval_layout", "unknown layout");
       Check(s.eval_map > 0, file, sec + ".eval_map", "must be > 0");
       Check(s.eval_robots >= 1, file, sec + ".eval_robots", "must be >= 1");
       Check(s.eval_obstacles >= 0, file, sec + ".eval_obstacles", "must be >= 0");

@@ -11,8 +11,10 @@ void ValidateSpec(const ScenarioSpec& spec) {
   if (!(spec.map_size > 0.0)) throw InputError("--map: must be > 0 (got " + std::to_string(spec.map_size) + ")");
   if (spec.dynamic_obstacles < 0) throw InputError("--obstacles: must be >= 0");
   if (spec.static_obstacles < 0) throw InputError("--static-obstacles: must be >= 0");
-  if (spec.layout != "circle" && spec.layout != "random")
-    throw InputError("--layout: unknown layout '" + spec.layout + "' (expected circle or random)");
+  if (spec.layout != "circle" && spec.layout != "random" && spec.layout != "corridor")
+    throw InputError("--layout: unknown layout '" + spec.layout + "' (expected circle, random or corridor)");
+  if (spec.layout == "corridor" && spec.map_size < 2.0)
+    throw InputError("--map: the corridor layout needs L >= 2 m (got " + std::to_string(spec.map_size) + ")");
 }
 
 void SetTimeLimit(Scenario& s, const Config& c) {
@@ -93,6 +95,43 @@ Scenario MakeScenario(const ScenarioSpec& spec, const Config& c, uint64_t seed) 
       placed.push_back(o.center);
       s.static_obstacles.push_back(o);
     }
+  } else if (spec.layout == "corridor") {
+    // After the MuJoCo corridor scene (models/scenes/README.md): a corridor along x of width W drawn in
+    // [1.2, 1.8] m, walled on each side by two 0.1 m thick boxes over x in [−0.3 L, 0.3 L] with a
+    // 0.2 m gap between them. Even robots start 0.4 m in from the left end of the map, odd ones from
+    // the right, in rows of at most 2 across the corridor (lanes W − 0.3 m apart over the width, rows
+    // 0.5 m apart along x); each goal is its start mirrored in x, so robots in a lane meet head-on.
+    // Static discs are not added (the walls are the static obstacles).
+    std::uniform_real_distribution<double> width(1.2, 1.8);
+    const double w = width(rng), span = 0.6 * spec.map_size;
+    const int left = (spec.robots + 1) / 2, right = spec.robots / 2;
+    auto place = [&](int k, int n, double x_end, double dir) {
+      const int row = k / 2, col = k % 2, in_row = std::min(2, n - row * 2);
+      const double lane = w - 0.3;
+      return Vec2{x_end + dir * 0.5 * row, -lane / 2 + lane * (col + 0.5) / in_row};
+    };
+    int li = 0, ri = 0;
+    for (int i = 0; i < spec.robots; ++i) {
+      const Vec2 start = i % 2 == 0 ? place(li++, left, -half + 0.4, 1.0) : place(ri++, right, half - 0.4, -1.0);
+      s.robots.push_back(MakeRobot(start, {-start.x, start.y}, c));
+      taken.push_back(start);
+      taken.push_back({-start.x, start.y});
+    }
+    for (double side : {1.0, -1.0})
+      for (int k = 0; k < 2; ++k) {
+        StaticObstacle o;
+        o.shape = StaticObstacle::Shape::kBox;
+        o.center = {-span / 2 + span * (k + 0.5) / 2, side * (w / 2 + 0.05)};
+        o.half_extents = {(span / 2 - 0.2) / 2, 0.05};
+        s.static_obstacles.push_back(o);
+      }
+    // Dynamic obstacles inside the corridor, clear of the starts.
+    std::uniform_real_distribution<double> ux(-span / 2, span / 2), uy(-w / 2 + 0.15, w / 2 - 0.15);
+    auto draw = [&](std::mt19937_64& g) { return Vec2{ux(g), uy(g)}; };
+    for (int i = 0; i < spec.dynamic_obstacles; ++i)
+      s.dynamic_obstacles.push_back(MakeObstacle(Place(draw, taken, 1.0, rng), c, rng));
+    SetTimeLimit(s, c);
+    return s;
   } else {  // random
     std::uniform_real_distribution<double> u(-half + c.world.robot_radius, half - c.world.robot_radius);
     auto draw = [&](std::mt19937_64& g) { return Vec2{u(g), u(g)}; };

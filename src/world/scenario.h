@@ -10,7 +10,7 @@
 namespace swarmnav {
 
 struct ScenarioSpec {
-  std::string layout = "circle";  // "circle" | "random"
+  std::string layout = "circle";  // "circle" | "random" | "corridor"
   double map_size = 10.0;         // L [m]
   int robots = 10;
   int dynamic_obstacles = 0;
@@ -23,6 +23,7 @@ void ValidateSpec(const ScenarioSpec& spec);
 // Circle (Sec. V-B): robots evenly spaced on the circle of radius L/2, each goal diametrically opposite;
 // dynamic obstacles start uniformly in the disc of radius 0.6·L/2, ≥ 1 m from every start.
 // Random: starts and goals uniform in the map, pairwise ≥ 4 robot radii apart.
+// Corridor: head-on lanes through a walled corridor (scenario.cc has the geometry).
 // Deterministic in `seed`.
 Scenario MakeScenario(const ScenarioSpec& spec, const Config& config, uint64_t seed);
 

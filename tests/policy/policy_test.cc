@@ -83,6 +83,16 @@ TEST(PolicyConfig, RlRvoConfigHasNoAmplificationStage) {
   }
 }
 
+TEST(PolicyConfig, CarCorridorConfigTrainsAndEvaluatesOnTheCorridor) {
+  const PolicyConfig pc =
+      LoadPolicyConfig(std::string(SWARMNAV_SOURCE_DIR) + "/models/configs/swarmnav_car_corridor.yaml");
+  ASSERT_EQ(pc.stages.size(), 1u);
+  EXPECT_EQ(pc.stages[0].layouts, (std::vector<std::string>{"corridor", "corridor", "circle", "random"}));
+  EXPECT_EQ(pc.stages[0].eval_layout, "corridor");
+  EXPECT_EQ(pc.base.world.robot_radius, 0.15);
+  EXPECT_TRUE(pc.base.world.ackermann());
+}
+
 TEST(PolicyConfig, UnknownKeyNamesFileAndField) {
   const std::string dir = TempDir("cfg");
   const std::string path = WriteFile(dir, "bad.yaml", "training:\n  envs: 2\n  bogus: 1\n");

@@ -65,6 +65,47 @@ TEST(Scenario, CircleStaticDiscsInTheInnerDiscClearOfStartsAndGoals) {
   EXPECT_TRUE(none.static_obstacles.empty());
 }
 
+TEST(Scenario, CorridorLanesMeetHeadOnBetweenTwoWallsPerSide) {
+  const Config c;
+  const Scenario s = MakeScenario({"corridor", 5.0, 4, 1, 0}, c, 3);
+  ASSERT_EQ(s.robots.size(), 4u);
+  ASSERT_EQ(s.static_obstacles.size(), 4u);
+  // The width w comes from the top wall: its centre is at y = w/2 + 0.05, w in [1.2, 1.8].
+  const StaticObstacle& top = s.static_obstacles[0];
+  ASSERT_EQ(top.shape, StaticObstacle::Shape::kBox);
+  const double w = 2.0 * (top.center.y - 0.05);
+  EXPECT_GE(w, 1.2);
+  EXPECT_LE(w, 1.8);
+  // L = 5: walls over x in [−1.5, 1.5], two per side, each (1.5 − 0.2) = 1.3 m long: centres ±0.75,
+  // half-extents (0.65, 0.05), a 0.2 m gap at x = 0.
+  EXPECT_NEAR(top.center.x, -0.75, 1e-12);
+  EXPECT_NEAR(top.half_extents.x, 0.65, 1e-12);
+  EXPECT_NEAR(top.half_extents.y, 0.05, 1e-12);
+  EXPECT_NEAR(s.static_obstacles[3].center.x, 0.75, 1e-12);
+  EXPECT_NEAR(s.static_obstacles[3].center.y, -(w / 2 + 0.05), 1e-12);
+  // Robots 0, 2 start 0.4 m in from the left end (x = −2.1) in lanes y = ∓(w − 0.3)/4; robots 1, 3 the
+  // same from the right; each goal is the start mirrored in x.
+  const double lane = (w - 0.3) / 4;
+  EXPECT_NEAR(s.robots[0].start.x, -2.1, 1e-12);
+  EXPECT_NEAR(s.robots[0].start.y, -lane, 1e-12);
+  EXPECT_NEAR(s.robots[2].start.y, lane, 1e-12);
+  EXPECT_NEAR(s.robots[1].start.x, 2.1, 1e-12);
+  EXPECT_NEAR(s.robots[0].goal.x, 2.1, 1e-12);
+  EXPECT_NEAR(s.robots[0].goal.y, s.robots[0].start.y, 1e-12);
+  // Two robots of one row are ≥ 2 radii apart and clear of the walls: (w − 0.3)/2 ≥ 0.45, and the
+  // lane at (w − 0.3)/4 leaves w/2 − (w − 0.3)/4 ≥ 0.375 m to the wall face.
+  EXPECT_GE(s.robots[2].start.y - s.robots[0].start.y, 2 * c.world.robot_radius);
+  EXPECT_GE(w / 2 - lane, c.world.robot_radius);
+  // The dynamic obstacle starts inside the corridor.
+  ASSERT_EQ(s.dynamic_obstacles.size(), 1u);
+  EXPECT_LE(std::abs(s.dynamic_obstacles[0].position.y), w / 2);
+  EXPECT_LE(std::abs(s.dynamic_obstacles[0].position.x), 1.5);
+  // Deterministic in the seed; another seed draws another width.
+  EXPECT_EQ(MakeScenario({"corridor", 5.0, 4, 1, 0}, c, 3).static_obstacles[0].center.y, top.center.y);
+  EXPECT_NE(MakeScenario({"corridor", 5.0, 4, 1, 0}, c, 4).static_obstacles[0].center.y, top.center.y);
+  EXPECT_THROW(MakeScenario({"corridor", 1.5, 4, 0, 0}, c, 1), InputError);  // L < 2
+}
+
 TEST(Scenario, RejectsBadSpecs) {
   const Config c;
   EXPECT_THROW(MakeScenario({"circle", 10.0, 0, 0, 0}, c, 1), InputError);
