@@ -52,10 +52,13 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
 }
 
 AckermannCommand CarAgent::Act(Vec2 velocity_command, double dt) {
-  if (!at_goal_) {
-    if (auto manoeuvre = approach_.Compute(estimate_.pose.position, estimate_.pose.heading, agent_.goal,
-                                           goal_radius_, perception_.neighbors()))
-      velocity_command = *manoeuvre;
+  if (at_goal_) {
+    // A car that has reached its goal parks there (zero command: the controller brakes at a_max), as
+    // the 2-D world's arrived robots rest at their goals: the policy was never trained to hold a position.
+    velocity_command = {};
+  } else if (auto manoeuvre = approach_.Compute(estimate_.pose.position, estimate_.pose.heading, agent_.goal,
+                                                goal_radius_, perception_.neighbors())) {
+    velocity_command = *manoeuvre;
   }
   last_command_ = ClampNorm(velocity_command, sensing_.max_speed);
   return controller_.Compute({estimate_.pose.heading}, velocity_command, dt);

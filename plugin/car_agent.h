@@ -37,12 +37,11 @@ class CarAgent {
   // once the estimated position comes within goal_radius of the goal.
   void Perceive(const CarMeasurement& m, LocalView& view);
 
-  // Turns the planner's velocity command into the car's command (dt = the control period). Near the
-  // goal, GoalApproach may substitute a manoeuvre command; last_command() is what was used.
+  // Turns the planner's velocity command into the car's command (dt = the control period). A car at
+  // its goal parks (zero command); near the goal, GoalApproach may substitute a manoeuvre command.
+  // last_command() is what the controller got.
   AckermannCommand Act(Vec2 velocity_command, double dt);
   Vec2 last_command() const { return last_command_; }
-  ApproachManoeuvre manoeuvre() const { return approach_.manoeuvre(); }
-  const StuckEscape& escape() const { return escape_; }
 
   const AgentConfig& agent() const { return agent_; }
   const PoseEstimate& estimate() const { return estimate_; }

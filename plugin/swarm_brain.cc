@@ -20,15 +20,11 @@ void SwarmBrain::Reset(uint64_t seed) {
 void SwarmBrain::Step(std::span<const CarMeasurement> measurements, std::vector<AckermannCommand>& commands) {
   for (size_t i = 0; i < agents_.size(); ++i) agents_[i].Perceive(measurements[i], views_[i]);
   planner_->Plan(views_, velocities_);
-  // A car that has reached its goal parks there (zero command, so the controller brakes at a_max), as
-  // the 2-D world's arrived robots rest at their goals: the policy was never trained to hold a position.
-  for (size_t i = 0; i < agents_.size(); ++i)
-    if (agents_[i].at_goal()) velocities_[i] = {};
   commands.resize(agents_.size());
   const double dt = 1.0 / config_.control_rate;
   for (size_t i = 0; i < agents_.size(); ++i) {
     commands[i] = agents_[i].Act(velocities_[i], dt);
-    velocities_[i] = agents_[i].last_command();  // what the controller got (a goal-approach manoeuvre, say)
+    velocities_[i] = agents_[i].last_command();  // what the controller got (parked, a manoeuvre, ...)
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 namespace swarmnav {
@@ -59,6 +60,21 @@ Vec2 Place(Draw draw, const std::vector<Vec2>& avoid, double min_dist, std::mt19
   return p;
 }
 
+// A point uniform in the disc of radius `radius` about the origin (√u radial scaling).
+Vec2 DrawInDisc(double radius, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double r = radius * std::sqrt(unit(rng)), a = 2.0 * M_PI * unit(rng);
+  return FromPolar(r, a);
+}
+
+StaticObstacle Disc(Vec2 center, double radius) {
+  StaticObstacle o;
+  o.shape = StaticObstacle::Shape::kDisc;
+  o.center = center;
+  o.radius = radius;
+  return o;
+}
+
 }  // namespace
 
 Scenario MakeScenario(const ScenarioSpec& spec, const Config& c, uint64_t seed) {
@@ -69,6 +85,10 @@ Scenario MakeScenario(const ScenarioSpec& spec, const Config& c, uint64_t seed) 
   s.map_size = spec.map_size;
   const double half = spec.map_size / 2.0;
   std::vector<Vec2> taken;  // starts and goals, kept clear of obstacles
+  const double inner = 0.6 * half;
+  auto draw_inner = [&](std::mt19937_64& g) { return DrawInDisc(inner, g); };
+  // Where dynamic obstacles start: the inner disc of radius 0.6·L/2 (the corridor: inside it).
+  std::function<Vec2(std::mt19937_64&)> draw_dynamic = draw_inner;
   if (spec.layout == "circle") {
     for (int i = 0; i < spec.robots; ++i) {
       const double a = 2.0 * M_PI * i / spec.robots;
@@ -79,21 +99,13 @@ Scenario MakeScenario(const ScenarioSpec& spec, const Config& c, uint64_t seed) 
     // Static discs in the inner disc of radius 0.6·L/2 (as the MuJoCo scene generator places them),
     // clear of starts, goals and each other. No random numbers are drawn when there are none, so
     // circle scenarios without static discs are unchanged.
-    std::uniform_real_distribution<double> unit(0.0, 1.0), rad(0.2, 0.4);
-    const double inner = 0.6 * half;
-    auto draw_inner = [&](std::mt19937_64& g) {
-      const double r = inner * std::sqrt(unit(g)), a = 2.0 * M_PI * unit(g);
-      return FromPolar(r, a);
-    };
+    std::uniform_real_distribution<double> rad(0.2, 0.4);
     std::vector<Vec2> placed = taken;
     for (const Robot& r : s.robots) placed.push_back(r.goal);
     for (int i = 0; i < spec.static_obstacles; ++i) {
-      StaticObstacle o;
-      o.shape = StaticObstacle::Shape::kDisc;
-      o.radius = rad(rng);
-      o.center = Place(draw_inner, placed, o.radius + 0.6, rng);
-      placed.push_back(o.center);
-      s.static_obstacles.push_back(o);
+      const double radius = rad(rng);
+      s.static_obstacles.push_back(Disc(Place(draw_inner, placed, radius + 0.6, rng), radius));
+      placed.push_back(s.static_obstacles.back().center);
     }
   } else if (spec.layout == "corridor") {
     // After the MuJoCo corridor scene (models/scenes/README.md): a corridor along x of width W drawn in
@@ -125,13 +137,11 @@ Scenario MakeScenario(const ScenarioSpec& spec, const Config& c, uint64_t seed) 
         o.half_extents = {(span / 2 - 0.2) / 2, 0.05};
         s.static_obstacles.push_back(o);
       }
-    // Dynamic obstacles inside the corridor, clear of the starts.
-    std::uniform_real_distribution<double> ux(-span / 2, span / 2), uy(-w / 2 + 0.15, w / 2 - 0.15);
-    auto draw = [&](std::mt19937_64& g) { return Vec2{ux(g), uy(g)}; };
-    for (int i = 0; i < spec.dynamic_obstacles; ++i)
-      s.dynamic_obstacles.push_back(MakeObstacle(Place(draw, taken, 1.0, rng), c, rng));
-    SetTimeLimit(s, c);
-    return s;
+    draw_dynamic = [span, w](std::mt19937_64& g) {
+      std::uniform_real_distribution<double> ux(-span / 2, span / 2), uy(-w / 2 + 0.15, w / 2 - 0.15);
+      const double x = ux(g);
+      return Vec2{x, uy(g)};
+    };
   } else {  // random
     std::uniform_real_distribution<double> u(-half + c.world.robot_radius, half - c.world.robot_radius);
     auto draw = [&](std::mt19937_64& g) { return Vec2{u(g), u(g)}; };
@@ -145,23 +155,13 @@ Scenario MakeScenario(const ScenarioSpec& spec, const Config& c, uint64_t seed) 
     taken.insert(taken.end(), goals.begin(), goals.end());
     std::uniform_real_distribution<double> rad(0.2, 0.4);
     for (int i = 0; i < spec.static_obstacles; ++i) {
-      StaticObstacle o;
-      o.shape = StaticObstacle::Shape::kDisc;
-      o.radius = rad(rng);
-      o.center = Place(draw, taken, o.radius + 3.0 * c.world.robot_radius, rng);
-      s.static_obstacles.push_back(o);
+      const double radius = rad(rng);
+      s.static_obstacles.push_back(Disc(Place(draw, taken, radius + 3.0 * c.world.robot_radius, rng), radius));
     }
   }
-  // Dynamic obstacles in the inner disc, clear of the starts.
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double inner = 0.6 * half;
-  auto draw_inner = [&](std::mt19937_64& g) {
-    const double r = inner * std::sqrt(unit(g)), a = 2.0 * M_PI * unit(g);
-    return FromPolar(r, a);
-  };
-  std::vector<Vec2> avoid = taken;
+  // Dynamic obstacles clear of the starts (and goals).
   for (int i = 0; i < spec.dynamic_obstacles; ++i) {
-    const Vec2 p = Place(draw_inner, avoid, 1.0, rng);
+    const Vec2 p = Place(draw_dynamic, taken, 1.0, rng);
     s.dynamic_obstacles.push_back(MakeObstacle(p, c, rng));
   }
   SetTimeLimit(s, c);
