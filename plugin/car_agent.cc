@@ -1,5 +1,6 @@
 #include "plugin/car_agent.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace swarmnav {
@@ -15,6 +16,9 @@ CarAgent::CarAgent(const PluginConfig& config, int index)
       controller_(AckermannController::Create(config.car)),
       approach_(GoalApproach::Create(config.approach, config.car, config.rear_axle_x)),
       escape_(StuckEscape::Create(config.escape)),
+      safety_(SafetyFilter::Create(config.safety, config.car, config.rear_axle_x)),
+      sensor_offset_(config.perception.sensor_offset),
+      range_min_(std::max(config.perception.range_min, 0.0)),
       self_velocity_command_(config.self_velocity_command) {}
 
 void CarAgent::Reset(uint64_t seed) {
@@ -24,6 +28,8 @@ void CarAgent::Reset(uint64_t seed) {
   controller_.Reset();
   approach_.Reset();
   escape_.Reset();
+  safety_.Reset();
+  scan_points_.clear();
   estimate_ = {};
   at_goal_ = false;
   last_command_ = {};
@@ -33,6 +39,9 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
   localizer_.Observe(m.time, m.pose, m.velocity, m.yaw_rate);
   estimate_ = localizer_.Estimate(m.time);
   perception_.Update(m.scan, estimate_.pose, m.time);
+  scan_points_.clear();
+  for (size_t i = 0; i < m.scan.ranges.size(); ++i)
+    if (m.scan.ranges[i] >= range_min_) scan_points_.push_back(sensor_offset_ + FromPolar(m.scan.ranges[i], m.scan.angles[i]));
   if (NormSq(estimate_.pose.position - agent_.goal) <= goal_radius_ * goal_radius_) at_goal_ = true;
   SelfState self;
   self.position = estimate_.pose.position;
@@ -61,7 +70,13 @@ AckermannCommand CarAgent::Act(Vec2 velocity_command, double dt) {
     velocity_command = *manoeuvre;
   }
   last_command_ = ClampNorm(velocity_command, sensing_.max_speed);
-  return controller_.Compute({estimate_.pose.heading}, velocity_command, dt);
+  const AckermannControllerState previous = controller_.state();
+  const AckermannCommand nominal = controller_.Compute({estimate_.pose.heading}, velocity_command, dt);
+  const double heading_error = WrapAngle(Angle(velocity_command) - estimate_.pose.heading);
+  const AckermannCommand command = safety_.Filter(previous, nominal, heading_error, scan_points_, dt);
+  // The controller's rate limits go on from what was applied.
+  if (safety_.action() != SafetyAction::kPass) controller_.Reset(command.speed, command.steering);
+  return command;
 }
 
 }  // namespace swarmnav

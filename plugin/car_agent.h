@@ -8,6 +8,7 @@
 
 #include "control/ackermann_controller.h"
 #include "control/goal_approach.h"
+#include "control/safety_filter.h"
 #include "perception/localization.h"
 #include "perception/perception.h"
 #include "planners/planner.h"
@@ -39,7 +40,8 @@ class CarAgent {
 
   // Turns the planner's velocity command into the car's command (dt = the control period). A car at
   // its goal parks (zero command); near the goal, GoalApproach may substitute a manoeuvre command.
-  // last_command() is what the controller got.
+  // last_command() is what the controller got; SafetyFilter then checks the controller's command against
+  // the latest scan (safety() tells what it did).
   AckermannCommand Act(Vec2 velocity_command, double dt);
   Vec2 last_command() const { return last_command_; }
 
@@ -47,6 +49,7 @@ class CarAgent {
   const PoseEstimate& estimate() const { return estimate_; }
   const Perception& perception() const { return perception_; }
   bool at_goal() const { return at_goal_; }
+  const SafetyFilter& safety() const { return safety_; }
 
  private:
   AgentConfig agent_;
@@ -60,6 +63,10 @@ class CarAgent {
   AckermannController controller_;
   GoalApproach approach_;
   StuckEscape escape_;
+  SafetyFilter safety_;
+  Vec2 sensor_offset_;
+  double range_min_;  // shorter returns are the car's own body
+  std::vector<Vec2> scan_points_;  // the latest scan's returns, chassis frame
   PoseEstimate estimate_;
   bool at_goal_ = false;
   bool self_velocity_command_ = false;

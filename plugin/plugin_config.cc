@@ -157,17 +157,29 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   r.Scalar("swarmnav/escape/distance", c.escape.distance);
   r.Scalar("swarmnav/escape/min_goal_distance", c.escape.min_goal_distance);
   StuckEscape::Create(c.escape, keys.source + ": <custom> key swarmnav/escape");
+  CheckKnown(keys, "swarmnav/safety/",
+             {"range", "margin", "half_length", "half_width", "sample_time", "recovery_time", "recovery_speed"});
+  r.Scalar("swarmnav/safety/range", c.safety.range);
+  r.Scalar("swarmnav/safety/margin", c.safety.margin);
+  r.Scalar("swarmnav/safety/half_length", c.safety.half_length);
+  r.Scalar("swarmnav/safety/half_width", c.safety.half_width);
+  r.Scalar("swarmnav/safety/sample_time", c.safety.sample_time);
+  r.Scalar("swarmnav/safety/recovery_time", c.safety.recovery_time);
+  r.Scalar("swarmnav/safety/recovery_speed", c.safety.recovery_speed);
+  SafetyFilter::Create(c.safety, car, c.rear_axle_x, keys.source + ": <custom> key swarmnav/safety");
 
   // Perception.
   PerceptionParams& p = c.perception;
   CheckKnown(keys, "swarmnav/perception/",
-             {"range_min", "break_distance", "break_factor", "min_fit_points", "min_radius", "max_radius",
+             {"range_min", "break_distance", "break_factor", "line_tolerance", "line_max_gap", "min_fit_points", "min_radius", "max_radius",
               "segment_radius", "max_segment_discs", "gate", "alpha", "beta", "radius_gain", "velocity_gate", "max_misses",
               "static_speed", "move_distance", "max_speed", "classification", "robot_radius"});
   p.range_max = c.lidar_range;
   r.Scalar("swarmnav/perception/range_min", p.range_min);
   r.Scalar("swarmnav/perception/break_distance", p.break_distance);
   r.Scalar("swarmnav/perception/break_factor", p.break_factor);
+  r.Scalar("swarmnav/perception/line_tolerance", p.line_tolerance);
+  r.Scalar("swarmnav/perception/line_max_gap", p.line_max_gap);
   r.Integer("swarmnav/perception/min_fit_points", p.min_fit_points);
   r.Scalar("swarmnav/perception/min_radius", p.min_radius);
   r.Scalar("swarmnav/perception/max_radius", p.max_radius);

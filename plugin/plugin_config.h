@@ -10,6 +10,7 @@
 
 #include "control/ackermann_params.h"
 #include "control/goal_approach.h"
+#include "control/safety_filter.h"
 #include "core/config.h"
 #include "core/vec2.h"
 #include "perception/localization.h"
@@ -48,6 +49,7 @@ struct PluginConfig {
   AckermannParams car;                   // swarmnav/car/* and swarmnav/control/*
   GoalApproachParams approach;           // swarmnav/approach/* (control/goal_approach.h; radius 0 = off)
   StuckEscapeParams escape;              // swarmnav/escape/* (planners/stuck_escape.h; stuck_time 0 = off)
+  SafetyFilterParams safety;             // swarmnav/safety/* (control/safety_filter.h; range 0 = off)
   PerceptionParams perception;           // swarmnav/perception/*
   LocalizationParams localization;       // swarmnav/localization/*
   // swarmnav/sensing/*: what the planner is given. range = the LiDAR's r_max, radius = Table I's R_c,

@@ -77,7 +77,8 @@ RolloutResult RunRollout(const RolloutOptions& o) {
         const AckermannCommand& ack = host->commands()[i];
         // The state the controller saw (sensor time, before this step's integration).
         r.trajectory.push_back({cm[i].time, i, cm[i].pose.position.x, cm[i].pose.position.y, cm[i].pose.heading,
-                                cmd.x, cmd.y, cm[i].velocity.x, cm[i].velocity.y, ack.speed, ack.steering});
+                                cmd.x, cmd.y, cm[i].velocity.x, cm[i].velocity.y, ack.speed, ack.steering, false,
+                                host->brain().agent(i).safety().action()});
       }
       const double period = 1.0 / cfg.control_rate;
       for (int k = 0; k < host->pedestrians(); ++k) {
@@ -165,12 +166,12 @@ void WriteRollout(const RolloutResult& r, const std::string& dir) {
 
   std::ostringstream traj;
   traj << std::setprecision(6) << std::fixed;
-  traj << "time,agent,x,y,heading,cmd_vx,cmd_vy,vx,vy,speed,steering,kind\n";
+  traj << "time,agent,x,y,heading,cmd_vx,cmd_vy,vx,vy,speed,steering,kind,safety\n";
   for (const auto& row : r.trajectory)
     traj << row.time << "," << (row.pedestrian ? r.pedestrians[row.agent] : r.agents[row.agent].name) << ","
          << row.x << "," << row.y << "," << row.heading << "," << row.cmd_vx << "," << row.cmd_vy << "," << row.vx
          << "," << row.vy << "," << row.speed << "," << row.steering << "," << (row.pedestrian ? "pedestrian" : "car")
-         << "\n";
+         << "," << (row.pedestrian ? "" : SafetyActionName(row.safety)) << "\n";
   WriteAtomically(d / "trajectories.csv", traj.str());
 
   std::ostringstream ev;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "control/safety_filter.h"
 #include "plugin/planner_factory.h"
 
 namespace swarmnav {
@@ -65,6 +66,7 @@ struct RolloutResult {
     int agent;
     double x, y, heading, cmd_vx, cmd_vy, vx, vy, speed, steering;
     bool pedestrian = false;
+    SafetyAction safety = SafetyAction::kPass;  // what the car's SafetyFilter did this step
   };
   std::vector<Row> trajectory;
   std::vector<std::string> pedestrians;  // names, in the order of swarmnav/pedestrians

@@ -1,3 +1,4 @@
 # Ackermann controller: holonomic velocity command → feasible (speed, steering) → wheel/knuckle targets.
-add_library(swarmnav_control STATIC ackermann_params.cc ackermann_geometry.cc ackermann_controller.cc goal_approach.cc)
+add_library(swarmnav_control STATIC ackermann_params.cc ackermann_geometry.cc ackermann_controller.cc goal_approach.cc
+            safety_filter.cc)
 target_link_libraries(swarmnav_control PUBLIC swarmnav_core)

@@ -12,6 +12,16 @@ namespace {
 constexpr double kReverseExitFactor = 1.5;
 }  // namespace
 
+AckermannCommand MakeAckermannCommand(const AckermannParams& params, double speed, double steering) {
+  AckermannCommand out;
+  out.speed = speed;
+  out.steering = steering;
+  out.yaw_rate = YawRate(params.wheelbase, speed, steering);
+  out.reversing = speed < 0.0;
+  out.wheels = WheelTargetsFor(params, speed, steering);
+  return out;
+}
+
 AckermannController AckermannController::Create(const AckermannParams& params) {
   ValidateAckermannParams(params);
   return AckermannController(params);
@@ -76,12 +86,8 @@ AckermannCommand AckermannController::Compute(const AckermannState& car, Vec2 co
     v = std::copysign(p.max_yaw_rate * p.wheelbase / tan_steer, v);
 
   state_ = {v, steer, reversing};
-  AckermannCommand out;
-  out.speed = v;
-  out.steering = steer;
-  out.yaw_rate = YawRate(p.wheelbase, v, steer);
+  AckermannCommand out = MakeAckermannCommand(p, v, steer);
   out.reversing = reversing;
-  out.wheels = WheelTargetsFor(p, v, steer);
   return out;
 }
 

@@ -28,6 +28,9 @@ struct AckermannControllerState {
   bool reversing = false;
 };
 
+// The command for rear-axle speed v and steering δ: yaw rate, reversing flag and wheel targets filled in.
+AckermannCommand MakeAckermannCommand(const AckermannParams& params, double speed, double steering);
+
 class AckermannController {
  public:
   // Validates `params` (InputError).

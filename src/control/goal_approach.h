@@ -40,7 +40,7 @@ struct GoalApproachParams {
   double behind_angle = 2.2;     // reverse straight at a goal whose bearing exceeds this [rad]
   double drive_radius = 0.6;     // drive forward at a reachable goal this close [m]; 0: leave it to the planner
   double drive_speed = 0.3;      // |u| of that command [m/s]
-  double clearance = 0.15;       // free distance from the swept centre line (half the car's width + margin) [m]
+  double clearance = 0.0;        // free distance from the swept centre line [m] (SafetyFilter keeps the body clear)
   double sweep = 0.3;            // length of a back-out / pull-out checked for clearance [m]
   double half_length = 0.15;     // the car's half-length, added to the swept segment [m]
 };

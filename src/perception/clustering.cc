@@ -20,6 +20,24 @@ double Spacing(const std::vector<double>& angles, int i, bool wraps) {
   return wraps ? angles[0] + 2.0 * M_PI - angles[n - 1] : 0.0;
 }
 
+// Whether `next` continues the straight run from `first` to `last`: ahead of `last` along that line,
+// within line_tolerance of it, at most line_max_gap from `last`.
+bool ContinuesLine(Vec2 first, Vec2 last, Vec2 next, const PerceptionParams& params) {
+  const double length = Norm(last - first);
+  if (params.line_tolerance <= 0.0 || length < 1e-9) return false;
+  const Vec2 dir = (last - first) / length;
+  const Vec2 step = next - last;
+  if (Dot(step, dir) <= 0.0 || Norm(step) > params.line_max_gap) return false;
+  return std::abs(Cross(dir, step)) <= params.line_tolerance;
+}
+
+// Whether ray-adjacent clusters a (earlier) and b belong to one straight structure: b's first point
+// continues a's line, or a's last point continues b's line backwards.
+bool SameLine(const Cluster& a, const Cluster& b, const PerceptionParams& params) {
+  if (a.points.size() >= 2 && ContinuesLine(a.points.front(), a.points.back(), b.points.front(), params)) return true;
+  return b.points.size() >= 2 && ContinuesLine(b.points.back(), b.points.front(), a.points.back(), params);
+}
+
 }  // namespace
 
 std::vector<Cluster> ClusterScan(const LidarScan& scan, const Pose2& sensor_pose, const PerceptionParams& params) {
@@ -60,8 +78,14 @@ std::vector<Cluster> ClusterScan(const LidarScan& scan, const Pose2& sensor_pose
     }
   }
   Cluster current;
+  std::vector<int> first_ray, last_ray;  // of each cluster in `out`
+  int current_first = -1, current_last = -1;
   auto flush = [&]() {
-    if (!current.points.empty()) out.push_back(std::move(current));
+    if (!current.points.empty()) {
+      out.push_back(std::move(current));
+      first_ray.push_back(current_first);
+      last_ray.push_back(current_last);
+    }
     current = Cluster{};
   };
   for (int k = 0; k < n; ++k) {
@@ -71,6 +95,8 @@ std::vector<Cluster> ClusterScan(const LidarScan& scan, const Pose2& sensor_pose
       const int prev = (i + n - 1) % n;
       if (!joined(prev)) flush();
     }
+    if (current.points.empty()) current_first = i;
+    current_last = i;
     current.points.push_back(point(i));
     current.ranges.push_back(scan.ranges[i]);
     current.bearings.push_back(sensor_pose.heading + scan.angles[i]);
@@ -81,6 +107,28 @@ std::vector<Cluster> ClusterScan(const LidarScan& scan, const Pose2& sensor_pose
     current.ray_spacing = std::max(current.ray_spacing, dphi > 0.0 ? dphi : mean_spacing);
   }
   flush();
+
+  // A wall seen at a grazing angle has returns ρΔφ/sin α apart and falls apart at the jump rule:
+  // ray-adjacent clusters on one straight line are merged back (PerceptionParams::line_tolerance).
+  for (bool merged = true; merged && out.size() > 1;) {
+    merged = false;
+    for (size_t k = 0; k < out.size() && !merged; ++k) {
+      const size_t j = k + 1 < out.size() ? k + 1 : 0;
+      if (j == 0 && !wraps) break;
+      if ((last_ray[k] + 1) % n != first_ray[j] || !SameLine(out[k], out[j], params)) continue;
+      Cluster& a = out[k];
+      Cluster& b = out[j];
+      a.points.insert(a.points.end(), b.points.begin(), b.points.end());
+      a.ranges.insert(a.ranges.end(), b.ranges.begin(), b.ranges.end());
+      a.bearings.insert(a.bearings.end(), b.bearings.begin(), b.bearings.end());
+      a.ray_spacing = std::max(a.ray_spacing, b.ray_spacing);
+      last_ray[k] = last_ray[j];
+      out.erase(out.begin() + static_cast<long>(j));
+      first_ray.erase(first_ray.begin() + static_cast<long>(j));
+      last_ray.erase(last_ray.begin() + static_cast<long>(j));
+      merged = true;
+    }
+  }
   return out;
 }
 

@@ -20,7 +20,9 @@ struct Cluster {
 // Converts the valid returns (range_min ≤ ρ < range_max) of `scan`, taken from the LiDAR at
 // `sensor_pose` (world frame; its heading is the car's), into world points and splits them at
 //   - rays without a valid return,
-//   - jumps |p_{i+1} − p_i| > max(break_distance, break_factor · min(ρ_i, ρ_{i+1}) · Δφ).
+//   - jumps |p_{i+1} − p_i| > max(break_distance, break_factor · min(ρ_i, ρ_{i+1}) · Δφ),
+// then merges ray-adjacent clusters where one (≥ 2 returns) continues in a straight line through the
+// other's nearest return (PerceptionParams::line_tolerance: a wall seen at a grazing angle).
 // A scan that covers the full circle wraps: the last and first rays are neighbours.
 std::vector<Cluster> ClusterScan(const LidarScan& scan, const Pose2& sensor_pose, const PerceptionParams& params);
 

@@ -16,6 +16,8 @@ void ValidatePerceptionParams(const PerceptionParams& p, const std::string& sour
   if (!finite(p.sensor_offset.x) || !finite(p.sensor_offset.y)) bad("sensor_offset", "must be finite");
   if (!(p.break_distance > 0.0) || !finite(p.break_distance)) bad("break_distance", "must be > 0");
   if (!(p.break_factor >= 0.0) || !finite(p.break_factor)) bad("break_factor", "must be >= 0");
+  if (!(p.line_tolerance >= 0.0) || !finite(p.line_tolerance)) bad("line_tolerance", "must be >= 0");
+  if (!(p.line_max_gap >= 0.0) || !finite(p.line_max_gap)) bad("line_max_gap", "must be >= 0");
   if (p.min_fit_points < 3) bad("min_fit_points", "must be >= 3");
   if (!(p.min_radius > 0.0)) bad("min_radius", "must be > 0");
   if (!(p.max_radius > p.min_radius) || !finite(p.max_radius)) bad("max_radius", "must be > min_radius");

@@ -29,6 +29,12 @@ struct PerceptionParams {
   //     between them has no return ---
   double break_distance = 0.10;  // [m]
   double break_factor = 2.0;     // [-] (a grazing return on a small disc sits up to ~1.6·ρ·Δφ from its neighbour)
+  // Afterwards two ray-adjacent clusters are merged when one (≥ 2 returns) continues through the
+  // other's nearest return: ahead along the line through its own first and last returns, within
+  // line_tolerance of it and at most line_max_gap away. A wall seen at a grazing angle has returns
+  // ρΔφ/sin α apart; split, its far part became small discs that slid along the wall as the car moved.
+  double line_tolerance = 0.02;  // [m] (2σ of the scenes' LiDAR noise); 0 turns the merge off
+  double line_max_gap = 1.0;     // [m]
 
   // --- disc fit ---
   int min_fit_points = 4;     // clusters with at least this many returns get a circle fit, fewer the

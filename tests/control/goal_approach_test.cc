@@ -88,7 +88,9 @@ TEST(GoalApproach, ReachableGoalCloseAheadIsDrivenAt) {
 }
 
 TEST(GoalApproach, AnObjectNearTheSweptSegmentCancelsTheManoeuvre) {
-  GoalApproach a = Make();
+  GoalApproachParams p;
+  p.clearance = 0.15;
+  GoalApproach a = Make(p);
   // Reverse to (−0.6, 0): an object of radius 0.1 at (−0.3, 0.2) is 0.1 m from the segment (< 0.15).
   Neighbor near;
   near.position = {-0.3, 0.2};

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/config.h"
+#include "perception/clustering.h"
 #include "perception/perception.h"
 #include "synthetic_scan.h"
 
@@ -16,6 +17,45 @@ using testing::SceneWall;
 constexpr double kDeg = M_PI / 180.0;
 
 Perception Default() { return Perception::Create(PerceptionParams{}); }
+
+// A wall y = 1, 0.2 ≤ x ≤ 4, seen at a grazing angle: 72 rays from the origin, heading 2°, so rays at
+// φ = 2° + 5°k. Rays with ρ = 1/sin φ < 4 and cot φ in [0.2, 4] hit it: φ = 17°..77°, 13 returns at
+// (cot φ, 1). The jump rule, |Δp| ≤ max(0.1, 2·min ρ·Δφ), breaks 17→22 (0.7958 > 0.4659), 22→27
+// (0.5125 > 0.3844) and 27→32 (0.3623 > 0.3294) and joins the rest (32→37: 0.2733 ≤ 0.2900, and the
+// gaps shrink faster than the limits): clusters of 1, 1, 1 and 10 returns. All lie on one line, each
+// gap ≤ line_max_gap = 1, so the merge rejoins them into one cluster of 13, in ray order.
+TEST(Clustering, AWallAtAGrazingAngleIsOneCluster) {
+  const Pose2 sensor{{0.0, 0.0}, 2.0 * kDeg};
+  const LidarScan scan = Scan(72, sensor, {}, {{{0.2, 1.0}, {4.0, 1.0}}});
+  PerceptionParams split;
+  split.line_tolerance = 0.0;
+  const std::vector<Cluster> parts = ClusterScan(scan, sensor, split);
+  ASSERT_EQ(parts.size(), 4u);
+  EXPECT_EQ(parts[0].points.size(), 1u);
+  EXPECT_EQ(parts[1].points.size(), 1u);
+  EXPECT_EQ(parts[2].points.size(), 1u);
+  EXPECT_EQ(parts[3].points.size(), 10u);
+  const std::vector<Cluster> one = ClusterScan(scan, sensor, PerceptionParams{});
+  ASSERT_EQ(one.size(), 1u);
+  ASSERT_EQ(one[0].points.size(), 13u);
+  EXPECT_NEAR(one[0].points.front().x, 1.0 / std::tan(17.0 * kDeg), 1e-9);
+  EXPECT_NEAR(one[0].points.back().x, 1.0 / std::tan(77.0 * kDeg), 1e-9);
+  for (const Vec2& q : one[0].points) EXPECT_NEAR(q.y, 1.0, 1e-9);
+}
+
+// The merge needs the next return on the line: the same wall from x = 2.5 on moved to y = 1.1, 0.1 m off
+// the line (> line_tolerance 0.02). Ray 22° still meets the near part (at x = cot 22° = 2.475 < 2.5),
+// ray 17° passes its end (x = 3.271) and hits the far part at (1.1·cot 17°, 1.1) = (3.598, 1.1), ρ = 3.762.
+// The near part's 12 returns (22°..77°) merge into one cluster; the far return stays on its own.
+TEST(Clustering, AnOffsetWallIsNotMergedIn) {
+  const Pose2 sensor{{0.0, 0.0}, 2.0 * kDeg};
+  const LidarScan scan = Scan(72, sensor, {}, {{{0.2, 1.0}, {2.5, 1.0}}, {{2.5, 1.1}, {4.0, 1.1}}});
+  const std::vector<Cluster> c = ClusterScan(scan, sensor, PerceptionParams{});
+  ASSERT_EQ(c.size(), 2u);
+  ASSERT_EQ(c[0].points.size(), 1u);
+  EXPECT_NEAR(c[0].points[0].y, 1.1, 1e-9);
+  EXPECT_EQ(c[1].points.size(), 12u);
+}
 
 TEST(Perception, EmptyScanGivesNoNeighbours) {
   Perception p = Default();

@@ -117,17 +117,20 @@ TEST(SceneRollout, WritesPedestrianRows) {
   std::ifstream t(dir + "/trajectories.csv");
   std::string header;
   std::getline(t, header);
-  EXPECT_EQ(header, "time,agent,x,y,heading,cmd_vx,cmd_vy,vx,vy,speed,steering,kind");
+  EXPECT_EQ(header, "time,agent,x,y,heading,cmd_vx,cmd_vy,vx,vy,speed,steering,kind,safety");
   int cars = 0, pedestrians = 0;
   std::string first_ped0;
   for (std::string line; std::getline(t, line);) {
-    if (line.ends_with(",car")) ++cars;
-    if (line.ends_with(",pedestrian")) ++pedestrians;
+    // A car row names what its SafetyFilter did; a pedestrian row leaves the column empty.
+    if (line.ends_with(",car,pass") || line.ends_with(",car,adjusted") || line.ends_with(",car,braking") ||
+        line.ends_with(",car,recovering"))
+      ++cars;
+    if (line.ends_with(",pedestrian,")) ++pedestrians;
     if (first_ped0.empty() && line.find(",ped0,") != std::string::npos) first_ped0 = line;
   }
   EXPECT_EQ(cars, 40);
   EXPECT_EQ(pedestrians, 20);
-  EXPECT_EQ(first_ped0, "0.000000,ped0,0.359299,0.414882,0.000000,0.000000,0.000000,0.000000,0.000000,0.000000,0.000000,pedestrian");
+  EXPECT_EQ(first_ped0, "0.000000,ped0,0.359299,0.414882,0.000000,0.000000,0.000000,0.000000,0.000000,0.000000,0.000000,pedestrian,");
 }
 
 }  // namespace

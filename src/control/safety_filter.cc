@@ -1,0 +1,207 @@
+#include "control/safety_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/config.h"
+
+namespace swarmnav {
+
+namespace {
+constexpr int kSteerSamples = 9;             // steering targets over [−δ_max, δ_max]
+constexpr double kSpeedSteps[] = {-1.0, -0.5, 0.0, 0.5, 1.0};  // × a_max·dt
+constexpr double kMinCandidateSpeed = 1e-3;  // slower "candidates" are the stop, handled as blocked [m/s]
+constexpr double kStoppedSpeed = 0.05;       // a blocked car this slow backs off [m/s]
+constexpr double kTolerance = 1e-6;          // [m]
+constexpr double kSlack = 0.005;             // how far a path may dip inside the margin [m]
+}  // namespace
+
+const char* SafetyActionName(SafetyAction action) {
+  switch (action) {
+    case SafetyAction::kPass: return "pass";
+    case SafetyAction::kAdjusted: return "adjusted";
+    case SafetyAction::kBraking: return "braking";
+    case SafetyAction::kRecovering: return "recovering";
+  }
+  return "?";
+}
+
+SafetyFilter SafetyFilter::Create(const SafetyFilterParams& p, const AckermannParams& car, double rear_axle_x,
+                                  const std::string& source) {
+  ValidateAckermannParams(car, source);
+  auto bad = [&](const char* field, const char* what) { throw InputError(source + "/" + field + " " + what); };
+  if (!(p.range >= 0.0) || !std::isfinite(p.range)) bad("range", "must be >= 0 (0 turns the filter off)");
+  if (!(p.margin >= 0.0) || !std::isfinite(p.margin)) bad("margin", "must be >= 0");
+  if (!(p.half_length > 0.0) || !std::isfinite(p.half_length)) bad("half_length", "must be > 0");
+  if (!(p.half_width > 0.0) || !std::isfinite(p.half_width)) bad("half_width", "must be > 0");
+  if (!(p.sample_time > 0.0) || !std::isfinite(p.sample_time)) bad("sample_time", "must be > 0");
+  if (!(p.recovery_time > 0.0) || !std::isfinite(p.recovery_time)) bad("recovery_time", "must be > 0");
+  if (!(p.recovery_speed > 0.0 && p.recovery_speed <= std::min(car.max_speed, car.max_reverse_speed)))
+    bad("recovery_speed", "must be in (0, min(max_speed, max_reverse_speed)]");
+  if (!std::isfinite(rear_axle_x)) bad("rear_axle_x", "must be finite");
+  return SafetyFilter(p, car, rear_axle_x);
+}
+
+void SafetyFilter::Reset() {
+  action_ = SafetyAction::kPass;
+  recovery_left_ = 0.0;
+  recovery_speed_ = 0.0;
+  recovery_steering_ = 0.0;
+}
+
+bool SafetyFilter::Safe(double v, double steering, const std::vector<Vec2>& points, double dt,
+                        double* contact_time) const {
+  if (contact_time) *contact_time = std::numeric_limits<double>::infinity();
+  if (points.empty()) return true;
+  auto closest = [&](Vec2 centre, double theta) {
+    double c = std::numeric_limits<double>::infinity();
+    for (const Vec2& p : points) c = std::min(c, footprint_.Clearance(p, centre, theta));
+    return c;
+  };
+  const double start = closest({0.0, 0.0}, 0.0);
+  // Inside the margin already: the path may dip by kSlack (a lock swings the nose while the car backs
+  // away) but must end no closer than it starts (creeping closer a millimetre per step would end in
+  // contact).
+  const bool inside = start < params_.margin;
+  const double threshold = inside ? start - kSlack : params_.margin - kTolerance;
+  double closest_end = std::numeric_limits<double>::infinity();
+
+  // Rear-axle pose in the current chassis frame.
+  Vec2 rear{footprint_.rear_axle_x, 0.0};
+  double theta = 0.0;
+  const double h = params_.sample_time;
+  const double curvature = std::tan(steering) / car_.wheelbase;
+  const double brake = car_.max_accel * h;
+  double speed = v;
+  double t = 0.0;
+  while (true) {
+    // One sample: the command's speed over the control period (conservative when speeding up), then
+    // braking at a_max.
+    if (t >= dt - 1e-12) {
+      if (std::abs(speed) <= brake) break;
+      speed -= std::copysign(brake, speed);
+    }
+    AdvanceBicycle(rear, theta, speed * h, curvature);
+    t += h;
+    closest_end = closest(footprint_.Centre(rear, theta), theta);
+    if (closest_end < threshold) {
+      if (contact_time) *contact_time = t;
+      return false;
+    }
+    if (t > 60.0) break;  // cannot happen with a_max > 0; a guard against a degenerate loop
+  }
+  if (inside && closest_end < start - kTolerance) {
+    if (contact_time) *contact_time = t;
+    return false;
+  }
+  return true;
+}
+
+AckermannCommand SafetyFilter::Filter(const AckermannControllerState& previous, const AckermannCommand& nominal,
+                                      double command_heading_error, const std::vector<Vec2>& scan_points,
+                                      double dt) {
+  action_ = SafetyAction::kPass;
+  if (params_.range <= 0.0) return nominal;
+  std::vector<Vec2> points;
+  points.reserve(scan_points.size());
+  for (const Vec2& p : scan_points)
+    if (NormSq(p) <= params_.range * params_.range) points.push_back(p);
+
+  const double dv = car_.max_accel * dt;
+  const double ds = car_.max_steer_rate * dt;
+  auto ramp = [&](double target) { return previous.speed + std::clamp(target - previous.speed, -dv, dv); };
+  auto steer_towards = [&](double target) {
+    return std::clamp(previous.steering + std::clamp(target - previous.steering, -ds, ds), -car_.max_steer,
+                      car_.max_steer);
+  };
+
+  // Backing off (step 3) continues while it is safe.
+  if (recovery_left_ > 0.0) {
+    const double v = ramp(recovery_speed_);
+    const double steer = steer_towards(recovery_steering_);
+    if (Safe(v, steer, points, dt)) {
+      recovery_left_ -= dt;
+      action_ = SafetyAction::kRecovering;
+      return MakeAckermannCommand(car_, v, steer);
+    }
+    recovery_left_ = 0.0;
+  }
+
+  // Standing still is always allowed; so is a safe command (step 1).
+  if (nominal.speed == 0.0 && previous.speed == 0.0) return nominal;
+  if (Safe(nominal.speed, nominal.steering, points, dt)) return nominal;
+
+  // Step 2: the closest safe reachable command in the same direction of travel.
+  const double sigma = nominal.speed != 0.0 ? std::copysign(1.0, nominal.speed)
+                                            : (previous.speed < 0.0 ? -1.0 : 1.0);
+  const double v_limit = sigma > 0.0 ? car_.max_speed : car_.max_reverse_speed;
+  std::vector<double> steers;
+  for (int i = 0; i < kSteerSamples; ++i)
+    steers.push_back(steer_towards(-car_.max_steer + 2.0 * car_.max_steer * i / (kSteerSamples - 1)));
+  steers.push_back(steer_towards(nominal.steering));
+  double best_cost = std::numeric_limits<double>::infinity();
+  double best_v = 0.0, best_steer = 0.0;
+  for (double k : kSpeedSteps) {
+    const double v = sigma * std::clamp(sigma * (previous.speed + k * dv), 0.0, v_limit);
+    if (std::abs(v) < kMinCandidateSpeed) continue;
+    for (double steer : steers) {
+      const double cost = std::abs(v - nominal.speed) / car_.max_speed +
+                          std::abs(steer - nominal.steering) / (2.0 * car_.max_steer);
+      if (cost >= best_cost) continue;
+      if (Safe(v, steer, points, dt)) {
+        best_cost = cost;
+        best_v = v;
+        best_steer = steer;
+      }
+    }
+  }
+  if (std::isfinite(best_cost)) {
+    action_ = SafetyAction::kAdjusted;
+    return MakeAckermannCommand(car_, best_v, best_steer);
+  }
+
+  // Step 3: blocked. Still rolling: brake, steering for the latest first contact.
+  if (std::abs(previous.speed) > kStoppedSpeed) {
+    const double v = previous.speed - std::copysign(std::min(dv, std::abs(previous.speed)), previous.speed);
+    double latest = -1.0, steer_best = previous.steering;
+    for (double steer : steers) {
+      double contact = 0.0;
+      Safe(v, steer, points, dt, &contact);
+      if (contact > latest) {
+        latest = contact;
+        steer_best = steer;
+      }
+    }
+    action_ = SafetyAction::kBraking;
+    return MakeAckermannCommand(car_, v, steer_best);
+  }
+  // Stopped: back off in the other direction with the lock that best turns the direction of travel
+  // towards the command (heading change v·T·tan δ/L over the recovery).
+  const double e_travel = sigma > 0.0 ? command_heading_error : WrapAngle(command_heading_error - M_PI);
+  const double v_back = -sigma * params_.recovery_speed;
+  double best_error = std::numeric_limits<double>::infinity();
+  bool found = false;
+  for (double lock : {-car_.max_steer, 0.0, car_.max_steer}) {
+    const double turned = v_back * params_.recovery_time * std::tan(lock) / car_.wheelbase;
+    const double error = std::abs(WrapAngle(e_travel - turned));
+    if (error >= best_error) continue;
+    const double v = ramp(v_back);
+    const double steer = steer_towards(lock);
+    if (Safe(v, steer, points, dt)) {
+      best_error = error;
+      recovery_speed_ = v_back;
+      recovery_steering_ = lock;
+      found = true;
+    }
+  }
+  if (found) {
+    recovery_left_ = params_.recovery_time - dt;
+    action_ = SafetyAction::kRecovering;
+    return MakeAckermannCommand(car_, ramp(recovery_speed_), steer_towards(recovery_steering_));
+  }
+  action_ = SafetyAction::kBraking;
+  return MakeAckermannCommand(car_, ramp(0.0), previous.steering);
+}
+
+}  // namespace swarmnav

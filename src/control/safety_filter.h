@@ -1,0 +1,89 @@
+// Collision-checked Ackermann commands from the raw LiDAR returns (ours; the paper's cars need none:
+// its holonomic policy drives a car whose controller follows it closely in open space).
+//
+// The planners are holonomic and see the world as discs; the car is a 0.3 × 0.2 m box that cannot move
+// sideways. A lateral command turns the car, and the car keeps moving along its heading while it turns:
+// in the corridor scene it drove diagonally into a wall it had seen, and beside a pillar it swung into
+// it. SafetyFilter checks each control step's command against the scan points themselves, with the
+// car's rectangle, in the spirit of the dynamic window approach (Fox, Burgard, Thrun 1997):
+//
+//   a command (v, δ) is safe when applying it for one control period and then braking at a_max with the
+//   steering held keeps every scan point outside the car's rectangle grown by `margin` (the bicycle
+//   model about the rear axle, sampled every `sample_time`; points already closer than `margin` at the
+//   start only need to get no closer).
+//
+//   1. the controller's command, if safe, is used unchanged (in open space the filter does nothing);
+//   2. otherwise the safe command reachable within the acceleration and steering-rate limits that is
+//      closest to it (|Δv|/v_max + |Δδ|/(2 δ_max): slowing on the same path first, then steering);
+//   3. if none is safe, the car brakes at a_max (steering for the latest first contact) and, once
+//      stopped, backs off for `recovery_time` in the other direction with the lock that turns its
+//      heading towards the command's (the first half of a three-point turn), while that is safe.
+//
+// Moving objects are checked where the scan sees them now (the planner handles their motion). Value-type
+// state, no globals (like AckermannController).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "control/ackermann_controller.h"
+#include "control/ackermann_params.h"
+#include "control/car_footprint.h"
+#include "core/vec2.h"
+
+namespace swarmnav {
+
+struct SafetyFilterParams {
+  double range = 1.5;          // scan points further than this from the chassis centre are ignored [m]; 0 = off
+  double margin = 0.02;        // clearance kept around the car's rectangle [m]
+  double half_length = 0.15;   // the car's rectangle about the chassis centre [m]
+  double half_width = 0.10;
+  double sample_time = 0.05;   // collision-check step along a predicted path [s]
+  double recovery_time = 1.0;  // how long a blocked, stopped car backs off [s]
+  double recovery_speed = 0.2; // |v| while backing off [m/s]
+};
+
+enum class SafetyAction { kPass, kAdjusted, kBraking, kRecovering };
+// "pass", "adjusted", "braking", "recovering" (the trajectory CSV's safety column).
+const char* SafetyActionName(SafetyAction action);
+
+class SafetyFilter {
+ public:
+  // Validates `params` (InputError "<source>/<field> ..."): range, margin ≥ 0; half_length, half_width,
+  // sample_time, recovery_time > 0; recovery_speed in (0, min(max_speed, max_reverse_speed)].
+  // `rear_axle_x` places the rear axle (the bicycle model's reference point) in the chassis frame.
+  static SafetyFilter Create(const SafetyFilterParams& params, const AckermannParams& car, double rear_axle_x,
+                             const std::string& source = "safety filter");
+
+  void Reset();
+
+  // One control step of length dt. `previous`: the command applied last step (speed, steering);
+  // `nominal`: the controller's command for this step; `command_heading_error`: wrap(atan2 u − θ) of the
+  // planner's velocity command (which way the car wants to go); `points`: scan returns in the chassis
+  // frame (x forward, y left) [m]. Returns the command to apply (wheel targets filled in).
+  AckermannCommand Filter(const AckermannControllerState& previous, const AckermannCommand& nominal,
+                          double command_heading_error, const std::vector<Vec2>& points, double dt);
+
+  SafetyAction action() const { return action_; }
+
+  const CarFootprint& footprint() const { return footprint_; }
+  // Whether (v, δ) applied for dt, then braking at a_max with δ held, keeps the clearance to `points`
+  // (chassis frame) at or above the margin (see the top); sets `contact_time` to the time of the first
+  // violation (infinity when none).
+  bool Safe(double v, double steering, const std::vector<Vec2>& points, double dt,
+            double* contact_time = nullptr) const;
+
+ private:
+  SafetyFilter(const SafetyFilterParams& p, const AckermannParams& car, double rear_axle_x)
+      : params_(p), car_(car), footprint_{p.half_length, p.half_width, rear_axle_x} {}
+
+  SafetyFilterParams params_;
+  AckermannParams car_;
+  CarFootprint footprint_;
+  SafetyAction action_ = SafetyAction::kPass;
+  double recovery_left_ = 0.0;  // [s]
+  double recovery_speed_ = 0.0;  // signed
+  double recovery_steering_ = 0.0;
+};
+
+}  // namespace swarmnav
