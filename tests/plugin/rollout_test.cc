@@ -1,7 +1,7 @@
 // Scene regression with ORCA: short headless rollouts with LiDAR-only perception, asserting success
 // (every car at its goal) and zero collisions for fixed seeds. The seeds are ones for which the run
 // succeeds today, sensor noise off (`swarmnav rollout-table --planner orca --seeds 20` lists them); ORCA
-// on Ackermann cars fails most seeds of the corridor and circle scenes (media/realworld_orca.md).
+// on Ackermann cars fails many seeds of the corridor and circle scenes (media/realworld_orca.md, noise on).
 // The shipped learned policy's scene regression is tests/plugin/policy_rollout_test.cc.
 #include <gtest/gtest.h>
 
@@ -41,7 +41,7 @@ TEST(SceneRollout, RealRandom) {
   for (uint64_t seed : {1, 2}) ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_random.xml", seed));
 }
 
-TEST(SceneRollout, RealCorridor) { ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_corridor.xml", 2)); }
+TEST(SceneRollout, RealCorridor) { ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_corridor.xml", 1)); }
 TEST(SceneRollout, RealCircleStatic) { ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_circle_static.xml", 5)); }
 
 TEST(SceneRollout, RealCirclePedestrians) {
