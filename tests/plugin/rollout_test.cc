@@ -5,6 +5,7 @@
 // The shipped learned policy's scene regression is tests/plugin/policy_rollout_test.cc.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -82,6 +83,34 @@ TEST(SceneRollout, GoalInsideTheTurningCircleIsReachedByBackingOut) {
   const RolloutResult without = RunRollout(o);
   EXPECT_FALSE(without.agents[0].reached);
   EXPECT_EQ(without.collisions, 0);
+}
+
+// One car from (2.5, 0) to (−2.5, 0) with a 0.1 × 0.8 m block across its path at x = 0 (face at
+// x = 0.05). ORCA with an obstacle time horizon of 0.01 s reacts to it only at contact, so it drives
+// at it: without SafetyFilter the car hits the block; with it the car never brings its front
+// (chassis centre + 0.15) past the block's face, and nothing is touched.
+TEST(SceneRollout, SafetyFilterStopsACarDrivingAtABlock) {
+  std::string xml = testing::GeneratedSceneXml("circle", 1);
+  const std::string block =
+      "<geom name=\"block\" type=\"box\" pos=\"0 0 0.25\" size=\"0.05 0.4 0.25\" contype=\"1\" conaffinity=\"3\"/>";
+  xml.replace(xml.find("<worldbody>"), 11, "<worldbody>" + block);
+  RolloutOptions o;
+  o.scene = testing::WriteScene("block.xml", xml);
+  o.planner = "orca";
+  o.seconds = 12.0;
+  o.extra_options = "orca/time_horizon_obstacle=0.01";
+  const RolloutResult with = RunRollout(o);
+  EXPECT_EQ(with.collisions, 0);
+  double closest = 1e9;
+  for (const auto& row : with.trajectory) closest = std::min(closest, row.x);
+  EXPECT_GT(closest - 0.15, 0.05);
+  EXPECT_LT(closest, 0.5);  // it did drive up to the block
+  o.extra_options += ";safety/range=0";
+  const RolloutResult without = RunRollout(o);
+  ASSERT_GE(without.collisions, 1);
+  bool hit_block = false;
+  for (const RolloutEvent& e : without.events) hit_block |= e.type == "collision" && e.other == "block";
+  EXPECT_TRUE(hit_block);
 }
 
 TEST(SceneRollout, WritesTrajectoriesEventsAndMetrics) {
