@@ -54,7 +54,7 @@ std::vector<std::string> Words(const std::string& s) {
 }
 
 // Refuses keys under `prefix` that are not in `known`.
-void CheckKnown(const CustomKeys& keys, const std::string& prefix, std::initializer_list<const char*> known) {
+void CheckKnown(const CustomKeys& keys, const std::string& prefix, const std::vector<const char*>& known) {
   auto check = [&](const std::string& key) {
     if (key.rfind(prefix, 0) != 0) return;
     for (const char* k : known)
@@ -66,6 +66,21 @@ void CheckKnown(const CustomKeys& keys, const std::string& prefix, std::initiali
   };
   for (const auto& [key, v] : keys.numeric) check(key);
   for (const auto& [key, v] : keys.text) check(key);
+}
+
+// One scalar key under a group prefix and the field it sets.
+struct ScalarField {
+  const char* name;
+  double* field;
+};
+
+// Reads `prefix` + name into each field (when the key is there), refusing unknown keys under `prefix`.
+void ReadScalars(const CustomKeys& keys, const Reader& r, const std::string& prefix,
+                 std::initializer_list<ScalarField> fields) {
+  std::vector<const char*> known;
+  for (const ScalarField& f : fields) known.push_back(f.name);
+  CheckKnown(keys, prefix, known);
+  for (const ScalarField& f : fields) r.Scalar(prefix + f.name, *f.field);
 }
 
 }  // namespace
@@ -138,34 +153,22 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   r.Scalar("swarmnav/control/max_reverse_speed", car.max_reverse_speed);
   r.Scalar("swarmnav/control/stop_speed", car.stop_speed);
   ValidateAckermannParams(car, keys.source + ": swarmnav/car, swarmnav/control");
-  CheckKnown(keys, "swarmnav/approach/", {"radius", "speed", "behind_angle", "drive_radius", "drive_speed", "clearance", "sweep",
-                                          "half_length"});
-  r.Scalar("swarmnav/approach/radius", c.approach.radius);
-  r.Scalar("swarmnav/approach/speed", c.approach.speed);
-  r.Scalar("swarmnav/approach/behind_angle", c.approach.behind_angle);
-  r.Scalar("swarmnav/approach/drive_radius", c.approach.drive_radius);
-  r.Scalar("swarmnav/approach/drive_speed", c.approach.drive_speed);
-  r.Scalar("swarmnav/approach/clearance", c.approach.clearance);
-  r.Scalar("swarmnav/approach/sweep", c.approach.sweep);
-  r.Scalar("swarmnav/approach/half_length", c.approach.half_length);
+  GoalApproachParams& a = c.approach;
+  ReadScalars(keys, r, "swarmnav/approach/",
+              {{"radius", &a.radius}, {"speed", &a.speed}, {"behind_angle", &a.behind_angle},
+               {"drive_radius", &a.drive_radius}, {"drive_speed", &a.drive_speed}, {"clearance", &a.clearance},
+               {"sweep", &a.sweep}, {"half_length", &a.half_length}});
   GoalApproach::Create(c.approach, car, c.rear_axle_x, keys.source + ": <custom> key swarmnav/approach");
-  CheckKnown(keys, "swarmnav/escape/", {"stuck_time", "progress", "escape_time", "angle", "distance", "min_goal_distance"});
-  r.Scalar("swarmnav/escape/stuck_time", c.escape.stuck_time);
-  r.Scalar("swarmnav/escape/progress", c.escape.progress);
-  r.Scalar("swarmnav/escape/escape_time", c.escape.escape_time);
-  r.Scalar("swarmnav/escape/angle", c.escape.angle);
-  r.Scalar("swarmnav/escape/distance", c.escape.distance);
-  r.Scalar("swarmnav/escape/min_goal_distance", c.escape.min_goal_distance);
+  StuckEscapeParams& e = c.escape;
+  ReadScalars(keys, r, "swarmnav/escape/",
+              {{"stuck_time", &e.stuck_time}, {"progress", &e.progress}, {"escape_time", &e.escape_time},
+               {"angle", &e.angle}, {"distance", &e.distance}, {"min_goal_distance", &e.min_goal_distance}});
   StuckEscape::Create(c.escape, keys.source + ": <custom> key swarmnav/escape");
-  CheckKnown(keys, "swarmnav/safety/",
-             {"range", "margin", "half_length", "half_width", "sample_time", "recovery_time", "recovery_speed"});
-  r.Scalar("swarmnav/safety/range", c.safety.range);
-  r.Scalar("swarmnav/safety/margin", c.safety.margin);
-  r.Scalar("swarmnav/safety/half_length", c.safety.half_length);
-  r.Scalar("swarmnav/safety/half_width", c.safety.half_width);
-  r.Scalar("swarmnav/safety/sample_time", c.safety.sample_time);
-  r.Scalar("swarmnav/safety/recovery_time", c.safety.recovery_time);
-  r.Scalar("swarmnav/safety/recovery_speed", c.safety.recovery_speed);
+  SafetyFilterParams& f = c.safety;
+  ReadScalars(keys, r, "swarmnav/safety/",
+              {{"range", &f.range}, {"margin", &f.margin}, {"half_length", &f.half_length},
+               {"half_width", &f.half_width}, {"sample_time", &f.sample_time}, {"recovery_time", &f.recovery_time},
+               {"recovery_speed", &f.recovery_speed}});
   SafetyFilter::Create(c.safety, car, c.rear_axle_x, keys.source + ": <custom> key swarmnav/safety");
 
   // Perception.

@@ -90,6 +90,15 @@ TEST(PluginConfig, RefusesMissingAndBadKeysNamingThem) {
   k = MinimalKeys();
   k.numeric["swarmnav/escape/angle"] = {4.0};
   EXPECT_NE(message(k).find("scene.xml: <custom> key swarmnav/escape/angle"), std::string::npos);
+  k = MinimalKeys();
+  k.numeric["swarmnav/safety/recovery_speed"] = {0.5};  // above control/max_reverse_speed (0.3)
+  EXPECT_NE(message(k).find("scene.xml: <custom> key swarmnav/safety/recovery_speed"), std::string::npos);
+  k = MinimalKeys();
+  k.numeric["swarmnav/safety/marign"] = {0.05};  // typo
+  EXPECT_NE(message(k).find("swarmnav/safety/marign"), std::string::npos);
+  k = MinimalKeys();
+  k.numeric["swarmnav/perception/line_tolerance"] = {-0.1};
+  EXPECT_NE(message(k).find("line_tolerance"), std::string::npos);
 }
 
 TEST(PluginConfig, ReadsApproachAndEscapeKeys) {
@@ -103,6 +112,18 @@ TEST(PluginConfig, ReadsApproachAndEscapeKeys) {
   EXPECT_EQ(c.approach.speed, 0.2);  // default
   EXPECT_EQ(c.escape.stuck_time, 0.0);
   EXPECT_EQ(c.escape.distance, 1.5);  // default
+}
+
+TEST(PluginConfig, ReadsSafetyKeys) {
+  CustomKeys k = MinimalKeys();
+  k.numeric["swarmnav/safety/margin"] = {0.05};
+  k.numeric["swarmnav/safety/range"] = {0.0};
+  k.numeric["swarmnav/perception/line_tolerance"] = {0.03};
+  const PluginConfig c = PluginConfigFromKeys(k);
+  EXPECT_EQ(c.safety.margin, 0.05);
+  EXPECT_EQ(c.safety.range, 0.0);
+  EXPECT_EQ(c.safety.recovery_time, 1.0);  // default
+  EXPECT_EQ(c.perception.line_tolerance, 0.03);
 }
 
 TEST(PluginConfig, OptionsOverrideKeys) {
