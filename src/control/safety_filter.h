@@ -9,8 +9,9 @@
 //
 //   a command (v, δ) is safe when applying it for one control period and then braking at a_max with the
 //   steering held keeps every scan point outside the car's rectangle grown by `margin` (the bicycle
-//   model about the rear axle, sampled every `sample_time`; points already closer than `margin` at the
-//   start only need to get no closer).
+//   model about the rear axle, sampled every `sample_time`). A car already closer than `margin` may let
+//   the path dip 5 mm below its current clearance (a lock swings the nose while it backs away) but must
+//   end no closer than it starts (creeping on a millimetre per step would end in contact).
 //
 //   1. the controller's command, if safe, is used unchanged (in open space the filter does nothing);
 //   2. otherwise the safe command reachable within the acceleration and steering-rate limits that is
