@@ -6,7 +6,9 @@ build=${SWARMNAV_BUILD_DIR:-$root/build}
 jobs=${SWARMNAV_JOBS:-$(nproc)}
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
-if [ ! -f "$build/CMakeCache.txt" ]; then
+# Configure when there is no build tree yet, or when an earlier configure stopped half-way (a cache but
+# no build files, e.g. a dependency was missing then).
+if [ ! -f "$build/CMakeCache.txt" ] || { [ ! -f "$build/build.ninja" ] && [ ! -f "$build/Makefile" ]; }; then
   cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release "$@" >"$build.configure.log" 2>&1 \
     || { cat "$build.configure.log" >&2; exit 1; }
 elif [ $# -gt 0 ]; then
