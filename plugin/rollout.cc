@@ -73,6 +73,12 @@ RolloutResult RunRollout(const RolloutOptions& o) {
       ++r.control_steps;
       const auto& cm = host->measurements();
       for (int i = 0; i < n; ++i) {
+        switch (host->brain().agent(i).safety().action()) {
+          case SafetyAction::kPass: break;
+          case SafetyAction::kAdjusted: ++r.agents[i].safety_adjusted; break;
+          case SafetyAction::kBraking: ++r.agents[i].safety_braking; break;
+          case SafetyAction::kRecovering: ++r.agents[i].safety_recovering; break;
+        }
         const Vec2 cmd = host->brain().velocity_command(i);
         const AckermannCommand& ack = host->commands()[i];
         // The state the controller saw (sensor time, before this step's integration).
@@ -200,7 +206,10 @@ void WriteRollout(const RolloutResult& r, const std::string& dir) {
                            {"arrival_time", a.reached ? nlohmann::json(a.arrival_time) : nlohmann::json(nullptr)},
                            {"path_length", a.path_length},
                            {"average_speed", a.average_speed},
-                           {"collisions", a.collisions}});
+                           {"collisions", a.collisions},
+                           {"safety_steps", {{"adjusted", a.safety_adjusted},
+                                             {"braking", a.safety_braking},
+                                             {"recovering", a.safety_recovering}}}});
   WriteAtomically(d / "metrics.json", j.dump(2) + "\n");
 }
 

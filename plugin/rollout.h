@@ -40,6 +40,8 @@ struct AgentResult {
   double path_length = 0.0;    // [m] of the chassis centre up to its arrival (ground truth, control rate)
   double average_speed = 0.0;  // path length / (arrival time, or the run's duration)
   int collisions = 0;
+  // Control steps in which its SafetyFilter changed the command: adjusted, braking, recovering.
+  int safety_adjusted = 0, safety_braking = 0, safety_recovering = 0;
 };
 
 struct RolloutResult {

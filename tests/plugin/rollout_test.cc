@@ -105,9 +105,13 @@ TEST(SceneRollout, SafetyFilterStopsACarDrivingAtABlock) {
   for (const auto& row : with.trajectory) closest = std::min(closest, row.x);
   EXPECT_GT(closest - 0.15, 0.05);
   EXPECT_LT(closest, 0.5);  // it did drive up to the block
+  EXPECT_GT(with.agents[0].safety_braking + with.agents[0].safety_recovering, 0);
   o.extra_options += ";safety/range=0";
   const RolloutResult without = RunRollout(o);
   ASSERT_GE(without.collisions, 1);
+  EXPECT_EQ(without.agents[0].safety_adjusted + without.agents[0].safety_braking +
+                without.agents[0].safety_recovering,
+            0);
   bool hit_block = false;
   for (const RolloutEvent& e : without.events) hit_block |= e.type == "collision" && e.other == "block";
   EXPECT_TRUE(hit_block);
@@ -126,6 +130,8 @@ TEST(SceneRollout, WritesTrajectoriesEventsAndMetrics) {
   EXPECT_FALSE(j["success"].get<bool>());  // 2 s is too short to arrive
   EXPECT_EQ(j["agents"].size(), 4u);
   EXPECT_TRUE(j["agents"][0]["arrival_time"].is_null());
+  for (const char* key : {"adjusted", "braking", "recovering"})
+    EXPECT_TRUE(j["agents"][0]["safety_steps"].contains(key)) << key;
   // 2 s at 10 Hz: control steps at t = 0, 0.1, …, 1.9 → 20 per car, 80 rows + header.
   std::ifstream t(dir + "/trajectories.csv");
   int lines = 0;
