@@ -2,6 +2,7 @@
 #pragma once
 
 #include "control/ackermann_params.h"
+#include "core/vec2.h"
 
 namespace swarmnav {
 
@@ -19,6 +20,14 @@ double SteeringForRadius(double wheelbase, double radius);
 
 // Yaw rate of the bicycle model: ω = v·tan δ / L.
 double YawRate(double wheelbase, double speed, double steering);
+
+// One step of the kinematic bicycle at constant speed v and yaw rate ω: the reference point moves v·dt
+// along the heading at the step's midpoint, θ + ω·dt/2; the heading turns by ω·dt (not wrapped).
+inline void AdvanceBicycle(Vec2& position, double& heading, double speed, double yaw_rate, double dt) {
+  const double mid = heading + 0.5 * yaw_rate * dt;
+  position += FromPolar(speed, mid) * dt;
+  heading += yaw_rate * dt;
+}
 
 // True Ackermann geometry for rear-axle speed v and bicycle steering δ (turn radius R = L / tan δ):
 //   knuckles  tan δ_left = L / (R − W_f/2),  tan δ_right = L / (R + W_f/2)   (left is inner in a left turn)

@@ -50,16 +50,29 @@ void SafetyFilter::Reset() {
   recovery_steering_ = 0.0;
 }
 
+double SafetyFilter::Clearance(Vec2 p, Vec2 centre, double theta) const {
+  const Vec2 local = Rotated(p - centre, -theta);
+  const double dx = std::abs(local.x) - params_.half_length;
+  const double dy = std::abs(local.y) - params_.half_width;
+  if (dx > 0.0 || dy > 0.0) return std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
+  return std::max(dx, dy);
+}
+
+double SafetyFilter::Closest(const std::vector<Vec2>& points, Vec2 centre, double theta) const {
+  double c = std::numeric_limits<double>::infinity();
+  for (const Vec2& p : points) c = std::min(c, Clearance(p, centre, theta));
+  return c;
+}
+
 bool SafetyFilter::Safe(double v, double steering, const std::vector<Vec2>& points, double dt,
                         double* contact_time) const {
+  return SafeFrom(Closest(points, {0.0, 0.0}, 0.0), v, steering, points, dt, contact_time);
+}
+
+bool SafetyFilter::SafeFrom(double start, double v, double steering, const std::vector<Vec2>& points, double dt,
+                            double* contact_time) const {
   if (contact_time) *contact_time = std::numeric_limits<double>::infinity();
   if (points.empty()) return true;
-  auto closest = [&](Vec2 centre, double theta) {
-    double c = std::numeric_limits<double>::infinity();
-    for (const Vec2& p : points) c = std::min(c, footprint_.Clearance(p, centre, theta));
-    return c;
-  };
-  const double start = closest({0.0, 0.0}, 0.0);
   // Inside the margin already: the path may dip by kSlack (a lock swings the nose while the car backs
   // away) but must end no closer than it starts (creeping closer a millimetre per step would end in
   // contact).
@@ -67,11 +80,10 @@ bool SafetyFilter::Safe(double v, double steering, const std::vector<Vec2>& poin
   const double threshold = inside ? start - kSlack : params_.margin - kTolerance;
   double closest_end = std::numeric_limits<double>::infinity();
 
-  // Rear-axle pose in the current chassis frame.
-  Vec2 rear{footprint_.rear_axle_x, 0.0};
+  // Rear-axle pose in the current chassis frame; the chassis centre sits −rear_axle_x ahead of it.
+  Vec2 rear{rear_axle_x_, 0.0};
   double theta = 0.0;
   const double h = params_.sample_time;
-  const double curvature = std::tan(steering) / car_.wheelbase;
   const double brake = car_.max_accel * h;
   double speed = v;
   double t = 0.0;
@@ -82,9 +94,9 @@ bool SafetyFilter::Safe(double v, double steering, const std::vector<Vec2>& poin
       if (std::abs(speed) <= brake) break;
       speed -= std::copysign(brake, speed);
     }
-    AdvanceBicycle(rear, theta, speed * h, curvature);
+    AdvanceBicycle(rear, theta, speed, YawRate(car_.wheelbase, speed, steering), h);
     t += h;
-    closest_end = closest(footprint_.Centre(rear, theta), theta);
+    closest_end = Closest(points, rear + FromPolar(-rear_axle_x_, theta), theta);
     if (closest_end < threshold) {
       if (contact_time) *contact_time = t;
       return false;
@@ -108,6 +120,10 @@ AckermannCommand SafetyFilter::Filter(const AckermannControllerState& previous, 
   for (const Vec2& p : scan_points)
     if (NormSq(p) <= params_.range * params_.range) points.push_back(p);
 
+  const double start = Closest(points, {0.0, 0.0}, 0.0);  // every candidate starts from here
+  auto safe = [&](double v, double steering, double* contact_time = nullptr) {
+    return SafeFrom(start, v, steering, points, dt, contact_time);
+  };
   const double dv = car_.max_accel * dt;
   const double ds = car_.max_steer_rate * dt;
   auto ramp = [&](double target) { return previous.speed + std::clamp(target - previous.speed, -dv, dv); };
@@ -120,7 +136,7 @@ AckermannCommand SafetyFilter::Filter(const AckermannControllerState& previous, 
   if (recovery_left_ > 0.0) {
     const double v = ramp(recovery_speed_);
     const double steer = steer_towards(recovery_steering_);
-    if (Safe(v, steer, points, dt)) {
+    if (safe(v, steer)) {
       recovery_left_ -= dt;
       action_ = SafetyAction::kRecovering;
       return MakeAckermannCommand(car_, v, steer);
@@ -130,7 +146,7 @@ AckermannCommand SafetyFilter::Filter(const AckermannControllerState& previous, 
 
   // Standing still is always allowed; so is a safe command (step 1).
   if (nominal.speed == 0.0 && previous.speed == 0.0) return nominal;
-  if (Safe(nominal.speed, nominal.steering, points, dt)) return nominal;
+  if (safe(nominal.speed, nominal.steering)) return nominal;
 
   // Step 2: the closest safe reachable command in the same direction of travel.
   const double sigma = nominal.speed != 0.0 ? std::copysign(1.0, nominal.speed)
@@ -149,7 +165,7 @@ AckermannCommand SafetyFilter::Filter(const AckermannControllerState& previous, 
       const double cost = std::abs(v - nominal.speed) / car_.max_speed +
                           std::abs(steer - nominal.steering) / (2.0 * car_.max_steer);
       if (cost >= best_cost) continue;
-      if (Safe(v, steer, points, dt)) {
+      if (safe(v, steer)) {
         best_cost = cost;
         best_v = v;
         best_steer = steer;
@@ -167,7 +183,7 @@ AckermannCommand SafetyFilter::Filter(const AckermannControllerState& previous, 
     double latest = -1.0, steer_best = previous.steering;
     for (double steer : steers) {
       double contact = 0.0;
-      Safe(v, steer, points, dt, &contact);
+      safe(v, steer, &contact);
       if (contact > latest) {
         latest = contact;
         steer_best = steer;
@@ -188,7 +204,7 @@ AckermannCommand SafetyFilter::Filter(const AckermannControllerState& previous, 
     if (error >= best_error) continue;
     const double v = ramp(v_back);
     const double steer = steer_towards(lock);
-    if (Safe(v, steer, points, dt)) {
+    if (safe(v, steer)) {
       best_error = error;
       recovery_speed_ = v_back;
       recovery_steering_ = lock;

@@ -29,7 +29,6 @@
 
 #include "control/ackermann_controller.h"
 #include "control/ackermann_params.h"
-#include "control/car_footprint.h"
 #include "core/vec2.h"
 
 namespace swarmnav {
@@ -67,7 +66,6 @@ class SafetyFilter {
 
   SafetyAction action() const { return action_; }
 
-  const CarFootprint& footprint() const { return footprint_; }
   // Whether (v, δ) applied for dt, then braking at a_max with δ held, keeps the clearance to `points`
   // (chassis frame) at or above the margin (see the top); sets `contact_time` to the time of the first
   // violation (infinity when none).
@@ -76,11 +74,18 @@ class SafetyFilter {
 
  private:
   SafetyFilter(const SafetyFilterParams& p, const AckermannParams& car, double rear_axle_x)
-      : params_(p), car_(car), footprint_{p.half_length, p.half_width, rear_axle_x} {}
+      : params_(p), car_(car), rear_axle_x_(rear_axle_x) {}
+  // Smallest signed distance from `p` to the car's rectangle at chassis pose (centre, θ), negative inside.
+  double Clearance(Vec2 p, Vec2 centre, double theta) const;
+  // The closest any point is to the rectangle at that pose.
+  double Closest(const std::vector<Vec2>& points, Vec2 centre, double theta) const;
+  // Safe() for a car whose clearance now is `start` (Closest at the origin).
+  bool SafeFrom(double start, double v, double steering, const std::vector<Vec2>& points, double dt,
+                double* contact_time) const;
 
   SafetyFilterParams params_;
   AckermannParams car_;
-  CarFootprint footprint_;
+  double rear_axle_x_;  // the rear axle (the bicycle model's reference point) in the chassis frame [m]
   SafetyAction action_ = SafetyAction::kPass;
   double recovery_left_ = 0.0;  // [s]
   double recovery_speed_ = 0.0;  // signed

@@ -84,13 +84,11 @@ StepEvents World::Step(std::span<const Vec2> velocities) {
       continue;
     }
     if (!cars_.empty()) {
-      // Kinematic bicycle: the controller turns the command into speed and steering; integrate the
-      // yaw at the step's midpoint.
+      // Kinematic bicycle: the controller turns the command into speed and steering.
       const Vec2 command = i < velocities.size() ? velocities[i] : Vec2{};
       const AckermannCommand u = cars_[i].Compute({r.heading}, command, dt);
-      const double mid = r.heading + 0.5 * u.yaw_rate * dt;
-      r.position += FromPolar(u.speed, mid) * dt;
-      r.heading = WrapAngle(r.heading + u.yaw_rate * dt);
+      AdvanceBicycle(r.position, r.heading, u.speed, u.yaw_rate, dt);
+      r.heading = WrapAngle(r.heading);
       r.velocity = FromPolar(u.speed, r.heading);
       r.path_length += std::abs(u.speed) * dt;
       continue;
