@@ -30,6 +30,7 @@ void CarAgent::Reset(uint64_t seed) {
   escape_.Reset();
   safety_.Reset();
   scan_points_.clear();
+  moving_points_.clear();
   estimate_ = {};
   at_goal_ = false;
   last_command_ = {};
@@ -39,9 +40,22 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
   localizer_.Observe(m.time, m.pose, m.velocity, m.yaw_rate);
   estimate_ = localizer_.Estimate(m.time);
   perception_.Update(m.scan, estimate_.pose, m.time);
+  // The scan's returns for the SafetyFilter, in the chassis frame; a return within kMoverSlack of a
+  // moving object's disc (another car, a pedestrian) goes to moving_points_ too.
+  constexpr double kMoverSlack = 0.05;  // [m]
   scan_points_.clear();
-  for (size_t i = 0; i < m.scan.ranges.size(); ++i)
-    if (m.scan.ranges[i] >= range_min_) scan_points_.push_back(sensor_offset_ + FromPolar(m.scan.ranges[i], m.scan.angles[i]));
+  moving_points_.clear();
+  for (size_t i = 0; i < m.scan.ranges.size(); ++i) {
+    if (m.scan.ranges[i] < range_min_) continue;
+    const Vec2 p = sensor_offset_ + FromPolar(m.scan.ranges[i], m.scan.angles[i]);
+    const Vec2 world = estimate_.pose.ToWorld(p);
+    const bool on_mover = std::any_of(perception_.neighbors().begin(), perception_.neighbors().end(), [&](const Neighbor& n) {
+      const double r = n.radius + kMoverSlack;
+      return n.kind != Neighbor::Kind::kStaticObstacle && NormSq(world - n.position) <= r * r;
+    });
+    scan_points_.push_back(p);
+    if (on_mover) moving_points_.push_back(p);
+  }
   if (NormSq(estimate_.pose.position - agent_.goal) <= goal_radius_ * goal_radius_) at_goal_ = true;
   SelfState self;
   self.position = estimate_.pose.position;
@@ -73,7 +87,7 @@ AckermannCommand CarAgent::Act(Vec2 velocity_command, double dt) {
   const AckermannControllerState previous = controller_.state();
   const AckermannCommand nominal = controller_.Compute({estimate_.pose.heading}, velocity_command, dt);
   const double heading_error = WrapAngle(Angle(velocity_command) - estimate_.pose.heading);
-  const AckermannCommand command = safety_.Filter(previous, nominal, heading_error, scan_points_, dt);
+  const AckermannCommand command = safety_.Filter(previous, nominal, heading_error, scan_points_, moving_points_, dt);
   // The controller's rate limits go on from what was applied.
   if (safety_.action() != SafetyAction::kPass) controller_.Reset(command.speed, command.steering);
   return command;

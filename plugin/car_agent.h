@@ -66,7 +66,8 @@ class CarAgent {
   SafetyFilter safety_;
   Vec2 sensor_offset_;
   double range_min_;  // shorter returns are the car's own body
-  std::vector<Vec2> scan_points_;  // the latest scan's returns, chassis frame
+  std::vector<Vec2> scan_points_;    // the latest scan's returns, chassis frame
+  std::vector<Vec2> moving_points_;  // those of them on a moving tracked object
   PoseEstimate estimate_;
   bool at_goal_ = false;
   bool self_velocity_command_ = false;

@@ -144,12 +144,14 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
     car.max_accel = (*lim)[2];
   }
   CheckKnown(keys, "swarmnav/control/",
-             {"heading_gain", "min_speed_fraction", "reverse_angle", "reverse_max_command", "max_reverse_speed",
+             {"heading_gain", "min_speed_fraction", "reverse_angle", "reverse_max_command", "reverse_max_distance",
+              "max_reverse_speed",
               "stop_speed"});
   r.Scalar("swarmnav/control/heading_gain", car.heading_gain);
   r.Scalar("swarmnav/control/min_speed_fraction", car.min_speed_fraction);
   r.Scalar("swarmnav/control/reverse_angle", car.reverse_angle);
   r.Scalar("swarmnav/control/reverse_max_command", car.reverse_max_command);
+  r.Scalar("swarmnav/control/reverse_max_distance", car.reverse_max_distance);
   r.Scalar("swarmnav/control/max_reverse_speed", car.max_reverse_speed);
   r.Scalar("swarmnav/control/stop_speed", car.stop_speed);
   ValidateAckermannParams(car, keys.source + ": swarmnav/car, swarmnav/control");
@@ -168,7 +170,7 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   ReadScalars(keys, r, "swarmnav/safety/",
               {{"range", &f.range}, {"margin", &f.margin}, {"half_length", &f.half_length},
                {"half_width", &f.half_width}, {"sample_time", &f.sample_time}, {"recovery_time", &f.recovery_time},
-               {"recovery_speed", &f.recovery_speed}});
+               {"recovery_speed", &f.recovery_speed}, {"mover_factor", &f.mover_factor}});
   SafetyFilter::Create(c.safety, car, c.rear_axle_x, keys.source + ": <custom> key swarmnav/safety");
 
   // Perception.

@@ -18,7 +18,8 @@
 namespace swarmnav {
 
 RolloutResult RunRollout(const RolloutOptions& o) {
-  if (!(o.seconds > 0.0)) throw InputError("--seconds must be > 0");
+  if (!(o.seconds >= 0.0) || !std::isfinite(o.seconds))
+    throw InputError("--seconds must be > 0 (or 0: the scene's swarmnav/time_limit)");
   MjModelPtr model = LoadModel(o.scene);
   MjDataPtr data = MakeData(model.get());
   HostOptions ho;
@@ -33,6 +34,7 @@ RolloutResult RunRollout(const RolloutOptions& o) {
   const int n = static_cast<int>(cfg.agents.size());
 
   RolloutResult r;
+  r.time_limit = o.seconds > 0.0 ? o.seconds : cfg.time_limit > 0.0 ? cfg.time_limit : kDefaultRolloutSeconds;
   r.scene = o.scene;
   r.planner = host->brain().planner().name();
   r.seed = o.seed;
@@ -61,7 +63,7 @@ RolloutResult RunRollout(const RolloutOptions& o) {
     mj_forward(model.get(), data.get());  // body poses of the initial state for the first frame
     o.on_step(model.get(), data.get());
   }
-  while (data->time - t0 < o.seconds - 1e-9) {
+  while (data->time - t0 < r.time_limit - 1e-9) {
     host->Step();
     if (o.on_step) o.on_step(model.get(), data.get());
     const std::string problem = monitor.Check(model.get(), data.get());
@@ -191,6 +193,7 @@ void WriteRollout(const RolloutResult& r, const std::string& dir) {
   j["seed"] = r.seed;
   j["success"] = r.success;
   j["collisions"] = r.collisions;
+  j["time_limit"] = r.time_limit;
   j["sim_time"] = r.sim_time;
   j["wall_time"] = r.wall_time;
   j["real_time_factor"] = r.real_time_factor;

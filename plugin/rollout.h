@@ -13,12 +13,16 @@
 
 namespace swarmnav {
 
+inline constexpr double kDefaultRolloutSeconds = 30.0;
+
 struct RolloutOptions {
   std::string scene;             // MJCF file
   std::string planner;           // "" = the scene's swarmnav/planner (default orca)
   std::string policy;            // "" = the scene's swarmnav/policy
   std::string extra_options;     // more "key=value;..." host options
-  double seconds = 30.0;         // simulated time limit
+  // Simulated time limit [s]; 0: the scene's swarmnav/time_limit (the 2-D world's rule, 4 × the longest
+  // start-goal time at v_max + 10 s), or kDefaultRolloutSeconds when the scene has none.
+  double seconds = 0.0;
   uint64_t seed = 0;
   bool stop_when_done = true;    // stop early once every car is at its goal
   PluginPlannerFactory planner_factory = MakeDefaultPlanner;
@@ -47,6 +51,7 @@ struct AgentResult {
 struct RolloutResult {
   std::string scene, planner;
   uint64_t seed = 0;
+  double time_limit = 0.0;         // the limit the run had [s] (RolloutOptions::seconds resolved)
   double sim_time = 0.0;
   double wall_time = 0.0;
   double real_time_factor = 0.0;   // sim_time / wall_time

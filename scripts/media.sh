@@ -13,7 +13,7 @@ trap 'rm -rf "$tmp"' EXIT
 cd "$root"
 export OPENBLAS_NUM_THREADS=1
 for s in real_random real_corridor real_circle_static real_circle_pedestrians; do
-  "$sn" rollout "models/scenes/$s.xml" --planner swarmnav --seconds 30 --seed "$seed" \
+  "$sn" rollout "models/scenes/$s.xml" --planner swarmnav --seed "$seed" \
     --video "media/${s}_swarmnav.mp4" --size 640x480 --fps 30 --out "$tmp/$s"
   "$sn" plot trajectories "$tmp/$s/trajectories.csv" --scene "models/scenes/$s.xml" \
     -o "media/${s}_swarmnav_trajectories.png" --title "$s (SwarmNav policy, seed $seed)"
@@ -27,7 +27,7 @@ for row in "10 10 5" "10 10 10" "10 20 5" "20 20 10"; do
 done
 # ORCA in the same scenes, seed 1: rollout, plot, then a replay of the car poses as video.
 for s in real_random real_corridor real_circle_static real_circle_pedestrians; do
-  "$sn" rollout "models/scenes/$s.xml" --planner orca --seconds 30 --seed 1 --out "$tmp/orca_$s"
+  "$sn" rollout "models/scenes/$s.xml" --planner orca --seed 1 --out "$tmp/orca_$s"
   "$sn" plot trajectories "$tmp/orca_$s/trajectories.csv" --scene "models/scenes/$s.xml" \
     -o "media/${s}_orca_trajectories.png" --title "$s (ORCA, seed 1)"
   "$sn" render "models/scenes/$s.xml" --replay "$tmp/orca_$s/trajectories.csv" --video "media/${s}_orca.mp4" \

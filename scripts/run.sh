@@ -14,7 +14,7 @@ sn="${SWARMNAV_BUILD_DIR:-$root/build}/bin/swarmnav"
 cd "$root"
 # The learned planner loads the policy the scene names (swarmnav/policy: models/policies/swarmnav_statics.pt);
 # --policy FILE overrides it.
-"$sn" rollout models/scenes/real_circle_pedestrians.xml --planner swarmnav --seconds 30 --seed 0 \
+"$sn" rollout models/scenes/real_circle_pedestrians.xml --planner swarmnav --seed 0 \
   --video "$out/rollout.mp4" --size 640x480 --fps 30 --out "$out" "$@"
 echo "video:   $out/rollout.mp4"
 echo "metrics: $out/metrics.json"

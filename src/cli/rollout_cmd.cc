@@ -59,7 +59,8 @@ int RunRolloutCommand(const RolloutArgs& a) {
   if (!a.video.empty() || !a.frames.empty())
     throw InputError("--video/--frames: this build has no renderer (OSMesa/cairo missing)");
 #endif
-  std::cerr << "rollout: " << o.scene << " seed " << o.seed << ", up to " << o.seconds << " s\n";
+  std::cerr << "rollout: " << o.scene << " seed " << o.seed << ", up to "
+            << (o.seconds > 0.0 ? std::to_string(o.seconds) + " s\n" : "the scene's swarmnav/time_limit\n");
   const RolloutResult r = RunRollout(o);
 #ifdef SWARMNAV_RENDER_LAYER
   if (recorder) recorder->Finish();
@@ -69,7 +70,8 @@ int RunRolloutCommand(const RolloutArgs& a) {
   for (const auto& ag : r.agents) arrived += ag.reached ? 1 : 0;
   std::cout << r.scene << " [" << r.planner << ", seed " << r.seed << "]: " << (r.success ? "success" : "FAILED")
             << ", " << arrived << "/" << r.agents.size() << " arrived, " << r.collisions << " collisions, "
-            << "min separation " << r.min_separation << " m, " << r.sim_time << " s simulated at "
+            << "min separation " << r.min_separation << " m, " << r.sim_time << " of " << r.time_limit
+            << " s simulated at "
             << r.real_time_factor << "x real time; " << a.out << "/metrics.json";
   if (!a.video.empty()) std::cout << ", " << a.video;
   std::cout << "\n";
@@ -83,13 +85,14 @@ SWARMNAV_COMMAND("rollout", "Run a MuJoCo scene headless with the plugin; trajec
   sub.add_option("--planner", a->options.planner,
                  "orca | rvo | pca | swarmnav | rl-rvo (default: the scene's swarmnav/planner)");
   sub.add_option("--policy", a->options.policy, "learned policy checkpoint (implies --planner swarmnav)");
-  sub.add_option("--seconds", a->options.seconds, "simulated time limit [s]")->capture_default_str();
+  sub.add_option("--seconds", a->options.seconds,
+                 "simulated time limit [s] (default: the scene's swarmnav/time_limit, 30 s if it has none)");
   sub.add_option("--seed", a->options.seed, "run seed: sensor noise, pedestrian walks")->capture_default_str();
   sub.add_option("--set", a->options.extra_options,
                  "extra plugin options key=value;... (e.g. \"perception/gate=0.5;localization/latency=0.1\")");
   sub.add_flag("--full-time", a->full_time, "keep stepping after every car has arrived");
   sub.add_option("--out", a->out, "output directory")->required();
-  sub.add_option("--video", a->video, "record an H.264 mp4 here (runs the full --seconds)");
+  sub.add_option("--video", a->video, "record an H.264 mp4 here (runs the full time limit)");
   sub.add_option("--frames", a->frames, "write PNG frames into this directory");
   sub.add_option("--camera", a->camera, "top | track:car2 | a camera name in the MJCF")->capture_default_str();
   sub.add_option("--size", a->size, "frame size WxH")->capture_default_str();

@@ -25,9 +25,15 @@ struct TableArgs {
       "models/scenes/real_circle_pedestrians.xml";
   std::string planner = "orca", policy, extra, out = "media", name = "realworld";
   int seeds = 20, first_seed = 1, threads = 2;
-  double seconds = 30.0;
+  double seconds = 0.0;  // 0: each scene's swarmnav/time_limit
 };
 
+
+std::string Num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 std::string Stem(const std::string& path) {
   const size_t slash = path.find_last_of('/');
@@ -131,11 +137,12 @@ int RunTable(const TableArgs& a) {
   }
   std::ostringstream doc;
   doc << "# MuJoCo rollouts: " << a.planner << (a.policy.empty() ? "" : " (" + a.policy + ")") << "\n\n"
-      << "Seeds " << a.first_seed << "–" << a.first_seed + a.seeds - 1 << ", " << a.seconds
-      << " s per run, LiDAR-only perception (plugin defaults" << (a.extra.empty() ? "" : ", --set \"" + a.extra + "\"")
+      << "Seeds " << a.first_seed << "–" << a.first_seed + a.seeds - 1 << ", "
+      << (a.seconds > 0.0 ? Num(a.seconds) + " s per run" : "each scene's time limit (swarmnav/time_limit)")
+      << ", LiDAR-only perception (plugin defaults" << (a.extra.empty() ? "" : ", --set \"" + a.extra + "\"")
       << ").\nMade by `swarmnav rollout-table --planner " << a.planner
       << (a.policy.empty() ? "" : " --policy " + a.policy) << " --seeds " << a.seeds << " --first-seed "
-      << a.first_seed << " --seconds " << a.seconds << (a.extra.empty() ? "" : " --set \"" + a.extra + "\"")
+      << a.first_seed << (a.seconds > 0.0 ? " --seconds " + Num(a.seconds) : "") << (a.extra.empty() ? "" : " --set \"" + a.extra + "\"")
       << " --out " << a.out << " --name " << a.name << "`.\n\n"
       << md.str();
   WriteFileAtomic(a.out + "/" + a.name + ".md", doc.str());
@@ -151,7 +158,7 @@ SWARMNAV_COMMAND("rollout-table", "Seeded MuJoCo rollouts of several scenes → 
   sub.add_option("--policy", a->policy, "checkpoint for swarmnav / rl-rvo (default: each scene's swarmnav/policy key, else models/policies/<method>.pt)");
   sub.add_option("--seeds", a->seeds, "number of seeds per scene")->capture_default_str();
   sub.add_option("--first-seed", a->first_seed, "first seed")->capture_default_str();
-  sub.add_option("--seconds", a->seconds, "simulated seconds per run")->capture_default_str();
+  sub.add_option("--seconds", a->seconds, "simulated seconds per run (default: each scene's swarmnav/time_limit)");
   sub.add_option("--set", a->extra, "plugin options key=value;...");
   sub.add_option("--threads", a->threads, "rollouts in parallel")->capture_default_str();
   sub.add_option("--out", a->out, "output directory")->capture_default_str();

@@ -28,7 +28,7 @@ AckermannController AckermannController::Create(const AckermannParams& params) {
 }
 
 void AckermannController::Reset(double speed, double steering) {
-  state_ = {speed, std::clamp(steering, -params_.max_steer, params_.max_steer), speed < 0.0};
+  state_ = {speed, std::clamp(steering, -params_.max_steer, params_.max_steer), speed < 0.0, 0.0, false};
 }
 
 AckermannCommand AckermannController::Compute(const AckermannState& car, Vec2 command, double dt) {
@@ -40,14 +40,19 @@ AckermannCommand AckermannController::Compute(const AckermannState& car, Vec2 co
   // 1. Heading error and the reversing rule (with hysteresis).
   const double e = stopping ? 0.0 : WrapAngle(Angle(command) - car.heading);
   bool reversing = state_.reversing;
+  bool turning_round = state_.turning_round && std::abs(e) >= 0.5 * M_PI;
   if (stopping) {
     reversing = state_.speed < 0.0;
   } else if (reversing) {
     // Both thresholds have hysteresis: a command that hovers around reverse_max_command or reverse_angle
     // would otherwise flip the car between forward and reverse, undoing each half of a three-point turn.
     reversing = std::abs(e) >= 0.5 * M_PI && demand <= kReverseExitFactor * p.reverse_max_command;
+    if (reversing && p.reverse_max_distance > 0.0 && state_.reversed >= p.reverse_max_distance) {
+      reversing = false;
+      turning_round = true;
+    }
   } else {
-    reversing = std::abs(e) >= p.reverse_angle && demand <= p.reverse_max_command;
+    reversing = !turning_round && std::abs(e) >= p.reverse_angle && demand <= p.reverse_max_command;
   }
   const double sigma = reversing ? -1.0 : 1.0;
   const double e_travel = reversing ? WrapAngle(e - M_PI) : e;
@@ -56,7 +61,10 @@ AckermannCommand AckermannController::Compute(const AckermannState& car, Vec2 co
   double v_target = 0.0;
   if (!stopping) {
     const double limit = reversing ? p.max_reverse_speed : p.max_speed;
-    v_target = sigma * std::min(demand * std::max(std::cos(e_travel), p.min_speed_fraction), limit);
+    // Turning round (a capped reverse episode) goes at the commanded speed: at min_speed_fraction a U-turn
+    // on full lock took 15 s.
+    const double fraction = turning_round ? 1.0 : std::max(std::cos(e_travel), p.min_speed_fraction);
+    v_target = sigma * std::min(demand * fraction, limit);
   }
 
   // 3. Acceleration limit.
@@ -85,7 +93,7 @@ AckermannCommand AckermannController::Compute(const AckermannState& car, Vec2 co
   if (tan_steer > 0.0 && std::abs(v) * tan_steer / p.wheelbase > p.max_yaw_rate)
     v = std::copysign(p.max_yaw_rate * p.wheelbase / tan_steer, v);
 
-  state_ = {v, steer, reversing};
+  state_ = {v, steer, reversing, reversing ? state_.reversed + std::abs(v) * dt : 0.0, turning_round};
   AckermannCommand out = MakeAckermannCommand(p, v, steer);
   out.reversing = reversing;
   return out;

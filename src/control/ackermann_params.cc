@@ -45,6 +45,8 @@ void ValidateAckermannParams(const AckermannParams& p, const std::string& source
   if (!(p.reverse_angle > 0.5 * M_PI && p.reverse_angle <= M_PI)) bad("reverse_angle", "must be in (pi/2, pi]");
   if (!(p.reverse_max_command >= 0.0) || !std::isfinite(p.reverse_max_command))
     bad("reverse_max_command", "must be >= 0");
+  if (!(p.reverse_max_distance >= 0.0) || !std::isfinite(p.reverse_max_distance))
+    bad("reverse_max_distance", "must be >= 0 (0: no limit)");
   if (!(p.stop_speed >= 0.0) || !std::isfinite(p.stop_speed)) bad("stop_speed", "must be >= 0");
 }
 

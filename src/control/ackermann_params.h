@@ -27,6 +27,11 @@ struct AckermannParams {
                                     // (an Ackermann car cannot turn on the spot) [-], in [0, 1]
   double reverse_angle = 2.0;       // reverse when the command points more than this behind [rad]
   double reverse_max_command = 0.3; // … and the commanded speed |u| is at most this [m/s]
+  // A reverse episode ends after this distance: the car then drives forward (turning round) and does
+  // not reverse again until the command is less than π/2 off its heading [m]; 0: no limit. Without it a
+  // car whose goal lay behind it backed the whole way there at max_reverse_speed (measured: 3.6 m round
+  // the MuJoCo corridor, 15 s).
+  double reverse_max_distance = 0.5;
   double stop_speed = 0.02;         // commands slower than this mean "stop" [m/s]
 
   // Geometry from a car description, default limits and gains; validated (InputError).

@@ -39,6 +39,7 @@ SafetyFilter SafetyFilter::Create(const SafetyFilterParams& p, const AckermannPa
   if (!(p.recovery_time > 0.0) || !std::isfinite(p.recovery_time)) bad("recovery_time", "must be > 0");
   if (!(p.recovery_speed > 0.0 && p.recovery_speed <= std::min(car.max_speed, car.max_reverse_speed)))
     bad("recovery_speed", "must be in (0, min(max_speed, max_reverse_speed)]");
+  if (!(p.mover_factor >= 1.0) || !std::isfinite(p.mover_factor)) bad("mover_factor", "must be >= 1");
   if (!std::isfinite(rear_axle_x)) bad("rear_axle_x", "must be finite");
   return SafetyFilter(p, car, rear_axle_x);
 }
@@ -64,13 +65,14 @@ double SafetyFilter::Closest(const std::vector<Vec2>& points, Vec2 centre, doubl
   return c;
 }
 
-bool SafetyFilter::Safe(double v, double steering, const std::vector<Vec2>& points, double dt,
-                        double* contact_time) const {
-  return SafeFrom(Closest(points, {0.0, 0.0}, 0.0), v, steering, points, dt, contact_time);
+bool SafetyFilter::Safe(double v, double steering, const std::vector<Vec2>& points,
+                        const std::vector<Vec2>& moving, double dt, double* contact_time) const {
+  const double start = Closest(points, {0.0, 0.0}, 0.0);
+  return SafeFrom(start, v, steering, points, moving, dt, contact_time);
 }
 
-bool SafetyFilter::SafeFrom(double start, double v, double steering, const std::vector<Vec2>& points, double dt,
-                            double* contact_time) const {
+bool SafetyFilter::SafeFrom(double start, double v, double steering, const std::vector<Vec2>& points,
+                            const std::vector<Vec2>& moving, double dt, double* contact_time) const {
   if (contact_time) *contact_time = std::numeric_limits<double>::infinity();
   if (points.empty()) return true;
   // Inside the margin already: the path may dip by kSlack (a lock swings the nose while the car backs
@@ -96,7 +98,10 @@ bool SafetyFilter::SafeFrom(double start, double v, double steering, const std::
     }
     AdvanceBicycle(rear, theta, speed, YawRate(car_.wheelbase, speed, steering), h);
     t += h;
-    closest_end = Closest(points, rear + FromPolar(-rear_axle_x_, theta), theta);
+    // Every return where the scan sees it; a moving return also displaced towards the car (the chassis
+    // centre starts at the origin, so its relative displacement is the centre's × mover_factor).
+    const Vec2 centre = rear + FromPolar(-rear_axle_x_, theta);
+    closest_end = std::min(Closest(points, centre, theta), Closest(moving, params_.mover_factor * centre, theta));
     if (closest_end < threshold) {
       if (contact_time) *contact_time = t;
       return false;
@@ -112,17 +117,21 @@ bool SafetyFilter::SafeFrom(double start, double v, double steering, const std::
 
 AckermannCommand SafetyFilter::Filter(const AckermannControllerState& previous, const AckermannCommand& nominal,
                                       double command_heading_error, const std::vector<Vec2>& scan_points,
-                                      double dt) {
+                                      const std::vector<Vec2>& moving_points, double dt) {
   action_ = SafetyAction::kPass;
   if (params_.range <= 0.0) return nominal;
-  std::vector<Vec2> points;
-  points.reserve(scan_points.size());
-  for (const Vec2& p : scan_points)
-    if (NormSq(p) <= params_.range * params_.range) points.push_back(p);
+  auto in_range = [&](const std::vector<Vec2>& all) {
+    std::vector<Vec2> near;
+    near.reserve(all.size());
+    for (const Vec2& p : all)
+      if (NormSq(p) <= params_.range * params_.range) near.push_back(p);
+    return near;
+  };
+  const std::vector<Vec2> points = in_range(scan_points), moving = in_range(moving_points);
 
   const double start = Closest(points, {0.0, 0.0}, 0.0);  // every candidate starts from here
   auto safe = [&](double v, double steering, double* contact_time = nullptr) {
-    return SafeFrom(start, v, steering, points, dt, contact_time);
+    return SafeFrom(start, v, steering, points, moving, dt, contact_time);
   };
   const double dv = car_.max_accel * dt;
   const double ds = car_.max_steer_rate * dt;

@@ -20,8 +20,12 @@
 //      stopped, backs off for `recovery_time` in the other direction with the lock that turns its
 //      heading towards the command's (the first half of a three-point turn), while that is safe.
 //
-// Moving objects are checked where the scan sees them now (the planner handles their motion). Value-type
-// state, no globals (like AckermannController).
+// Returns on moving objects (`moving`, a subset of the points: the caller tags the returns near a tracked
+// mover) are also checked as if the object closed in on the car: relative displacement `mover_factor` ×
+// the car's own (1: where the scan sees them now; 2: another car mirroring our motion; the default 1.5,
+// an oncoming mover at half our speed, was chosen on seeds 101-140 of the real-world scenes, see
+// plugin/README.md). Two cars meeting head-on each kept only their own stopping distance, and their two
+// braking paths added up to a touch. Value-type state, no globals (like AckermannController).
 #pragma once
 
 #include <string>
@@ -41,6 +45,7 @@ struct SafetyFilterParams {
   double sample_time = 0.05;   // collision-check step along a predicted path [s]
   double recovery_time = 1.0;  // how long a blocked, stopped car backs off [s]
   double recovery_speed = 0.2; // |v| while backing off [m/s]
+  double mover_factor = 1.5;   // relative displacement of moving returns, × the car's own [-], >= 1
 };
 
 enum class SafetyAction { kPass, kAdjusted, kBraking, kRecovering };
@@ -60,9 +65,15 @@ class SafetyFilter {
   // One control step of length dt. `previous`: the command applied last step (speed, steering);
   // `nominal`: the controller's command for this step; `command_heading_error`: wrap(atan2 u − θ) of the
   // planner's velocity command (which way the car wants to go); `points`: scan returns in the chassis
-  // frame (x forward, y left) [m]. Returns the command to apply (wheel targets filled in).
+  // frame (x forward, y left) [m], `moving`: those of them on moving objects. Returns the command to apply
+  // (wheel targets filled in).
   AckermannCommand Filter(const AckermannControllerState& previous, const AckermannCommand& nominal,
-                          double command_heading_error, const std::vector<Vec2>& points, double dt);
+                          double command_heading_error, const std::vector<Vec2>& points,
+                          const std::vector<Vec2>& moving, double dt);
+  AckermannCommand Filter(const AckermannControllerState& previous, const AckermannCommand& nominal,
+                          double command_heading_error, const std::vector<Vec2>& points, double dt) {
+    return Filter(previous, nominal, command_heading_error, points, {}, dt);
+  }
 
   SafetyAction action() const { return action_; }
 
@@ -70,7 +81,11 @@ class SafetyFilter {
   // (chassis frame) at or above the margin (see the top); sets `contact_time` to the time of the first
   // violation (infinity when none).
   bool Safe(double v, double steering, const std::vector<Vec2>& points, double dt,
-            double* contact_time = nullptr) const;
+            double* contact_time = nullptr) const {
+    return Safe(v, steering, points, {}, dt, contact_time);
+  }
+  bool Safe(double v, double steering, const std::vector<Vec2>& points, const std::vector<Vec2>& moving,
+            double dt, double* contact_time = nullptr) const;
 
  private:
   SafetyFilter(const SafetyFilterParams& p, const AckermannParams& car, double rear_axle_x)
@@ -80,8 +95,8 @@ class SafetyFilter {
   // The closest any point is to the rectangle at that pose.
   double Closest(const std::vector<Vec2>& points, Vec2 centre, double theta) const;
   // Safe() for a car whose clearance now is `start` (Closest at the origin).
-  bool SafeFrom(double start, double v, double steering, const std::vector<Vec2>& points, double dt,
-                double* contact_time) const;
+  bool SafeFrom(double start, double v, double steering, const std::vector<Vec2>& points,
+                const std::vector<Vec2>& moving, double dt, double* contact_time) const;
 
   SafetyFilterParams params_;
   AckermannParams car_;

@@ -1,6 +1,6 @@
 // Kinematic cases with hand-computed answers. Defaults: L = 0.2, W = W_f = 0.16, r_w = 0.035,
 // v_max = 0.6, v_rev = 0.3, ω_max = 1.1, a_max = 0.5, δ_max = 0.5, δ̇_max = 3, heading_gain 2,
-// min_speed_fraction 0.3, reverse_angle 2.0, reverse_max_command 0.3. dt = 0.1 everywhere:
+// min_speed_fraction 0.3, reverse_angle 2.0, reverse_max_command 0.3, reverse_max_distance 0.5. dt = 0.1 everywhere:
 // Δv ≤ 0.05 and Δδ ≤ 0.3 per step.
 #include <gtest/gtest.h>
 
@@ -147,6 +147,33 @@ TEST(AckermannController, ReversesWhenTheGoalIsBehindAndSlow) {
   EXPECT_FALSE(fresh2.Compute({0.0}, {-0.4, 0.0}, kDt).reversing);
 }
 
+TEST(AckermannController, AReverseEpisodeEndsAfterReverseMaxDistanceAndTheCarTurnsRound) {
+  AckermannController c = Default();
+  // (−0.2, 0) straight behind: v ramps −0.05 per step to −0.2. Reversed |v|·dt: 0.005 + 0.01 + 0.015 +
+  // 0.02 = 0.05 m after 4 steps, then 0.02 m per step: 0.49 m after 26, 0.51 m after 27.
+  for (int k = 1; k <= 27; ++k) EXPECT_TRUE(c.Compute({0.0}, {-0.2, 0.0}, kDt).reversing) << k;
+  EXPECT_NEAR(c.state().reversed, 0.51, 1e-9);
+  // Step 28 on: forward (turning round), v* = +|u| = 0.2 (not 0.3·|u|): −0.15, −0.10, …, 0.2 at step 35.
+  AckermannCommand cmd;
+  for (int k = 28; k <= 35; ++k) {
+    cmd = c.Compute({0.0}, {-0.2, 0.0}, kDt);
+    EXPECT_FALSE(cmd.reversing) << k;
+    EXPECT_NEAR(cmd.speed, -0.2 + 0.05 * (k - 27), 1e-9) << k;
+  }
+  EXPECT_TRUE(c.state().turning_round);
+  EXPECT_EQ(c.state().reversed, 0.0);
+  // Once the command is within π/2 of the heading (θ = 2: e = π − 2 = 1.14) the turn is done; a command
+  // behind may start a new reverse episode.
+  EXPECT_FALSE(c.Compute({2.0}, {-0.2, 0.0}, kDt).reversing);
+  EXPECT_FALSE(c.state().turning_round);
+  EXPECT_TRUE(c.Compute({0.0}, {-0.2, 0.0}, kDt).reversing);
+  // reverse_max_distance = 0: no limit.
+  AckermannParams p;
+  p.reverse_max_distance = 0.0;
+  AckermannController unlimited = AckermannController::Create(p);
+  for (int k = 1; k <= 60; ++k) EXPECT_TRUE(unlimited.Compute({0.0}, {-0.2, 0.0}, kDt).reversing) << k;
+}
+
 TEST(AckermannController, FastCommandBehindTurnsAroundForward) {
   AckermannController c = Default();
   // (−0.6, 0): |u| = 0.6 > 0.3, so no reversing: e = π, v* = 0.6·max(cos π, 0.3) = 0.18, v = 0.05;
@@ -191,6 +218,7 @@ TEST(AckermannParams, CreateRefusesBadParams) {
   refuses([](AckermannParams& p) { p.max_accel = 0.0; });
   refuses([](AckermannParams& p) { p.reverse_angle = 1.0; });
   refuses([](AckermannParams& p) { p.min_speed_fraction = 1.5; });
+  refuses([](AckermannParams& p) { p.reverse_max_distance = -0.1; });
   EXPECT_THROW(AckermannParams::FromValues(0.2, 0.0, 0.16, 0.035, 0.5), InputError);
   const AckermannParams p = AckermannParams::FromValues(0.25, 0.18, 0.17, 0.04, 0.45);
   EXPECT_EQ(p.wheelbase, 0.25);

@@ -99,6 +99,32 @@ TEST(SafetyFilter, InsideTheMarginItMayNotEndCloser) {
   EXPECT_TRUE(f.Safe(0.1, 0.0, {{0.0, 0.11}}, kDt));
 }
 
+TEST(SafetyFilter, AMovingReturnIsCheckedAsIfItMirroredTheCar) {
+  // Straight at 0.3 m/s: d(0.3) = 0.03 + 0.00125 · 66 = 0.1125. A static return needs
+  // x > 0.15 + 0.1125 + 0.02 = 0.2825; a moving one (mover_factor 2) x > 0.15 + 0.225 + 0.02 = 0.395.
+  SafetyFilterParams two;
+  two.mover_factor = 2.0;
+  const SafetyFilter f = Make(two);
+  EXPECT_TRUE(f.Safe(0.3, 0.0, {{0.35, 0.0}}, {}, kDt));
+  EXPECT_FALSE(f.Safe(0.3, 0.0, {{0.35, 0.0}}, {{0.35, 0.0}}, kDt));
+  EXPECT_TRUE(f.Safe(0.3, 0.0, {{0.40, 0.0}}, {{0.40, 0.0}}, kDt));
+  EXPECT_FALSE(f.Safe(0.3, 0.0, {{0.39, 0.0}}, {{0.39, 0.0}}, kDt));
+  // mover_factor 1: where the scan sees it.
+  SafetyFilterParams p;
+  p.mover_factor = 1.0;
+  EXPECT_TRUE(Make(p).Safe(0.3, 0.0, {{0.35, 0.0}}, {{0.35, 0.0}}, kDt));
+  // The default 1.5: x > 0.15 + 0.16875 + 0.02 = 0.33875.
+  EXPECT_TRUE(Make().Safe(0.3, 0.0, {{0.34, 0.0}}, {{0.34, 0.0}}, kDt));
+  EXPECT_FALSE(Make().Safe(0.3, 0.0, {{0.335, 0.0}}, {{0.335, 0.0}}, kDt));
+  // In Filter: rolling at 0.3 towards a mover at 0.35 the filter slows down (0.25 needs
+  // 0.15 + 2·(0.025 + 0.00125 · 45) + 0.02 = 0.3325 free; 0.275 needs 0.3625).
+  SafetyFilter g = Make(two);
+  const AckermannCommand out = g.Filter({0.3, 0.0, false}, Nominal(0.3, 0.0), 0.0, {{0.35, 0.0}}, {{0.35, 0.0}}, kDt);
+  EXPECT_EQ(g.action(), SafetyAction::kAdjusted);
+  EXPECT_NEAR(out.speed, 0.25, 1e-12);
+  EXPECT_NEAR(out.steering, 0.0, 1e-12);
+}
+
 TEST(SafetyFilter, RangeZeroTurnsItOff) {
   SafetyFilterParams p;
   p.range = 0.0;
@@ -123,6 +149,9 @@ TEST(SafetyFilter, CreateRefusesBadParamsNamingTheField) {
   p = {};
   p.recovery_speed = 0.5;  // above max_reverse_speed 0.3
   EXPECT_NE(message(p).find("recovery_speed"), std::string::npos);
+  p = {};
+  p.mover_factor = 0.5;
+  EXPECT_NE(message(p).find("scene.xml: swarmnav/safety/mover_factor"), std::string::npos);
   p = {};
   p.half_width = 0.0;
   EXPECT_NE(message(p).find("half_width"), std::string::npos);

@@ -119,7 +119,11 @@ TEST(PluginConfig, ReadsSafetyKeys) {
   k.numeric["swarmnav/safety/margin"] = {0.05};
   k.numeric["swarmnav/safety/range"] = {0.0};
   k.numeric["swarmnav/perception/line_tolerance"] = {0.03};
+  k.numeric["swarmnav/safety/mover_factor"] = {1.5};
+  k.numeric["swarmnav/control/reverse_max_distance"] = {0.8};
   const PluginConfig c = PluginConfigFromKeys(k);
+  EXPECT_EQ(c.safety.mover_factor, 1.5);
+  EXPECT_EQ(c.car.reverse_max_distance, 0.8);
   EXPECT_EQ(c.safety.margin, 0.05);
   EXPECT_EQ(c.safety.range, 0.0);
   EXPECT_EQ(c.safety.recovery_time, 1.0);  // default

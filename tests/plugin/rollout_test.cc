@@ -125,8 +125,9 @@ TEST(SceneRollout, WritesTrajectoriesEventsAndMetrics) {
   std::ifstream m(dir + "/metrics.json");
   const nlohmann::json j = nlohmann::json::parse(m);
   for (const char* key : {"success", "collisions", "agents", "min_separation", "compute_time_per_control_step_ms",
-                          "real_time_factor", "sim_time"})
+                          "real_time_factor", "sim_time", "time_limit"})
     EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["time_limit"].get<double>(), 2.0);
   EXPECT_FALSE(j["success"].get<bool>());  // 2 s is too short to arrive
   EXPECT_EQ(j["agents"].size(), 4u);
   EXPECT_TRUE(j["agents"][0]["arrival_time"].is_null());
@@ -139,6 +140,21 @@ TEST(SceneRollout, WritesTrajectoriesEventsAndMetrics) {
   EXPECT_EQ(lines, 1 + 80);  // real_random has no pedestrians
   EXPECT_TRUE(std::filesystem::exists(dir + "/events.csv"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/metrics.json.tmp"));
+}
+
+// Without --seconds a run lasts the scene's swarmnav/time_limit (here set to 1.5 s through the host
+// options, as a scene's <custom> key would): 1.5 s at 10 Hz is 15 control steps per car.
+TEST(SceneRollout, DefaultTimeLimitIsTheScenes) {
+  RolloutOptions o;
+  o.scene = testing::kRoot + "/models/scenes/real_random.xml";
+  o.planner = "orca";
+  o.extra_options = "time_limit=1.5";
+  const RolloutResult r = RunRollout(o);
+  EXPECT_EQ(r.time_limit, 1.5);
+  EXPECT_NEAR(r.sim_time, 1.5, 0.003);
+  EXPECT_EQ(r.control_steps, 15);
+  o.seconds = -1.0;
+  EXPECT_THROW(RunRollout(o), InputError);
 }
 
 TEST(SceneRollout, WritesPedestrianRows) {
