@@ -43,18 +43,20 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
   // The scan's returns for the SafetyFilter, in the chassis frame; a return within kMoverSlack of a
   // moving object's disc (another car, a pedestrian) goes to moving_points_ too.
   constexpr double kMoverSlack = 0.05;  // [m]
+  movers_.clear();  // (centre in the chassis frame, squared reach)
+  for (const Neighbor& n : perception_.neighbors())
+    if (n.kind != Neighbor::Kind::kStaticObstacle) {
+      const double reach = n.radius + kMoverSlack;
+      movers_.push_back({Rotated(n.position - estimate_.pose.position, -estimate_.pose.heading), reach * reach});
+    }
   scan_points_.clear();
   moving_points_.clear();
   for (size_t i = 0; i < m.scan.ranges.size(); ++i) {
     if (m.scan.ranges[i] < range_min_) continue;
     const Vec2 p = sensor_offset_ + FromPolar(m.scan.ranges[i], m.scan.angles[i]);
-    const Vec2 world = estimate_.pose.ToWorld(p);
-    const bool on_mover = std::any_of(perception_.neighbors().begin(), perception_.neighbors().end(), [&](const Neighbor& n) {
-      const double r = n.radius + kMoverSlack;
-      return n.kind != Neighbor::Kind::kStaticObstacle && NormSq(world - n.position) <= r * r;
-    });
     scan_points_.push_back(p);
-    if (on_mover) moving_points_.push_back(p);
+    if (std::any_of(movers_.begin(), movers_.end(), [&](const auto& c) { return NormSq(p - c.first) <= c.second; }))
+      moving_points_.push_back(p);
   }
   if (NormSq(estimate_.pose.position - agent_.goal) <= goal_radius_ * goal_radius_) at_goal_ = true;
   SelfState self;

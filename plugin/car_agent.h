@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "control/ackermann_controller.h"
@@ -68,6 +69,7 @@ class CarAgent {
   double range_min_;  // shorter returns are the car's own body
   std::vector<Vec2> scan_points_;    // the latest scan's returns, chassis frame
   std::vector<Vec2> moving_points_;  // those of them on a moving tracked object
+  std::vector<std::pair<Vec2, double>> movers_;  // moving tracks: chassis-frame centre, squared reach
   PoseEstimate estimate_;
   bool at_goal_ = false;
   bool self_velocity_command_ = false;

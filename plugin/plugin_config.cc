@@ -143,17 +143,11 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
     car.max_yaw_rate = (*lim)[1];
     car.max_accel = (*lim)[2];
   }
-  CheckKnown(keys, "swarmnav/control/",
-             {"heading_gain", "min_speed_fraction", "reverse_angle", "reverse_max_command", "reverse_max_distance",
-              "max_reverse_speed",
-              "stop_speed"});
-  r.Scalar("swarmnav/control/heading_gain", car.heading_gain);
-  r.Scalar("swarmnav/control/min_speed_fraction", car.min_speed_fraction);
-  r.Scalar("swarmnav/control/reverse_angle", car.reverse_angle);
-  r.Scalar("swarmnav/control/reverse_max_command", car.reverse_max_command);
-  r.Scalar("swarmnav/control/reverse_max_distance", car.reverse_max_distance);
-  r.Scalar("swarmnav/control/max_reverse_speed", car.max_reverse_speed);
-  r.Scalar("swarmnav/control/stop_speed", car.stop_speed);
+  ReadScalars(keys, r, "swarmnav/control/",
+              {{"heading_gain", &car.heading_gain}, {"min_speed_fraction", &car.min_speed_fraction},
+               {"reverse_angle", &car.reverse_angle}, {"reverse_max_command", &car.reverse_max_command},
+               {"reverse_max_distance", &car.reverse_max_distance}, {"max_reverse_speed", &car.max_reverse_speed},
+               {"stop_speed", &car.stop_speed}});
   ValidateAckermannParams(car, keys.source + ": swarmnav/car, swarmnav/control");
   GoalApproachParams& a = c.approach;
   ReadScalars(keys, r, "swarmnav/approach/",

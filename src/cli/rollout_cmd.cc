@@ -10,6 +10,7 @@
 #include "cli/planner_choice.h"
 #include "cli/plugin_brain.h"
 #include "plugin/rollout.h"
+#include "sim/mjcf_text.h"
 #ifdef SWARMNAV_RENDER_LAYER
 #include "render/recorder.h"
 #include "render/scene_agents.h"
@@ -60,7 +61,7 @@ int RunRolloutCommand(const RolloutArgs& a) {
     throw InputError("--video/--frames: this build has no renderer (OSMesa/cairo missing)");
 #endif
   std::cerr << "rollout: " << o.scene << " seed " << o.seed << ", up to "
-            << (o.seconds > 0.0 ? std::to_string(o.seconds) + " s\n" : "the scene's swarmnav/time_limit\n");
+            << (o.seconds > 0.0 ? Num(o.seconds) + " s\n" : "the scene's swarmnav/time_limit\n");
   const RolloutResult r = RunRollout(o);
 #ifdef SWARMNAV_RENDER_LAYER
   if (recorder) recorder->Finish();

@@ -15,6 +15,7 @@
 #include "eval/report.h"
 #include "cli/plugin_brain.h"
 #include "plugin/rollout.h"
+#include "sim/mjcf_text.h"
 
 namespace swarmnav::cli {
 namespace {
@@ -28,12 +29,6 @@ struct TableArgs {
   double seconds = 0.0;  // 0: each scene's swarmnav/time_limit
 };
 
-
-std::string Num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 std::string Stem(const std::string& path) {
   const size_t slash = path.find_last_of('/');
