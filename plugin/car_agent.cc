@@ -17,6 +17,8 @@ CarAgent::CarAgent(const PluginConfig& config, int index)
       approach_(GoalApproach::Create(config.approach, config.car, config.rear_axle_x)),
       escape_(StuckEscape::Create(config.escape)),
       safety_(SafetyFilter::Create(config.safety, config.car, config.rear_axle_x)),
+      safety_params_(config.safety),
+      rear_axle_x_(config.rear_axle_x),
       sensor_offset_(config.perception.sensor_offset),
       range_min_(std::max(config.perception.range_min, 0.0)),
       self_velocity_command_(config.self_velocity_command) {}
@@ -29,6 +31,11 @@ void CarAgent::Reset(uint64_t seed) {
   approach_.Reset();
   escape_.Reset();
   safety_.Reset();
+  ring_.clear();
+  fixed_points_.clear();
+  previous_fixed_.clear();
+  has_previous_ = false;
+  applied_ = {};
   scan_points_.clear();
   moving_points_.clear();
   estimate_ = {};
@@ -49,14 +56,24 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
       const double reach = n.radius + kMoverSlack;
       movers_.push_back({Rotated(n.position - estimate_.pose.position, -estimate_.pose.heading), reach * reach});
     }
-  scan_points_.clear();
-  moving_points_.clear();
+  ring_.resize(m.scan.ranges.size());
   for (size_t i = 0; i < m.scan.ranges.size(); ++i) {
-    if (m.scan.ranges[i] < range_min_) continue;
-    const Vec2 p = sensor_offset_ + FromPolar(m.scan.ranges[i], m.scan.angles[i]);
-    scan_points_.push_back(p);
-    if (std::any_of(movers_.begin(), movers_.end(), [&](const auto& c) { return NormSq(p - c.first) <= c.second; }))
-      moving_points_.push_back(p);
+    RingReturn& r = ring_[i];
+    r.valid = m.scan.ranges[i] >= range_min_;
+    if (!r.valid) continue;
+    r.point = sensor_offset_ + FromPolar(m.scan.ranges[i], m.scan.angles[i]);
+    r.moving = std::any_of(movers_.begin(), movers_.end(),
+                           [&](const auto& c) { return NormSq(r.point - c.first) <= c.second; });
+  }
+  FilterPoints(ring_, safety_params_, scan_points_, moving_points_, &fixed_points_);
+  if (safety_params_.previous_scan != 0.0) {
+    // The previous scan's static returns, carried into this chassis frame by the command applied since.
+    const std::vector<Vec2> previous = std::move(previous_fixed_);
+    previous_fixed_ = fixed_points_;
+    if (has_previous_)
+      CarryForward(previous, applied_.speed, applied_.yaw_rate, m.time - previous_time_, rear_axle_x_, scan_points_);
+    has_previous_ = true;
+    previous_time_ = m.time;
   }
   if (NormSq(estimate_.pose.position - agent_.goal) <= goal_radius_ * goal_radius_) at_goal_ = true;
   SelfState self;
@@ -91,7 +108,8 @@ AckermannCommand CarAgent::Act(Vec2 velocity_command, double dt) {
   const double heading_error = WrapAngle(Angle(velocity_command) - estimate_.pose.heading);
   const AckermannCommand command = safety_.Filter(previous, nominal, heading_error, scan_points_, moving_points_, dt);
   // The controller's rate limits go on from what was applied.
-  if (safety_.action() != SafetyAction::kPass) controller_.Reset(command.speed, command.steering);
+  if (safety_.action() != SafetyAction::kPass) controller_.Applied(command.speed, command.steering);
+  applied_ = command;
   return command;
 }
 

@@ -65,10 +65,18 @@ class CarAgent {
   GoalApproach approach_;
   StuckEscape escape_;
   SafetyFilter safety_;
+  SafetyFilterParams safety_params_;  // FilterPoints reads the bridge settings
+  double rear_axle_x_;
   Vec2 sensor_offset_;
   double range_min_;  // shorter returns are the car's own body
-  std::vector<Vec2> scan_points_;    // the latest scan's returns, chassis frame
+  std::vector<RingReturn> ring_;     // the latest scan's rays, chassis frame
+  std::vector<Vec2> scan_points_;    // its returns and bridges for the SafetyFilter (FilterPoints)
   std::vector<Vec2> moving_points_;  // those of them on a moving tracked object
+  std::vector<Vec2> fixed_points_;   // the others (FilterPoints' `fixed`)
+  std::vector<Vec2> previous_fixed_; // the previous scan's, for safety/previous_scan
+  bool has_previous_ = false;
+  double previous_time_ = 0.0;       // [s]
+  AckermannCommand applied_;         // the command applied since
   std::vector<std::pair<Vec2, double>> movers_;  // moving tracks: chassis-frame centre, squared reach
   PoseEstimate estimate_;
   bool at_goal_ = false;

@@ -164,7 +164,10 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   ReadScalars(keys, r, "swarmnav/safety/",
               {{"range", &f.range}, {"margin", &f.margin}, {"half_length", &f.half_length},
                {"half_width", &f.half_width}, {"sample_time", &f.sample_time}, {"recovery_time", &f.recovery_time},
-               {"recovery_speed", &f.recovery_speed}, {"mover_factor", &f.mover_factor}});
+               {"recovery_speed", &f.recovery_speed}, {"mover_factor", &f.mover_factor},
+               {"wheel_half_width", &f.wheel_half_width}, {"bridge_gap", &f.bridge_gap},
+               {"bridge_spacing", &f.bridge_spacing}, {"bridge_range", &f.bridge_range},
+               {"previous_scan", &f.previous_scan}});
   SafetyFilter::Create(c.safety, car, c.rear_axle_x, keys.source + ": <custom> key swarmnav/safety");
 
   // Perception.

@@ -31,6 +31,11 @@ void AckermannController::Reset(double speed, double steering) {
   state_ = {speed, std::clamp(steering, -params_.max_steer, params_.max_steer), speed < 0.0, 0.0, false};
 }
 
+void AckermannController::Applied(double speed, double steering) {
+  state_.speed = speed;
+  state_.steering = std::clamp(steering, -params_.max_steer, params_.max_steer);
+}
+
 AckermannCommand AckermannController::Compute(const AckermannState& car, Vec2 command, double dt) {
   if (!(dt > 0.0)) throw InputError("AckermannController::Compute: dt must be > 0");
   const AckermannParams& p = params_;
@@ -47,10 +52,11 @@ AckermannCommand AckermannController::Compute(const AckermannState& car, Vec2 co
     // Both thresholds have hysteresis: a command that hovers around reverse_max_command or reverse_angle
     // would otherwise flip the car between forward and reverse, undoing each half of a three-point turn.
     reversing = std::abs(e) >= 0.5 * M_PI && demand <= kReverseExitFactor * p.reverse_max_command;
-    if (reversing && p.reverse_max_distance > 0.0 && state_.reversed >= p.reverse_max_distance) {
-      reversing = false;
-      turning_round = true;
-    }
+    if (reversing && p.reverse_max_distance > 0.0 && state_.reversed >= p.reverse_max_distance) reversing = false;
+    // A reverse episode that ends while the command still points behind (capped, or the command grew
+    // too fast to reverse) turns the car round: a command hovering around the speed threshold flipped
+    // the car between forward and reverse every few tenths of a second, and it went nowhere.
+    if (!reversing && std::abs(e) >= 0.5 * M_PI) turning_round = true;
   } else {
     reversing = !turning_round && std::abs(e) >= p.reverse_angle && demand <= p.reverse_max_command;
   }
@@ -61,7 +67,7 @@ AckermannCommand AckermannController::Compute(const AckermannState& car, Vec2 co
   double v_target = 0.0;
   if (!stopping) {
     const double limit = reversing ? p.max_reverse_speed : p.max_speed;
-    // Turning round (a capped reverse episode) goes at the commanded speed: at min_speed_fraction a U-turn
+    // Turning round (after a reverse episode) goes at the commanded speed: at min_speed_fraction a U-turn
     // on full lock took 15 s.
     const double fraction = turning_round ? 1.0 : std::max(std::cos(e_travel), p.min_speed_fraction);
     v_target = sigma * std::min(demand * fraction, limit);

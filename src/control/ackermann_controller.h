@@ -27,7 +27,7 @@ struct AckermannControllerState {
   double steering = 0.0;
   bool reversing = false;
   double reversed = 0.0;       // distance driven in the current reverse episode [m]
-  bool turning_round = false;  // a capped reverse episode ended; forward until |e| < π/2
+  bool turning_round = false;  // a reverse episode ended with the command behind; forward until |e| < π/2
 };
 
 // The command for rear-axle speed v and steering δ: yaw rate, reversing flag and wheel targets filled in.
@@ -40,12 +40,16 @@ class AckermannController {
 
   // Back to rest (or to a known speed/steering, e.g. a car that starts rolling).
   void Reset(double speed = 0.0, double steering = 0.0);
+  // Another component (SafetyFilter) applied (speed, steering) instead of the last command: the rate
+  // limits go on from it; the reverse-episode state (reversing, reversed, turning_round) is kept.
+  void Applied(double speed, double steering);
 
   // One control step of length dt > 0 for the world-frame velocity command u = (vx, vy):
   //  1. heading error e = wrap(atan2 u − θ); reverse (σ = −1) when |e| ≥ reverse_angle and
   //     |u| ≤ reverse_max_command; keep reversing until |e| < π/2 or |u| > 1.5·reverse_max_command,
-  //     or until reverse_max_distance has been reversed: then forward, with no new reverse episode
-  //     until |e| < π/2 (meanwhile the forward speed is |u|, not scaled by cos e: turning round).
+  //     or until reverse_max_distance has been reversed. An episode that ends with |e| ≥ π/2 turns the
+  //     car round: forward, with no new reverse episode until |e| < π/2 (meanwhile the forward speed
+  //     is |u|, not scaled by cos e).
   //     The travel direction's error is e_σ = e (forward) or wrap(e − π) (reverse).
   //  2. target speed v* = σ·min(|u|·max(cos e_σ, min_speed_fraction), v_max or v_reverse);
   //     0 when |u| < stop_speed.

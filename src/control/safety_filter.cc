@@ -17,6 +17,12 @@ constexpr double kTolerance = 1e-6;          // [m]
 constexpr double kSlack = 0.005;             // how far a path may dip inside the margin [m]
 }  // namespace
 
+double InsideFloor(double start, double margin) {
+  const double floor = 0.5 * margin;
+  if (start <= floor) return start - kTolerance;
+  return std::max(start - kSlack, floor);
+}
+
 const char* SafetyActionName(SafetyAction action) {
   switch (action) {
     case SafetyAction::kPass: return "pass";
@@ -40,6 +46,11 @@ SafetyFilter SafetyFilter::Create(const SafetyFilterParams& p, const AckermannPa
   if (!(p.recovery_speed > 0.0 && p.recovery_speed <= std::min(car.max_speed, car.max_reverse_speed)))
     bad("recovery_speed", "must be in (0, min(max_speed, max_reverse_speed)]");
   if (!(p.mover_factor >= 1.0) || !std::isfinite(p.mover_factor)) bad("mover_factor", "must be >= 1");
+  if (!(p.wheel_half_width >= 0.0) || !std::isfinite(p.wheel_half_width)) bad("wheel_half_width", "must be >= 0");
+  if (!(p.bridge_gap >= 0.0) || !std::isfinite(p.bridge_gap)) bad("bridge_gap", "must be >= 0 (0 turns bridging off)");
+  if (!(p.bridge_spacing > 0.0) || !std::isfinite(p.bridge_spacing)) bad("bridge_spacing", "must be > 0");
+  if (!(p.bridge_range >= 0.0) || !std::isfinite(p.bridge_range)) bad("bridge_range", "must be >= 0");
+  if (p.previous_scan != 0.0 && p.previous_scan != 1.0) bad("previous_scan", "must be 0 or 1");
   if (!std::isfinite(rear_axle_x)) bad("rear_axle_x", "must be finite");
   return SafetyFilter(p, car, rear_axle_x);
 }
@@ -51,36 +62,116 @@ void SafetyFilter::Reset() {
   recovery_steering_ = 0.0;
 }
 
-double SafetyFilter::Clearance(Vec2 p, Vec2 centre, double theta) const {
-  const Vec2 local = Rotated(p - centre, -theta);
-  const double dx = std::abs(local.x) - params_.half_length;
-  const double dy = std::abs(local.y) - params_.half_width;
+void FilterPoints(const std::vector<RingReturn>& ring, const SafetyFilterParams& params, std::vector<Vec2>& points,
+                  std::vector<Vec2>& moving, std::vector<Vec2>* fixed) {
+  points.clear();
+  moving.clear();
+  if (fixed) fixed->clear();
+  auto add = [&](Vec2 p, bool on_mover) {
+    points.push_back(p);
+    if (on_mover)
+      moving.push_back(p);
+    else if (fixed)
+      fixed->push_back(p);
+  };
+  for (const RingReturn& r : ring)
+    if (r.valid) add(r.point, r.moving);
+  if (!(params.bridge_gap > 0.0) || !(params.bridge_spacing > 0.0) || ring.size() < 2) return;
+  for (size_t i = 0; i < ring.size(); ++i) {
+    const RingReturn& a = ring[i];
+    const RingReturn& b = ring[(i + 1) % ring.size()];
+    if (!a.valid || !b.valid) continue;
+    const double gap = Norm(b.point - a.point);
+    if (gap >= params.bridge_gap || std::min(Norm(a.point), Norm(b.point)) > params.bridge_range) continue;
+    const int pieces = static_cast<int>(std::ceil(gap / params.bridge_spacing));
+    for (int k = 1; k < pieces; ++k)
+      add(a.point + (b.point - a.point) * (static_cast<double>(k) / pieces), a.moving && b.moving);
+  }
+}
+
+void CarryForward(const std::vector<Vec2>& previous, double speed, double yaw_rate, double dt, double rear_axle_x,
+                  std::vector<Vec2>& out) {
+  Vec2 rear{rear_axle_x, 0.0};
+  double theta = 0.0;
+  AdvanceBicycle(rear, theta, speed, yaw_rate, dt);
+  const Vec2 centre = rear + FromPolar(-rear_axle_x, theta);
+  for (const Vec2& p : previous) out.push_back(Rotated(p - centre, -theta));
+}
+
+namespace {
+// Signed distance from `local` (in the box's frame) to an axis-aligned box of half sizes (a, b).
+double BoxClearance(Vec2 local, double a, double b) {
+  const double dx = std::abs(local.x) - a;
+  const double dy = std::abs(local.y) - b;
   if (dx > 0.0 || dy > 0.0) return std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
   return std::max(dx, dy);
 }
+}  // namespace
 
-double SafetyFilter::Closest(const std::vector<Vec2>& points, Vec2 centre, double theta) const {
+SafetyFilter::Footprint SafetyFilter::FootprintFor(double steering) const {
+  Footprint f;
+  const WheelTargets w = WheelTargetsFor(car_, 1.0, steering);
+  const double x = rear_axle_x_ + car_.wheelbase;
+  f.wheel[0] = {x, 0.5 * car_.front_track};
+  f.wheel[1] = {x, -0.5 * car_.front_track};
+  f.angle[0] = w.left_steer;
+  f.angle[1] = w.right_steer;
+  return f;
+}
+
+double SafetyFilter::Clearance(Vec2 p, Vec2 centre, double theta, const Footprint& f) const {
+  const Vec2 local = Rotated(p - centre, -theta);
+  double c = BoxClearance(local, params_.half_length, params_.half_width);
+  // A wheel box reaches at most its half-diagonal from its knuckle: skip it when the point is further.
+  const double reach = std::hypot(car_.wheel_radius, params_.wheel_half_width);
+  if (params_.wheel_half_width > 0.0)
+    for (int k = 0; k < 2; ++k) {
+      const Vec2 rel = local - f.wheel[k];
+      const double bound = c + reach;  // the wheel's clearance is at least |rel| − reach
+      if (bound <= 0.0 || NormSq(rel) >= bound * bound) continue;
+      c = std::min(c, BoxClearance(Rotated(rel, -f.angle[k]), car_.wheel_radius, params_.wheel_half_width));
+    }
+  return c;
+}
+
+double SafetyFilter::Closest(const std::vector<Vec2>& points, Vec2 centre, double theta, const Footprint& f) const {
   double c = std::numeric_limits<double>::infinity();
-  for (const Vec2& p : points) c = std::min(c, Clearance(p, centre, theta));
+  for (const Vec2& p : points) c = std::min(c, Clearance(p, centre, theta, f));
+  return c;
+}
+
+std::vector<double> SafetyFilter::Clearances(const std::vector<Vec2>& points, const Footprint& f) const {
+  std::vector<double> c(points.size());
+  for (size_t i = 0; i < points.size(); ++i) c[i] = Clearance(points[i], {0.0, 0.0}, 0.0, f);
   return c;
 }
 
 bool SafetyFilter::Safe(double v, double steering, const std::vector<Vec2>& points,
                         const std::vector<Vec2>& moving, double dt, double* contact_time) const {
-  const double start = Closest(points, {0.0, 0.0}, 0.0);
-  return SafeFrom(start, v, steering, points, moving, dt, contact_time);
+  const Footprint f = FootprintFor(steering);
+  return SafeFrom(Clearances(points, f), Clearances(moving, f), v, steering, points, moving, dt, contact_time);
 }
 
-bool SafetyFilter::SafeFrom(double start, double v, double steering, const std::vector<Vec2>& points,
-                            const std::vector<Vec2>& moving, double dt, double* contact_time) const {
+bool SafetyFilter::SafeFrom(const std::vector<double>& start, const std::vector<double>& start_moving, double v,
+                            double steering, const std::vector<Vec2>& points, const std::vector<Vec2>& moving,
+                            double dt, double* contact_time) const {
   if (contact_time) *contact_time = std::numeric_limits<double>::infinity();
-  if (points.empty()) return true;
-  // Inside the margin already: the path may dip by kSlack (a lock swings the nose while the car backs
-  // away) but must end no closer than it starts (creeping closer a millimetre per step would end in
-  // contact).
-  const bool inside = start < params_.margin;
-  const double threshold = inside ? start - kSlack : params_.margin - kTolerance;
-  double closest_end = std::numeric_limits<double>::infinity();
+  if (points.empty() && moving.empty()) return true;
+  // Each return has its own threshold: the margin, or for a return already inside it InsideFloor (the
+  // path may dip a little but must end no closer to it than it starts).
+  auto threshold = [&](double s) { return s < params_.margin ? InsideFloor(s, params_.margin) : params_.margin - kTolerance; };
+  const Footprint footprint = FootprintFor(steering);
+  // A sample is violated when any return comes closer than its threshold.
+  auto violated = [&](const std::vector<Vec2>& pts, const std::vector<double>& s, Vec2 centre, double theta) {
+    for (size_t i = 0; i < pts.size(); ++i)
+      if (Clearance(pts[i], centre, theta, footprint) < threshold(s[i])) return true;
+    return false;
+  };
+  auto ends_closer = [&](const std::vector<Vec2>& pts, const std::vector<double>& s, Vec2 centre, double theta) {
+    for (size_t i = 0; i < pts.size(); ++i)
+      if (s[i] < params_.margin && Clearance(pts[i], centre, theta, footprint) < s[i] - kTolerance) return true;
+    return false;
+  };
 
   // Rear-axle pose in the current chassis frame; the chassis centre sits −rear_axle_x ahead of it.
   Vec2 rear{rear_axle_x_, 0.0};
@@ -89,6 +180,7 @@ bool SafetyFilter::SafeFrom(double start, double v, double steering, const std::
   const double brake = car_.max_accel * h;
   double speed = v;
   double t = 0.0;
+  Vec2 centre;
   while (true) {
     // One sample: the command's speed over the control period (conservative when speeding up), then
     // braking at a_max.
@@ -100,15 +192,16 @@ bool SafetyFilter::SafeFrom(double start, double v, double steering, const std::
     t += h;
     // Every return where the scan sees it; a moving return also displaced towards the car (the chassis
     // centre starts at the origin, so its relative displacement is the centre's × mover_factor).
-    const Vec2 centre = rear + FromPolar(-rear_axle_x_, theta);
-    closest_end = std::min(Closest(points, centre, theta), Closest(moving, params_.mover_factor * centre, theta));
-    if (closest_end < threshold) {
+    centre = rear + FromPolar(-rear_axle_x_, theta);
+    if (violated(points, start, centre, theta) ||
+        violated(moving, start_moving, params_.mover_factor * centre, theta)) {
       if (contact_time) *contact_time = t;
       return false;
     }
     if (t > 60.0) break;  // cannot happen with a_max > 0; a guard against a degenerate loop
   }
-  if (inside && closest_end < start - kTolerance) {
+  if (ends_closer(points, start, centre, theta) ||
+      ends_closer(moving, start_moving, params_.mover_factor * centre, theta)) {
     if (contact_time) *contact_time = t;
     return false;
   }
@@ -129,9 +222,11 @@ AckermannCommand SafetyFilter::Filter(const AckermannControllerState& previous, 
   };
   const std::vector<Vec2> points = in_range(scan_points), moving = in_range(moving_points);
 
-  const double start = Closest(points, {0.0, 0.0}, 0.0);  // every candidate starts from here
+  // Every candidate starts from here (the wheels as they were steered last).
+  const Footprint now = FootprintFor(previous.steering);
+  const std::vector<double> start = Clearances(points, now), start_moving = Clearances(moving, now);
   auto safe = [&](double v, double steering, double* contact_time = nullptr) {
-    return SafeFrom(start, v, steering, points, moving, dt, contact_time);
+    return SafeFrom(start, start_moving, v, steering, points, moving, dt, contact_time);
   };
   const double dv = car_.max_accel * dt;
   const double ds = car_.max_steer_rate * dt;

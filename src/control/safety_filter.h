@@ -10,8 +10,9 @@
 //   a command (v, δ) is safe when applying it for one control period and then braking at a_max with the
 //   steering held keeps every scan point outside the car's rectangle grown by `margin` (the bicycle
 //   model about the rear axle, sampled every `sample_time`). A car already closer than `margin` may let
-//   the path dip 5 mm below its current clearance (a lock swings the nose while it backs away) but must
-//   end no closer than it starts (creeping on a millimetre per step would end in contact).
+//   the path dip a little below its current clearance (InsideFloor: a lock swings the nose while it
+//   backs away) but must end no closer than it starts (creeping on a millimetre per step would end in
+//   contact).
 //
 //   1. the controller's command, if safe, is used unchanged (in open space the filter does nothing);
 //   2. otherwise the safe command reachable within the acceleration and steering-rate limits that is
@@ -46,7 +47,52 @@ struct SafetyFilterParams {
   double recovery_time = 1.0;  // how long a blocked, stopped car backs off [s]
   double recovery_speed = 0.2; // |v| while backing off [m/s]
   double mover_factor = 1.5;   // relative displacement of moving returns, × the car's own [-], >= 1
+  // The steered front wheels stick out of the rectangle (a 0.04 m wheel on a 0.5 rad lock by 0.017 m):
+  // each is a box of half-length car.wheel_radius and this half-width on its knuckle (x = rear axle + L,
+  // y = ±W_f/2), turned by its Ackermann angle for the candidate's steering [m]; 0: not checked.
+  double wheel_half_width = 0.015;
+  // Ray-adjacent returns closer together than bridge_gap, the nearer within bridge_range of the LiDAR,
+  // are joined by points every bridge_spacing (FilterPoints) [m]; bridge_gap 0: off.
+  double bridge_gap = 0.15;
+  double bridge_spacing = 0.01;
+  double bridge_range = 0.6;
+  // Also check the previous scan's returns on static objects, carried forward by the command applied
+  // since (CarryForward) [-]: 1 on, 0 off.
+  double previous_scan = 1.0;
 };
+
+// One LiDAR ray for FilterPoints: its return in the chassis frame; `valid` false for a miss or a return
+// too close to be trusted; `moving` true on a tracked moving object.
+struct RingReturn {
+  Vec2 point;
+  bool valid = false;
+  bool moving = false;
+};
+
+// The point sets SafetyFilter::Filter checks, from a scan in ray order (the ring wraps): every valid
+// return (`points`; those with `moving` also in `moving`), plus points every bridge_spacing (at most)
+// between two ray-adjacent returns less than bridge_gap apart whose nearer lies within bridge_range of
+// the LiDAR (on a moving object only when both are). A surface is sampled only where the rays hit it:
+// a wall beside the car, hit at a grazing angle, had returns 3 cm apart next to the car's corner, so
+// a corner touching the wall between two of them measured 1.5 cm of clearance. A gap narrower than
+// bridge_gap (< the car's width) is closed: no car passes it anyway.
+// `fixed` (optional) gets the points that are not on a moving object.
+void FilterPoints(const std::vector<RingReturn>& ring, const SafetyFilterParams& params, std::vector<Vec2>& points,
+                  std::vector<Vec2>& moving, std::vector<Vec2>* fixed = nullptr);
+
+// Appends to `out` chassis-frame points of the previous scan as they lie from the car after it drove
+// rear-axle speed v at yaw rate ω for dt (one bicycle-model step about the rear axle at x = rear_axle_x).
+// SafetyFilter checks them beside the new scan (`previous_scan`): a return that the LiDAR noise pushed
+// away from the car in one scan is unlikely to be pushed away in both.
+void CarryForward(const std::vector<Vec2>& previous, double speed, double yaw_rate, double dt, double rear_axle_x,
+                  std::vector<Vec2>& out);
+
+// The lowest clearance a checked path may reach when the car starts inside the margin, at clearance
+// `start` < margin: a lock swings the nose while the car backs away, so the path may dip 5 mm, but not
+// below margin/2, and not at all once the car is that close. Without the floor a car creeping beside a
+// wall dipped 5 mm per control step, each step measured anew (and LiDAR noise of σ = 1 cm re-drawn):
+// it ratcheted into the wall (seeds 123 and 132 of real_corridor; plugin/README.md).
+double InsideFloor(double start, double margin);
 
 enum class SafetyAction { kPass, kAdjusted, kBraking, kRecovering };
 // "pass", "adjusted", "braking", "recovering" (the trajectory CSV's safety column).
@@ -79,7 +125,8 @@ class SafetyFilter {
 
   // Whether (v, δ) applied for dt, then braking at a_max with δ held, keeps the clearance to `points`
   // (chassis frame) at or above the margin (see the top); sets `contact_time` to the time of the first
-  // violation (infinity when none).
+  // violation (infinity when none). The front wheels are at δ from the start (Filter measures the start
+  // with them at the steering applied last).
   bool Safe(double v, double steering, const std::vector<Vec2>& points, double dt,
             double* contact_time = nullptr) const {
     return Safe(v, steering, points, {}, dt, contact_time);
@@ -90,13 +137,24 @@ class SafetyFilter {
  private:
   SafetyFilter(const SafetyFilterParams& p, const AckermannParams& car, double rear_axle_x)
       : params_(p), car_(car), rear_axle_x_(rear_axle_x) {}
-  // Smallest signed distance from `p` to the car's rectangle at chassis pose (centre, θ), negative inside.
-  double Clearance(Vec2 p, Vec2 centre, double theta) const;
-  // The closest any point is to the rectangle at that pose.
-  double Closest(const std::vector<Vec2>& points, Vec2 centre, double theta) const;
-  // Safe() for a car whose clearance now is `start` (Closest at the origin).
-  bool SafeFrom(double start, double v, double steering, const std::vector<Vec2>& points,
-                const std::vector<Vec2>& moving, double dt, double* contact_time) const;
+  // The front wheels' boxes for bicycle steering δ: centres and angles in the chassis frame.
+  struct Footprint {
+    Vec2 wheel[2];
+    double angle[2] = {0.0, 0.0};
+  };
+  Footprint FootprintFor(double steering) const;
+  // Smallest signed distance from `p` to the car (rectangle and front wheels) at chassis pose
+  // (centre, θ), negative inside.
+  double Clearance(Vec2 p, Vec2 centre, double theta, const Footprint& f) const;
+  // The closest any point is to the car at that pose.
+  double Closest(const std::vector<Vec2>& points, Vec2 centre, double theta, const Footprint& f) const;
+  // Each point's clearance with the car at the origin.
+  std::vector<double> Clearances(const std::vector<Vec2>& points, const Footprint& f) const;
+  // Safe() for a car whose clearances to the points now are `start`, `start_moving` (Clearances, with
+  // the wheels as they are).
+  bool SafeFrom(const std::vector<double>& start, const std::vector<double>& start_moving, double v, double steering,
+                const std::vector<Vec2>& points, const std::vector<Vec2>& moving, double dt,
+                double* contact_time) const;
 
   SafetyFilterParams params_;
   AckermannParams car_;

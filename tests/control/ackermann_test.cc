@@ -174,6 +174,38 @@ TEST(AckermannController, AReverseEpisodeEndsAfterReverseMaxDistanceAndTheCarTur
   for (int k = 1; k <= 60; ++k) EXPECT_TRUE(unlimited.Compute({0.0}, {-0.2, 0.0}, kDt).reversing) << k;
 }
 
+TEST(AckermannController, AReverseEpisodeEndedByAFastCommandTurnsRound) {
+  AckermannController c = Default();
+  // (−0.2, 0) straight behind: reversing, v = −0.05, −0.10.
+  EXPECT_TRUE(c.Compute({0.0}, {-0.2, 0.0}, kDt).reversing);
+  EXPECT_TRUE(c.Compute({0.0}, {-0.2, 0.0}, kDt).reversing);
+  // |u| = 0.5 > 1.5·0.3 ends the episode with the command still behind: the car turns round.
+  EXPECT_FALSE(c.Compute({0.0}, {-0.5, 0.0}, kDt).reversing);
+  EXPECT_TRUE(c.state().turning_round);
+  // A slow command behind again (|u| = 0.2 ≤ 0.3, |e| = π ≥ reverse_angle) no longer reverses: v goes on
+  // up from −0.05 towards v* = +0.2 (turning round runs at |u|). Before, the car flipped back into reverse
+  // and a command hovering around 0.45 m/s kept it rocking on the spot.
+  const AckermannCommand cmd = c.Compute({0.0}, {-0.2, 0.0}, kDt);
+  EXPECT_FALSE(cmd.reversing);
+  EXPECT_NEAR(cmd.speed, 0.0, 1e-12);
+  EXPECT_TRUE(c.state().turning_round);
+}
+
+TEST(AckermannController, AppliedKeepsTheReverseEpisode) {
+  AckermannController c = Default();
+  for (int k = 1; k <= 4; ++k) c.Compute({0.0}, {-0.2, 0.0}, kDt);  // reversed 0.05 m (see above)
+  // SafetyFilter applied something else: the rate limits go on from it, the episode goes on.
+  c.Applied(-0.1, 0.7);
+  EXPECT_NEAR(c.state().speed, -0.1, 1e-12);
+  EXPECT_NEAR(c.state().steering, 0.5, 1e-12);  // clamped to δ_max
+  EXPECT_TRUE(c.state().reversing);
+  EXPECT_NEAR(c.state().reversed, 0.05, 1e-12);
+  // Reset starts afresh.
+  c.Reset(-0.1, 0.0);
+  EXPECT_EQ(c.state().reversed, 0.0);
+  EXPECT_FALSE(c.state().turning_round);
+}
+
 TEST(AckermannController, FastCommandBehindTurnsAroundForward) {
   AckermannController c = Default();
   // (−0.6, 0): |u| = 0.6 > 0.3, so no reversing: e = π, v* = 0.6·max(cos π, 0.3) = 0.18, v = 0.05;

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "control/safety_filter.h"
 #include "core/config.h"
@@ -97,6 +98,95 @@ TEST(SafetyFilter, InsideTheMarginItMayNotEndCloser) {
   // A return 0.01 beside the car: driving along it keeps the clearance, which is allowed
   // (0.1·0.1 + 0.00125·6 = 0.0175 m forward, the return stays beside the side).
   EXPECT_TRUE(f.Safe(0.1, 0.0, {{0.0, 0.11}}, kDt));
+}
+
+TEST(SafetyFilter, InsideTheMarginAPathMayDipButNotBelowHalfTheMargin) {
+  // InsideFloor: start − 5 mm, but not below margin/2 = 0.01; no dip at all from 0.01 or closer.
+  EXPECT_NEAR(InsideFloor(0.018, 0.02), 0.013, 1e-12);
+  EXPECT_NEAR(InsideFloor(0.012, 0.02), 0.010, 1e-12);
+  EXPECT_NEAR(InsideFloor(0.008, 0.02), 0.008, 1e-5);
+  const SafetyFilter f = Make();
+  // Reversing at 0.1 m/s on full right lock swings the nose left, past a return beside the front-left
+  // corner (x = 0.145 < 0.15), then away from it (the bicycle model, samples of 0.05 s: lowest and final
+  // clearance 0.0138 and 0.0188 m from 0.118, 0.0087 and 0.0176 m from 0.112).
+  EXPECT_TRUE(f.Safe(-0.1, -0.5, {{0.145, 0.118}}, kDt));   // start 0.018: 0.0138 ≥ 0.013
+  EXPECT_FALSE(f.Safe(-0.1, -0.5, {{0.145, 0.112}}, kDt));  // start 0.012: 0.0087 < 0.010
+}
+
+TEST(SafetyFilter, TheSteeredFrontWheelsAreChecked) {
+  // Default car: knuckles at x = −0.1 + 0.2 = 0.1, y = ±0.08; wheel boxes 0.035 × 0.015 (half sizes).
+  // On full left lock (δ = 0.5, R = 0.2/tan 0.5 = 0.3661) the inner (left) knuckle turns to
+  // atan(0.2/(0.3661 − 0.08)) = 0.610 rad: its front-outer corner sits at (0.1 + 0.035 cos 0.61 −
+  // 0.015 sin 0.61, 0.08 + 0.035 sin 0.61 + 0.015 cos 0.61) = (0.1201, 0.1123), 1.8 cm below a return at
+  // (0.12, 0.13), which is 3 cm from the chassis side.
+  const Vec2 p{0.12, 0.13};
+  const SafetyFilter f = Make();
+  EXPECT_TRUE(f.Safe(0.05, 0.0, {p}, kDt));   // wheels straight: flush with the side
+  EXPECT_FALSE(f.Safe(0.05, 0.5, {p}, kDt));  // the wheel starts 1.8 cm away (< margin) and turns closer
+  SafetyFilterParams no_wheels;
+  no_wheels.wheel_half_width = 0.0;
+  EXPECT_TRUE(Make(no_wheels).Safe(0.05, 0.5, {p}, kDt));  // the chassis alone keeps the margin
+}
+
+TEST(SafetyFilter, EachReturnInsideTheMarginIsKeptAtItsOwnDistance) {
+  const SafetyFilter f = Make();
+  // Two returns inside the margin: A 0.005 ahead of the front, B 0.015 beside the left side.
+  const Vec2 a{0.155, 0.0}, b{0.0, 0.115};
+  // Backing straight away from A keeps B at 0.015: safe.
+  EXPECT_TRUE(f.Safe(-0.1, 0.0, {a, b}, kDt));
+  // Backing on right lock (turn centre (−0.1, −0.366)) travels d(0.1) = 0.01375 m, turning the car by
+  // 0.01375/0.366 = 0.0376 rad: B, 0.491 from the centre at 78°, comes 0.491·cos 78°·0.0376 ≈ 0.004
+  // closer to the side and ends at about 0.011 < its 0.015. The nearest return (A) recedes, so a rule
+  // on the nearest return alone let this pass, and a car ratcheted along a wall by a few mm per step.
+  EXPECT_TRUE(f.Safe(-0.1, -0.5, {a}, kDt));
+  EXPECT_FALSE(f.Safe(-0.1, -0.5, {a, b}, kDt));
+}
+
+TEST(SafetyFilter, FilterPointsBridgesRayAdjacentReturns) {
+  SafetyFilterParams p;
+  std::vector<RingReturn> ring(4);
+  ring[0] = {{0.5, 0.0}, true, true};
+  ring[1] = {{0.5, 0.05}, true, true};   // 0.05 from ray 0: ceil(0.05/0.01) = 5 pieces, 4 points between
+  ring[2] = {{0.0, 0.0}, false, false};  // a miss: nothing bridges to it
+  ring[3] = {{-0.5, 0.0}, true, false};  // 1.0 from ray 0 (the ring wraps): too far to bridge
+  std::vector<Vec2> points, moving, fixed;
+  FilterPoints(ring, p, points, moving, &fixed);
+  ASSERT_EQ(points.size(), 3u + 4u);
+  for (int k = 1; k <= 4; ++k) {
+    EXPECT_NEAR(points[2 + k].x, 0.5, 1e-12);
+    EXPECT_NEAR(points[2 + k].y, 0.01 * k, 1e-12);
+  }
+  EXPECT_EQ(moving.size(), 2u + 4u);  // both ends on a mover: the bridge is too
+  ASSERT_EQ(fixed.size(), 1u);
+  EXPECT_NEAR(fixed[0].x, -0.5, 1e-12);
+  // Beyond bridge_range (0.6 from the LiDAR) or with bridge_gap 0: the returns only.
+  p.bridge_range = 0.4;
+  FilterPoints(ring, p, points, moving);
+  EXPECT_EQ(points.size(), 3u);
+  p = {};
+  p.bridge_gap = 0.0;
+  FilterPoints(ring, p, points, moving);
+  EXPECT_EQ(points.size(), 3u);
+}
+
+TEST(SafetyFilter, CarryForwardMovesThePreviousScanIntoTheNewFrame) {
+  std::vector<Vec2> out;
+  // Straight at 0.2 m/s for 0.1 s: the car moved 0.02 forward, a point 1 m ahead is 0.98 ahead now.
+  CarryForward({{1.0, 0.0}, {0.0, 0.5}}, 0.2, 0.0, 0.1, -0.1, out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NEAR(out[0].x, 0.98, 1e-12);
+  EXPECT_NEAR(out[0].y, 0.0, 1e-12);
+  EXPECT_NEAR(out[1].x, -0.02, 1e-12);
+  EXPECT_NEAR(out[1].y, 0.5, 1e-12);
+  // Turning on the spot would be ω only (v = 0 cannot turn a bicycle, but the frame change is exact):
+  // ω = 1 rad/s for 0.1 s about the rear axle at x = −0.1: the centre moves to
+  // (−0.1 + 0.1 cos 0.1, 0.1 sin 0.1) and the heading is 0.1.
+  out.clear();
+  CarryForward({{1.0, 0.0}}, 0.0, 1.0, 0.1, -0.1, out);
+  const Vec2 centre{-0.1 + 0.1 * std::cos(0.1), 0.1 * std::sin(0.1)};
+  const Vec2 expected = Rotated(Vec2{1.0, 0.0} - centre, -0.1);
+  EXPECT_NEAR(out[0].x, expected.x, 1e-12);
+  EXPECT_NEAR(out[0].y, expected.y, 1e-12);
 }
 
 TEST(SafetyFilter, AMovingReturnIsCheckedAsIfItMirroredTheCar) {
