@@ -16,6 +16,7 @@ CarAgent::CarAgent(const PluginConfig& config, int index)
       controller_(AckermannController::Create(config.car)),
       approach_(GoalApproach::Create(config.approach, config.car, config.rear_axle_x)),
       escape_(StuckEscape::Create(config.escape)),
+      keep_right_(config.keep_right),
       safety_(SafetyFilter::Create(config.safety, config.car, config.rear_axle_x)),
       safety_params_(config.safety),
       rear_axle_x_(config.rear_axle_x),
@@ -80,8 +81,10 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
   self.position = estimate_.pose.position;
   self.velocity = self_velocity_command_ ? last_command_ : estimate_.velocity;
   self.heading = estimate_.pose.heading;
-  // The planner steers for the goal, or for StuckEscape's substitute while it resolves a deadlock.
+  // The planner steers for the goal, or for StuckEscape's substitute while it resolves a deadlock,
+  // turned right while an oncoming car or pedestrian is ahead (KeepRight).
   self.goal = at_goal_ ? agent_.goal : escape_.Goal(m.time, self.position, agent_.goal);
+  if (!at_goal_) self.goal = KeepRightGoal(keep_right_, self.position, self.goal, perception_.neighbors());
   self.at_goal = at_goal_;
   MakeLocalView(self, perception_.neighbors(), sensing_, view);
   if (perturbation_ > 0.0 && !at_goal_) {

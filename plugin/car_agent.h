@@ -13,6 +13,7 @@
 #include "perception/localization.h"
 #include "perception/perception.h"
 #include "planners/planner.h"
+#include "planners/keep_right.h"
 #include "planners/stuck_escape.h"
 #include "plugin/plugin_config.h"
 
@@ -64,6 +65,7 @@ class CarAgent {
   AckermannController controller_;
   GoalApproach approach_;
   StuckEscape escape_;
+  KeepRightParams keep_right_;
   SafetyFilter safety_;
   SafetyFilterParams safety_params_;  // FilterPoints reads the bridge settings
   double rear_axle_x_;

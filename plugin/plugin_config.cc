@@ -160,6 +160,9 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
               {{"stuck_time", &e.stuck_time}, {"progress", &e.progress}, {"escape_time", &e.escape_time},
                {"angle", &e.angle}, {"distance", &e.distance}, {"min_goal_distance", &e.min_goal_distance}});
   StuckEscape::Create(c.escape, keys.source + ": <custom> key swarmnav/escape");
+  KeepRightParams& k = c.keep_right;
+  ReadScalars(keys, r, "swarmnav/keep_right/", {{"angle", &k.angle}, {"distance", &k.distance}, {"cone", &k.cone}});
+  ValidateKeepRight(c.keep_right, keys.source + ": <custom> key swarmnav/keep_right");
   SafetyFilterParams& f = c.safety;
   ReadScalars(keys, r, "swarmnav/safety/",
               {{"range", &f.range}, {"margin", &f.margin}, {"half_length", &f.half_length},

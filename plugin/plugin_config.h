@@ -16,6 +16,7 @@
 #include "perception/localization.h"
 #include "perception/perception_params.h"
 #include "planners/planner.h"
+#include "planners/keep_right.h"
 #include "planners/stuck_escape.h"
 
 namespace swarmnav {
@@ -49,6 +50,7 @@ struct PluginConfig {
   AckermannParams car;                   // swarmnav/car/* and swarmnav/control/*
   GoalApproachParams approach;           // swarmnav/approach/* (control/goal_approach.h; radius 0 = off)
   StuckEscapeParams escape;              // swarmnav/escape/* (planners/stuck_escape.h; stuck_time 0 = off)
+  KeepRightParams keep_right;            // swarmnav/keep_right/* (planners/keep_right.h; angle 0 = off)
   SafetyFilterParams safety;             // swarmnav/safety/* (control/safety_filter.h; range 0 = off)
   PerceptionParams perception;           // swarmnav/perception/*
   LocalizationParams localization;       // swarmnav/localization/*

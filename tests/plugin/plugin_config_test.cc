@@ -121,13 +121,43 @@ TEST(PluginConfig, ReadsSafetyKeys) {
   k.numeric["swarmnav/perception/line_tolerance"] = {0.03};
   k.numeric["swarmnav/safety/mover_factor"] = {1.5};
   k.numeric["swarmnav/control/reverse_max_distance"] = {0.8};
+  k.numeric["swarmnav/safety/wheel_half_width"] = {0.0};
+  k.numeric["swarmnav/safety/bridge_gap"] = {0.1};
+  k.numeric["swarmnav/safety/previous_scan"] = {0.0};
+  k.numeric["swarmnav/keep_right/angle"] = {0.2};
   const PluginConfig c = PluginConfigFromKeys(k);
+  EXPECT_EQ(c.safety.wheel_half_width, 0.0);
+  EXPECT_EQ(c.safety.bridge_gap, 0.1);
+  EXPECT_EQ(c.safety.bridge_spacing, 0.01);  // default
+  EXPECT_EQ(c.safety.previous_scan, 0.0);
+  EXPECT_EQ(c.keep_right.angle, 0.2);
+  EXPECT_EQ(c.keep_right.distance, 1.5);  // default
   EXPECT_EQ(c.safety.mover_factor, 1.5);
   EXPECT_EQ(c.car.reverse_max_distance, 0.8);
   EXPECT_EQ(c.safety.margin, 0.05);
   EXPECT_EQ(c.safety.range, 0.0);
   EXPECT_EQ(c.safety.recovery_time, 1.0);  // default
   EXPECT_EQ(c.perception.line_tolerance, 0.03);
+}
+
+TEST(PluginConfig, RefusesBadSafetyAndKeepRightKeysNamingThem) {
+  auto message = [](const CustomKeys& k) {
+    try {
+      PluginConfigFromKeys(k);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CustomKeys k = MinimalKeys();
+  k.numeric["swarmnav/safety/previous_scan"] = {0.5};
+  EXPECT_NE(message(k).find("swarmnav/safety/previous_scan"), std::string::npos) << message(k);
+  k = MinimalKeys();
+  k.numeric["swarmnav/keep_right/angle"] = {-0.1};
+  EXPECT_NE(message(k).find("swarmnav/keep_right/angle"), std::string::npos) << message(k);
+  k = MinimalKeys();
+  k.numeric["swarmnav/keep_right/side"] = {1.0};
+  EXPECT_NE(message(k).find("unknown <custom> key \"swarmnav/keep_right/side\""), std::string::npos) << message(k);
 }
 
 TEST(PluginConfig, OptionsOverrideKeys) {
