@@ -134,12 +134,6 @@ double SafetyFilter::Clearance(Vec2 p, Vec2 centre, double theta, const Footprin
   return c;
 }
 
-double SafetyFilter::Closest(const std::vector<Vec2>& points, Vec2 centre, double theta, const Footprint& f) const {
-  double c = std::numeric_limits<double>::infinity();
-  for (const Vec2& p : points) c = std::min(c, Clearance(p, centre, theta, f));
-  return c;
-}
-
 std::vector<double> SafetyFilter::Clearances(const std::vector<Vec2>& points, const Footprint& f) const {
   std::vector<double> c(points.size());
   for (size_t i = 0; i < points.size(); ++i) c[i] = Clearance(points[i], {0.0, 0.0}, 0.0, f);

@@ -5,14 +5,15 @@
 // sideways. A lateral command turns the car, and the car keeps moving along its heading while it turns:
 // in the corridor scene it drove diagonally into a wall it had seen, and beside a pillar it swung into
 // it. SafetyFilter checks each control step's command against the scan points themselves, with the
-// car's rectangle, in the spirit of the dynamic window approach (Fox, Burgard, Thrun 1997):
+// car's rectangle and its steered front wheels, in the spirit of the dynamic window approach (Fox,
+// Burgard, Thrun 1997):
 //
 //   a command (v, δ) is safe when applying it for one control period and then braking at a_max with the
-//   steering held keeps every scan point outside the car's rectangle grown by `margin` (the bicycle
-//   model about the rear axle, sampled every `sample_time`). A car already closer than `margin` may let
-//   the path dip a little below its current clearance (InsideFloor: a lock swings the nose while it
-//   backs away) but must end no closer than it starts (creeping on a millimetre per step would end in
-//   contact).
+//   steering held keeps every scan point outside the car grown by `margin` (the bicycle model about the
+//   rear axle, sampled every `sample_time`). A point already closer than `margin` may come a little
+//   closer on the way (InsideFloor: a lock swings the nose while the car backs away) but must end no
+//   closer than it starts; each point on its own (with the nearest point alone as the reference, LiDAR
+//   noise re-drawn every scan let a car creep along a wall into it).
 //
 //   1. the controller's command, if safe, is used unchanged (in open space the filter does nothing);
 //   2. otherwise the safe command reachable within the acceleration and steering-rate limits that is
@@ -146,8 +147,6 @@ class SafetyFilter {
   // Smallest signed distance from `p` to the car (rectangle and front wheels) at chassis pose
   // (centre, θ), negative inside.
   double Clearance(Vec2 p, Vec2 centre, double theta, const Footprint& f) const;
-  // The closest any point is to the car at that pose.
-  double Closest(const std::vector<Vec2>& points, Vec2 centre, double theta, const Footprint& f) const;
   // Each point's clearance with the car at the origin.
   std::vector<double> Clearances(const std::vector<Vec2>& points, const Footprint& f) const;
   // Safe() for a car whose clearances to the points now are `start`, `start_moving` (Clearances, with
