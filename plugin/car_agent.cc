@@ -18,8 +18,6 @@ CarAgent::CarAgent(const PluginConfig& config, int index)
       escape_(StuckEscape::Create(config.escape)),
       keep_right_(config.keep_right),
       safety_(SafetyFilter::Create(config.safety, config.car, config.rear_axle_x)),
-      safety_params_(config.safety),
-      rear_axle_x_(config.rear_axle_x),
       sensor_offset_(config.perception.sensor_offset),
       range_min_(std::max(config.perception.range_min, 0.0)),
       self_velocity_command_(config.self_velocity_command) {}
@@ -66,13 +64,14 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
     r.moving = std::any_of(movers_.begin(), movers_.end(),
                            [&](const auto& c) { return NormSq(r.point - c.first) <= c.second; });
   }
-  FilterPoints(ring_, safety_params_, scan_points_, moving_points_, &fixed_points_);
-  if (safety_params_.previous_scan != 0.0) {
+  FilterPoints(ring_, safety_.params(), scan_points_, moving_points_, &fixed_points_);
+  if (safety_.params().previous_scan != 0.0) {
     // The previous scan's static returns, carried into this chassis frame by the command applied since.
     const std::vector<Vec2> previous = std::move(previous_fixed_);
     previous_fixed_ = fixed_points_;
     if (has_previous_)
-      CarryForward(previous, applied_.speed, applied_.yaw_rate, m.time - previous_time_, rear_axle_x_, scan_points_);
+      CarryForward(previous, applied_.speed, applied_.yaw_rate, m.time - previous_time_, safety_.rear_axle_x(),
+                   scan_points_);
     has_previous_ = true;
     previous_time_ = m.time;
   }

@@ -67,8 +67,6 @@ class CarAgent {
   StuckEscape escape_;
   KeepRightParams keep_right_;
   SafetyFilter safety_;
-  SafetyFilterParams safety_params_;  // FilterPoints reads the bridge settings
-  double rear_axle_x_;
   Vec2 sensor_offset_;
   double range_min_;  // shorter returns are the car's own body
   std::vector<RingReturn> ring_;     // the latest scan's rays, chassis frame

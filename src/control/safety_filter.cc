@@ -134,36 +134,37 @@ double SafetyFilter::Clearance(Vec2 p, Vec2 centre, double theta, const Footprin
   return c;
 }
 
-std::vector<double> SafetyFilter::Clearances(const std::vector<Vec2>& points, const Footprint& f) const {
-  std::vector<double> c(points.size());
-  for (size_t i = 0; i < points.size(); ++i) c[i] = Clearance(points[i], {0.0, 0.0}, 0.0, f);
-  return c;
+SafetyFilter::Bounds SafetyFilter::BoundsFor(const std::vector<Vec2>& points, const Footprint& f) const {
+  // Each return has its own bounds: the margin, or for a return already inside it InsideFloor on the way
+  // and its start at the end.
+  Bounds b;
+  b.floor.resize(points.size());
+  b.end.resize(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    const double s = Clearance(points[i], {0.0, 0.0}, 0.0, f);
+    const bool inside = s < params_.margin;
+    b.floor[i] = inside ? InsideFloor(s, params_.margin) : params_.margin - kTolerance;
+    b.end[i] = inside ? s - kTolerance : -std::numeric_limits<double>::infinity();
+  }
+  return b;
 }
 
 bool SafetyFilter::Safe(double v, double steering, const std::vector<Vec2>& points,
                         const std::vector<Vec2>& moving, double dt, double* contact_time) const {
   const Footprint f = FootprintFor(steering);
-  return SafeFrom(Clearances(points, f), Clearances(moving, f), v, steering, points, moving, dt, contact_time);
+  return SafeFrom(BoundsFor(points, f), BoundsFor(moving, f), v, steering, points, moving, dt, contact_time);
 }
 
-bool SafetyFilter::SafeFrom(const std::vector<double>& start, const std::vector<double>& start_moving, double v,
-                            double steering, const std::vector<Vec2>& points, const std::vector<Vec2>& moving,
-                            double dt, double* contact_time) const {
+bool SafetyFilter::SafeFrom(const Bounds& bounds, const Bounds& bounds_moving, double v, double steering,
+                            const std::vector<Vec2>& points, const std::vector<Vec2>& moving, double dt,
+                            double* contact_time) const {
   if (contact_time) *contact_time = std::numeric_limits<double>::infinity();
   if (points.empty() && moving.empty()) return true;
-  // Each return has its own threshold: the margin, or for a return already inside it InsideFloor (the
-  // path may dip a little but must end no closer to it than it starts).
-  auto threshold = [&](double s) { return s < params_.margin ? InsideFloor(s, params_.margin) : params_.margin - kTolerance; };
   const Footprint footprint = FootprintFor(steering);
-  // A sample is violated when any return comes closer than its threshold.
-  auto violated = [&](const std::vector<Vec2>& pts, const std::vector<double>& s, Vec2 centre, double theta) {
+  // Whether any return comes closer than `limit` (its floor on the way, its end bound at the end).
+  auto closer = [&](const std::vector<Vec2>& pts, const std::vector<double>& limit, Vec2 centre, double theta) {
     for (size_t i = 0; i < pts.size(); ++i)
-      if (Clearance(pts[i], centre, theta, footprint) < threshold(s[i])) return true;
-    return false;
-  };
-  auto ends_closer = [&](const std::vector<Vec2>& pts, const std::vector<double>& s, Vec2 centre, double theta) {
-    for (size_t i = 0; i < pts.size(); ++i)
-      if (s[i] < params_.margin && Clearance(pts[i], centre, theta, footprint) < s[i] - kTolerance) return true;
+      if (Clearance(pts[i], centre, theta, footprint) < limit[i]) return true;
     return false;
   };
 
@@ -187,15 +188,15 @@ bool SafetyFilter::SafeFrom(const std::vector<double>& start, const std::vector<
     // Every return where the scan sees it; a moving return also displaced towards the car (the chassis
     // centre starts at the origin, so its relative displacement is the centre's × mover_factor).
     centre = rear + FromPolar(-rear_axle_x_, theta);
-    if (violated(points, start, centre, theta) ||
-        violated(moving, start_moving, params_.mover_factor * centre, theta)) {
+    if (closer(points, bounds.floor, centre, theta) ||
+        closer(moving, bounds_moving.floor, params_.mover_factor * centre, theta)) {
       if (contact_time) *contact_time = t;
       return false;
     }
     if (t > 60.0) break;  // cannot happen with a_max > 0; a guard against a degenerate loop
   }
-  if (ends_closer(points, start, centre, theta) ||
-      ends_closer(moving, start_moving, params_.mover_factor * centre, theta)) {
+  if (closer(points, bounds.end, centre, theta) ||
+      closer(moving, bounds_moving.end, params_.mover_factor * centre, theta)) {
     if (contact_time) *contact_time = t;
     return false;
   }
@@ -218,9 +219,9 @@ AckermannCommand SafetyFilter::Filter(const AckermannControllerState& previous, 
 
   // Every candidate starts from here (the wheels as they were steered last).
   const Footprint now = FootprintFor(previous.steering);
-  const std::vector<double> start = Clearances(points, now), start_moving = Clearances(moving, now);
+  const Bounds bounds = BoundsFor(points, now), bounds_moving = BoundsFor(moving, now);
   auto safe = [&](double v, double steering, double* contact_time = nullptr) {
-    return SafeFrom(start, start_moving, v, steering, points, moving, dt, contact_time);
+    return SafeFrom(bounds, bounds_moving, v, steering, points, moving, dt, contact_time);
   };
   const double dv = car_.max_accel * dt;
   const double ds = car_.max_steer_rate * dt;

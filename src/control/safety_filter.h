@@ -123,6 +123,8 @@ class SafetyFilter {
   }
 
   SafetyAction action() const { return action_; }
+  const SafetyFilterParams& params() const { return params_; }
+  double rear_axle_x() const { return rear_axle_x_; }
 
   // Whether (v, δ) applied for dt, then braking at a_max with δ held, keeps the clearance to `points`
   // (chassis frame) at or above the margin (see the top); sets `contact_time` to the time of the first
@@ -147,11 +149,14 @@ class SafetyFilter {
   // Smallest signed distance from `p` to the car (rectangle and front wheels) at chassis pose
   // (centre, θ), negative inside.
   double Clearance(Vec2 p, Vec2 centre, double theta, const Footprint& f) const;
-  // Each point's clearance with the car at the origin.
-  std::vector<double> Clearances(const std::vector<Vec2>& points, const Footprint& f) const;
-  // Safe() for a car whose clearances to the points now are `start`, `start_moving` (Clearances, with
-  // the wheels as they are).
-  bool SafeFrom(const std::vector<double>& start, const std::vector<double>& start_moving, double v, double steering,
+  // Per return, the lowest clearance a checked path may reach on the way (`floor`) and at its end
+  // (`end`: its start clearance for a return inside the margin, else −∞), from the car at the origin.
+  struct Bounds {
+    std::vector<double> floor, end;
+  };
+  Bounds BoundsFor(const std::vector<Vec2>& points, const Footprint& f) const;
+  // Safe() with each return's bounds computed already (once per Filter step, for every candidate).
+  bool SafeFrom(const Bounds& bounds, const Bounds& bounds_moving, double v, double steering,
                 const std::vector<Vec2>& points, const std::vector<Vec2>& moving, double dt,
                 double* contact_time) const;
 
