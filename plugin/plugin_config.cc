@@ -158,7 +158,8 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   StuckEscapeParams& e = c.escape;
   ReadScalars(keys, r, "swarmnav/escape/",
               {{"stuck_time", &e.stuck_time}, {"progress", &e.progress}, {"escape_time", &e.escape_time},
-               {"angle", &e.angle}, {"distance", &e.distance}, {"min_goal_distance", &e.min_goal_distance}});
+               {"angle", &e.angle}, {"distance", &e.distance}, {"min_goal_distance", &e.min_goal_distance},
+               {"clearance", &e.clearance}, {"min_free", &e.min_free}});
   StuckEscape::Create(c.escape, keys.source + ": <custom> key swarmnav/escape");
   KeepRightParams& k = c.keep_right;
   ReadScalars(keys, r, "swarmnav/keep_right/", {{"angle", &k.angle}, {"distance", &k.distance}, {"cone", &k.cone}});
@@ -225,6 +226,10 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
 
   // What the planner senses: Table I's m, r_max (= the LiDAR range), R_c, and the car's v_max.
   CheckKnown(keys, "swarmnav/sensing/", {"max_neighbors", "radius", "max_speed", "pref_perturbation", "self_velocity"});
+  // Default: a learned policy is told its own previous command, the velocity it was trained with (the
+  // 2-D world's robot moves at its last command; eq. (6) adds Δv to it); ORCA, RVO and PCA the measured
+  // one (plugin/README.md, "Which velocity the planner is told", has both measured for both).
+  c.self_velocity_command = c.planner == "swarmnav" || c.planner == "rl-rvo";
   if (const std::string* k = r.Text("swarmnav/sensing/self_velocity")) {
     if (*k == "measured")
       c.self_velocity_command = false;

@@ -135,7 +135,11 @@ int RunTable(const TableArgs& a) {
       << "Seeds " << a.first_seed << "–" << a.first_seed + a.seeds - 1 << ", "
       << (a.seconds > 0.0 ? Num(a.seconds) + " s per run" : "each scene's time limit (swarmnav/time_limit)")
       << ", LiDAR-only perception (plugin defaults" << (a.extra.empty() ? "" : ", --set \"" + a.extra + "\"")
-      << ").\nMade by `swarmnav rollout-table --planner " << a.planner
+      << ")"
+      << (a.policy.empty() && (a.planner == "swarmnav" || a.planner == "rl-rvo")
+              ? ", each scene's policy (its swarmnav/policy key)"
+              : "")
+      << ".\nMade by `swarmnav rollout-table --planner " << a.planner
       << (a.policy.empty() ? "" : " --policy " + a.policy) << " --seeds " << a.seeds << " --first-seed "
       << a.first_seed << (a.seconds > 0.0 ? " --seconds " + Num(a.seconds) : "") << (a.extra.empty() ? "" : " --set \"" + a.extra + "\"")
       << " --out " << a.out << " --name " << a.name << "`.\n\n"

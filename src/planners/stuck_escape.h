@@ -5,9 +5,13 @@
 // not shrunk by `progress` for `stuck_time`, it hands the planner a substitute goal for `escape_time`:
 // the point `distance` ahead along the goal direction turned by `angle`, to the right first, then to the
 // left the next time, and so on. Not within `min_goal_distance` of the goal (GoalApproach's zone).
+// Given the static obstacles the robot sees, a side whose way to the substitute goal is blocked within
+// `min_free` (an obstacle point within `clearance` of the line) is skipped for the other one; with both
+// blocked (inside a corridor: both sides are walls) there is no escape and the window starts afresh.
 // Value-type state, no globals; one instance per robot.
 #pragma once
 
+#include <span>
 #include <string>
 
 #include "core/vec2.h"
@@ -21,7 +25,13 @@ struct StuckEscapeParams {
   double angle = 1.2;              // its direction off the goal direction [rad]
   double distance = 1.5;           // its distance from where the car was stuck [m]
   double min_goal_distance = 1.0;  // no escapes this close to the goal [m]
+  double clearance = 0.15;         // an obstacle point this close to the way out blocks it [m]
+  double min_free = 0.6;           // a way out blocked nearer than this is not taken [m]; 0: sides not checked
 };
+
+// How far the robot at `from` can go in the unit direction `direction` before a point of `obstacles`
+// comes within `clearance` of its path (centre line); `limit` when none does.
+double FreeLength(Vec2 from, Vec2 direction, std::span<const Vec2> obstacles, double clearance, double limit);
 
 class StuckEscape {
  public:
@@ -30,11 +40,13 @@ class StuckEscape {
 
   void Reset();
 
-  // The goal the planner should use at `time`, for a robot at `position` whose goal is `goal`.
-  Vec2 Goal(double time, Vec2 position, Vec2 goal);
+  // The goal the planner should use at `time`, for a robot at `position` whose goal is `goal`;
+  // `obstacles`: the static obstacle points it sees now (world frame).
+  Vec2 Goal(double time, Vec2 position, Vec2 goal, std::span<const Vec2> obstacles = {});
 
   bool escaping() const { return escaping_; }
   int escapes() const { return escapes_; }  // started since Reset
+  int refused() const { return refused_; }  // stuck with both sides blocked, since Reset
 
  private:
   explicit StuckEscape(const StuckEscapeParams& p) : params_(p) {}
@@ -46,6 +58,7 @@ class StuckEscape {
   double escape_end_ = 0.0;
   Vec2 escape_goal_;
   int escapes_ = 0;
+  int refused_ = 0;
 };
 
 }  // namespace swarmnav

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "core/config.h"
 #include "planners/stuck_escape.h"
@@ -71,9 +72,72 @@ TEST(StuckEscape, ResetForgetsEverything) {
   ExpectVec(e.Goal(4.0, {0, 0}, kGoal), kGoal);
 }
 
+// FreeLength: the path is a line of half-width c = 0.15 from the robot. A point off the centre line by
+// 0.1 at 1 m ahead stops it at 1 − sqrt(0.15² − 0.1²) = 1 − 0.111803; one 0.2 off is passed; one just
+// behind the robot but within c of it blocks at once; one 0.2 behind does not.
+TEST(StuckEscape, FreeLengthAlongALineOfHalfWidthClearance) {
+  const Vec2 east{1.0, 0.0};
+  const std::vector<Vec2> one{{1.0, 0.1}};
+  EXPECT_NEAR(FreeLength({0, 0}, east, one, 0.15, 1.5), 1.0 - std::sqrt(0.0125), 1e-12);
+  const std::vector<Vec2> beside{{0.5, 0.2}};
+  EXPECT_EQ(FreeLength({0, 0}, east, beside, 0.15, 1.5), 1.5);
+  const std::vector<Vec2> behind{{-0.1, 0.0}};
+  EXPECT_EQ(FreeLength({0, 0}, east, behind, 0.15, 1.5), 0.0);
+  const std::vector<Vec2> far_behind{{-0.2, 0.0}};
+  EXPECT_EQ(FreeLength({0, 0}, east, far_behind, 0.15, 1.5), 1.5);
+  EXPECT_EQ(FreeLength({0, 0}, east, {}, 0.15, 1.5), 1.5);
+}
+
+std::vector<Vec2> WallAt(double y) {  // points every 0.05 m along y = const, x in [-2, 2]
+  std::vector<Vec2> w;
+  for (int i = -40; i <= 40; ++i) w.push_back({0.05 * i, y});
+  return w;
+}
+
+// The right way out, direction −1.2 rad = (0.362358, −0.932039), meets a wall at y = −0.5 after about
+// 0.5/0.932 = 0.54 m (< min_free 0.6): the escape goes left. A wall at y = −1 leaves it 0.9 m or more: right.
+TEST(StuckEscape, ABlockedSideIsSkipped) {
+  const std::vector<Vec2> near_right = WallAt(-0.5);
+  StuckEscape e = StuckEscape::Create({});
+  e.Goal(0.0, {0, 0}, kGoal, near_right);
+  ExpectVec(e.Goal(4.0, {0, 0}, kGoal, near_right), (Vec2{1.5 * std::cos(1.2), 1.5 * std::sin(1.2)}));
+  const std::vector<Vec2> far_right = WallAt(-1.0);
+  StuckEscape f = StuckEscape::Create({});
+  f.Goal(0.0, {0, 0}, kGoal, far_right);
+  ExpectVec(f.Goal(4.0, {0, 0}, kGoal, far_right), (Vec2{1.5 * std::cos(-1.2), 1.5 * std::sin(-1.2)}));
+  // min_free 0: the sides are not checked.
+  StuckEscapeParams unchecked;
+  unchecked.min_free = 0.0;
+  StuckEscape g = StuckEscape::Create(unchecked);
+  g.Goal(0.0, {0, 0}, kGoal, near_right);
+  ExpectVec(g.Goal(4.0, {0, 0}, kGoal, near_right), (Vec2{1.5 * std::cos(-1.2), 1.5 * std::sin(-1.2)}));
+}
+
+// In a corridor (walls at y = ±0.5) neither way out is free: no escape, and the 4 s window starts again.
+TEST(StuckEscape, NoEscapeWhenBothSidesAreBlocked) {
+  std::vector<Vec2> corridor = WallAt(-0.5);
+  const std::vector<Vec2> left = WallAt(0.5);
+  corridor.insert(corridor.end(), left.begin(), left.end());
+  StuckEscape e = StuckEscape::Create({});
+  e.Goal(0.0, {0, 0}, kGoal, corridor);
+  ExpectVec(e.Goal(4.0, {0, 0}, kGoal, corridor), kGoal);
+  EXPECT_FALSE(e.escaping());
+  EXPECT_EQ(e.refused(), 1);
+  ExpectVec(e.Goal(7.9, {0, 0}, kGoal), kGoal);  // still inside the new window
+  EXPECT_FALSE(e.escaping());
+  ExpectVec(e.Goal(8.0, {0, 0}, kGoal), (Vec2{1.5 * std::cos(-1.2), 1.5 * std::sin(-1.2)}));  // open now: right
+  EXPECT_EQ(e.escapes(), 1);
+}
+
 TEST(StuckEscape, CreateRefusesBadParams) {
   StuckEscapeParams p;
   p.angle = M_PI;
+  EXPECT_THROW(StuckEscape::Create(p), InputError);
+  p = {};
+  p.min_free = 2.0;  // > distance 1.5: no way out could ever be taken
+  EXPECT_THROW(StuckEscape::Create(p), InputError);
+  p = {};
+  p.clearance = -0.1;
   EXPECT_THROW(StuckEscape::Create(p), InputError);
   p = {};
   p.progress = 0.0;

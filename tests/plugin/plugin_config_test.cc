@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "plugin/plugin_config.h"
 
@@ -33,6 +34,25 @@ TEST(PluginConfig, ReadsAgentsGoalsAndDefaults) {
   EXPECT_EQ(c.perception.range_max, 4.0);
   EXPECT_NEAR(c.planner_config.world.dt, 0.1, 1e-12);
   EXPECT_EQ(c.planner_config.table.m, 5);  // the policy's observation keeps Table I's m
+}
+
+// sensing/self_velocity defaults by planner: the learned ones are told their previous command (what
+// they were trained with), the geometric ones the localiser's measured velocity; the key overrides both.
+TEST(PluginConfig, SelfVelocityDefaultsByPlanner) {
+  for (const char* planner : {"orca", "rvo", "pca"}) {
+    CustomKeys k = MinimalKeys();
+    k.text["swarmnav/planner"] = planner;
+    EXPECT_FALSE(PluginConfigFromKeys(k).self_velocity_command) << planner;
+    k.text["swarmnav/sensing/self_velocity"] = "command";
+    EXPECT_TRUE(PluginConfigFromKeys(k).self_velocity_command) << planner;
+  }
+  for (const char* planner : {"swarmnav", "rl-rvo"}) {
+    CustomKeys k = MinimalKeys();
+    ApplyOptions(std::string("planner=") + planner, k);
+    EXPECT_TRUE(PluginConfigFromKeys(k).self_velocity_command) << planner;
+    ApplyOptions("sensing/self_velocity=measured", k);
+    EXPECT_FALSE(PluginConfigFromKeys(k).self_velocity_command) << planner;
+  }
 }
 
 // The knuckle limit 0.5 rad applies to the inner wheel: T = tan 0.5 = 0.546302,
@@ -174,7 +194,7 @@ TEST(PluginConfig, OptionsOverrideKeys) {
   const PluginConfig d = PluginConfigFromKeys(k);
   EXPECT_EQ(d.perception.classification, NeighborClassification::kByRadius);
   EXPECT_EQ(d.perception.robot_radius_max, 0.3);
-  EXPECT_FALSE(d.self_velocity_command);  // default: the localiser's measured velocity
+  EXPECT_FALSE(d.self_velocity_command);  // default for rvo: the localiser's measured velocity
   ApplyOptions("sensing/self_velocity=command;perception/move_distance=0.3", k);
   EXPECT_TRUE(PluginConfigFromKeys(k).self_velocity_command);
   EXPECT_EQ(PluginConfigFromKeys(k).perception.move_distance, 0.3);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "core/config.h"
 #include "sim/car_mjcf.h"
@@ -76,12 +77,13 @@ struct SceneCase {
   int cars, pedestrians, static_obstacles;
   double map;
   const char* walk;
+  const char* policy = nullptr;  // --policy, when not SceneSpec's default
 };
 
 // The committed scenes and the options models/scenes/regenerate.sh gives them (all seed 1).
 const SceneCase kScenes[] = {
     {"real_random", "random", 4, 0, 4, 5, "random"},
-    {"real_corridor", "corridor", 4, 0, 4, 5, "random"},
+    {"real_corridor", "corridor", 4, 0, 4, 5, "random", "models/policies/swarmnav.pt"},
     {"real_circle_static", "circle", 4, 0, 4, 5, "random"},
     {"real_circle_pedestrians", "circle", 4, 2, 0, 5, "waypoints"},
     {"circle_5x5_r5_o0", "circle", 5, 0, 0, 5, "random"},
@@ -108,6 +110,10 @@ SceneSpec Spec(const SceneCase& c) {
   s.seed = 1;
   s.walk = c.walk;
   s.command = SceneCommand(s);
+  if (c.policy) {  // `swarmnav scene` appends the options given on its command line
+    s.policy = c.policy;
+    s.command += std::string(" --policy ") + c.policy;
+  }
   return s;
 }
 
