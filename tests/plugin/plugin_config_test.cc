@@ -132,6 +132,20 @@ TEST(PluginConfig, ReadsApproachAndEscapeKeys) {
   EXPECT_EQ(c.approach.speed, 0.2);  // default
   EXPECT_EQ(c.escape.stuck_time, 0.0);
   EXPECT_EQ(c.escape.distance, 1.5);  // default
+  EXPECT_EQ(c.escape.min_free, 0.6);  // default
+  k.numeric["swarmnav/escape/clearance"] = {0.2};
+  k.numeric["swarmnav/escape/min_free"] = {0.0};
+  const PluginConfig d = PluginConfigFromKeys(k);
+  EXPECT_EQ(d.escape.clearance, 0.2);
+  EXPECT_EQ(d.escape.min_free, 0.0);
+  k.numeric["swarmnav/escape/min_free"] = {2.0};  // beyond escape/distance 1.5
+  try {
+    PluginConfigFromKeys(k);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("swarmnav/escape/min_free must be in [0, distance]"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(PluginConfig, ReadsSafetyKeys) {
