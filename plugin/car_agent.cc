@@ -33,7 +33,6 @@ void CarAgent::Reset(uint64_t seed) {
   ring_.clear();
   fixed_points_.clear();
   previous_fixed_.clear();
-  fixed_world_.clear();
   has_previous_ = false;
   applied_ = {};
   scan_points_.clear();
@@ -83,10 +82,8 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
   self.heading = estimate_.pose.heading;
   // The planner steers for the goal, or for StuckEscape's substitute while it resolves a deadlock,
   // turned right while an oncoming car or pedestrian is ahead (KeepRight).
-  fixed_world_.resize(fixed_points_.size());
-  for (size_t i = 0; i < fixed_points_.size(); ++i)
-    fixed_world_[i] = self.position + Rotated(fixed_points_[i], self.heading);
-  self.goal = at_goal_ ? agent_.goal : escape_.Goal(m.time, self.position, agent_.goal, fixed_world_);
+  self.goal = at_goal_ ? agent_.goal
+                      : escape_.Goal(m.time, self.position, agent_.goal, fixed_points_, self.heading);
   if (!at_goal_) self.goal = KeepRightGoal(keep_right_, self.position, self.goal, perception_.neighbors());
   self.at_goal = at_goal_;
   MakeLocalView(self, perception_.neighbors(), sensing_, view);

@@ -74,7 +74,6 @@ class CarAgent {
   std::vector<Vec2> moving_points_;  // those of them on a moving tracked object
   std::vector<Vec2> fixed_points_;   // the others (FilterPoints' `fixed`)
   std::vector<Vec2> previous_fixed_; // the previous scan's, for safety/previous_scan
-  std::vector<Vec2> fixed_world_;    // fixed_points_ in the world frame (StuckEscape's ways out)
   bool has_previous_ = false;
   double previous_time_ = 0.0;       // [s]
   AckermannCommand applied_;         // the command applied since

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "planners/factory.h"
+
 namespace swarmnav {
 
 namespace {
@@ -229,7 +231,7 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   // Default: a learned policy is told its own previous command, the velocity it was trained with (the
   // 2-D world's robot moves at its last command; eq. (6) adds Δv to it); ORCA, RVO and PCA the measured
   // one (plugin/README.md, "Which velocity the planner is told", has both measured for both).
-  c.self_velocity_command = c.planner == "swarmnav" || c.planner == "rl-rvo";
+  c.self_velocity_command = IsLearnedMethod(c.planner);
   if (const std::string* k = r.Text("swarmnav/sensing/self_velocity")) {
     if (*k == "measured")
       c.self_velocity_command = false;

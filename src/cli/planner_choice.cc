@@ -21,7 +21,7 @@ std::vector<std::string> SplitList(const std::string& s) {
 Config LoadCliConfig(const std::string& path) { return LoadConfig(ResolveDataPath(path)); }
 
 PlannerFactory MakePlannerFactory(const std::string& method, const std::string& policy_path, const Config& config) {
-  if (method == "swarmnav" || method == "rl-rvo") {
+  if (IsLearnedMethod(method)) {
 #ifdef SWARMNAV_WITH_TORCH
     const std::string path = ResolveDataPath(policy_path.empty() ? DefaultPolicyPath(method) : policy_path);
     LoadPolicyPlanner(path, config);  // fail early on a missing or mismatched checkpoint

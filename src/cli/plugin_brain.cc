@@ -1,5 +1,7 @@
 #include "cli/plugin_brain.h"
 
+#include "planners/factory.h"
+
 #ifdef SWARMNAV_WITH_TORCH
 #include "plugin/policy_factory.h"
 #endif
@@ -10,7 +12,7 @@ std::unique_ptr<Planner> MakePluginBrain(const PluginConfig& pc) {
 #ifdef SWARMNAV_WITH_TORCH
   return MakePolicyOrDefaultPlanner(pc);
 #else
-  if (pc.planner == "swarmnav" || pc.planner == "rl-rvo")
+  if (IsLearnedMethod(pc.planner))
     throw InputError(pc.source + ": planner '" + pc.planner + "' needs the learned policy; this build has no libtorch");
   return MakeDefaultPlanner(pc);
 #endif

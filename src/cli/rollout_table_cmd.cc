@@ -14,6 +14,7 @@
 #include "cli/progress.h"
 #include "eval/report.h"
 #include "cli/plugin_brain.h"
+#include "planners/factory.h"
 #include "plugin/rollout.h"
 #include "sim/mjcf_text.h"
 
@@ -136,7 +137,7 @@ int RunTable(const TableArgs& a) {
       << (a.seconds > 0.0 ? Num(a.seconds) + " s per run" : "each scene's time limit (swarmnav/time_limit)")
       << ", LiDAR-only perception (plugin defaults" << (a.extra.empty() ? "" : ", --set \"" + a.extra + "\"")
       << ")"
-      << (a.policy.empty() && (a.planner == "swarmnav" || a.planner == "rl-rvo")
+      << (a.policy.empty() && IsLearnedMethod(a.planner)
               ? ", each scene's policy (its swarmnav/policy key)"
               : "")
       << ".\nMade by `swarmnav rollout-table --planner " << a.planner

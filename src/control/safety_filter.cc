@@ -123,11 +123,10 @@ double SafetyFilter::Clearance(Vec2 p, Vec2 centre, double theta, const Footprin
   const Vec2 local = Rotated(p - centre, -theta);
   double c = BoxClearance(local, params_.half_length, params_.half_width);
   // A wheel box reaches at most its half-diagonal from its knuckle: skip it when the point is further.
-  const double reach = std::hypot(car_.wheel_radius, params_.wheel_half_width);
   if (params_.wheel_half_width > 0.0)
     for (int k = 0; k < 2; ++k) {
       const Vec2 rel = local - f.wheel[k];
-      const double bound = c + reach;  // the wheel's clearance is at least |rel| − reach
+      const double bound = c + wheel_reach_;  // the wheel's clearance is at least |rel| − reach
       if (bound <= 0.0 || NormSq(rel) >= bound * bound) continue;
       c = std::min(c, BoxClearance(Rotated(rel, -f.angle[k]), car_.wheel_radius, params_.wheel_half_width));
     }

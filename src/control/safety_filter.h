@@ -30,6 +30,7 @@
 // braking paths added up to a touch. Value-type state, no globals (like AckermannController).
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -139,7 +140,8 @@ class SafetyFilter {
 
  private:
   SafetyFilter(const SafetyFilterParams& p, const AckermannParams& car, double rear_axle_x)
-      : params_(p), car_(car), rear_axle_x_(rear_axle_x) {}
+      : params_(p), car_(car), rear_axle_x_(rear_axle_x),
+        wheel_reach_(std::hypot(car.wheel_radius, p.wheel_half_width)) {}
   // The front wheels' boxes for bicycle steering δ: centres and angles in the chassis frame.
   struct Footprint {
     Vec2 wheel[2];
@@ -163,6 +165,7 @@ class SafetyFilter {
   SafetyFilterParams params_;
   AckermannParams car_;
   double rear_axle_x_;  // the rear axle (the bicycle model's reference point) in the chassis frame [m]
+  double wheel_reach_;  // a front wheel box's half-diagonal: no point further from its knuckle touches it [m]
   SafetyAction action_ = SafetyAction::kPass;
   double recovery_left_ = 0.0;  // [s]
   double recovery_speed_ = 0.0;  // signed

@@ -8,6 +8,10 @@
 
 namespace swarmnav {
 
+// Whether `method` names a learned policy ("swarmnav", "rl-rvo"), which the policy layer loads from a
+// checkpoint, rather than one of MakeGeometricPlanner's.
+inline bool IsLearnedMethod(const std::string& method) { return method == "swarmnav" || method == "rl-rvo"; }
+
 // Throws InputError for an unknown method name. dt is the control period.
 std::unique_ptr<Planner> MakeGeometricPlanner(const std::string& method, const Config& config);
 

@@ -39,7 +39,7 @@ double FreeLength(Vec2 from, Vec2 direction, std::span<const Vec2> obstacles, do
 
 void StuckEscape::Reset() { *this = StuckEscape(params_); }
 
-Vec2 StuckEscape::Goal(double time, Vec2 position, Vec2 goal, std::span<const Vec2> obstacles) {
+Vec2 StuckEscape::Goal(double time, Vec2 position, Vec2 goal, std::span<const Vec2> obstacles, double heading) {
   if (params_.stuck_time <= 0.0) return goal;
   const double d = Norm(goal - position);
   if (escaping_) {
@@ -59,8 +59,8 @@ Vec2 StuckEscape::Goal(double time, Vec2 position, Vec2 goal, std::span<const Ve
   double side = 0.0;
   for (double s : {first, -first}) {
     if (params_.min_free <= 0.0 ||
-        FreeLength(position, FromPolar(1.0, bearing + s * params_.angle), obstacles, params_.clearance,
-                   params_.distance) >= params_.min_free) {
+        FreeLength({0.0, 0.0}, FromPolar(1.0, bearing + s * params_.angle - heading), obstacles,
+                   params_.clearance, params_.distance) >= params_.min_free) {
       side = s;
       break;
     }

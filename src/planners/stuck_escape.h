@@ -41,8 +41,9 @@ class StuckEscape {
   void Reset();
 
   // The goal the planner should use at `time`, for a robot at `position` whose goal is `goal`;
-  // `obstacles`: the static obstacle points it sees now (world frame).
-  Vec2 Goal(double time, Vec2 position, Vec2 goal, std::span<const Vec2> obstacles = {});
+  // `obstacles`: the static obstacle points it sees now, in its own frame (origin at `position`, x along
+  // `heading`), looked at only when it is stuck.
+  Vec2 Goal(double time, Vec2 position, Vec2 goal, std::span<const Vec2> obstacles = {}, double heading = 0.0);
 
   bool escaping() const { return escaping_; }
   int escapes() const { return escapes_; }  // started since Reset

@@ -113,6 +113,18 @@ TEST(StuckEscape, ABlockedSideIsSkipped) {
   ExpectVec(g.Goal(4.0, {0, 0}, kGoal, near_right), (Vec2{1.5 * std::cos(-1.2), 1.5 * std::sin(-1.2)}));
 }
 
+// The obstacle points are in the robot's own frame. A robot at (3, 4) heading +y (π/2), its goal 5 m
+// ahead: its right way out, world bearing π/2 − 1.2, is its own −1.2; a wall 0.5 m to its right (own
+// y = −0.5) blocks it, and the escape goes left, to (3, 4) + 1.5·(cos(π/2 + 1.2), sin(π/2 + 1.2)).
+TEST(StuckEscape, ObstaclesAreInTheRobotsFrame) {
+  const std::vector<Vec2> right_wall = WallAt(-0.5);
+  const Vec2 at{3.0, 4.0}, goal{3.0, 9.0};
+  StuckEscape e = StuckEscape::Create({});
+  e.Goal(0.0, at, goal, right_wall, 0.5 * M_PI);
+  ExpectVec(e.Goal(4.0, at, goal, right_wall, 0.5 * M_PI),
+            at + Vec2{1.5 * std::cos(0.5 * M_PI + 1.2), 1.5 * std::sin(0.5 * M_PI + 1.2)});
+}
+
 // In a corridor (walls at y = ±0.5) neither way out is free: no escape, and the 4 s window starts again.
 TEST(StuckEscape, NoEscapeWhenBothSidesAreBlocked) {
   std::vector<Vec2> corridor = WallAt(-0.5);
