@@ -1,6 +1,8 @@
-# RL-RVO baseline (Han et al. 2022): the same observation, network and PPO trainer as SwarmNav, with
-# RL-RVO's VO-shaped reward — r_rvo (eq. 10, which SwarmNav takes from RL-RVO) + goal + collision terms,
-# no goal-region amplification (no r_ap) and no dynamic-obstacle stage.
+# RL-RVO baseline (Han et al., RA-L 2022), trained as its authors' public code trains it (rl_rvo_nav with
+# intelligent-robot-simulator v2.5: gym_env/envs/ir_gym.py, rvo_inter.py, policy_train/train_process_s1.py,
+# train_process_s2.py, multi_ppo.py), on our trainer. Every difference is listed in src/policy/README.md
+# ("RL-RVO as its authors train it"); the main ones are the network width (32/64 instead of 256) and the
+# PPO update (ours), both for the CPU budget.
 table_i:
   a_1: 0.3
   b: 1.0
@@ -10,15 +12,15 @@ table_i:
   f: 0.2
   g: 6.0
   h: 0.9
-  D: 0.2
+  D: 0.2         # risk 1/(ξ + 0.2), as their input_exp_time
   K: 4
-  R_c: 0.3
+  R_c: 0.3       # the VO / RVO radius: R_c + r_j = 0.5 m, their r + mr
   R_goal: 0.2
-  r_max: 4
+  r_max: 4       # their neighbors_region
   v_min: -1.5
-  v_max: 1.5
-  mu: 1.0
-  m: 5
+  v_max: 1.5     # their vxmax = vymax = 1.5
+  mu: 0.5        # their acceler: v' = v + 0.5·a
+  m: 5           # their neighbors_num
   l_a: 2.0e-7
   l_v: 5.0e-6
   e_1: 1000
@@ -26,6 +28,11 @@ table_i:
   n_1: 4
   n_2: 10
   n_3: 5
+# Their observation: the 5 neighbours of highest risk (ties: nearest), risk 0 for a collision 5 s away or
+# later (their ctime_threshold).
+observation:
+  selection: highest_risk
+  risk_horizon: 5
 world:
   dt: 0.1
   robot_radius: 0.2
@@ -36,51 +43,66 @@ world:
   time_limit_factor: 4.0
   time_limit_slack: 10.0
 network:
-  gru_hidden: 32      # per GRU direction
-  actor_hidden: 64    # both hidden actor layers (tanh)
-  critic_hidden: 64   # both hidden critic layers (ReLU)
-  log_std_init: -1.0  # initial state-independent log-std of the Δv Gaussian (std ≈ 0.37 m/s)
-# PPO (src/policy/ppo.cc). Table I's l_a = 2e-7 and l_v = 5e-6 barely move Adam here, so the learning
-# rates are overridden (see README for the curves).
+  gru_hidden: 32          # per GRU direction (theirs: 256, the two directions summed)
+  actor_hidden: 64        # both hidden actor layers, tanh (theirs: 256, ReLU)
+  critic_hidden: 64       # both hidden critic layers, ReLU (theirs: 256)
+  log_std_init: -1.0
+  mean_activation: tanh   # theirs: the mean a ∈ (−1, 1)
 training:
   method: rl-rvo
+  reward: rl-rvo          # their r_rvo only, before the step on the command v' (core/reward.h RlRvoReward)
+  on_collision: restart   # their reset_one: a robot that collided starts again from its start
+  max_episode_steps: 150  # their max_ep_len (also for a robot waiting at its goal: it starts again)
+  on_arrival: stay        # an arrived robot stays in the episode, rewarded at its goal, until all arrived
+  collision_margin: 0.1   # a training collision at centre distance 0.5 m (their env_train check)
   envs: 8
   rollout_steps: 128
   gamma: 0.99
-  gae_lambda: 0.95
-  update_epochs: 10
+  gae_lambda: 0.97        # their lam
+  update_epochs: 10       # ours (theirs: per robot 50 full-batch policy and 50 value iterations)
   minibatches: 8
   clip_coef: 0.2
   vf_coef: 0.5
   ent_coef: 0.0
   max_grad_norm: 0.5
-  target_kl: 0.03
-  lr_actor: 3.0e-4
+  target_kl: 0.05         # their target_kl
+  lr_actor: 3.0e-4        # ours (theirs 4e-6 / 5e-5 over 50 full-batch iterations)
   lr_critic: 1.0e-3
-  reward_scale: 0.1   # rewards × 0.1 before GAE keeps the value loss O(1)
-  collision_penalty: 50  # |r_c| in training (Table I: g = 6); see src/policy/README.md
+  reward_scale: 0.1
   action_clip: 1.5
   eval_every: 25
   eval_trials: 20
   checkpoint_every: 25
-# Staged curriculum (Sec. IV-F). Epoch counts are ours (Table I's e_1 = 1000, e_2 = 2000 do not fit the
-# one-hour budget on 2 cores); robots/obstacles as Table I's n_1, n_2, n_3.
-# RL-RVO trains with robots only (no dynamic-obstacle stage, no r_ap), on the same randomised scenarios.
+# Their curriculum: a fixed circle of radius 4 m (our circle layout on an 8 m map), 4 robots (250 epochs ×
+# 500 steps = 0.5 M robot-steps), then 10 robots (2000 × 500 steps = 10 M). Ours: 8 worlds × 128 steps
+# per epoch; stage 1 matches their 0.5 M robot-steps. Stages 2 and 3 are their 10-robot stage, split in
+# two only because the run was grown with --resume at the stage boundary (equal to one run): together
+# they give the whole run at least the robot-steps of the shipped SwarmNav run.
 stages:
   - name: stage1
-    epochs: 100
-    robots: [4, 8]
+    epochs: 125
+    robots: 4
     obstacles: 0
-    map_size: [6, 10]
-    layouts: [circle, random]
+    map_size: 8
+    layouts: [circle]
     use_ap: false
+    eval_map: 8
     eval_robots: 4
   - name: stage2
-    epochs: 700
-    robots: [8, 10]
+    epochs: 2300
+    robots: 10
     obstacles: 0
-    map_size: 10
-    layouts: [circle, circle, random]
+    map_size: 8
+    layouts: [circle]
     use_ap: false
+    eval_map: 8
     eval_robots: 10
-    eval_obstacles: 0
+  - name: stage3
+    epochs: 2300
+    robots: 10
+    obstacles: 0
+    map_size: 8
+    layouts: [circle]
+    use_ap: false
+    eval_map: 8
+    eval_robots: 10

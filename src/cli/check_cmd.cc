@@ -21,7 +21,7 @@ SWARMNAV_COMMAND("check", "Load MJCF models and step them, reporting MuJoCo warn
   sub.add_option("--drive", a->options.drive_speed, "drive every car straight at this speed [m/s]")
       ->capture_default_str();
   sub.add_option("--sensor-rate", a->options.sensor_rate, "sensor evaluation rate [Hz]")->capture_default_str();
-  sub.add_option("--seed", a->options.seed, "pedestrian walk seed")->capture_default_str();
+  sub.add_option("--seed", a->options.seed, "pedestrian walk seed")->capture_default_str()->check(::swarmnav::cli::SeedDigits());
   return [a]() {
     int failed = 0;
     for (const std::string& f : a->files) {

@@ -22,6 +22,19 @@ struct CommandSpec {
 
 std::vector<CommandSpec>& Registry();
 
+// For every --seed: decimal digits only. CLI11 reads "-1" into an unsigned seed as 2^64 − 1, which
+// would run silently with another seed than the user meant.
+inline const CLI::Validator& SeedDigits() {
+  static const CLI::Validator v(
+      [](std::string& s) -> std::string {
+        if (s.empty() || s.size() > 20 || s.find_first_not_of("0123456789") != std::string::npos)
+          return "must be a non-negative integer (decimal digits), got '" + s + "'";
+        return "";
+      },
+      "UINT");
+  return v;
+}
+
 struct Registrar {
   explicit Registrar(CommandSpec spec) { Registry().push_back(std::move(spec)); }
 };

@@ -28,7 +28,7 @@ std::function<int()> SetupScene(CLI::App& sub) {
   sub.add_option("--pedestrians", a->spec.pedestrians, "number of pedestrians")->capture_default_str();
   sub.add_option("--static-obstacles", a->spec.static_obstacles, "number of static obstacles")->capture_default_str();
   sub.add_option("--map", a->spec.map_size, "arena side L [m]")->capture_default_str();
-  sub.add_option("--seed", a->spec.seed, "layout seed")->capture_default_str();
+  sub.add_option("--seed", a->spec.seed, "layout seed")->capture_default_str()->check(::swarmnav::cli::SeedDigits());
   sub.add_option("--walk", a->spec.walk, "pedestrian mode: random | waypoints")->capture_default_str();
   sub.add_option("--pedestrian-speed", a->spec.pedestrian_speed, "[m/s]")->capture_default_str();
   sub.add_option("--pedestrian-radius", a->spec.pedestrian_radius, "[m]")->capture_default_str();

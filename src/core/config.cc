@@ -1,11 +1,13 @@
 #include "core/config.h"
 
-#include "core/yaml_fields.h"
-
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <set>
+#include <utility>
+
+#include "core/yaml_fields.h"
 
 namespace swarmnav {
 using yaml_fields::Fail;
@@ -21,7 +23,7 @@ Config LoadConfig(const std::string& path) {
     throw InputError(path + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!root.IsMap()) throw InputError(path + ": expected a YAML mapping at the top level");
-  static const std::set<std::string> kSections = {"table_i", "world", "training", "network", "stages", "reward"};
+  static const std::set<std::string> kSections = {"table_i", "world", "training", "network", "stages", "observation"};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (!kSections.count(key)) Fail(path, key, "unknown section");
@@ -60,36 +62,52 @@ Config LoadConfig(const std::string& path) {
 
 void ValidateConfig(const Config& c) {
   const std::string& s = c.source.empty() ? std::string("<config>") : c.source;
-  auto positive = [&](double v, const char* field) {
-    if (!(v > 0.0)) Fail(s, field, "must be > 0");
+  // Every number finite and within a range that keeps runs bounded (a 1e6 m robot or a 1e308 s step
+  // would make a run hang or mean nothing).
+  auto in = [&](double v, double lo, double hi, const char* field, bool lo_open = true) {
+    const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+    if (!ok) {
+      char range[96];
+      std::snprintf(range, sizeof range, "must be in %s%g, %g]", lo_open ? "(" : "[", lo, hi);
+      Fail(s, field, range);
+    }
   };
   const TableI& t = c.table;
-  positive(t.R_c, "table_i.R_c");
-  positive(t.R_goal, "table_i.R_goal");
-  positive(t.r_max, "table_i.r_max");
-  positive(t.v_max, "table_i.v_max");
-  positive(t.mu, "table_i.mu");
-  positive(t.K, "table_i.K");
-  if (!(t.D >= 0.0)) Fail(s, "table_i.D", "must be >= 0");
-  if (!(t.f > 0.0)) Fail(s, "table_i.f", "must be > 0");
-  if (!(t.v_min < t.v_max)) Fail(s, "table_i.v_min", "must be < v_max");
+  for (const auto& [v, name] : {std::pair{t.a_1, "table_i.a_1"}, {t.a_2, "table_i.a_2"}, {t.b, "table_i.b"},
+                                {t.c_1, "table_i.c_1"}, {t.c_2, "table_i.c_2"}, {t.g, "table_i.g"},
+                                {t.h, "table_i.h"}, {t.l_a, "table_i.l_a"}, {t.l_v, "table_i.l_v"}})
+    if (!std::isfinite(v) || std::abs(v) > 1e6) Fail(s, name, "must be a finite number with |value| <= 1e6");
+  in(t.R_c, 0, 10, "table_i.R_c");
+  in(t.R_goal, 0, 10, "table_i.R_goal");
+  in(t.r_max, 0, 100, "table_i.r_max");
+  in(t.v_max, 0, 100, "table_i.v_max");
+  in(t.mu, 0, 10, "table_i.mu");
+  in(t.K, 0, 1000, "table_i.K");
+  in(t.D, 0, 100, "table_i.D", false);
+  in(t.f, 0, 100, "table_i.f");
+  if (!(std::isfinite(t.v_min) && t.v_min < t.v_max && t.v_min >= -100)) Fail(s, "table_i.v_min", "must be in [-100, v_max)");
   if (t.m < 1 || t.m > 64) Fail(s, "table_i.m", "must be in [1, 64]");
+  for (const auto& [v, name] : {std::pair{t.e_1, "table_i.e_1"}, {t.e_2, "table_i.e_2"}, {t.n_1, "table_i.n_1"},
+                                {t.n_2, "table_i.n_2"}, {t.n_3, "table_i.n_3"}})
+    if (v < 0 || v > 1000000) Fail(s, name, "must be in [0, 1000000]");
   const WorldParams& w = c.world;
-  positive(w.dt, "world.dt");
-  positive(w.robot_radius, "world.robot_radius");
-  positive(w.obstacle_radius, "world.obstacle_radius");
-  if (!(w.obstacle_speed_min >= 0.0 && w.obstacle_speed_min <= w.obstacle_speed_max))
+  in(w.dt, 0, 1, "world.dt");
+  in(w.robot_radius, 0, 5, "world.robot_radius");
+  in(w.obstacle_radius, 0, 5, "world.obstacle_radius");
+  in(w.obstacle_speed_max, 0, 100, "world.obstacle_speed_max", false);
+  if (!(std::isfinite(w.obstacle_speed_min) && w.obstacle_speed_min >= 0.0 && w.obstacle_speed_min <= w.obstacle_speed_max))
     Fail(s, "world.obstacle_speed_min", "must be in [0, obstacle_speed_max]");
-  positive(w.obstacle_turn_mean, "world.obstacle_turn_mean");
-  positive(w.time_limit_factor, "world.time_limit_factor");
+  in(w.obstacle_turn_mean, 0, 1e4, "world.obstacle_turn_mean");
+  in(w.time_limit_factor, 0, 100, "world.time_limit_factor");
+  in(w.time_limit_slack, 0, 3600, "world.time_limit_slack", false);
   if (w.dynamics != "holonomic" && w.dynamics != "ackermann")
     Fail(s, "world.dynamics", "must be holonomic or ackermann (got '" + w.dynamics + "')");
-  positive(w.car_max_speed, "world.car_max_speed");
-  positive(w.car_max_yaw_rate, "world.car_max_yaw_rate");
-  positive(w.car_max_accel, "world.car_max_accel");
-  positive(w.car_wheelbase, "world.car_wheelbase");
+  in(w.car_max_speed, 0, 100, "world.car_max_speed");
+  in(w.car_max_yaw_rate, 0, 100, "world.car_max_yaw_rate");
+  in(w.car_max_accel, 0, 1000, "world.car_max_accel");
+  in(w.car_wheelbase, 0, 10, "world.car_wheelbase");
   if (!(w.car_max_steer > 0.0 && w.car_max_steer < M_PI / 2)) Fail(s, "world.car_max_steer", "must be in (0, pi/2)");
-  positive(w.car_max_steer_rate, "world.car_max_steer_rate");
+  in(w.car_max_steer_rate, 0, 1000, "world.car_max_steer_rate");
 }
 
 }  // namespace swarmnav

@@ -47,6 +47,10 @@ struct WorldParams {
   // only value evaluation uses; training may set a margin (training.collision_margin, per stage) so
   // that grazing passes end the episode with the collision penalty. Not read from the `world` section.
   double collision_margin = 0.0;
+  // The same for a robot and an obstacle (dynamic or static) [m]; < 0: collision_margin. Training only
+  // (stages' obstacle_margin), like collision_margin.
+  double obstacle_margin = -1.0;
+  double ObstacleMargin() const { return obstacle_margin >= 0 ? obstacle_margin : collision_margin; }
   // Robot dynamics. "holonomic" (the paper's 2-D world): a robot's velocity is its command (eq. 6
   // clamp). "ackermann": each robot is a kinematic bicycle driven by the plugin's AckermannController
   // (control/ackermann_controller.h) with the car's limits below, so policies can be trained and

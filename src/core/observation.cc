@@ -11,9 +11,32 @@ Vec2 DesiredVelocity(Vec2 position, Vec2 goal, double v_max, bool at_goal) {
   return FromPolar(v_max, Angle(to_goal));  // α^t = angle of p_goal − p^t
 }
 
+const char* NeighborSelectionName(NeighborSelection s) {
+  return s == NeighborSelection::kHighestRisk ? "highest_risk" : "nearest";
+}
+
+namespace {
+
+NeighborFeature MakeFeature(const SelfState& self, const Neighbor& n, double d2, int index, const TableI& table,
+                            const ObservationParams& params) {
+  const double combined = table.R_c + n.radius;
+  NeighborFeature f;
+  f.cone = n.reciprocal()
+               ? ReciprocalVelocityObstacle(self.position, self.velocity, n.position, n.velocity, combined)
+               : VelocityObstacle(self.position, n.position, n.velocity, combined);
+  f.distance = std::sqrt(d2) - combined;
+  f.ttc = TimeToCollision(n.position - self.position, n.velocity - self.velocity, combined);
+  if (f.ttc >= params.risk_horizon) f.ttc = kInfinity;
+  f.risk = CollisionRisk(f.ttc, table.D);
+  f.index = index;
+  return f;
+}
+
+}  // namespace
+
 std::vector<NeighborFeature> NeighborFeatures(const SelfState& self, std::span<const Neighbor> candidates,
-                                              const TableI& table) {
-  // The m nearest by centre distance within r_max.
+                                              const TableI& table, const ObservationParams& params) {
+  // Everything whose centre lies within r_max.
   std::vector<std::pair<double, int>> near;
   near.reserve(candidates.size());
   const double r2 = table.r_max * table.r_max;
@@ -22,23 +45,21 @@ std::vector<NeighborFeature> NeighborFeatures(const SelfState& self, std::span<c
     if (d2 <= r2) near.emplace_back(d2, i);
   }
   const size_t m = std::min<size_t>(near.size(), static_cast<size_t>(table.m));
-  std::partial_sort(near.begin(), near.begin() + m, near.end());
-  near.resize(m);
-
   std::vector<NeighborFeature> out;
-  out.reserve(m);
-  for (const auto& [d2, i] : near) {
-    const Neighbor& n = candidates[i];
-    const double combined = table.R_c + n.radius;
-    NeighborFeature f;
-    f.cone = n.reciprocal()
-                 ? ReciprocalVelocityObstacle(self.position, self.velocity, n.position, n.velocity, combined)
-                 : VelocityObstacle(self.position, n.position, n.velocity, combined);
-    f.distance = std::sqrt(d2) - combined;
-    f.ttc = TimeToCollision(n.position - self.position, n.velocity - self.velocity, combined);
-    f.risk = CollisionRisk(f.ttc, table.D);
-    f.index = i;
-    out.push_back(f);
+  if (params.selection == NeighborSelection::kNearest) {
+    std::partial_sort(near.begin(), near.begin() + m, near.end());  // the m nearest
+    near.resize(m);
+    out.reserve(m);
+    for (const auto& [d2, i] : near) out.push_back(MakeFeature(self, candidates[i], d2, i, table, params));
+  } else {
+    out.reserve(near.size());
+    for (const auto& [d2, i] : near) out.push_back(MakeFeature(self, candidates[i], d2, i, table, params));
+    std::partial_sort(out.begin(), out.begin() + m, out.end(), [](const NeighborFeature& a, const NeighborFeature& b) {
+      if (a.risk != b.risk) return a.risk > b.risk;
+      if (a.distance != b.distance) return a.distance < b.distance;
+      return a.index < b.index;
+    });
+    out.resize(m);
   }
   std::stable_sort(out.begin(), out.end(), [](const NeighborFeature& a, const NeighborFeature& b) {
     if (a.risk != b.risk) return a.risk < b.risk;

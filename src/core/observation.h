@@ -44,11 +44,23 @@ inline constexpr int kSurDim = 8;   // [v_px, v_py, v_lx, v_ly, v_rx, v_ry, d, r
 // v_des = v_max (cos α, sin α) towards the goal; 0 once the robot is at its goal (Sec. IV-E.1).
 Vec2 DesiredVelocity(Vec2 position, Vec2 goal, double v_max, bool at_goal);
 
-// Chooses the (at most) m nearest candidates whose centre lies within r_max and computes their features,
-// returned in the order the network reads them (Sec. IV-C): ascending risk r_j, ties in descending
-// distance d_j, so the most dangerous and closest object comes last in the sequence.
+// Which m neighbours the observation holds, and how their risk is gated. The default is SwarmNav's
+// (eq. 4: the m nearest); RL-RVO's authors' code keeps the m of highest risk and zeroes the risk of an
+// object whose time to collision is at least 5 s (models/configs/rl_rvo.yaml, src/policy/README.md).
+enum class NeighborSelection { kNearest, kHighestRisk };
+struct ObservationParams {
+  NeighborSelection selection = NeighborSelection::kNearest;
+  double risk_horizon = kInfinity;  // ξ_j ≥ this → r_j = 0 (and ξ_j = +∞) [s]
+};
+const char* NeighborSelectionName(NeighborSelection s);  // "nearest" | "highest_risk"
+
+// Chooses (at most) m candidates whose centre lies within r_max and computes their features, returned in
+// the order the network reads them (Sec. IV-C): ascending risk r_j, ties in descending distance d_j, so
+// the most dangerous and closest object comes last in the sequence. kNearest keeps the m nearest by
+// centre distance (ties by candidate index); kHighestRisk the m highest risks (ties: nearest first, then
+// candidate index).
 std::vector<NeighborFeature> NeighborFeatures(const SelfState& self, std::span<const Neighbor> candidates,
-                                              const TableI& table);
+                                              const TableI& table, const ObservationParams& params = {});
 
 struct Observation {
   std::array<double, kSelfDim> self{};

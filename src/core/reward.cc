@@ -49,4 +49,32 @@ RewardTerms ComputeReward(const RewardInput& in, const TableI& t, bool use_ap) {
   return r;
 }
 
+double RlRvoReward(bool in_vo, double xi, double dis_des) {
+  if (!in_vo) return 0.3 - dis_des;
+  if (xi < 0.1) return 0.3 - 3.6 / (xi + 0.2);
+  return 0.3 - 1.2 / (xi + 0.2);
+}
+
+double RlRvoStepReward(const SelfState& self, Vec2 command, std::span<const Neighbor> candidates, const TableI& t) {
+  bool in_vo = false;
+  double xi = kInfinity;
+  const double r2 = t.r_max * t.r_max;
+  for (const Neighbor& n : candidates) {
+    if (NormSq(n.position - self.position) > r2) continue;
+    const double combined = t.R_c + n.radius;
+    const bool rvo = n.reciprocal() && NormSq(n.velocity) > 0.0;
+    const VelocityCone cone = rvo ? ReciprocalVelocityObstacle(self.position, self.velocity, n.position, n.velocity, combined)
+                                  : VelocityObstacle(self.position, n.position, n.velocity, combined);
+    if (!InsideCone(cone, command)) continue;
+    // Relative velocity of the other as seen from us (TimeToCollision's convention: v_B − v_A).
+    const Vec2 rel_vel = rvo ? self.velocity + n.velocity - command * 2.0 : n.velocity - command;
+    const double ttc = TimeToCollision(n.position - self.position, rel_vel, combined);
+    if (ttc >= kRlRvoHorizon) continue;
+    in_vo = true;
+    xi = std::min(xi, ttc);
+  }
+  const Vec2 v_des = DesiredVelocity(self.position, self.goal, t.v_max, self.at_goal);
+  return RlRvoReward(in_vo, xi, Norm(command - v_des));
+}
+
 }  // namespace swarmnav

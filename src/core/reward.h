@@ -39,4 +39,20 @@ struct RewardInput {
 // All four terms. `use_ap` switches r_ap on (stage 2);
 RewardTerms ComputeReward(const RewardInput& in, const TableI& t, bool use_ap);
 
+// ---- The RL-RVO baseline's reward, as its authors' code computes it ----
+// Han et al., RA-L 2022, public code rl_rvo_nav (gym_env ir_gym.rvo_reward_cal with the training
+// scripts' reward_parameter (3.0, 0.3, 0.0, 6.0, 0.3, 3.0, 0, 0)): no goal and no collision term.
+// `in_vo`: the commanded velocity lies in some neighbour's cone with a time to collision ξ < 5 s;
+//   in_vo, ξ ≥ 0.1:  0.3 − 1.2 / (ξ + 0.2)
+//   in_vo, ξ < 0.1:  0.3 − 3.6 / (ξ + 0.2)
+//   otherwise:       0.3 − |v′ − v_des|
+double RlRvoReward(bool in_vo, double xi, double dis_des);
+inline constexpr double kRlRvoHorizon = 5.0;  // their ctime_threshold [s]: later collisions do not count
+
+// RlRvoReward of a robot in state `self` (before the step) commanding v′ = `command`, against every
+// candidate within r_max: robots in motion by their RVO (apex (v + v_j)/2; ξ from the relative velocity
+// 2v′ − v − v_j), everything else (obstacles, robots at rest) by its VO (apex v_j; ξ from v′ − v_j),
+// both with the combined radius R_c + r_j.
+double RlRvoStepReward(const SelfState& self, Vec2 command, std::span<const Neighbor> candidates, const TableI& t);
+
 }  // namespace swarmnav

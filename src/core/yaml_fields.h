@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <string>
@@ -19,10 +20,16 @@ namespace swarmnav::yaml_fields {
 }
 
 // node.as<T>() with an InputError naming file and field on a type mismatch.
+// Every floating-point value must be finite (.inf, .nan and 1e999 are refused here, the one place YAML
+// numbers are read); ranges are checked by the caller.
 template <typename T>
 T As(const YAML::Node& node, const std::string& file, const std::string& field) {
   try {
-    return node.as<T>();
+    const T v = node.as<T>();
+    if constexpr (std::is_floating_point_v<T>) {
+      if (!std::isfinite(v)) Fail(file, field, "must be a finite number");
+    }
+    return v;
   } catch (const YAML::Exception&) {
     if constexpr (std::is_same_v<T, bool>) Fail(file, field, "expected true or false");
     else if constexpr (std::is_same_v<T, std::string>) Fail(file, field, "expected a string");

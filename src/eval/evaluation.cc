@@ -108,8 +108,8 @@ TrialResult RunTrial(const ScenarioSpec& spec, const Config& config, uint64_t tr
 EvalResult RunEvaluation(const std::string& method, const EvalSpec& spec, const Config& config,
                          const PlannerFactory& factory, const std::function<void(int, int)>& progress) {
   ValidateSpec(spec.scenario);
-  if (spec.trials < 1) throw InputError("--trials: must be >= 1");
-  if (spec.threads < 1) throw InputError("--threads: must be >= 1");
+  if (spec.trials < 1 || spec.trials > 1000000) throw InputError("--trials: must be in [1, 1000000]");
+  if (spec.threads < 1 || spec.threads > 256) throw InputError("--threads: must be in [1, 256]");
   EvalResult out;
   out.method = method;
   out.spec = spec;

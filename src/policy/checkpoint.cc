@@ -1,5 +1,7 @@
 #include "policy/checkpoint.h"
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -41,8 +43,13 @@ std::string ConfigJson(const PolicyConfig& pc) {
                    {"norm_adv", tr.norm_adv}, {"anneal_lr", tr.anneal_lr}, {"reward_scale", tr.reward_scale},
                    {"collision_penalty", tr.collision_penalty > 0 ? tr.collision_penalty : t.g},
                    {"collision_margin", tr.collision_margin}};
+  // RL-RVO's training semantics, recorded only when set (SwarmNav's sidecars are unchanged).
+  if (tr.rl_rvo_reward()) j["training"]["reward"] = tr.reward;
+  if (tr.restart_on_collision()) j["training"]["on_collision"] = tr.on_collision;
+  if (tr.max_episode_steps > 0) j["training"]["max_episode_steps"] = tr.max_episode_steps;
+  if (tr.stay_on_arrival()) j["training"]["on_arrival"] = tr.on_arrival;
   j["stages"] = json::array();
-  for (const StageParams& s : pc.stages)
+  for (const StageParams& s : pc.stages) {
     j["stages"].push_back({{"name", s.name}, {"epochs", s.epochs}, {"robots", {s.robots_min, s.robots_max}},
                            {"obstacles", {s.obstacles_min, s.obstacles_max}},
                            {"static_obstacles", {s.statics_min, s.statics_max}}, {"map_size", {s.map_min, s.map_max}},
@@ -51,6 +58,8 @@ std::string ConfigJson(const PolicyConfig& pc) {
                            {"envs", pc.stage_envs(s)}, {"update_epochs", pc.stage_update_epochs(s)},
                            {"collision_penalty", pc.stage_collision_penalty(s) > 0 ? pc.stage_collision_penalty(s) : t.g},
                            {"collision_margin", pc.stage_collision_margin(s)}});
+    if (s.obstacle_margin >= 0) j["stages"].back()["obstacle_margin"] = s.obstacle_margin;
+  }
   return j.dump();
 }
 
@@ -59,8 +68,13 @@ void WriteSidecar(const std::string& checkpoint_path, const CheckpointMeta& m) {
   j["format"] = kCheckpointFormat;
   j["method"] = m.method;
   j["layout"] = {{"self_dim", m.self_dim}, {"sur_dim", m.sur_dim}, {"m", m.m}};
+  // Written only when they differ from SwarmNav's defaults, so SwarmNav sidecars stay as they were.
+  if (m.observation.selection != NeighborSelection::kNearest)
+    j["layout"]["selection"] = NeighborSelectionName(m.observation.selection);
+  if (std::isfinite(m.observation.risk_horizon)) j["layout"]["risk_horizon"] = m.observation.risk_horizon;
   j["network"] = {{"gru_hidden", m.network.gru_hidden}, {"actor_hidden", m.network.actor_hidden},
                   {"critic_hidden", m.network.critic_hidden}, {"log_std_init", m.network.log_std_init}};
+  if (m.network.tanh_mean()) j["network"]["mean_activation"] = m.network.mean_activation;
   j["action"] = {{"clip", m.action_clip}, {"mu", m.mu}};
   j["seed"] = m.seed;
   j["commit"] = m.commit;
@@ -94,6 +108,21 @@ CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
     m.self_dim = j.at("layout").at("self_dim").get<int>();
     m.sur_dim = j.at("layout").at("sur_dim").get<int>();
     m.m = j.at("layout").at("m").get<int>();
+    field = "layout.selection";
+    const std::string selection = j.at("layout").value("selection", std::string("nearest"));
+    if (selection != "nearest" && selection != "highest_risk")
+      throw InputError(path + ": layout.selection: expected nearest or highest_risk");
+    m.observation.selection = selection == "highest_risk" ? NeighborSelection::kHighestRisk : NeighborSelection::kNearest;
+    field = "layout.risk_horizon";
+    if (j.at("layout").contains("risk_horizon")) {
+      m.observation.risk_horizon = j.at("layout").at("risk_horizon").get<double>();
+      if (!std::isfinite(m.observation.risk_horizon) || m.observation.risk_horizon <= 0)
+        throw InputError(path + ": layout.risk_horizon: must be a finite number > 0");
+    }
+    field = "network.mean_activation";
+    m.network.mean_activation = j.at("network").value("mean_activation", std::string("linear"));
+    if (m.network.mean_activation != "linear" && m.network.mean_activation != "tanh")
+      throw InputError(path + ": network.mean_activation: expected linear or tanh");
     field = "network";
     m.network.gru_hidden = j.at("network").at("gru_hidden").get<int>();
     m.network.actor_hidden = j.at("network").at("actor_hidden").get<int>();

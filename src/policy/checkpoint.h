@@ -17,6 +17,7 @@ inline constexpr const char* kCheckpointFormat = "swarmnav-policy-1";
 struct CheckpointMeta {
   std::string method = "swarmnav";  // the Planner's name()
   int self_dim = 0, sur_dim = 0, m = 0;
+  ObservationParams observation;  // layout.selection / layout.risk_horizon (absent: nearest, none)
   NetworkParams network;
   double action_clip = 1.5;
   double mu = 1.0;

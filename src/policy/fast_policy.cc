@@ -61,6 +61,7 @@ void FastPolicy::Mean(std::span<const float> obs, int batch, std::span<float> ou
   a2_ = a2_.array().tanh();
   mean_.noalias() = w_.w3 * a2_;
   mean_.colwise() += w_.b3;
+  if (w_.tanh_mean) mean_ = mean_.array().tanh();
   for (int b = 0; b < batch; ++b) {
     out[2 * b] = mean_(0, b);
     out[2 * b + 1] = mean_(1, b);

@@ -1,5 +1,5 @@
 // The trained actor's forward pass in plain Eigen (no torch): BiGRU -> concat o_self -> LayerNorm ->
-// 2 tanh layers -> mean Δv. Exactly the math of ActorCritic::Forward (network.h), checked against it to
+// 2 tanh layers -> mean Δv (optionally squashed by tanh). Exactly the math of ActorCritic::Forward (network.h), checked against it to
 // 1e-5 in tests/policy. Used for deterministic inference (the mean action) in the Planner.
 #pragma once
 
@@ -26,6 +26,7 @@ struct PolicyWeights {
   Eigen::MatrixXf w1, w2, w3;          // actor layers (out × in)
   Eigen::VectorXf b1, b2, b3;
   Eigen::Vector2f log_std = Eigen::Vector2f::Zero();
+  bool tanh_mean = false;  // network.mean_activation = tanh: mean = tanh(w3 · a2 + b3)
   int obs_dim() const { return self_dim + m * sur_dim; }
 };
 

@@ -56,6 +56,7 @@ torch::Tensor ActorCriticImpl::Encode(const torch::Tensor& obs) {
 std::pair<torch::Tensor, torch::Tensor> ActorCriticImpl::Forward(const torch::Tensor& obs) {
   torch::Tensor x = Encode(obs);
   torch::Tensor mean = a3(torch::tanh(a2(torch::tanh(a1(x)))));
+  if (params.tanh_mean()) mean = torch::tanh(mean);
   torch::Tensor value = c3(torch::relu(c2(torch::relu(c1(x))))).squeeze(1);
   return {mean, value};
 }
@@ -89,6 +90,7 @@ PolicyWeights ExportWeights(ActorCritic& net) {
   w.m = net->m;
   w.gru_hidden = net->params.gru_hidden;
   w.actor_hidden = net->params.actor_hidden;
+  w.tanh_mean = net->params.tanh_mean();
   auto gp = net->gru->named_parameters();
   auto dir = [&](const std::string& suffix) {
     GruWeights g;

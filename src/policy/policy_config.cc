@@ -2,6 +2,7 @@
 
 #include "core/yaml_fields.h"
 
+#include <cmath>
 #include <functional>
 #include <map>
 
@@ -60,15 +61,36 @@ PolicyConfig LoadPolicyConfig(const std::string& path) {
   const YAML::Node root = YAML::LoadFile(path);
   const std::string& file = path;
 
+  ObservationParams& o = pc.observation;
+  std::string selection = NeighborSelectionName(o.selection);
+  bool have_horizon = false;
+  ReadMap(root["observation"], file, "observation",
+          {{"selection", Into(file, selection)},
+           {"risk_horizon", [&](const YAML::Node& v, const std::string& f) {
+              o.risk_horizon = As<double>(v, file, f);
+              have_horizon = true;
+            }}});
+  Check(selection == "nearest" || selection == "highest_risk", file, "observation.selection",
+        "expected nearest or highest_risk");
+  o.selection = selection == "highest_risk" ? NeighborSelection::kHighestRisk : NeighborSelection::kNearest;
+  if (have_horizon)
+    Check(std::isfinite(o.risk_horizon) && o.risk_horizon > 0, file, "observation.risk_horizon",
+          "must be a finite number > 0 [s] (leave it out for none)");
+
   NetworkParams& n = pc.network;
   ReadMap(root["network"], file, "network",
           {{"gru_hidden", Into(file, n.gru_hidden)},
            {"actor_hidden", Into(file, n.actor_hidden)},
            {"critic_hidden", Into(file, n.critic_hidden)},
-           {"log_std_init", Into(file, n.log_std_init)}});
-  Check(n.gru_hidden >= 1, file, "network.gru_hidden", "must be >= 1");
-  Check(n.actor_hidden >= 1, file, "network.actor_hidden", "must be >= 1");
-  Check(n.critic_hidden >= 1, file, "network.critic_hidden", "must be >= 1");
+           {"log_std_init", Into(file, n.log_std_init)},
+           {"mean_activation", Into(file, n.mean_activation)}});
+  Check(n.mean_activation == "linear" || n.mean_activation == "tanh", file, "network.mean_activation",
+        "expected linear or tanh");
+  Check(std::isfinite(n.log_std_init) && std::abs(n.log_std_init) <= 10, file, "network.log_std_init",
+        "must be a finite number in [-10, 10]");
+  Check(n.gru_hidden >= 1 && n.gru_hidden <= 1024, file, "network.gru_hidden", "must be in [1, 1024]");
+  Check(n.actor_hidden >= 1 && n.actor_hidden <= 4096, file, "network.actor_hidden", "must be in [1, 4096]");
+  Check(n.critic_hidden >= 1 && n.critic_hidden <= 4096, file, "network.critic_hidden", "must be in [1, 4096]");
 
   TrainingParams& t = pc.training;
   ReadMap(root["training"], file, "training",
@@ -84,33 +106,62 @@ PolicyConfig LoadPolicyConfig(const std::string& path) {
            {"ent_coef", Into(file, t.ent_coef)},
            {"max_grad_norm", Into(file, t.max_grad_norm)},
            {"target_kl", Into(file, t.target_kl)},
-           {"lr_actor", Into(file, t.lr_actor)},
-           {"lr_critic", Into(file, t.lr_critic)},
+           {"lr_actor", [&](const YAML::Node& v, const std::string& f) {
+              t.lr_actor = As<double>(v, file, f);
+              Check(t.lr_actor > 0 && t.lr_actor <= 1, file, f, "must be in (0, 1] (leave it out for Table I's l_a)");
+            }},
+           {"lr_critic", [&](const YAML::Node& v, const std::string& f) {
+              t.lr_critic = As<double>(v, file, f);
+              Check(t.lr_critic > 0 && t.lr_critic <= 1, file, f, "must be in (0, 1] (leave it out for Table I's l_v)");
+            }},
            {"action_clip", Into(file, t.action_clip)},
            {"norm_adv", Into(file, t.norm_adv)},
            {"anneal_lr", Into(file, t.anneal_lr)},
            {"reward_scale", Into(file, t.reward_scale)},
-           {"collision_penalty", Into(file, t.collision_penalty)},
+           {"collision_penalty", [&](const YAML::Node& v, const std::string& f) {
+              t.collision_penalty = As<double>(v, file, f);
+              Check(t.collision_penalty > 0 && t.collision_penalty <= 1e6, file, f,
+                    "must be in (0, 1e6] (leave it out for Table I's g)");
+            }},
            {"collision_margin", Into(file, t.collision_margin)},
+           {"reward", Into(file, t.reward)},
+           {"on_collision", Into(file, t.on_collision)},
+           {"max_episode_steps", Into(file, t.max_episode_steps)},
+           {"on_arrival", Into(file, t.on_arrival)},
            {"eval_every", Into(file, t.eval_every)},
            {"eval_trials", Into(file, t.eval_trials)},
            {"checkpoint_every", Into(file, t.checkpoint_every)}});
   Check(t.method == "swarmnav" || t.method == "rl-rvo", file, "training.method", "expected swarmnav or rl-rvo");
-  Check(t.envs >= 1, file, "training.envs", "must be >= 1");
-  Check(t.rollout_steps >= 1, file, "training.rollout_steps", "must be >= 1");
+  Check(t.envs >= 1 && t.envs <= 256, file, "training.envs", "must be in [1, 256]");
+  Check(t.rollout_steps >= 1 && t.rollout_steps <= 100000, file, "training.rollout_steps", "must be in [1, 100000]");
   Check(t.gamma > 0 && t.gamma <= 1, file, "training.gamma", "must be in (0, 1]");
   Check(t.gae_lambda >= 0 && t.gae_lambda <= 1, file, "training.gae_lambda", "must be in [0, 1]");
-  Check(t.update_epochs >= 1, file, "training.update_epochs", "must be >= 1");
-  Check(t.minibatches >= 1, file, "training.minibatches", "must be >= 1");
-  Check(t.clip_coef > 0, file, "training.clip_coef", "must be > 0");
-  Check(t.max_grad_norm > 0, file, "training.max_grad_norm", "must be > 0");
-  Check(t.action_clip > 0, file, "training.action_clip", "must be > 0");
-  Check(t.reward_scale > 0, file, "training.reward_scale", "must be > 0");
+  Check(t.update_epochs >= 1 && t.update_epochs <= 1000, file, "training.update_epochs", "must be in [1, 1000]");
+  Check(t.minibatches >= 1 && t.minibatches <= t.envs * t.rollout_steps, file, "training.minibatches",
+        "must be in [1, envs × rollout_steps = " + std::to_string(t.envs * t.rollout_steps) + "]");
+  Check(t.clip_coef > 0 && t.clip_coef <= 10, file, "training.clip_coef", "must be in (0, 10]");
+  Check(t.vf_coef >= 0 && t.vf_coef <= 1000, file, "training.vf_coef", "must be in [0, 1000]");
+  Check(t.ent_coef >= 0 && t.ent_coef <= 1000, file, "training.ent_coef", "must be in [0, 1000]");
+  Check(t.max_grad_norm > 0 && t.max_grad_norm <= 1e6, file, "training.max_grad_norm", "must be in (0, 1e6]");
+  Check(t.target_kl <= 1000, file, "training.target_kl", "must be <= 1000 (<= 0: no early stop)");
+  Check(t.action_clip > 0 && t.action_clip <= 100, file, "training.action_clip", "must be in (0, 100]");
+  Check(t.reward_scale > 0 && t.reward_scale <= 1000, file, "training.reward_scale", "must be in (0, 1000]");
   Check(t.collision_margin >= 0 && t.collision_margin <= 1.0, file, "training.collision_margin",
         "must be in [0, 1] m");
-  Check(t.eval_every >= 0, file, "training.eval_every", "must be >= 0");
-  Check(t.eval_trials >= 1, file, "training.eval_trials", "must be >= 1");
-  Check(t.checkpoint_every >= 1, file, "training.checkpoint_every", "must be >= 1");
+  Check(t.reward == "swarmnav" || t.reward == "rl-rvo", file, "training.reward", "expected swarmnav or rl-rvo");
+  Check(t.on_collision == "end" || t.on_collision == "restart", file, "training.on_collision",
+        "expected end or restart");
+  Check(t.max_episode_steps >= 0 && t.max_episode_steps <= 1000000, file, "training.max_episode_steps",
+        "must be in [0, 1000000] (0: no limit)");
+  Check(t.on_arrival == "end" || t.on_arrival == "stay", file, "training.on_arrival", "expected end or stay");
+  Check(t.max_episode_steps == 0 || t.restart_on_collision(), file, "training.max_episode_steps",
+        "needs training.on_collision: restart (a cut robot is put back on its start)");
+  Check(!t.rl_rvo_reward() || t.collision_penalty < 0, file, "training.collision_penalty",
+        "RL-RVO's reward (training.reward: rl-rvo) has no collision term");
+  Check(t.eval_every >= 0 && t.eval_every <= 1000000, file, "training.eval_every", "must be in [0, 1000000]");
+  Check(t.eval_trials >= 1 && t.eval_trials <= 100000, file, "training.eval_trials", "must be in [1, 100000]");
+  Check(t.checkpoint_every >= 1 && t.checkpoint_every <= 1000000, file, "training.checkpoint_every",
+        "must be in [1, 1000000]");
 
   const YAML::Node stages = root["stages"];
   if (!stages) {
@@ -140,6 +191,7 @@ PolicyConfig LoadPolicyConfig(const std::string& path) {
                {"update_epochs", Into(file, s.update_epochs)},
                {"collision_penalty", Into(file, s.collision_penalty)},
                {"collision_margin", Into(file, s.collision_margin)},
+               {"obstacle_margin", Into(file, s.obstacle_margin)},
                {"anneal_lr", [&](const YAML::Node& v, const std::string& f) { s.anneal_lr = As<bool>(v, file, f); }},
                {"eval_layout", Into(file, s.eval_layout)},
                {"eval_map", Into(file, s.eval_map)},
@@ -148,25 +200,39 @@ PolicyConfig LoadPolicyConfig(const std::string& path) {
                {"eval_static_obstacles", Into(file, s.eval_static_obstacles)}});
       if (!have_eval_robots) s.eval_robots = s.robots_max;
       if (!have_eval_obstacles) s.eval_obstacles = s.obstacles_max;
-      Check(s.epochs >= 1, file, sec + ".epochs", "must be >= 1");
-      Check(s.lr_scale > 0, file, sec + ".lr_scale", "must be > 0");
-      Check(s.envs >= 0, file, sec + ".envs", "must be >= 1 (or absent)");
-      Check(s.update_epochs >= 0, file, sec + ".update_epochs", "must be >= 1 (or absent)");
-      Check(s.collision_penalty == -1.0 || s.collision_penalty > 0, file, sec + ".collision_penalty", "must be > 0");
+      Check(s.epochs >= 1 && s.epochs <= 1000000, file, sec + ".epochs", "must be in [1, 1000000]");
+      Check(s.lr_scale > 0 && s.lr_scale <= 100, file, sec + ".lr_scale", "must be in (0, 100]");
+      Check(s.envs >= 0 && s.envs <= 256, file, sec + ".envs", "must be in [1, 256] (or absent)");
+      Check(s.update_epochs >= 0 && s.update_epochs <= 1000, file, sec + ".update_epochs",
+            "must be in [1, 1000] (or absent)");
+      Check(s.collision_penalty == -1.0 || (s.collision_penalty > 0 && s.collision_penalty <= 1e6), file,
+            sec + ".collision_penalty", "must be in (0, 1e6]");
       Check(s.collision_margin == -1.0 || (s.collision_margin >= 0 && s.collision_margin <= 1.0), file,
             sec + ".collision_margin", "must be in [0, 1] m");
-      Check(s.robots_min >= 1, file, sec + ".robots", "must be >= 1");
-      Check(s.obstacles_min >= 0, file, sec + ".obstacles", "must be >= 0");
-      Check(s.statics_min >= 0, file, sec + ".static_obstacles", "must be >= 0");
-      Check(s.eval_static_obstacles >= 0, file, sec + ".eval_static_obstacles", "must be >= 0");
-      Check(s.map_min > 0, file, sec + ".map_size", "must be > 0");
+      Check(s.obstacle_margin == -1.0 || (s.obstacle_margin >= 0 && s.obstacle_margin <= 1.0), file,
+            sec + ".obstacle_margin", "must be in [0, 1] m");
+      Check(s.robots_min >= 1 && s.robots_max <= 1000, file, sec + ".robots", "must be in [1, 1000]");
+      Check(s.obstacles_min >= 0 && s.obstacles_max <= 1000, file, sec + ".obstacles", "must be in [0, 1000]");
+      Check(s.statics_min >= 0 && s.statics_max <= 1000, file, sec + ".static_obstacles", "must be in [0, 1000]");
+      Check(s.eval_static_obstacles >= 0 && s.eval_static_obstacles <= 1000, file, sec + ".eval_static_obstacles",
+            "must be in [0, 1000]");
+      Check(s.map_min > 0 && s.map_max <= 1000, file, sec + ".map_size", "must be in (0, 1000] m");
+      // The rollout buffers hold envs × robots_max slots × rollout_steps steps of observations.
+      const long long slots = static_cast<long long>(s.envs > 0 ? s.envs : t.envs) * s.robots_max;
+      Check(slots * t.rollout_steps <= 20000000LL, file, sec + ".robots",
+            "envs × robots × training.rollout_steps must be <= 2e7 robot-steps per epoch (the rollout buffers)");
       for (const std::string& l : s.layouts)
         Check(l == "circle" || l == "random" || l == "corridor", file, sec + ".layouts", "unknown layout '" + l + "'");
       Check(s.eval_layout == "circle" || s.eval_layout == "random" || s.eval_layout == "corridor", file, sec + ".eval_layout", "unknown layout");
-      Check(s.eval_map > 0, file, sec + ".eval_map", "must be > 0");
-      Check(s.eval_robots >= 1, file, sec + ".eval_robots", "must be >= 1");
-      Check(s.eval_obstacles >= 0, file, sec + ".eval_obstacles", "must be >= 0");
+      Check(s.eval_map > 0 && s.eval_map <= 1000, file, sec + ".eval_map", "must be in (0, 1000] m");
+      Check(s.eval_robots >= 1 && s.eval_robots <= 1000, file, sec + ".eval_robots", "must be in [1, 1000]");
+      Check(s.eval_obstacles >= 0 && s.eval_obstacles <= 1000, file, sec + ".eval_obstacles", "must be in [0, 1000]");
       if (t.method == "rl-rvo") Check(!s.use_ap, file, sec + ".use_ap", "RL-RVO has no goal-region amplification");
+      if (t.rl_rvo_reward()) {
+        Check(!s.use_ap, file, sec + ".use_ap", "RL-RVO's reward (training.reward: rl-rvo) has no r_ap");
+        Check(s.collision_penalty < 0, file, sec + ".collision_penalty",
+              "RL-RVO's reward (training.reward: rl-rvo) has no collision term");
+      }
       pc.stages.push_back(s);
     }
   }

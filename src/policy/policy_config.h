@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/observation.h"
 
 namespace swarmnav {
 
@@ -17,6 +18,9 @@ struct NetworkParams {
   int actor_hidden = 64;      // width of both hidden actor layers (tanh)
   int critic_hidden = 64;     // width of both hidden critic layers (ReLU)
   double log_std_init = -0.7; // initial state-independent log-std of the Gaussian action
+  // The actor's mean: "linear" (SwarmNav, CleanRL) or "tanh" (RL-RVO's authors' code: a mean in (−1, 1)).
+  std::string mean_activation = "linear";
+  bool tanh_mean() const { return mean_activation == "tanh"; }
 };
 
 // PPO hyperparameters, CleanRL names. Learning rates default to Table I (l_a, l_v).
@@ -46,6 +50,22 @@ struct TrainingParams {
   // Surface gap [m] below which a training robot counts as collided (WorldParams::collision_margin);
   // evaluation always uses contact (0). A margin turns grazing passes into penalised collisions.
   double collision_margin = 0.0;
+  // The training reward: "swarmnav" (eq. 15: r_rvo + r_ap + r_g + r_c, after the step) or "rl-rvo" (RL-RVO's
+  // authors' code: their r_rvo only, before the step on the commanded velocity; core/reward.h RlRvoReward).
+  std::string reward = "swarmnav";
+  // What a collision does to the robot in training: "end" (its episode ends, it stays frozen in the world)
+  // or "restart" (RL-RVO's code: it is put back on its start at rest and begins a new episode).
+  std::string on_collision = "end";
+  // > 0: a robot's episode is cut after this many steps and, under on_collision = restart, it is put back
+  // on its start (RL-RVO's max_ep_len = 150). 0: no per-robot limit (the scenario's time limit only).
+  int max_episode_steps = 0;
+  // What reaching the goal does: "end" (the robot's episode ends; SwarmNav) or "stay" (RL-RVO's code: it
+  // stays at its goal, at rest, and keeps acting and being rewarded until the world's episode ends, when
+  // every robot is at its goal or at the time limit).
+  std::string on_arrival = "end";
+  bool stay_on_arrival() const { return on_arrival == "stay"; }
+  bool rl_rvo_reward() const { return reward == "rl-rvo"; }
+  bool restart_on_collision() const { return on_collision == "restart"; }
   int eval_every = 25;              // epochs between evaluations (0: never)
   int eval_trials = 20;
   int checkpoint_every = 50;        // epochs between periodic checkpoints
@@ -67,6 +87,7 @@ struct StageParams {
   int update_epochs = 0;            // > 0: overrides training.update_epochs in this stage
   double collision_penalty = -1.0;  // > 0: overrides training.collision_penalty in this stage
   double collision_margin = -1.0;   // >= 0: overrides training.collision_margin in this stage
+  double obstacle_margin = -1.0;    // >= 0: the margin against obstacles in this stage (else collision_margin)
   // The periodic evaluation of this stage (and the choice of the best checkpoint).
   std::string eval_layout = "circle";
   double eval_map = 10.0;
@@ -75,6 +96,7 @@ struct StageParams {
 
 struct PolicyConfig {
   Config base;  // table_i + world, from core's LoadConfig
+  ObservationParams observation;  // `observation:` section: which neighbours o_sur holds (core/observation.h)
   NetworkParams network;
   TrainingParams training;
   std::vector<StageParams> stages;

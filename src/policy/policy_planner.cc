@@ -5,8 +5,13 @@
 
 namespace swarmnav {
 
-PolicyPlanner::PolicyPlanner(std::string name, PolicyWeights weights, const TableI& table, double action_clip)
-    : name_(std::move(name)), policy_(std::move(weights)), table_(table), action_clip_(action_clip) {}
+PolicyPlanner::PolicyPlanner(std::string name, PolicyWeights weights, const TableI& table, double action_clip,
+                             const ObservationParams& observation)
+    : name_(std::move(name)),
+      policy_(std::move(weights)),
+      table_(table),
+      action_clip_(action_clip),
+      observation_(observation) {}
 
 void PolicyPlanner::Plan(std::span<const LocalView> views, std::span<Vec2> velocities) {
   const int n = static_cast<int>(views.size());
@@ -19,7 +24,7 @@ void PolicyPlanner::Plan(std::span<const LocalView> views, std::span<Vec2> veloc
     const LocalView& v = views[i];
     scale_[i] = SpeedFrameScale(table_, v.max_speed);
     ScaledPolicyObservation(v.self, v.neighbors, scale_[i], table_, std::span<float>(obs_.data() + i * D, D),
-                            features_, scaled_);
+                            features_, scaled_, observation_);
   }
   if (n > 0) policy_.Mean(obs_, n, mean_);
   for (int i = 0; i < n; ++i)
@@ -39,11 +44,12 @@ std::unique_ptr<Planner> LoadPolicyPlanner(const std::string& checkpoint_path, c
   // The policy reads velocities in the frame it was trained in (v_max of its sidecar): a caller whose
   // config has another v_max (the MuJoCo cars: 0.6 m/s) is run in the speed frame of Plan().
   TableI table = config.table;
+  table.mu = meta.mu;  // the μ it was trained with (eq. 6)
   if (meta.trained_v_max > 0.0) {
     table.v_max = meta.trained_v_max;
     table.v_min = -meta.trained_v_max;
   }
-  return std::make_unique<PolicyPlanner>(meta.method, std::move(w), table, meta.action_clip);
+  return std::make_unique<PolicyPlanner>(meta.method, std::move(w), table, meta.action_clip, meta.observation);
 }
 
 }  // namespace swarmnav

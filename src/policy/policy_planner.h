@@ -15,7 +15,9 @@ namespace swarmnav {
 
 class PolicyPlanner : public Planner {
  public:
-  PolicyPlanner(std::string name, PolicyWeights weights, const TableI& table, double action_clip);
+  // `table.mu` is the μ of eq. (6) the policy was trained with; `observation` its neighbour selection.
+  PolicyPlanner(std::string name, PolicyWeights weights, const TableI& table, double action_clip,
+                const ObservationParams& observation = {});
   std::string name() const override { return name_; }
   void Plan(std::span<const LocalView> views, std::span<Vec2> velocities) override;
 
@@ -24,6 +26,7 @@ class PolicyPlanner : public Planner {
   FastPolicy policy_;
   TableI table_;
   double action_clip_;
+  ObservationParams observation_;
   std::vector<float> obs_, mean_;
   std::vector<NeighborFeature> features_;
   std::vector<double> scale_;       // per view: training v_max / view max_speed

@@ -56,6 +56,7 @@ CheckpointMeta MakeMeta(const PolicyConfig& pc, const TrainOptions& opt, int sta
   m.self_dim = kSelfDim;
   m.sur_dim = kSurDim;
   m.m = pc.base.table.m;
+  m.observation = pc.observation;
   m.network = pc.network;
   m.action_clip = pc.training.action_clip;
   m.mu = pc.base.table.mu;
@@ -89,8 +90,9 @@ EvalResult Evaluate(ActorCritic& net, const PolicyConfig& pc, const StageParams&
   const TableI table = pc.base.table;
   const double clip = pc.training.action_clip;
   const std::string method = pc.training.method;
+  const ObservationParams observation = pc.observation;
   return RunEvaluation(method, spec, pc.base,
-                       [&] { return std::make_unique<PolicyPlanner>(method, w, table, clip); });
+                       [&] { return std::make_unique<PolicyPlanner>(method, w, table, clip, observation); });
 }
 
 const char* kCsvHeader =
@@ -166,8 +168,7 @@ TrainResult RunTraining(const TrainOptions& opt) {
   for (int si = start_stage; si < static_cast<int>(pc.stages.size()); ++si) {
     const StageParams& stage = pc.stages[si];
     const bool last_stage = si + 1 == static_cast<int>(pc.stages.size());
-    VecEnv env(pc.base, stage, pc.stage_envs(stage), rng(), hp.action_clip, pc.stage_collision_penalty(stage),
-               pc.stage_collision_margin(stage), kCollectorThreads);
+    VecEnv env(pc.base, stage, pc.stage_envs(stage), rng(), VecEnvOptions::FromConfig(pc, stage, kCollectorThreads));
     const int A = env.slots();
     torch::Tensor obs_buf = torch::zeros({T, A, D});
     torch::Tensor act_buf = torch::zeros({T, A, 2});

@@ -10,23 +10,23 @@
 namespace swarmnav {
 
 void PolicyObservation(const SelfState& self, std::span<const Neighbor> candidates, const TableI& table,
-                       std::span<float> out, std::vector<NeighborFeature>& features) {
-  features = NeighborFeatures(self, candidates, table);
+                       std::span<float> out, std::vector<NeighborFeature>& features, const ObservationParams& params) {
+  features = NeighborFeatures(self, candidates, table, params);
   const Observation obs = BuildObservation(self, features, table);
   FlattenObservation(obs, out);
 }
 
 SelfState ScaledPolicyObservation(SelfState self, std::span<const Neighbor> candidates, double k,
                                   const TableI& table, std::span<float> out, std::vector<NeighborFeature>& features,
-                                  std::vector<Neighbor>& scaled) {
+                                  std::vector<Neighbor>& scaled, const ObservationParams& params) {
   if (k == 1.0) {
-    PolicyObservation(self, candidates, table, out, features);
+    PolicyObservation(self, candidates, table, out, features, params);
     return self;
   }
   self.velocity *= k;
   scaled.assign(candidates.begin(), candidates.end());
   for (Neighbor& nb : scaled) nb.velocity *= k;
-  PolicyObservation(self, scaled, table, out, features);
+  PolicyObservation(self, scaled, table, out, features, params);
   return self;
 }
 
@@ -36,21 +36,35 @@ Vec2 ApplyAction(Vec2 velocity, float ax, float ay, double mu, double clip) {
   return velocity + Vec2{cx, cy} * mu;  // eq. (6)
 }
 
-VecEnv::VecEnv(const Config& config, const StageParams& stage, int envs, uint64_t seed, double action_clip,
-               double collision_penalty, double collision_margin, int threads)
+VecEnvOptions VecEnvOptions::FromConfig(const PolicyConfig& pc, const StageParams& stage, int threads) {
+  VecEnvOptions o;
+  o.action_clip = pc.training.action_clip;
+  o.collision_penalty = pc.stage_collision_penalty(stage);
+  o.collision_margin = pc.stage_collision_margin(stage);
+  o.observation = pc.observation;
+  o.rl_rvo_reward = pc.training.rl_rvo_reward();
+  o.restart_on_collision = pc.training.restart_on_collision();
+  o.max_episode_steps = pc.training.max_episode_steps;
+  o.stay_on_arrival = pc.training.stay_on_arrival();
+  o.obstacle_margin = stage.obstacle_margin;
+  o.threads = threads;
+  return o;
+}
+
+VecEnv::VecEnv(const Config& config, const StageParams& stage, int envs, uint64_t seed, const VecEnvOptions& options)
     : config_(config),
       stage_(stage),
       envs_(envs),
       slots_per_env_(stage.robots_max),
       obs_dim_(kSelfDim + config.table.m * kSurDim),
-      threads_(std::clamp(threads, 1, std::max(envs, 1))),
-      action_clip_(action_clip),
-      collision_penalty_(collision_penalty),
+      threads_(std::clamp(options.threads, 1, std::max(envs, 1))),
+      opt_(options),
       frame_(SpeedFrameScale(config.table, config.world.MaxSpeed(config.table.v_max))),
       rng_(seed),
       start_(threads_),
       done_(threads_) {
-  config_.world.collision_margin = collision_margin;
+  config_.world.collision_margin = opt_.collision_margin;
+  config_.world.obstacle_margin = opt_.obstacle_margin;
   scratch_.resize(threads_);
   world_stats_.resize(envs_);
   finished_.assign(envs_, 0);
@@ -58,6 +72,7 @@ VecEnv::VecEnv(const Config& config, const StageParams& stage, int envs, uint64_
   obs_.assign(static_cast<size_t>(slots()) * obs_dim_, 0.0f);
   active_.assign(slots(), 0);
   returns_.assign(slots(), 0.0);
+  episode_steps_.assign(slots(), 0);
   for (int e = 0; e < envs_; ++e) Reset(e);
   for (int t = 1; t < threads_; ++t)
     workers_.emplace_back([this, t] {
@@ -103,6 +118,7 @@ void VecEnv::Reset(int e) {
     const int s = e * slots_per_env_ + k;
     active_[s] = k < spec.robots;
     returns_[s] = 0.0;
+    episode_steps_[s] = 0;
   }
   ObserveWorld(e, scratch_[0]);
 }
@@ -117,7 +133,8 @@ void VecEnv::ObserveWorld(int e, Scratch& sc) {
       continue;
     }
     w.Perceive(k, sc.candidates);
-    ScaledPolicyObservation(w.Self(k), sc.candidates, frame_, config_.table, out, sc.features, sc.scaled);
+    ScaledPolicyObservation(w.Self(k), sc.candidates, frame_, config_.table, out, sc.features, sc.scaled,
+                            opt_.observation);
   }
 }
 
@@ -152,8 +169,24 @@ bool VecEnv::StepWorld(int e, std::span<const float> actions, std::vector<float>
   for (int k = 0; k < n; ++k) {
     const int s = e * slots_per_env_ + k;
     if (active_[s])
-      sc.velocities[k] =
-          ApplyAction(w.robots()[k].velocity * frame_, actions[2 * s], actions[2 * s + 1], t.mu, action_clip_) / frame_;
+      sc.velocities[k] = ApplyAction(w.robots()[k].velocity * frame_, actions[2 * s], actions[2 * s + 1], t.mu,
+                                     opt_.action_clip) /
+                         frame_;
+  }
+  if (opt_.rl_rvo_reward) {
+    // RL-RVO's reward is taken before the step, on the velocity each robot commands (clamped as the world
+    // will clamp it), in the policy's speed frame.
+    sc.pre_rewards.assign(n, 0.0f);
+    for (int k = 0; k < n; ++k) {
+      if (!active_[e * slots_per_env_ + k]) continue;
+      w.Perceive(k, sc.candidates);
+      SelfState self = w.Self(k);
+      self.velocity *= frame_;
+      sc.scaled.assign(sc.candidates.begin(), sc.candidates.end());
+      for (Neighbor& nb : sc.scaled) nb.velocity *= frame_;
+      const Vec2 command = World::ClampVelocity(sc.velocities[k] * frame_, t);
+      sc.pre_rewards[k] = static_cast<float>(RlRvoStepReward(self, command, sc.scaled, t));
+    }
   }
   const StepEvents ev = w.Step(sc.velocities);
   const bool timeout = w.time() >= w.scenario().time_limit - 1e-9;
@@ -163,36 +196,62 @@ bool VecEnv::StepWorld(int e, std::span<const float> actions, std::vector<float>
     sc.obstacle_pos.push_back(o.position);
     sc.obstacle_radii.push_back(o.radius);
   }
+  // Robots restarted at their start this step (on_collision = restart, or the episode step limit), before
+  // anyone observes, so every observation sees them where they now are.
+  for (int k = 0; k < n; ++k) {
+    const int s = e * slots_per_env_ + k;
+    if (!active_[s]) continue;
+    const bool collided = std::find(ev.collided.begin(), ev.collided.end(), k) != ev.collided.end();
+    const bool cut = opt_.max_episode_steps > 0 && episode_steps_[s] + 1 >= opt_.max_episode_steps;
+    if (opt_.restart_on_collision && !timeout && (collided || cut)) {
+      w.Respawn(k);
+    }
+  }
+  const bool all_arrived = opt_.stay_on_arrival && std::all_of(w.robots().begin(), w.robots().end(),
+                                                               [](const Robot& r) { return r.arrived; });
   bool any_active = false;
   for (int k = 0; k < n; ++k) {
     const int s = e * slots_per_env_ + k;
     if (!active_[s]) continue;
     const bool arrived = std::find(ev.arrived.begin(), ev.arrived.end(), k) != ev.arrived.end();
     const bool collided = std::find(ev.collided.begin(), ev.collided.end(), k) != ev.collided.end();
+    const bool cut = opt_.max_episode_steps > 0 && episode_steps_[s] + 1 >= opt_.max_episode_steps;
     std::span<float> out(obs_.data() + static_cast<size_t>(s) * obs_dim_, obs_dim_);
     w.Perceive(k, sc.candidates);
     RewardInput in;
-    in.self = ScaledPolicyObservation(w.Self(k), sc.candidates, frame_, t, out, sc.features, sc.scaled);
-    in.features = sc.features;
-    in.dynamic_obstacles = sc.obstacle_pos;
-    in.dynamic_radii = sc.obstacle_radii;
-    in.reached_goal = arrived;
-    in.collided = collided;
-    RewardTerms terms = ComputeReward(in, t, stage_.use_ap);
-    if (collided && collision_penalty_ > 0) terms.collision = -collision_penalty_;
-    const double r = terms.Total();  // eq. (15)
+    in.self = ScaledPolicyObservation(w.Self(k), sc.candidates, frame_, t, out, sc.features, sc.scaled,
+                                      opt_.observation);
+    double r;
+    if (opt_.rl_rvo_reward) {
+      r = sc.pre_rewards[k];
+    } else {
+      in.features = sc.features;
+      in.dynamic_obstacles = sc.obstacle_pos;
+      in.dynamic_radii = sc.obstacle_radii;
+      in.reached_goal = arrived;
+      in.collided = collided;
+      RewardTerms terms = ComputeReward(in, t, stage_.use_ap);
+      if (collided && opt_.collision_penalty > 0) terms.collision = -opt_.collision_penalty;
+      r = terms.Total();  // eq. (15)
+    }
     rewards[s] = static_cast<float>(r);
     returns_[s] += r;
-    if (arrived || collided || timeout) {
+    ++episode_steps_[s];
+    const bool restarted = opt_.restart_on_collision && !timeout && (collided || cut);
+    // Under on_arrival = stay an arrival is no episode end: the robot waits at its goal, rewarded, until
+    // the world's episode ends (every robot at its goal, or the time limit).
+    const bool ends = (arrived && !opt_.stay_on_arrival) || collided || timeout || cut || all_arrived;
+    if (ends) {
       dones[s] = 1;
-      active_[s] = 0;
       stats.robots += 1;
-      stats.arrived += arrived;
+      stats.arrived += opt_.stay_on_arrival ? w.robots()[k].arrived : arrived;
       stats.collided += collided;
       stats.return_sum += returns_[s];
-    } else {
-      any_active = true;
+      returns_[s] = 0.0;
+      episode_steps_[s] = 0;
+      if (!restarted) active_[s] = 0;
     }
+    if (active_[s]) any_active = true;
   }
   if (any_active) return false;
   stats.episodes += 1;

@@ -28,7 +28,8 @@ namespace swarmnav {
 // o^t of robot `self` from its perceived candidates, flattened (kSelfDim + m·kSurDim floats). The
 // features used are returned in `features` (for the reward).
 void PolicyObservation(const SelfState& self, std::span<const Neighbor> candidates, const TableI& table,
-                       std::span<float> out, std::vector<NeighborFeature>& features);
+                       std::span<float> out, std::vector<NeighborFeature>& features,
+                       const ObservationParams& params = {});
 
 // The speed frame: a robot whose speed limit `max_speed` differs from the policy's training v_max (a
 // 0.6 m/s car running a policy trained at 1.5 m/s) is seen in a time-scaled world: every velocity is
@@ -42,7 +43,7 @@ inline double SpeedFrameScale(const TableI& table, double max_speed) {
 // (what the reward sees); `scaled` is scratch space for the scaled candidates.
 SelfState ScaledPolicyObservation(SelfState self, std::span<const Neighbor> candidates, double k,
                                   const TableI& table, std::span<float> out, std::vector<NeighborFeature>& features,
-                                  std::vector<Neighbor>& scaled);
+                                  std::vector<Neighbor>& scaled, const ObservationParams& params = {});
 
 // v^{t+1} = v^t + μ · clip(a, ±clip) (eq. 6); the world then clamps it to [v_min, v_max] and |v| ≤ v_max.
 Vec2 ApplyAction(Vec2 velocity, float ax, float ay, double mu, double clip);
@@ -54,12 +55,25 @@ struct EpisodeStats {
   double return_sum = 0; // sum over finished robot-episodes of their undiscounted return
 };
 
+// How the worlds train: the action, the reward and what a collision does (from the policy config).
+struct VecEnvOptions {
+  double action_clip = 1.5;
+  double collision_penalty = -1.0;  // > 0: replaces |r_c| = g of eq. (14)
+  double collision_margin = 0.0;    // the worlds' WorldParams::collision_margin
+  ObservationParams observation;    // which neighbours o_sur holds
+  bool rl_rvo_reward = false;       // RlRvoStepReward before the step instead of eq. (15) after it
+  bool restart_on_collision = false;  // a collided robot goes back to its start (new episode of its slot)
+  int max_episode_steps = 0;        // > 0: a robot's episode is cut after this many steps (then restarted)
+  bool stay_on_arrival = false;     // an arrived robot keeps its slot (rewarded at its goal) until the world ends
+  double obstacle_margin = -1.0;    // the worlds' WorldParams::obstacle_margin (< 0: collision_margin)
+  int threads = 1;
+  // The options of `pc`'s training section for `stage` (its penalty and margin overrides).
+  static VecEnvOptions FromConfig(const PolicyConfig& pc, const StageParams& stage, int threads);
+};
+
 class VecEnv {
  public:
-  // `collision_penalty` replaces |r_c| = g of eq. (14) when > 0; `collision_margin` is the worlds'
-  // WorldParams::collision_margin (a robot collides below this surface gap).
-  VecEnv(const Config& config, const StageParams& stage, int envs, uint64_t seed, double action_clip,
-         double collision_penalty = -1.0, double collision_margin = 0.0, int threads = 1);
+  VecEnv(const Config& config, const StageParams& stage, int envs, uint64_t seed, const VecEnvOptions& options);
   ~VecEnv();
   VecEnv(const VecEnv&) = delete;  // the pool's threads hold `this`
   VecEnv& operator=(const VecEnv&) = delete;
@@ -80,6 +94,7 @@ class VecEnv {
     std::vector<NeighborFeature> features;
     std::vector<Vec2> velocities, obstacle_pos;
     std::vector<double> obstacle_radii;
+    std::vector<float> pre_rewards;  // RL-RVO: each robot's reward, computed before the step
   };
   void Reset(int e);
   void ObserveWorld(int e, Scratch& scratch);
@@ -91,13 +106,14 @@ class VecEnv {
   Config config_;
   StageParams stage_;
   int envs_, slots_per_env_, obs_dim_, threads_;
-  double action_clip_, collision_penalty_;
+  VecEnvOptions opt_;
   double frame_;  // speed frame k: table v_max / the robots' speed limit (1 unless Ackermann dynamics)
   std::mt19937_64 rng_;
   std::vector<std::unique_ptr<World>> worlds_;
   std::vector<float> obs_;
   std::vector<uint8_t> active_;
   std::vector<double> returns_;
+  std::vector<int> episode_steps_;  // per slot: steps of the robot's current episode
   EpisodeStats stats_;
   std::vector<Scratch> scratch_;          // one per thread
   std::vector<EpisodeStats> world_stats_; // per world, merged in world order after each step

@@ -8,10 +8,20 @@
 namespace swarmnav {
 
 void ValidateSpec(const ScenarioSpec& spec) {
+  // Upper limits keep a run bounded in time and memory (2e9 robots or an infinite map would hang).
   if (spec.robots < 1) throw InputError("--robots: must be >= 1 (got " + std::to_string(spec.robots) + ")");
+  if (spec.robots > kMaxScenarioRobots)
+    throw InputError("--robots: must be <= " + std::to_string(kMaxScenarioRobots) + " (got " + std::to_string(spec.robots) + ")");
   if (!(spec.map_size > 0.0)) throw InputError("--map: must be > 0 (got " + std::to_string(spec.map_size) + ")");
+  if (!(spec.map_size <= kMaxScenarioMap))
+    throw InputError("--map: must be a finite size <= " + std::to_string(static_cast<int>(kMaxScenarioMap)) + " m (got " +
+                     std::to_string(spec.map_size) + ")");
   if (spec.dynamic_obstacles < 0) throw InputError("--obstacles: must be >= 0");
+  if (spec.dynamic_obstacles > kMaxScenarioRobots)
+    throw InputError("--obstacles: must be <= " + std::to_string(kMaxScenarioRobots));
   if (spec.static_obstacles < 0) throw InputError("--static-obstacles: must be >= 0");
+  if (spec.static_obstacles > kMaxScenarioRobots)
+    throw InputError("--static-obstacles: must be <= " + std::to_string(kMaxScenarioRobots));
   if (spec.layout != "circle" && spec.layout != "random" && spec.layout != "corridor")
     throw InputError("--layout: unknown layout '" + spec.layout + "' (expected circle, random or corridor)");
   if (!(spec.start_jitter >= 0.0 && spec.start_jitter <= 1.0))

@@ -22,6 +22,10 @@ struct ScenarioSpec {
   double start_jitter = 0.0;
 };
 
+// Limits of a scenario spec (ValidateSpec): robots and obstacles of each kind, and the map side [m].
+inline constexpr int kMaxScenarioRobots = 10000;
+inline constexpr double kMaxScenarioMap = 10000.0;
+
 // Throws InputError for robots < 1, map_size ≤ 0, negative obstacle counts, an unknown layout or a
 // start_jitter outside [0, 1] m.
 void ValidateSpec(const ScenarioSpec& spec);

@@ -78,6 +78,19 @@ void World::Perceive(int i, std::vector<Neighbor>& out, double range) const {
   }
 }
 
+void World::Respawn(int i) {
+  Robot& r = s_.robots[i];
+  r.position = r.start;
+  r.velocity = {};
+  r.heading = Angle(r.goal - r.start);
+  r.arrived = r.collided = false;
+  r.arrival_time = -1.0;
+  r.path_length = 0.0;
+  if (!cars_.empty()) cars_[i].Reset();
+  robot_pos_[i] = r.position;
+  grid_.Build(robot_pos_);
+}
+
 Vec2 World::ClampVelocity(Vec2 v, const TableI& t) {
   v.x = std::clamp(v.x, t.v_min, t.v_max);
   v.y = std::clamp(v.y, t.v_min, t.v_max);
@@ -153,6 +166,7 @@ void World::DetectEvents(StepEvents& ev) {
   };
   const double max_r = config_.world.robot_radius;
   const double margin = config_.world.collision_margin;
+  const double obstacle_margin = config_.world.ObstacleMargin();
   for (int i = 0; i < n; ++i) {
     const Robot& a = s_.robots[i];
     query_.clear();
@@ -173,7 +187,7 @@ void World::DetectEvents(StepEvents& ev) {
       const DynamicObstacle& o = s_.dynamic_obstacles[k];
       const double gap = Norm(a.position - o.position) - a.radius - o.radius;
       min_separation_ = std::min(min_separation_, gap);
-      if (gap < margin && a.active()) {
+      if (gap < obstacle_margin && a.active()) {
         hit[i] = 1;
         note(i, HitKind::kDynamicObstacle, static_cast<int>(k), gap);
       }
@@ -181,7 +195,7 @@ void World::DetectEvents(StepEvents& ev) {
     for (size_t k = 0; k < s_.static_obstacles.size(); ++k) {
       const double gap = s_.static_obstacles[k].Distance(a.position) - a.radius;
       min_separation_ = std::min(min_separation_, gap);
-      if (gap < margin && a.active()) {
+      if (gap < obstacle_margin && a.active()) {
         hit[i] = 1;
         note(i, HitKind::kStaticObstacle, static_cast<int>(k), gap);
       }

@@ -73,6 +73,11 @@ class World {
   // R_goal of their goal arrive and stop.
   StepEvents Step(std::span<const Vec2> velocities);
 
+  // Puts robot i back on its start, at rest and facing its goal, as a fresh robot (collided and arrived
+  // cleared; path length and arrival time reset). Training only (RL-RVO's code restarts a robot that
+  // collided, training.on_collision = restart); the trial's collision, once recorded, stays recorded.
+  void Respawn(int i);
+
   // Clamp of eq. (6): per component to [v_min, v_max], then in norm to v_max.
   static Vec2 ClampVelocity(Vec2 v, const TableI& t);
 

@@ -10,10 +10,23 @@ swarmnav_cli_test(negative_map 2 "--map: must be > 0" eval --map -5 --trials 1)
 swarmnav_cli_test(unknown_method 2 "unknown method 'foo'" eval --method foo)
 swarmnav_cli_test(unreadable_config 2 "/nonexistent.yaml: cannot open" eval --config /nonexistent.yaml)
 swarmnav_cli_test(not_a_number 2 "--trials" eval --trials many)
-swarmnav_cli_test(zero_trials 2 "--trials: must be >= 1" eval --trials 0)
+swarmnav_cli_test(zero_trials 2 "--trials: must be in [1, 1000000]" eval --trials 0)
 swarmnav_cli_test(unknown_row 2 "--rows: '7x7/1' is not a Table II row" table2 --rows 7x7/1 --out /tmp/sn_cli_t2)
 swarmnav_cli_test(bad_start_jitter 2 "--start-jitter: must be in [0, 1] m" eval --start-jitter -1 --trials 1)
 swarmnav_cli_test(no_subcommand 2 "" )
+# Hostile numbers (issue #19): each refused at once with the option or the file and field named.
+swarmnav_cli_test(infinite_map 2 "--map: must be a finite size <= 10000 m" eval --map inf --trials 1)
+swarmnav_cli_test(huge_map 2 "--map: must be a finite size <= 10000 m" eval --map 1e300 --trials 1)
+swarmnav_cli_test(too_many_robots 2 "--robots: must be <= 10000" eval --robots 2000000000 --trials 1)
+swarmnav_cli_test(too_many_trials 2 "--trials: must be in [1, 1000000]" eval --trials 2000000000)
+swarmnav_cli_test(negative_seed 2 "--seed" eval --seed -1 --trials 1)
+swarmnav_cli_test(yaml_infinite_vmax 2 "bad_inf_vmax.yaml: table_i.v_max: must be a finite number"
+                  eval --config tests/cli/data/bad_inf_vmax.yaml --trials 1)
+swarmnav_cli_test(yaml_huge_dt 2 "bad_dt.yaml: world.dt: must be in (0, 1]" eval --config tests/cli/data/bad_dt.yaml --trials 1)
+swarmnav_cli_test(yaml_huge_radius 2 "bad_radius.yaml: world.robot_radius: must be in (0, 5]"
+                  eval --config tests/cli/data/bad_radius.yaml --trials 1)
+swarmnav_cli_test(yaml_unknown_section 2 "reward_section.yaml: reward: unknown section"
+                  eval --config tests/cli/data/reward_section.yaml --trials 1)
 swarmnav_cli_test(help 0 "eval" --help)
 # A real evaluation: ORCA on the default row writes its JSON with the documented keys.
 add_test(NAME cli.eval_json COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval_json.sh ${SN})
@@ -27,6 +40,16 @@ if(TARGET swarmnav_plot)
 endif()
 if(TARGET swarmnav_policy)
   swarmnav_cli_test(table3_bad_map 2 "--map: 'x' is not a number" table3 --map 20,x --out /tmp/sn_cli_t3)
+  swarmnav_cli_test(train_negative_lr 2 "bad_lr.yaml: training.lr_actor: must be in (0, 1]"
+                    train --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_lr.yaml --out /tmp/sn_cli_bad_lr)
+  swarmnav_cli_test(train_too_many_minibatches 2 "bad_minibatches.yaml: training.minibatches: must be in [1, envs × rollout_steps = 1024]"
+                    train --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_minibatches.yaml --out /tmp/sn_cli_bad_mb)
+  swarmnav_cli_test(train_huge_gru 2 "bad_gru.yaml: network.gru_hidden: must be in [1, 1024]"
+                    train --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_gru.yaml --out /tmp/sn_cli_bad_gru)
+  swarmnav_cli_test(train_huge_envs 2 "bad_envs.yaml: training.envs: must be in [1, 256]"
+                    train --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_envs.yaml --out /tmp/sn_cli_bad_envs)
+  swarmnav_cli_test(train_nan_log_std 2 "bad_log_std.yaml: network.log_std_init: must be a finite number"
+                    train --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_log_std.yaml --out /tmp/sn_cli_bad_ls)
   swarmnav_cli_test(train_bad_margin 2 "stages[0].collision_margin: must be in [0, 1] m"
                     train --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_margin.yaml --out /tmp/sn_cli_bad_margin)
 endif()

@@ -39,12 +39,19 @@ TEST(Config, ShippedConfigHoldsTableI) {
 TEST(Config, RejectsBadInputNamingFileAndField) {
   ExpectError(WriteTemp("sn_unknown.yaml", "table_i:\n  a_3: 1\n"), "table_i.a_3: unknown key");
   ExpectError(WriteTemp("sn_type.yaml", "table_i:\n  m: five\n"), "table_i.m: expected an integer");
-  ExpectError(WriteTemp("sn_range.yaml", "table_i:\n  v_min: 2\n"), "table_i.v_min: must be < v_max");
+  ExpectError(WriteTemp("sn_range.yaml", "table_i:\n  v_min: 2\n"), "table_i.v_min: must be in [-100, v_max)");
   ExpectError(WriteTemp("sn_section.yaml", "tabel_i:\n  m: 5\n"), "tabel_i: unknown section");
   ExpectError(WriteTemp("sn_syntax.yaml", "table_i: [1, 2\n"), "line");
   ExpectError("/nonexistent/swarmnav.yaml", "cannot open");
   ExpectError(WriteTemp("sn_dyn.yaml", "world:\n  dynamics: tank\n"), "world.dynamics: must be holonomic or ackermann");
   ExpectError(WriteTemp("sn_steer.yaml", "world:\n  car_max_steer: 2\n"), "world.car_max_steer: must be in (0, pi/2)");
+  // Numbers must be finite and within a range that keeps runs bounded (issue #19).
+  ExpectError(WriteTemp("sn_inf.yaml", "table_i:\n  v_max: .inf\n"), "table_i.v_max: must be a finite number");
+  ExpectError(WriteTemp("sn_nan.yaml", "table_i:\n  a_1: .nan\n"), "table_i.a_1: must be a finite number");
+  ExpectError(WriteTemp("sn_dt.yaml", "world:\n  dt: 1e308\n"), "world.dt: must be in (0, 1]");
+  ExpectError(WriteTemp("sn_radius.yaml", "world:\n  robot_radius: 1e6\n"), "world.robot_radius: must be in (0, 5]");
+  ExpectError(WriteTemp("sn_slack.yaml", "world:\n  time_limit_slack: -1\n"), "world.time_limit_slack: must be in [0, 3600]");
+  ExpectError(WriteTemp("sn_reward.yaml", "reward:\n  g: 3\n"), "reward: unknown section");
 }
 
 TEST(Config, CarConfigSelectsAckermannDynamicsAndTheCarSpeedLimit) {

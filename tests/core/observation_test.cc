@@ -101,5 +101,45 @@ TEST(Observation, KeepsTheMNearest) {
   EXPECT_EQ(f[1].index, 0);
 }
 
+// RL-RVO's selection: the m highest risks, not the m nearest. Two near discs beside the path (never hit,
+// risk 0) and a robot 3 m ahead coming head-on: ξ = (3 − 0.5) / 2 = 1.25 s, r = 1 / (1.25 + 0.2).
+TEST(Observation, HighestRiskSelectionKeepsTheThreatBeyondTheNearest) {
+  TableI t;
+  t.m = 2;
+  const std::vector<Neighbor> cand = {{{0, 1.0}, {0, 0}, 0.1, Neighbor::Kind::kStaticObstacle},
+                                      {{0, -1.2}, {0, 0}, 0.1, Neighbor::Kind::kStaticObstacle},
+                                      {{3, 0}, {-1, 0}, 0.2, Neighbor::Kind::kRobot}};
+  const auto nearest = NeighborFeatures(MovingRight(), cand, t);
+  ASSERT_EQ(nearest.size(), 2u);
+  EXPECT_EQ(nearest[0].index, 1);  // both risk 0: the farther (y = −1.2) first
+  EXPECT_EQ(nearest[1].index, 0);
+  ObservationParams risk;
+  risk.selection = NeighborSelection::kHighestRisk;
+  const auto f = NeighborFeatures(MovingRight(), cand, t, risk);
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0].index, 0);  // the nearer of the two risk-0 discs
+  EXPECT_EQ(f[1].index, 2);  // the threat, last
+  EXPECT_NEAR(f[1].ttc, 1.25, kEps);
+  EXPECT_NEAR(f[1].risk, 1.0 / 1.45, kEps);
+}
+
+// The risk horizon: a collision 2.5 s away counts, one at 6.25 s does not (r = 0, ξ = ∞).
+TEST(Observation, RiskHorizonZeroesLaterCollisions) {
+  TableI t;
+  ObservationParams p;
+  p.risk_horizon = 5.0;
+  const std::vector<Neighbor> cand = {{{3, 0}, {0, 0}, 0.2, Neighbor::Kind::kStaticObstacle},
+                                      {{0, 0}, {0, 0}, 0.0, Neighbor::Kind::kStaticObstacle}};
+  SelfState slow = MovingRight();
+  slow.velocity = {0.4, 0};
+  const std::vector<Neighbor> one(cand.begin(), cand.begin() + 1);
+  const auto f = NeighborFeatures(slow, one, t, p);  // ξ = (3 − 0.5) / 0.4 = 6.25 s
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].risk, 0.0);
+  EXPECT_EQ(f[0].ttc, kInfinity);
+  slow.velocity = {1.0, 0};  // ξ = 2.5 s
+  EXPECT_NEAR(NeighborFeatures(slow, one, t, p)[0].risk, 1.0 / 2.7, kEps);
+}
+
 }  // namespace
 }  // namespace swarmnav

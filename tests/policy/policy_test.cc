@@ -97,12 +97,31 @@ TEST(PolicyConfig, ShippedConfigHasTheTwoStagesOfSecIVF) {
   EXPECT_EQ(s8.eval_obstacles, 5);
 }
 
-TEST(PolicyConfig, RlRvoConfigHasNoAmplificationStage) {
+// The shipped RL-RVO config trains as its authors' code: their reward, restarts, step limit, observation,
+// tanh mean, μ = 0.5, λ = 0.97, and their fixed 4-robot then 10-robot circle of radius 4 m.
+TEST(PolicyConfig, RlRvoConfigIsTheAuthorsRecipe) {
   const PolicyConfig pc = LoadPolicyConfig(std::string(SWARMNAV_SOURCE_DIR) + "/models/configs/rl_rvo.yaml");
   EXPECT_EQ(pc.training.method, "rl-rvo");
+  EXPECT_TRUE(pc.training.rl_rvo_reward());
+  EXPECT_TRUE(pc.training.restart_on_collision());
+  EXPECT_EQ(pc.training.max_episode_steps, 150);
+  EXPECT_TRUE(pc.training.stay_on_arrival());
+  EXPECT_EQ(pc.training.collision_margin, 0.1);  // collision at centre distance 0.5 m
+  EXPECT_EQ(pc.training.gae_lambda, 0.97);
+  EXPECT_EQ(pc.base.table.mu, 0.5);
+  EXPECT_EQ(pc.observation.selection, NeighborSelection::kHighestRisk);
+  EXPECT_EQ(pc.observation.risk_horizon, 5.0);
+  EXPECT_TRUE(pc.network.tanh_mean());
+  ASSERT_EQ(pc.stages.size(), 3u);  // their 10-robot stage is our stages 2 and 3 (README)
+  EXPECT_EQ(pc.stages[0].robots_max, 4);
+  EXPECT_EQ(pc.stages[1].robots_max, 10);
+  EXPECT_EQ(pc.stages[2].robots_max, 10);
   for (const StageParams& s : pc.stages) {
     EXPECT_FALSE(s.use_ap);
     EXPECT_EQ(s.obstacles_max, 0);
+    EXPECT_EQ(s.layouts, std::vector<std::string>{"circle"});
+    EXPECT_EQ(s.map_min, 8.0);  // circle radius L/2 = 4 m
+    EXPECT_EQ(s.map_max, 8.0);
   }
 }
 
@@ -130,6 +149,47 @@ TEST(PolicyConfig, UnknownKeyNamesFileAndField) {
   EXPECT_THROW(LoadPolicyConfig(path2), InputError);  // min > max
   const std::string path3 = WriteFile(dir, "bad3.yaml", "network:\n  gru_hidden: many\n");
   EXPECT_THROW(LoadPolicyConfig(path3), InputError);
+}
+
+TEST(PolicyConfig, RlRvoOptionsParseAndBadValuesNameTheField) {
+  const std::string dir = TempDir("cfg_rlrvo");
+  const PolicyConfig pc = LoadPolicyConfig(WriteFile(dir, "ok.yaml",
+      "observation:\n  selection: highest_risk\n  risk_horizon: 5\nnetwork:\n  mean_activation: tanh\n"
+      "training:\n  reward: rl-rvo\n  on_collision: restart\n  max_episode_steps: 150\n  on_arrival: stay\n"));
+  EXPECT_EQ(pc.observation.selection, NeighborSelection::kHighestRisk);
+  EXPECT_EQ(pc.observation.risk_horizon, 5.0);
+  EXPECT_TRUE(pc.network.tanh_mean());
+  EXPECT_TRUE(pc.training.rl_rvo_reward());
+  EXPECT_TRUE(pc.training.restart_on_collision());
+  EXPECT_EQ(pc.training.max_episode_steps, 150);
+  EXPECT_TRUE(pc.training.stay_on_arrival());
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"training:\n  on_arrival: leave\n", "training.on_arrival"},
+      {"stages:\n  - epochs: 2\n    obstacle_margin: 2\n", "stages[0].obstacle_margin"},
+      {"observation:\n  selection: loudest\n", "observation.selection"},
+      {"observation:\n  risk_horizon: -1\n", "observation.risk_horizon"},
+      {"observation:\n  risk_horizon: .inf\n", "observation.risk_horizon"},
+      {"observation:\n  radius: 3\n", "observation.radius"},
+      {"network:\n  mean_activation: relu\n", "network.mean_activation"},
+      {"network:\n  log_std_init: .nan\n", "network.log_std_init"},
+      {"training:\n  reward: ours\n", "training.reward"},
+      {"training:\n  on_collision: bounce\n", "training.on_collision"},
+      {"training:\n  max_episode_steps: 150\n", "training.max_episode_steps"},  // needs restart
+      {"training:\n  reward: rl-rvo\n  collision_penalty: 20\n", "training.collision_penalty"},
+      {"training:\n  reward: rl-rvo\nstages:\n  - epochs: 2\n    use_ap: true\n", "stages[0].use_ap"},
+      {"reward:\n  g: 3\n", "reward"},  // no such section (it was accepted and ignored)
+  };
+  int k = 0;
+  for (const auto& [text, field] : bad) {
+    const std::string f = WriteFile(dir, "bad" + std::to_string(k++) + ".yaml", text);
+    try {
+      LoadPolicyConfig(f);
+      FAIL() << "expected InputError for " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(PolicyConfig, RangesParse) {
@@ -235,8 +295,11 @@ NetworkParams SmallNetwork(int gru, int actor, int critic) {
 }
 
 TEST(FastPolicy, MatchesTorchForward) {
+ for (const char* activation : {"linear", "tanh"}) {
+  SCOPED_TRACE(activation);
   torch::manual_seed(3);
-  const NetworkParams p = SmallNetwork(12, 20, 10);
+  NetworkParams p = SmallNetwork(12, 20, 10);
+  p.mean_activation = activation;
   const int m = 5;
   ActorCritic net(p, kSelfDim, kSurDim, m);
   // Move the LayerNorm and biases off their defaults so every weight matters.
@@ -261,6 +324,10 @@ TEST(FastPolicy, MatchesTorchForward) {
   fast.Mean(std::span<const float>(o.data(), kSelfDim + m * kSurDim), 1, one);
   EXPECT_NEAR(one[0], out[0], 1e-6);
   EXPECT_NEAR(one[1], out[1], 1e-6);
+  if (p.tanh_mean()) {
+    for (float v : out) EXPECT_LT(std::abs(v), 1.0f);
+  }
+ }
 }
 
 CheckpointMeta TestMeta(const NetworkParams& p, int m) {
@@ -303,6 +370,42 @@ TEST(Checkpoint, RoundTripsBitExactly) {
   // The planner loads it and reports the checkpoint's method.
   Config config;
   EXPECT_EQ(LoadPolicyPlanner(path, config)->name(), "rl-rvo");
+}
+
+// RL-RVO's observation and action options survive the sidecar; SwarmNav's defaults are not written.
+TEST(Checkpoint, SidecarKeepsTheObservationSelectionAndTanhMean) {
+  const std::string dir = TempDir("ckpt_rlrvo");
+  NetworkParams p = SmallNetwork(6, 7, 5);
+  p.mean_activation = "tanh";
+  ActorCritic net(p, kSelfDim, kSurDim, 5);
+  CheckpointMeta meta = TestMeta(p, 5);
+  meta.observation.selection = NeighborSelection::kHighestRisk;
+  meta.observation.risk_horizon = 5.0;
+  meta.mu = 0.5;
+  SaveCheckpoint(dir + "/r.pt", net, meta);
+  const CheckpointMeta back = ReadSidecar(dir + "/r.pt");
+  EXPECT_EQ(back.observation.selection, NeighborSelection::kHighestRisk);
+  EXPECT_EQ(back.observation.risk_horizon, 5.0);
+  EXPECT_TRUE(back.network.tanh_mean());
+  EXPECT_EQ(back.mu, 0.5);
+  const NetworkParams plain = SmallNetwork(6, 7, 5);
+  ActorCritic net2(plain, kSelfDim, kSurDim, 5);
+  SaveCheckpoint(dir + "/s.pt", net2, TestMeta(plain, 5));
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir + "/s.pt.json"));
+  EXPECT_FALSE(j["layout"].contains("selection"));
+  EXPECT_FALSE(j["layout"].contains("risk_horizon"));
+  EXPECT_FALSE(j["network"].contains("mean_activation"));
+  EXPECT_EQ(ReadSidecar(dir + "/s.pt").observation.selection, NeighborSelection::kNearest);
+  // A sidecar with an unknown selection is refused, naming the field.
+  nlohmann::json bad = nlohmann::json::parse(std::ifstream(dir + "/r.pt.json"));
+  bad["layout"]["selection"] = "loudest";
+  std::ofstream(dir + "/r.pt.json") << bad.dump();
+  try {
+    ReadSidecar(dir + "/r.pt");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("layout.selection"), std::string::npos) << e.what();
+  }
 }
 
 // The policy reads velocities in its training frame (the sidecar's table_i.v_max = 1.5 m/s). A caller
@@ -364,7 +467,7 @@ TEST(VecEnv, InactiveSlotsGetNothing) {
   s.robots_min = 2;
   s.robots_max = 3;
   s.map_min = s.map_max = 6.0;
-  VecEnv env(config, s, 4, 11, 1.5);
+  VecEnv env(config, s, 4, 11, VecEnvOptions{});
   ASSERT_EQ(env.slots(), 12);
   std::vector<float> actions(24, 0.0f), rewards;
   std::vector<uint8_t> dones;
@@ -377,6 +480,88 @@ TEST(VecEnv, InactiveSlotsGetNothing) {
       // An inactive slot's observation is all zeros.
       for (int c = 0; c < env.obs_dim(); ++c) EXPECT_EQ(env.obs()[k * env.obs_dim() + c], 0.0f);
     }
+}
+
+// Two robots on a 2 m circle driven at each other at 1.5 m/s: the centres close 0.3 m per step from 2 m,
+// so at step 6 they are 0.2 m apart (< 0.4): a collision. Under on_collision = restart both slots are
+// done at that step and stay active, back on their starts at rest (o_self's velocity is 0); with a
+// step limit of 3 and no collision, the episodes are cut at step 3 the same way.
+TEST(VecEnv, RestartOnCollisionPutsTheRobotsBackOnTheirStarts) {
+  Config config;
+  StageParams s;
+  s.robots_min = s.robots_max = 2;
+  s.map_min = s.map_max = 2.0;
+  for (int limit : {0, 3}) {
+    SCOPED_TRACE(limit);
+    VecEnvOptions o;
+    o.restart_on_collision = true;
+    o.max_episode_steps = limit;
+    VecEnv env(config, s, 1, 5, o);
+    // Robot 0 starts at (1, 0) and heads −x, robot 1 at (−1, 0) heads +x.
+    const std::vector<float> actions = {-1.5f, 0.0f, 1.5f, 0.0f};
+    std::vector<float> rewards;
+    std::vector<uint8_t> dones;
+    const int expected = limit > 0 ? 3 : 6;
+    for (int step = 1; step <= expected; ++step) {
+      env.Step(actions, rewards, dones);
+      const bool end = step == expected;
+      EXPECT_EQ(dones[0], end) << step;
+      EXPECT_EQ(dones[1], end) << step;
+      EXPECT_EQ(env.active()[0], 1);
+      EXPECT_EQ(env.active()[1], 1);
+      EXPECT_NEAR(env.obs()[0], end ? 0.0f : -1.5f, 1e-6) << step;  // o_self v_x of robot 0
+    }
+    EXPECT_EQ(env.TakeStats().collided, limit > 0 ? 0 : 2);
+  }
+}
+
+// RL-RVO's reward is taken before the step on the command: the first step of robot 0 above commands
+// (−1.5, 0) straight at robot 1 (at rest, so its VO: apex 0, combined radius 0.5): ξ = (2 − 0.5) / 1.5
+// = 1 s → 0.3 − 1.2 / 1.2 = −0.7, although after the step they are still 1.7 m apart.
+TEST(VecEnv, RlRvoRewardIsTakenBeforeTheStep) {
+  Config config;
+  StageParams s;
+  s.robots_min = s.robots_max = 2;
+  s.map_min = s.map_max = 2.0;
+  VecEnvOptions o;
+  o.rl_rvo_reward = true;
+  VecEnv env(config, s, 1, 5, o);
+  std::vector<float> rewards;
+  std::vector<uint8_t> dones;
+  const std::vector<float> actions = {-1.5f, 0.0f, 1.5f, 0.0f};
+  env.Step(actions, rewards, dones);
+  EXPECT_NEAR(rewards[0], 0.3 - 1.2 / 1.2, 1e-6);
+  EXPECT_NEAR(rewards[1], 0.3 - 1.2 / 1.2, 1e-6);
+}
+
+// on_arrival = stay (RL-RVO's code): robot 0 drives from (3.5, 0) to its goal (−3.5, 0) at 1.5 m/s and
+// arrives at step 46 (0.1 m left); robot 1 drives off upwards and never arrives. With stay, robot 0's slot
+// is not done at its arrival and at step 47, at rest at its goal with Δv = 0, it earns RL-RVO's
+// 0.3 − |v′ − v_des| = 0.3 (v′ = v_des = 0, nobody within r_max). With end, the slot is done at step 46.
+TEST(VecEnv, StayOnArrivalKeepsTheRobotRewardedAtItsGoal) {
+  Config config;
+  StageParams s;
+  s.robots_min = s.robots_max = 2;
+  s.map_min = s.map_max = 7.0;
+  for (bool stay : {false, true}) {
+    SCOPED_TRACE(stay);
+    VecEnvOptions o;
+    o.rl_rvo_reward = true;
+    o.stay_on_arrival = stay;
+    VecEnv env(config, s, 1, 5, o);
+    std::vector<float> actions = {-1.5f, 0.0f, 0.0f, 1.5f}, rewards;
+    std::vector<uint8_t> dones;
+    for (int step = 1; step <= 46; ++step) {
+      env.Step(actions, rewards, dones);
+      EXPECT_EQ(dones[0], !stay && step == 46) << step;
+      EXPECT_EQ(dones[1], 0) << step;
+    }
+    EXPECT_EQ(env.active()[0], stay);
+    actions[0] = 0.0f;
+    env.Step(actions, rewards, dones);
+    EXPECT_EQ(dones[0], 0);
+    EXPECT_NEAR(rewards[0], stay ? 0.3f : 0.0f, 1e-6);
+  }
 }
 
 TEST(VecEnv, ParallelCollectorGivesTheSameResultsForEveryThreadCount) {
@@ -397,7 +582,11 @@ TEST(VecEnv, ParallelCollectorGivesTheSameResultsForEveryThreadCount) {
   s.layouts = {"circle", "random"};
   s.use_ap = true;
   auto run = [&](int threads) {
-    VecEnv env(config, s, 6, 21, 1.5, 100.0, 0.05, threads);
+    VecEnvOptions o;
+    o.collision_penalty = 100.0;
+    o.collision_margin = 0.05;
+    o.threads = threads;
+    VecEnv env(config, s, 6, 21, o);
     std::mt19937_64 rng(5);
     std::normal_distribution<float> normal(0.0f, 0.5f);
     std::vector<float> actions(static_cast<size_t>(env.slots()) * 2), rewards, trace;
@@ -450,6 +639,36 @@ TEST(Training, ResumeAtAStageBoundaryAfterAppendingAStageEqualsOneRun) {
   ActorCritic a = LoadCheckpoint(whole.final_checkpoint), b = LoadCheckpoint(grown.final_checkpoint);
   for (const auto& kv : a->named_parameters())
     EXPECT_TRUE(torch::equal(kv.value(), b->named_parameters()[kv.key()])) << kv.key();
+}
+
+// The RL-RVO variant (authors' reward before the step, restart on collision, step limit, highest-risk
+// selection, tanh mean, μ = 0.5) trains, is deterministic and its planner carries the options.
+TEST(Training, TinyRlRvoRunTrainsWithItsOwnOptions) {
+  const std::string dir = TempDir("train_rlrvo");
+  std::string text = std::string(kTinyConfig) +
+                     "observation:\n  selection: highest_risk\n  risk_horizon: 5\ntable_i:\n  mu: 0.5\n";
+  text.replace(text.find("training:\n"), 10,
+               "training:\n  method: rl-rvo\n  reward: rl-rvo\n  on_collision: restart\n  max_episode_steps: 30\n"
+               "  on_arrival: stay\n");
+  text.replace(text.find("network:\n"), 9, "network:\n  mean_activation: tanh\n");
+  TrainOptions opt;
+  opt.config_path = WriteFile(dir, "rl.yaml", text);
+  opt.seed = 4;
+  opt.threads = 1;
+  opt.quiet = true;
+  opt.out_dir = dir + "/a";
+  const TrainResult a = RunTraining(opt);
+  opt.out_dir = dir + "/b";
+  const TrainResult b = RunTraining(opt);
+  ASSERT_EQ(a.epochs.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) EXPECT_EQ(a.epochs[k].v_loss, b.epochs[k].v_loss);
+  EXPECT_NE(a.epochs[0].v_loss, a.epochs[2].v_loss);
+  const CheckpointMeta meta = ReadSidecar(a.final_checkpoint);
+  EXPECT_EQ(meta.method, "rl-rvo");
+  EXPECT_EQ(meta.mu, 0.5);
+  EXPECT_EQ(meta.observation.selection, NeighborSelection::kHighestRisk);
+  EXPECT_TRUE(meta.network.tanh_mean());
+  EXPECT_EQ(LoadPolicyPlanner(a.final_checkpoint, Config{})->name(), "rl-rvo");
 }
 
 TEST(Training, TinyRunMovesTheLossAndIsDeterministic) {

@@ -111,6 +111,31 @@ TEST(World, HeadOnCollisionFreezesBothAndFailsTheTrial) {
   EXPECT_EQ(c.rank_before, 0);  // one step earlier the other robot was its nearest (and only) neighbour
 }
 
+// Training's restart (RL-RVO's code): a collided robot goes back to its start at rest, active again, and
+// the others perceive it there at once.
+TEST(World, RespawnPutsACollidedRobotBackOnItsStart) {
+  World w(TwoRobots({0, 0}, {5, 0}, {0.5, 0}, {-5, 0}), Config{}, 1);
+  const std::vector<Vec2> cmd = {{1.0, 0.0}, {-1.0, 0.0}};
+  w.Step(cmd);
+  ASSERT_TRUE(w.robots()[1].collided);
+  w.Respawn(1);
+  const Robot& r = w.robots()[1];
+  EXPECT_TRUE(r.active());
+  EXPECT_EQ(r.position, (Vec2{0.5, 0}));
+  EXPECT_EQ(r.velocity, (Vec2{0, 0}));
+  EXPECT_NEAR(r.heading, M_PI, kEps);  // facing its goal at (−5, 0)
+  EXPECT_EQ(r.path_length, 0.0);
+  std::vector<Neighbor> seen;
+  w.Perceive(0, seen);
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0].position, (Vec2{0.5, 0}));
+  EXPECT_EQ(seen[0].kind, Neighbor::Kind::kRobot);  // active again: reciprocal
+  const std::vector<Vec2> away = {{0.0, 0.0}, {1.0, 0.0}};
+  w.Step(away);  // robot 0 stays frozen; robot 1 moves again
+  EXPECT_NEAR(w.robots()[1].position.x, 0.6, kEps);
+  EXPECT_TRUE(w.robots()[1].active());
+}
+
 TEST(World, CollisionRecordRanksTheHitObjectAmongTheNeighboursOneStepEarlier) {
   // Robot 0 at rest at the origin, six tiny static discs (r = 0.01) 0.25 m away on its +x side (gap
   // 0.04, no contact). A dynamic obstacle comes in from −x at 1.5 m/s, 0.15 m per step: 0.56 → 0.41
@@ -159,6 +184,28 @@ TEST(World, CollisionMarginCountsNearMissesAsCollisions) {
   ASSERT_EQ(w.collisions().size(), 2u);
   EXPECT_NEAR(w.collisions()[0].depth, -0.03, kEps);  // depth is −gap: 3 cm short of contact
   EXPECT_NEAR(w.min_separation(), 0.03, kEps);
+}
+
+// A training obstacle margin separate from the robot margin: 0.12 m from an obstacle collides under an
+// obstacle margin of 0.15 m, while two robots 0.12 m apart do not under a collision margin of 0.05 m.
+TEST(World, ObstacleMarginAppliesToObstaclesOnly) {
+  Scenario s = TwoRobots({0, 0}, {5, 0}, {0.52, 0}, {5, 1});  // surface gap 0.12 m
+  DynamicObstacle o;
+  o.position = {0, -0.42};  // gap to robot 0: 0.42 − 0.2 − 0.1 = 0.12 m
+  o.radius = 0.1;
+  o.speed = 0.0;
+  o.next_turn = 1e9;
+  s.dynamic_obstacles.push_back(o);
+  Config c;
+  c.world.collision_margin = 0.05;
+  c.world.obstacle_margin = 0.15;
+  World w(s, c, 1);
+  const std::vector<CollisionRecord>& hits = w.collisions();
+  ASSERT_EQ(hits.size(), 1u);  // robot 0 on the obstacle; the robots' 0.12 m gap is above 0.05
+  EXPECT_EQ(hits[0].robot, 0);
+  EXPECT_EQ(hits[0].other_kind, HitKind::kDynamicObstacle);
+  c.world.obstacle_margin = -1.0;  // falls back to collision_margin: nothing collides
+  EXPECT_TRUE(World(s, c, 1).collisions().empty());
 }
 
 TEST(World, CollisionRecordNamesTheDeepestOverlap) {

@@ -1,0 +1,2 @@
+training:
+  envs: 1000000000

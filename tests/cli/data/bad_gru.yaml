@@ -1,0 +1,2 @@
+network:
+  gru_hidden: 100000000

@@ -1,0 +1,2 @@
+table_i:
+  v_max: .inf

@@ -1,0 +1,2 @@
+network:
+  log_std_init: .nan

@@ -1,0 +1,2 @@
+training:
+  lr_actor: -1

@@ -1,0 +1,2 @@
+training:
+  minibatches: 100000

@@ -1,0 +1,2 @@
+world:
+  robot_radius: 1e6
