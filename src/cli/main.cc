@@ -25,6 +25,16 @@ int main(int argc, char** argv) {
     CLI::App* sub = app.add_subcommand(spec.name, spec.description);
     actions.emplace_back(sub, spec.setup(*sub));
   }
+  // An unknown command gets its own message (CLI11 says only "A subcommand is required").
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string name = argv[1];
+    if (std::none_of(reg.begin(), reg.end(), [&](const CommandSpec& c) { return c.name == name; })) {
+      std::string names;
+      for (const CommandSpec& c : reg) names += (names.empty() ? "" : ", ") + c.name;
+      std::cerr << "swarmnav: unknown command '" << name << "' (commands: " << names << "; swarmnav --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

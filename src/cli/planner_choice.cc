@@ -30,7 +30,9 @@ PlannerFactory MakePlannerFactory(const std::string& method, const std::string& 
     throw InputError("--method: '" + method + "' needs the learned policy, but this build has no libtorch");
 #endif
   }
-  MakeGeometricPlanner(method, config);  // validates the name
+  if (method != "orca" && method != "rvo" && method != "pca")
+    throw InputError("--method: unknown method '" + method + "' (expected orca, rvo, pca, swarmnav or rl-rvo)");
+  MakeGeometricPlanner(method, config);
   return [method, config] { return MakeGeometricPlanner(method, config); };
 }
 

@@ -1,9 +1,11 @@
 // swarmnav train: PPO over the staged curriculum of Sec. IV-F (torch stays inside swarmnav_policy).
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "cli/command.h"
 #include "cli/planner_choice.h"
+#include "core/config.h"
 #include "policy/trainer.h"
 
 namespace swarmnav::cli {
@@ -34,8 +36,13 @@ SWARMNAV_COMMAND("train", "Train the SwarmNav (or RL-RVO) policy with PPO and th
       ->excludes(resume);
   sub.add_option("--threads", o->threads, "torch and evaluation threads")->capture_default_str();
   sub.add_flag("--quiet", o->quiet, "no per-epoch progress on stderr");
+  sub.add_flag("--force", o->force, "start a new run in an --out that already holds one (its files are overwritten)")
+      ->excludes(resume);
   return [o] {
     TrainOptions opt = *o;
+    // A finished or killed run is not silently trained over (issue #19): continue it or say so.
+    if (!opt.resume && !opt.force && std::filesystem::exists(std::filesystem::path(opt.out_dir) / "last.pt"))
+      throw InputError(opt.out_dir + ": already holds a training run (last.pt): --resume continues it, --force starts over");
     opt.config_path = ResolveDataPath(opt.config_path);
     if (!opt.init_checkpoint.empty()) opt.init_checkpoint = ResolveDataPath(opt.init_checkpoint);
     opt.commit = GitCommit();

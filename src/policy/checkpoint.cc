@@ -87,6 +87,7 @@ void WriteSidecar(const std::string& checkpoint_path, const CheckpointMeta& m) {
 }
 
 CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
+  if (!std::filesystem::exists(checkpoint_path)) throw InputError(checkpoint_path + ": checkpoint file not found");
   const std::string path = SidecarPath(checkpoint_path);
   std::ifstream f(path);
   if (!f) throw InputError(path + ": cannot open the checkpoint sidecar");

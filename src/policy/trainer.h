@@ -12,6 +12,7 @@ struct TrainOptions {
   std::string out_dir;        // checkpoints (last.pt, best.pt, <stage>.pt, final.pt) and train.csv
   uint64_t seed = 0;
   bool resume = false;        // continue from out_dir/last.pt
+  bool force = false;         // CLI: train into an out_dir that already holds a run (without --resume)
   std::string init_checkpoint;  // non-empty: start from these weights (fine-tuning); stage 1, fresh optimiser
   int threads = 2;            // torch intra-op threads (and evaluation threads)
   bool quiet = false;         // no per-epoch progress on stderr

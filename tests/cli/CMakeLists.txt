@@ -14,6 +14,8 @@ swarmnav_cli_test(zero_trials 2 "--trials: must be in [1, 1000000]" eval --trial
 swarmnav_cli_test(unknown_row 2 "--rows: '7x7/1' is not a Table II row" table2 --rows 7x7/1 --out /tmp/sn_cli_t2)
 swarmnav_cli_test(bad_start_jitter 2 "--start-jitter: must be in [0, 1] m" eval --start-jitter -1 --trials 1)
 swarmnav_cli_test(no_subcommand 2 "" )
+swarmnav_cli_test(unknown_command 2 "unknown command 'frobnicate' (commands: " frobnicate)
+swarmnav_cli_test(unknown_method_lists_all 2 "(expected orca, rvo, pca, swarmnav or rl-rvo)" eval --method orcaa)
 # Hostile numbers (issue #19): each refused at once with the option or the file and field named.
 swarmnav_cli_test(infinite_map 2 "--map: must be a finite size <= 10000 m" eval --map inf --trials 1)
 swarmnav_cli_test(huge_map 2 "--map: must be a finite size <= 10000 m" eval --map 1e300 --trials 1)
@@ -40,6 +42,7 @@ if(TARGET swarmnav_plot)
 endif()
 if(TARGET swarmnav_policy)
   swarmnav_cli_test(table3_bad_map 2 "--map: 'x' is not a number" table3 --map 20,x --out /tmp/sn_cli_t3)
+  swarmnav_cli_test(missing_policy 2 "nosuch.pt: checkpoint file not found" eval --method swarmnav --policy nosuch.pt --trials 1)
   swarmnav_cli_test(train_negative_lr 2 "bad_lr.yaml: training.lr_actor: must be in (0, 1]"
                     train --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_lr.yaml --out /tmp/sn_cli_bad_lr)
   swarmnav_cli_test(train_too_many_minibatches 2 "bad_minibatches.yaml: training.minibatches: must be in [1, envs × rollout_steps = 1024]"
@@ -50,6 +53,10 @@ if(TARGET swarmnav_policy)
                     train --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_envs.yaml --out /tmp/sn_cli_bad_envs)
   swarmnav_cli_test(train_nan_log_std 2 "bad_log_std.yaml: network.log_std_init: must be a finite number"
                     train --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_log_std.yaml --out /tmp/sn_cli_bad_ls)
+  # train --out on a directory that holds a run (last.pt) refuses without --resume or --force.
+  add_test(NAME cli.train_out_holds_a_run COMMAND bash -c
+    "d=$(mktemp -d) && touch $d/last.pt && bash ${CHECK} 2 'already holds a training run (last.pt)' $<TARGET_FILE:swarmnav> train --out $d; rc=$?; rm -rf $d; exit $rc")
+  set_tests_properties(cli.train_out_holds_a_run PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 120)
   swarmnav_cli_test(train_bad_margin 2 "stages[0].collision_margin: must be in [0, 1] m"
                     train --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_margin.yaml --out /tmp/sn_cli_bad_margin)
 endif()

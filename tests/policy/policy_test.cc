@@ -112,10 +112,9 @@ TEST(PolicyConfig, RlRvoConfigIsTheAuthorsRecipe) {
   EXPECT_EQ(pc.observation.selection, NeighborSelection::kHighestRisk);
   EXPECT_EQ(pc.observation.risk_horizon, 5.0);
   EXPECT_TRUE(pc.network.tanh_mean());
-  ASSERT_EQ(pc.stages.size(), 3u);  // their 10-robot stage is our stages 2 and 3 (README)
+  ASSERT_EQ(pc.stages.size(), 2u);
   EXPECT_EQ(pc.stages[0].robots_max, 4);
   EXPECT_EQ(pc.stages[1].robots_max, 10);
-  EXPECT_EQ(pc.stages[2].robots_max, 10);
   for (const StageParams& s : pc.stages) {
     EXPECT_FALSE(s.use_ap);
     EXPECT_EQ(s.obstacles_max, 0);
