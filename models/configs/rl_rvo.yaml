@@ -59,7 +59,7 @@ training:
   rollout_steps: 128
   gamma: 0.99
   gae_lambda: 0.97        # their lam
-  update_epochs: 10       # ours (theirs: per robot 50 full-batch policy and 50 value iterations)
+  update_epochs: 4        # ours, as SwarmNav's dense stages (theirs: per robot 50 full-batch policy and 50 value iterations)
   minibatches: 8
   clip_coef: 0.2
   vf_coef: 0.5
@@ -75,9 +75,8 @@ training:
   checkpoint_every: 25
 # Their curriculum: a fixed circle of radius 4 m (our circle layout on an 8 m map), 4 robots (250 epochs ×
 # 500 steps = 0.5 M robot-steps), then 10 robots (2000 × 500 steps = 10 M). Ours: 8 worlds × 128 steps
-# per epoch; stage 1 matches their 0.5 M robot-steps. Stages 2 and 3 are their 10-robot stage, split in
-# two only because the run was grown with --resume at the stage boundary (equal to one run): together
-# they give the whole run at least the robot-steps of the shipped SwarmNav run.
+# per epoch; stage 1 matches their 0.5 M robot-steps; stage 2 (about 10 k robot-steps per epoch: robots
+# that arrived stay in the episode) gives the whole run about the 24 M robot-steps of the SwarmNav run.
 stages:
   - name: stage1
     epochs: 125
@@ -89,15 +88,6 @@ stages:
     eval_map: 8
     eval_robots: 4
   - name: stage2
-    epochs: 2300
-    robots: 10
-    obstacles: 0
-    map_size: 8
-    layouts: [circle]
-    use_ap: false
-    eval_map: 8
-    eval_robots: 10
-  - name: stage3
     epochs: 2300
     robots: 10
     obstacles: 0

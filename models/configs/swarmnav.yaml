@@ -77,8 +77,10 @@ training:
 # with 3-10 obstacles in 8-12 m maps (the densest obstacle rows); a robot counts as collided in training
 # once a surface gap falls below 5 cm (collision_margin; evaluation is contact), which turns the grazing
 # passes that failed the dense rows into penalised collisions; 4 update epochs per batch (the batches
-# are 2-6x larger). Evaluated on Table II's 10 m, 20 robots, 5 obstacles row.
-# models/policies/swarmnav.pt is final.pt (the end of stage 9); models/policies/swarmnav_stage6.pt is
+# are 2-6x larger). Evaluated on Table II's 10 m, 20 robots, 5 obstacles row. Stages 10-11 (ours): two
+# more rounds of stage 9's scenarios, 300 epochs each, chosen on the selection seed over a round of
+# 40-60 robots and over a larger margin against obstacles (src/policy/README.md, runs j1-j5).
+# models/policies/swarmnav.pt is final.pt (the end of stage 11); models/policies/swarmnav_stage6.pt is
 # stage6.pt (the MuJoCo corridor's policy). src/policy/README.md has the runs and how each was chosen.
 stages:
   - name: stage1
@@ -175,6 +177,36 @@ stages:
     eval_obstacles: 5
   - name: stage9
     epochs: 200
+    robots: [15, 30]
+    obstacles: [3, 10]
+    map_size: [8, 12]
+    layouts: [circle, circle, random]
+    use_ap: true
+    lr_scale: 0.3
+    anneal_lr: true
+    collision_penalty: 100
+    collision_margin: 0.05
+    update_epochs: 4
+    eval_robots: 20
+    eval_map: 10
+    eval_obstacles: 5
+  - name: stage10
+    epochs: 300
+    robots: [15, 30]
+    obstacles: [3, 10]
+    map_size: [8, 12]
+    layouts: [circle, circle, random]
+    use_ap: true
+    lr_scale: 0.3
+    anneal_lr: true
+    collision_penalty: 100
+    collision_margin: 0.05
+    update_epochs: 4
+    eval_robots: 20
+    eval_map: 10
+    eval_obstacles: 5
+  - name: stage11
+    epochs: 300
     robots: [15, 30]
     obstacles: [3, 10]
     map_size: [8, 12]

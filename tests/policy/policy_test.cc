@@ -73,14 +73,20 @@ TEST(PolicyConfig, ShippedConfigHasTheTwoStagesOfSecIVF) {
   EXPECT_EQ(pc.stages[1].eval_obstacles, pc.base.table.n_3);
   for (size_t k = 2; k < pc.stages.size(); ++k) EXPECT_TRUE(pc.stages[k].use_ap);
   EXPECT_EQ(pc.training.method, "swarmnav");
-  // The density curriculum (stages 7-9): up to 40, then 60 robots with up to 10 obstacles in 10-20 m
-  // maps, then 15-30 robots among 3-10 obstacles in 8-12 m maps; a 5 cm training collision margin, 4
-  // update epochs; the first six stages train at contact.
-  ASSERT_EQ(pc.stages.size(), 9u);
-  EXPECT_EQ(pc.stages[8].robots_max, 30);
-  EXPECT_EQ(pc.stages[8].obstacles_min, 3);
-  EXPECT_EQ(pc.stages[8].map_max, 12.0);
-  EXPECT_EQ(pc.stage_collision_margin(pc.stages[8]), 0.05);
+  // The density curriculum (stages 7-11): up to 40, then 60 robots with up to 10 obstacles in 10-20 m
+  // maps, then three rounds of 15-30 robots among 3-10 obstacles in 8-12 m maps (200, 300, 300 epochs);
+  // a 5 cm training collision margin, 4 update epochs; the first six stages train at contact.
+  ASSERT_EQ(pc.stages.size(), 11u);
+  for (size_t k = 8; k < 11; ++k) {
+    EXPECT_EQ(pc.stages[k].robots_min, 15);
+    EXPECT_EQ(pc.stages[k].robots_max, 30);
+    EXPECT_EQ(pc.stages[k].obstacles_min, 3);
+    EXPECT_EQ(pc.stages[k].map_max, 12.0);
+    EXPECT_EQ(pc.stage_collision_margin(pc.stages[k]), 0.05);
+    EXPECT_EQ(pc.stages[k].obstacle_margin, -1.0);  // obstacles at the same 5 cm (run j5 tried 15 cm)
+  }
+  EXPECT_EQ(pc.stages[9].epochs, 300);
+  EXPECT_EQ(pc.stages[10].epochs, 300);
   for (size_t k = 0; k < 6; ++k) EXPECT_EQ(pc.stage_collision_margin(pc.stages[k]), 0.0);
   const StageParams& s7 = pc.stages[6];
   const StageParams& s8 = pc.stages[7];
