@@ -76,7 +76,8 @@ training:
 # Their curriculum: a fixed circle of radius 4 m (our circle layout on an 8 m map), 4 robots (250 epochs ×
 # 500 steps = 0.5 M robot-steps), then 10 robots (2000 × 500 steps = 10 M). Ours: 8 worlds × 128 steps
 # per epoch; stage 1 matches their 0.5 M robot-steps; stage 2 (about 10 k robot-steps per epoch: robots
-# that arrived stay in the episode) gives the whole run about the 24 M robot-steps of the SwarmNav run.
+# that arrived stay in the episode) gives the whole run 24.06 M robot-steps: those of the nine-stage SwarmNav
+# run, 75 % of the eleven-stage one (31.9 M), 2.3x the authors' 10.5 M.
 stages:
   - name: stage1
     epochs: 125
