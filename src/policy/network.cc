@@ -132,8 +132,7 @@ void SaveCheckpoint(const std::string& path, ActorCritic& net, const CheckpointM
 }
 
 ActorCritic LoadCheckpoint(const std::string& path, CheckpointMeta* meta_out) {
-  CheckpointMeta meta = ReadSidecar(path);
-  if (!std::filesystem::exists(path)) throw InputError(path + ": checkpoint file not found");
+  CheckpointMeta meta = ReadSidecar(path);  // also refuses a missing .pt
   ActorCritic net = MakeNetwork(meta);
   try {
     torch::load(net, path);

@@ -16,17 +16,24 @@ void PolicyObservation(const SelfState& self, std::span<const Neighbor> candidat
   FlattenObservation(obs, out);
 }
 
-SelfState ScaledPolicyObservation(SelfState self, std::span<const Neighbor> candidates, double k,
-                                  const TableI& table, std::span<float> out, std::vector<NeighborFeature>& features,
-                                  std::vector<Neighbor>& scaled, const ObservationParams& params) {
-  if (k == 1.0) {
-    PolicyObservation(self, candidates, table, out, features, params);
-    return self;
-  }
+namespace {
+
+// `self` and `candidates` in the speed frame k (velocities × k); k = 1 leaves both as they are (no copy).
+std::span<const Neighbor> InSpeedFrame(SelfState& self, std::span<const Neighbor> candidates, double k,
+                                       std::vector<Neighbor>& scaled) {
+  if (k == 1.0) return candidates;
   self.velocity *= k;
   scaled.assign(candidates.begin(), candidates.end());
   for (Neighbor& nb : scaled) nb.velocity *= k;
-  PolicyObservation(self, scaled, table, out, features, params);
+  return scaled;
+}
+
+}  // namespace
+
+SelfState ScaledPolicyObservation(SelfState self, std::span<const Neighbor> candidates, double k,
+                                  const TableI& table, std::span<float> out, std::vector<NeighborFeature>& features,
+                                  std::vector<Neighbor>& scaled, const ObservationParams& params) {
+  PolicyObservation(self, InSpeedFrame(self, candidates, k, scaled), table, out, features, params);
   return self;
 }
 
@@ -181,11 +188,9 @@ bool VecEnv::StepWorld(int e, std::span<const float> actions, std::vector<float>
       if (!active_[e * slots_per_env_ + k]) continue;
       w.Perceive(k, sc.candidates);
       SelfState self = w.Self(k);
-      self.velocity *= frame_;
-      sc.scaled.assign(sc.candidates.begin(), sc.candidates.end());
-      for (Neighbor& nb : sc.scaled) nb.velocity *= frame_;
+      const std::span<const Neighbor> seen = InSpeedFrame(self, sc.candidates, frame_, sc.scaled);
       const Vec2 command = World::ClampVelocity(sc.velocities[k] * frame_, t);
-      sc.pre_rewards[k] = static_cast<float>(RlRvoStepReward(self, command, sc.scaled, t));
+      sc.pre_rewards[k] = static_cast<float>(RlRvoStepReward(self, command, seen, t));
     }
   }
   const StepEvents ev = w.Step(sc.velocities);
@@ -198,14 +203,16 @@ bool VecEnv::StepWorld(int e, std::span<const float> actions, std::vector<float>
   }
   // Robots restarted at their start this step (on_collision = restart, or the episode step limit), before
   // anyone observes, so every observation sees them where they now are.
+  // Per robot: collided at this step / its episode cut by the step limit (the flags, not the world,
+  // since a respawn clears the world's).
+  sc.collided.assign(n, 0);
+  sc.cut.assign(n, 0);
+  for (int k : ev.collided) sc.collided[k] = 1;
   for (int k = 0; k < n; ++k) {
     const int s = e * slots_per_env_ + k;
     if (!active_[s]) continue;
-    const bool collided = std::find(ev.collided.begin(), ev.collided.end(), k) != ev.collided.end();
-    const bool cut = opt_.max_episode_steps > 0 && episode_steps_[s] + 1 >= opt_.max_episode_steps;
-    if (opt_.restart_on_collision && !timeout && (collided || cut)) {
-      w.Respawn(k);
-    }
+    sc.cut[k] = opt_.max_episode_steps > 0 && episode_steps_[s] + 1 >= opt_.max_episode_steps;
+    if (opt_.restart_on_collision && !timeout && (sc.collided[k] || sc.cut[k])) w.Respawn(k);
   }
   const bool all_arrived = opt_.stay_on_arrival && std::all_of(w.robots().begin(), w.robots().end(),
                                                                [](const Robot& r) { return r.arrived; });
@@ -214,8 +221,7 @@ bool VecEnv::StepWorld(int e, std::span<const float> actions, std::vector<float>
     const int s = e * slots_per_env_ + k;
     if (!active_[s]) continue;
     const bool arrived = std::find(ev.arrived.begin(), ev.arrived.end(), k) != ev.arrived.end();
-    const bool collided = std::find(ev.collided.begin(), ev.collided.end(), k) != ev.collided.end();
-    const bool cut = opt_.max_episode_steps > 0 && episode_steps_[s] + 1 >= opt_.max_episode_steps;
+    const bool collided = sc.collided[k], cut = sc.cut[k];
     std::span<float> out(obs_.data() + static_cast<size_t>(s) * obs_dim_, obs_dim_);
     w.Perceive(k, sc.candidates);
     RewardInput in;

@@ -95,6 +95,7 @@ class VecEnv {
     std::vector<Vec2> velocities, obstacle_pos;
     std::vector<double> obstacle_radii;
     std::vector<float> pre_rewards;  // RL-RVO: each robot's reward, computed before the step
+    std::vector<uint8_t> collided, cut;  // per robot of the world being stepped
   };
   void Reset(int e);
   void ObserveWorld(int e, Scratch& scratch);
