@@ -33,6 +33,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(OpenSSL REQUIRED)   # SHA-256 content hashes (core/file_hash.h)
 
 if(SWARMNAV_WITH_TORCH)
   find_package(Torch QUIET)
@@ -65,8 +66,11 @@ set(SWARMNAV_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(src)
 if(SWARMNAV_WITH_MUJOCO)
   add_subdirectory(plugin)
+  add_subdirectory(src/regress)  # above the plugin: swarmnav regress
 endif()
 add_subdirectory(src/cli)  # last: it links every layer, the plugin included
+include(cmake/Install.cmake)
+include(cmake/SwarmNavRegression.cmake)  # swarmnav_add_scene_regression for the project's own scene tests
 if(SWARMNAV_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

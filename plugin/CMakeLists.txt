@@ -8,8 +8,9 @@ target_link_libraries(swarmnav_plugin PUBLIC swarmnav_sim swarmnav_perception sw
   swarmnav_core PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(swarmnav_mujoco SHARED c_api.cc)
-target_link_libraries(swarmnav_mujoco PRIVATE swarmnav_plugin)
-target_include_directories(swarmnav_mujoco PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(swarmnav_mujoco PRIVATE swarmnav_plugin PUBLIC mujoco::mujoco)
+target_include_directories(swarmnav_mujoco PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 # The learned policy in the plugin (with libtorch): swarmnav_plugin_policy holds the factory that loads
 # the scene's checkpoint; libswarmnav_mujoco.so and the CLI use it.

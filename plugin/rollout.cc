@@ -6,11 +6,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <atomic>
 #include <map>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "planners/factory.h"
 #include "plugin/mujoco_host.h"
 #include "sim/mj_model.h"
 #include "sim/step_check.h"
@@ -37,6 +41,7 @@ RolloutResult RunRollout(const RolloutOptions& o) {
   r.time_limit = o.seconds > 0.0 ? o.seconds : cfg.time_limit > 0.0 ? cfg.time_limit : kDefaultRolloutSeconds;
   r.scene = o.scene;
   r.planner = host->brain().planner().name();
+  if (IsLearnedMethod(cfg.planner)) r.policy = cfg.policy.empty() ? DefaultPolicyPath(cfg.planner) : cfg.policy;
   r.seed = o.seed;
   r.min_separation = kInfinity;
   r.min_pedestrian_separation = kInfinity;
@@ -147,6 +152,36 @@ RolloutResult RunRollout(const RolloutOptions& o) {
   }
   r.success = reached == n && r.collisions == 0;
   return r;
+}
+
+std::vector<RolloutResult> RunRollouts(const std::vector<RolloutOptions>& runs, int threads,
+                                       const std::function<void(int, int)>& progress) {
+  if (threads < 1) throw InputError("--threads: must be >= 1");
+  std::vector<RolloutResult> results(runs.size());
+  std::atomic<size_t> next{0};
+  std::mutex mu;
+  int done = 0;
+  std::exception_ptr error;
+  auto worker = [&] {
+    try {
+      for (size_t j = next++; j < runs.size(); j = next++) {
+        results[j] = RunRollout(runs[j]);
+        std::lock_guard<std::mutex> lock(mu);
+        ++done;
+        if (progress) progress(done, static_cast<int>(runs.size()));
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mu);
+      if (!error) error = std::current_exception();
+      next = runs.size();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min<int>(threads, static_cast<int>(runs.size())); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+  return results;
 }
 
 namespace {

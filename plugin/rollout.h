@@ -50,6 +50,8 @@ struct AgentResult {
 
 struct RolloutResult {
   std::string scene, planner;
+  std::string policy;              // the checkpoint a learned planner loaded, as named (swarmnav/policy,
+                                   // policy=, or DefaultPolicyPath); "" for a geometric planner
   uint64_t seed = 0;
   double time_limit = 0.0;         // the limit the run had [s] (RolloutOptions::seconds resolved)
   double sim_time = 0.0;
@@ -83,6 +85,12 @@ struct RolloutResult {
 // is counted when a car starts touching something that is not the ground; arrival when the true chassis
 // centre first comes within swarmnav/goal_radius of the goal. Throws InputError for a bad scene.
 RolloutResult RunRollout(const RolloutOptions& options);
+
+// Runs `runs` on `threads` threads (each its own mjModel/mjData), results in the order of `runs`;
+// `progress(done, total)` is called under a lock after each. The first error is rethrown after the
+// running rollouts end, the rest are skipped.
+std::vector<RolloutResult> RunRollouts(const std::vector<RolloutOptions>& runs, int threads,
+                                       const std::function<void(int done, int total)>& progress = {});
 
 // Writes trajectories.csv, events.csv and metrics.json into `dir` (created if missing), each through a
 // temporary file renamed into place.

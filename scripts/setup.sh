@@ -8,6 +8,7 @@ PKGS=(
   libmujoco-dev libqhull-dev liburdfdom-dev
   libosmesa6-dev libcairo2-dev ffmpeg
   libtorch-dev libopenblas0-pthread
+  libssl-dev libxml2-utils
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -2,12 +2,9 @@
 // table of success (every car at its goal, zero collisions), collisions and arrival times. This is the
 // measurement behind the real-world scenes' results in media/.
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <map>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "cli/command.h"
 #include "cli/planner_choice.h"
@@ -50,7 +47,6 @@ int RunTable(const TableArgs& a) {
   std::vector<Job> jobs;
   for (size_t s = 0; s < scenes.size(); ++s)
     for (int k = 0; k < a.seeds; ++k) jobs.push_back({s, static_cast<uint64_t>(a.first_seed + k)});
-  std::vector<RolloutResult> results(jobs.size());
   // Fail early on a bad scene or checkpoint: one short rollout per scene on this thread.
   for (const std::string& scene : scenes) {
     RolloutOptions o;
@@ -62,36 +58,21 @@ int RunTable(const TableArgs& a) {
     o.planner_factory = MakePluginBrain;
     RunRollout(o);
   }
-  std::atomic<size_t> next{0};
-  std::mutex mu;
-  int done = 0;
-  std::exception_ptr error;
-  auto worker = [&] {
-    try {
-      for (size_t j = next++; j < jobs.size(); j = next++) {
-        RolloutOptions o;
-        o.scene = scenes[jobs[j].scene];
-        o.planner = a.planner;
-        o.policy = a.policy;
-        o.extra_options = a.extra;
-        o.seconds = a.seconds;
-        o.seed = jobs[j].seed;
-        o.planner_factory = MakePluginBrain;
-        results[j] = RunRollout(o);
-        std::lock_guard<std::mutex> lock(mu);
-        ReportProgress("[rollout-table " + a.planner + "] rollout", ++done, static_cast<int>(jobs.size()));
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mu);
-      if (!error) error = std::current_exception();
-      next = jobs.size();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min<int>(a.threads, static_cast<int>(jobs.size())); ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+  std::vector<RolloutOptions> runs;
+  for (const Job& job : jobs) {
+    RolloutOptions o;
+    o.scene = scenes[job.scene];
+    o.planner = a.planner;
+    o.policy = a.policy;
+    o.extra_options = a.extra;
+    o.seconds = a.seconds;
+    o.seed = job.seed;
+    o.planner_factory = MakePluginBrain;
+    runs.push_back(std::move(o));
+  }
+  const std::vector<RolloutResult> results = RunRollouts(runs, a.threads, [&](int done, int total) {
+    ReportProgress("[rollout-table " + a.planner + "] rollout", done, total);
+  });
 
   std::ostringstream md, csv;
   md << "| Scene | Success (all cars at goal, 0 collisions) | Runs with a collision | Collision events | "

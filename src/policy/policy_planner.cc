@@ -33,10 +33,6 @@ void PolicyPlanner::Plan(std::span<const LocalView> views, std::span<Vec2> veloc
                     scale_[i];
 }
 
-std::string DefaultPolicyPath(const std::string& method) {
-  return method == "rl-rvo" ? "models/policies/rl_rvo.pt" : "models/policies/swarmnav.pt";
-}
-
 std::unique_ptr<Planner> LoadPolicyPlanner(const std::string& checkpoint_path, const Config& config) {
   CheckpointMeta meta = ReadSidecar(checkpoint_path);
   CheckLayout(meta, config.table, checkpoint_path);

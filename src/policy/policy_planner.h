@@ -37,8 +37,4 @@ class PolicyPlanner : public Planner {
 // "rl-rvo"). InputError when the files are missing or the observation layout does not match `config`.
 std::unique_ptr<Planner> LoadPolicyPlanner(const std::string& checkpoint_path, const Config& config);
 
-// Default checkpoint of a learned method (relative to the repository root): models/policies/rl_rvo.pt
-// for "rl-rvo", else models/policies/swarmnav.pt.
-std::string DefaultPolicyPath(const std::string& method);
-
 }  // namespace swarmnav

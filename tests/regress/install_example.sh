@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# install_example.sh BUILD_DIR ROOT: `cmake --install` into a fresh prefix, then the example project
+# plugin/examples/scene_regression configures against it (find_package(SwarmNav)), and its ctest (one
+# swarmnav_add_scene_regression) passes with the installed swarmnav and installed models; the pkg-config
+# file points into the prefix. The installed swarmnav reads the installed data: editing the installed
+# copy of a scene makes its check exit 2.
+set -uo pipefail
+build=$1; root=$2
+p=$(mktemp -d)
+trap 'rm -rf "$p"' EXIT
+fail() { echo "FAILED: $*"; exit 1; }
+unset SWARMNAV_ROOT
+cmake --install "$build" --prefix "$p/prefix" >/dev/null || fail "cmake --install"
+for f in bin/swarmnav lib/libswarmnav_mujoco.so include/swarmnav/swarmnav_mujoco.h lib/cmake/SwarmNav/SwarmNavConfig.cmake \
+         lib/cmake/SwarmNav/SwarmNavRegression.cmake lib/pkgconfig/swarmnav_mujoco.pc share/swarmnav/models/scenes/real_random.xml; do
+  [ -e "$p/prefix/$f" ] || fail "not installed: $f"
+done
+flags=$(PKG_CONFIG_PATH="$p/prefix/lib/pkgconfig" pkg-config --cflags --libs swarmnav_mujoco) || fail "pkg-config"
+grep -qF -- "-I$p/prefix/lib/pkgconfig/../../include" <<<"$flags" || fail "pkg-config include dir: $flags"
+cmake -S "$root/plugin/examples/scene_regression" -B "$p/example" -DCMAKE_PREFIX_PATH="$p/prefix" >"$p/configure.log" 2>&1 ||
+  { cat "$p/configure.log"; fail "configure the example"; }
+ctest --test-dir "$p/example" --output-on-failure >"$p/ctest.log" 2>&1 || { cat "$p/ctest.log"; fail "the example's ctest"; }
+grep -q "100% tests passed" "$p/ctest.log" || fail "example ctest: $(cat "$p/ctest.log")"
+[ "$(grep -c '<testcase ' "$p/example/two_cars.junit.xml")" -eq 6 ] || fail "expected 6 testcases (2 scenes x 3 seeds)"
+echo '<!-- edited -->' >> "$p/prefix/share/swarmnav/models/scenes/real_random.xml"
+out=$(cd "$root/plugin/examples/scene_regression" && "$p/prefix/bin/swarmnav" regress check two_cars.golden.json 2>&1); rc=$?
+[ "$rc" -eq 2 ] && grep -qF "changed since recording" <<<"$out" || fail "installed data not used (rc $rc): $out"
+exit 0
