@@ -14,6 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dist/bytes.h"
+#include "dist/job.h"
 #include "planners/factory.h"
 #include "plugin/mujoco_host.h"
 #include "sim/mj_model.h"
@@ -154,33 +156,100 @@ RolloutResult RunRollout(const RolloutOptions& o) {
   return r;
 }
 
+namespace {
+
+void PutRollout(dist::ByteWriter& w, const RolloutResult& r) {
+  w.Put(r.scene).Put(r.planner).Put(r.policy).Put(r.seed).Put(r.time_limit).Put(r.sim_time).Put(r.wall_time)
+      .Put(r.real_time_factor).Put(r.success).Put(r.collisions).Put(r.min_separation).Put(r.min_pedestrian_separation)
+      .Put(r.compute_ms_mean).Put(r.compute_ms_max).Put(r.control_steps).Put(r.health);
+  w.Put(static_cast<unsigned long long>(r.agents.size()));
+  for (const AgentResult& a : r.agents)
+    w.Put(a.name).Put(a.reached).Put(a.arrival_time).Put(a.path_length).Put(a.average_speed).Put(a.collisions)
+        .Put(a.safety_adjusted).Put(a.safety_braking).Put(a.safety_recovering);
+  w.Put(static_cast<unsigned long long>(r.events.size()));
+  for (const RolloutEvent& e : r.events) w.Put(e.time).Put(e.agent).Put(e.type).Put(e.other);
+  w.Put(static_cast<unsigned long long>(r.trajectory.size()));
+  for (const RolloutResult::Row& row : r.trajectory) w.Put(row);
+  w.Put(static_cast<unsigned long long>(r.pedestrians.size()));
+  for (const std::string& p : r.pedestrians) w.Put(p);
+}
+
+RolloutResult GetRollout(dist::ByteReader& in) {
+  RolloutResult r;
+  r.scene = in.GetString();
+  r.planner = in.GetString();
+  r.policy = in.GetString();
+  r.seed = in.Get<uint64_t>();
+  r.time_limit = in.Get<double>();
+  r.sim_time = in.Get<double>();
+  r.wall_time = in.Get<double>();
+  r.real_time_factor = in.Get<double>();
+  r.success = in.Get<bool>();
+  r.collisions = in.Get<int>();
+  r.min_separation = in.Get<double>();
+  r.min_pedestrian_separation = in.Get<double>();
+  r.compute_ms_mean = in.Get<double>();
+  r.compute_ms_max = in.Get<double>();
+  r.control_steps = in.Get<int>();
+  r.health = in.GetString();
+  r.agents.resize(in.Get<unsigned long long>());
+  for (AgentResult& a : r.agents) {
+    a.name = in.GetString();
+    a.reached = in.Get<bool>();
+    a.arrival_time = in.Get<double>();
+    a.path_length = in.Get<double>();
+    a.average_speed = in.Get<double>();
+    a.collisions = in.Get<int>();
+    a.safety_adjusted = in.Get<int>();
+    a.safety_braking = in.Get<int>();
+    a.safety_recovering = in.Get<int>();
+  }
+  r.events.resize(in.Get<unsigned long long>());
+  for (RolloutEvent& e : r.events) {
+    e.time = in.Get<double>();
+    e.agent = in.GetString();
+    e.type = in.GetString();
+    e.other = in.GetString();
+  }
+  r.trajectory.resize(in.Get<unsigned long long>());
+  for (RolloutResult::Row& row : r.trajectory) row = in.Get<RolloutResult::Row>();
+  r.pedestrians.resize(in.Get<unsigned long long>());
+  for (std::string& p : r.pedestrians) p = in.GetString();
+  return r;
+}
+
+}  // namespace
+
 std::vector<RolloutResult> RunRollouts(const std::vector<RolloutOptions>& runs, int threads,
                                        const std::function<void(int, int)>& progress) {
   if (threads < 1) throw InputError("--threads: must be >= 1");
   std::vector<RolloutResult> results(runs.size());
+  // In an MPI job (dist/job.h) rank r runs r, r + K, ...; every rank then gathers them all.
+  const std::vector<size_t> mine = dist::MyShare(runs.size());
   std::atomic<size_t> next{0};
   std::mutex mu;
   int done = 0;
   std::exception_ptr error;
   auto worker = [&] {
     try {
-      for (size_t j = next++; j < runs.size(); j = next++) {
-        results[j] = RunRollout(runs[j]);
+      for (size_t i = next++; i < mine.size(); i = next++) {
+        results[mine[i]] = RunRollout(runs[mine[i]]);
         std::lock_guard<std::mutex> lock(mu);
         ++done;
-        if (progress) progress(done, static_cast<int>(runs.size()));
+        if (progress) progress(done, static_cast<int>(mine.size()));
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(mu);
       if (!error) error = std::current_exception();
-      next = runs.size();
+      next = mine.size();
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < std::min<int>(threads, static_cast<int>(runs.size())); ++t) pool.emplace_back(worker);
+  for (int t = 1; t < std::min<int>(threads, static_cast<int>(mine.size())); ++t) pool.emplace_back(worker);
   worker();
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
+  dist::AllGatherShares(results, PutRollout, GetRollout);
   return results;
 }
 

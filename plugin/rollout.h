@@ -88,7 +88,8 @@ RolloutResult RunRollout(const RolloutOptions& options);
 
 // Runs `runs` on `threads` threads (each its own mjModel/mjData), results in the order of `runs`;
 // `progress(done, total)` is called under a lock after each. The first error is rethrown after the
-// running rollouts end, the rest are skipped.
+// running rollouts end, the rest are skipped. In an MPI job (dist/job.h) rank r runs runs r, r + K, ...
+// and every rank returns all of them (gathered).
 std::vector<RolloutResult> RunRollouts(const std::vector<RolloutOptions>& runs, int threads,
                                        const std::function<void(int done, int total)>& progress = {});
 

@@ -9,6 +9,7 @@ PKGS=(
   libosmesa6-dev libcairo2-dev ffmpeg
   libtorch-dev libopenblas0-pthread
   libssl-dev libxml2-utils
+  libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${PKGS[@]}"; do

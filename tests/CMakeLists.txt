@@ -1,6 +1,6 @@
 # One test directory per layer (tests/<layer>/CMakeLists.txt), each adding GoogleTest binaries with
 # gtest_discover_tests. Tests that need models/ or the paper's tables get SWARMNAV_SOURCE_DIR.
-foreach(layer core world planners eval plot policy perception control sim render plugin regress cli)
+foreach(layer core dist world planners eval plot policy perception control sim render plugin regress mpi cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     if(layer STREQUAL "policy" AND NOT SWARMNAV_WITH_TORCH)
       continue()
@@ -9,6 +9,9 @@ foreach(layer core world planners eval plot policy perception control sim render
       continue()
     endif()
     if(layer STREQUAL "render" AND NOT SWARMNAV_WITH_RENDER)
+      continue()
+    endif()
+    if(layer STREQUAL "mpi" AND NOT SWARMNAV_WITH_MPI)
       continue()
     endif()
     add_subdirectory(${layer})

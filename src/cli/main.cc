@@ -6,6 +6,7 @@
 
 #include "cli/command.h"
 #include "core/config.h"
+#include "dist/job.h"
 
 namespace swarmnav::cli {
 std::vector<CommandSpec>& Registry() {
@@ -14,8 +15,26 @@ std::vector<CommandSpec>& Registry() {
 }
 }  // namespace swarmnav::cli
 
+namespace {
+
+// Exit with `code`; in an MPI job of several ranks the whole job ends (no rank left waiting).
+int Exit(int code) {
+  namespace dist = swarmnav::dist;
+  if (code != 0 && dist::Active()) dist::Abort(code);
+  dist::Finalize();
+  return code;
+}
+
+std::string RankTag() {
+  namespace dist = swarmnav::dist;
+  return dist::Active() ? " (rank " + std::to_string(dist::Rank()) + " of " + std::to_string(dist::Size()) + ")" : "";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace swarmnav::cli;
+  swarmnav::dist::Init(&argc, &argv);
   CLI::App app{"SwarmNav: swarm-robot navigation with RVO-shaped RL, baselines and MuJoCo simulation"};
   app.require_subcommand(1);
   auto& reg = Registry();
@@ -32,28 +51,44 @@ int main(int argc, char** argv) {
       std::string names;
       for (const CommandSpec& c : reg) names += (names.empty() ? "" : ", ") + c.name;
       std::cerr << "swarmnav: unknown command '" << name << "' (commands: " << names << "; swarmnav --help)\n";
-      return 2;
+      return Exit(2);
     }
   }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return Exit(swarmnav::dist::IsRoot() ? app.exit(e) : 0);
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return Exit(swarmnav::dist::IsRoot() ? app.exit(e) : 0);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "swarmnav: " << e.what() << "\n";
-    return 2;
+    std::cerr << "swarmnav: " << e.what() << RankTag() << "\n";
+    return Exit(2);
+  }
+  // Under mpirun only the commands that split their work across ranks run (the others would do the same
+  // work K times and race on their output files).
+  if (swarmnav::dist::Active() && argc > 1) {
+    static const char* kSharded[] = {"eval", "table2", "table3", "rollout-table", "regress", "train"};
+    if (std::none_of(std::begin(kSharded), std::end(kSharded), [&](const char* c) { return argv[1] == std::string(c); })) {
+      if (swarmnav::dist::IsRoot())
+        std::cerr << "swarmnav: '" << argv[1] << "' does not run under mpirun (these do: eval, table2, table3, "
+                     "rollout-table, regress, train)\n";
+      swarmnav::dist::Finalize();  // every rank takes this branch: no rank is left waiting
+      return 2;
+    }
   }
   try {
+    // Every rank of an MPI job runs the same command (rank 0's command line is compared with each).
+    std::string command;
+    for (int i = 1; i < argc; ++i) command += std::string(i > 1 ? " " : "") + argv[i];
+    swarmnav::dist::RequireSame(command, "the command line");
     for (auto& [sub, action] : actions)
-      if (sub->parsed()) return action();
+      if (sub->parsed()) return Exit(action());
   } catch (const swarmnav::InputError& e) {
-    std::cerr << "swarmnav: error: " << e.what() << "\n";
-    return 2;
+    std::cerr << "swarmnav: error" << RankTag() << ": " << e.what() << "\n";
+    return Exit(2);
   } catch (const std::exception& e) {
-    std::cerr << "swarmnav: error: " << e.what() << "\n";  // environment or runtime failure
-    return 1;
+    std::cerr << "swarmnav: error" << RankTag() << ": " << e.what() << "\n";  // environment or runtime failure
+    return Exit(1);
   }
-  return 0;
+  return Exit(0);
 }

@@ -6,9 +6,16 @@
 #include <cstdio>
 #include <string>
 
+#include "dist/job.h"
+
 namespace swarmnav::cli {
 
-inline void ReportProgress(const std::string& label, int done, int total) {
+// In an MPI job rank 0 reports its share of the round-robin schedule (the others are silent); its share
+// runs in step with the whole job's.
+inline void ReportProgress(const std::string& label_in, int done, int total) {
+  if (!dist::IsRoot()) return;
+  const std::string label =
+      dist::Active() ? label_in + " (rank 0's share of " + std::to_string(dist::Size()) + " ranks)" : label_in;
   static const bool tty = isatty(2);
   if (tty) {
     std::fprintf(stderr, "\r%s %d/%d", label.c_str(), done, total);

@@ -1,5 +1,8 @@
 #include "eval/evaluation.h"
 
+#include "dist/bytes.h"
+#include "dist/job.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -105,6 +108,48 @@ TrialResult RunTrial(const ScenarioSpec& spec, const Config& config, uint64_t tr
   return r;
 }
 
+namespace {
+
+void PutTrial(dist::ByteWriter& w, const TrialResult& t) {
+  w.Put(t.seed).Put(static_cast<int>(t.status)).Put(t.time).Put(t.steps).Put(t.avg_speed).Put(t.avg_distance)
+      .Put(t.plan_seconds).Put(t.min_separation).Put(t.robots).Put(t.arrived).Put(t.collided).Put(t.failure);
+  w.Put(static_cast<unsigned long long>(t.collisions.size()));
+  for (const CollisionRecord& c : t.collisions)
+    w.Put(c.time).Put(c.robot).Put(static_cast<int>(c.other_kind)).Put(c.other).Put(c.position.x).Put(c.position.y)
+        .Put(c.speed).Put(c.depth).Put(c.rank_before);
+}
+
+TrialResult GetTrial(dist::ByteReader& in) {
+  TrialResult t;
+  t.seed = in.Get<uint64_t>();
+  t.status = static_cast<TrialStatus>(in.Get<int>());
+  t.time = in.Get<double>();
+  t.steps = in.Get<int>();
+  t.avg_speed = in.Get<double>();
+  t.avg_distance = in.Get<double>();
+  t.plan_seconds = in.Get<double>();
+  t.min_separation = in.Get<double>();
+  t.robots = in.Get<int>();
+  t.arrived = in.Get<int>();
+  t.collided = in.Get<int>();
+  t.failure = in.GetString();
+  t.collisions.resize(in.Get<unsigned long long>());
+  for (CollisionRecord& c : t.collisions) {
+    c.time = in.Get<double>();
+    c.robot = in.Get<int>();
+    c.other_kind = static_cast<HitKind>(in.Get<int>());
+    c.other = in.Get<int>();
+    c.position.x = in.Get<double>();
+    c.position.y = in.Get<double>();
+    c.speed = in.Get<double>();
+    c.depth = in.Get<double>();
+    c.rank_before = in.Get<int>();
+  }
+  return t;
+}
+
+}  // namespace
+
 EvalResult RunEvaluation(const std::string& method, const EvalSpec& spec, const Config& config,
                          const PlannerFactory& factory, const std::function<void(int, int)>& progress) {
   ValidateSpec(spec.scenario);
@@ -114,6 +159,10 @@ EvalResult RunEvaluation(const std::string& method, const EvalSpec& spec, const 
   out.method = method;
   out.spec = spec;
   out.trials.resize(spec.trials);
+  // In an MPI job (dist/job.h) rank r runs trials r, r + K, r + 2K, ... and every rank then gathers them
+  // all: trial k's seed depends only on k, so the result equals a single process's whatever K.
+  const std::vector<size_t> mine = dist::MyShare(spec.trials);
+  const int n_mine = static_cast<int>(mine.size());
   std::atomic<int> next{0};
   int done = 0;
   std::mutex mu;
@@ -121,25 +170,27 @@ EvalResult RunEvaluation(const std::string& method, const EvalSpec& spec, const 
   auto worker = [&] {
     try {
       std::unique_ptr<Planner> planner = factory();
-      for (int k = next++; k < spec.trials; k = next++) {
+      for (int i = next++; i < n_mine; i = next++) {
+        const int k = static_cast<int>(mine[i]);
         TrialTrace* trace = (k == 0 && spec.trace_first) ? &out.first_trace : nullptr;
         out.trials[k] = RunTrial(spec.scenario, config, TrialSeed(spec.seed, k), *planner, trace);
         std::lock_guard<std::mutex> lock(mu);
         ++done;
-        if (progress) progress(done, spec.trials);
+        if (progress) progress(done, n_mine);
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(mu);
       if (!error) error = std::current_exception();
-      next = spec.trials;
+      next = n_mine;
     }
   };
-  const int nthreads = std::min(spec.threads, spec.trials);
+  const int nthreads = std::max(1, std::min(spec.threads, n_mine));
   std::vector<std::thread> pool;
   for (int t = 1; t < nthreads; ++t) pool.emplace_back(worker);
   worker();
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
+  dist::AllGatherShares(out.trials, PutTrial, GetTrial);
 
   int success = 0, collision = 0, timeout = 0;
   double speed = 0.0, dist = 0.0, plan_s = 0.0;

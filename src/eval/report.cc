@@ -1,5 +1,7 @@
 #include "eval/report.h"
 
+#include "dist/job.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -181,6 +183,7 @@ std::string TraceCsv(const TrialTrace& t) {
 }
 
 void WriteFileAtomic(const std::string& path, const std::string& content) {
+  if (!dist::IsRoot()) return;  // in an MPI job every rank holds the same gathered results; rank 0 writes
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.has_parent_path()) {

@@ -45,7 +45,8 @@ std::string Table2Csv(const PaperTable2& paper, const std::map<TableRowKey, std:
 // half extents; radius for discs) at time 0.
 std::string TraceCsv(const TrialTrace& trace);
 
-// Writes `content` to `path` atomically (temp file + rename). Throws InputError when it cannot.
+// Writes `content` to `path` atomically (temp file + rename). Throws InputError when it cannot. In an MPI
+// job (dist/job.h) only rank 0 writes; the other ranks hold the same gathered results and skip it.
 void WriteFileAtomic(const std::string& path, const std::string& content);
 
 }  // namespace swarmnav

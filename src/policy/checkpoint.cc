@@ -83,6 +83,8 @@ void WriteSidecar(const std::string& checkpoint_path, const CheckpointMeta& m) {
   j["config"] = json::parse(m.config_json);
   j["trainer"] = {{"stage", m.stage}, {"stage_epoch", m.stage_epoch}, {"total_epochs", m.total_epochs},
                   {"env_steps", m.env_steps}, {"best_success", m.best_success}, {"rng_state", m.rng_state}};
+  if (m.world_size > 1) j["trainer"]["world_size"] = m.world_size;
+  if (!m.rank_rng_states.empty()) j["trainer"]["rank_rng_states"] = m.rank_rng_states;
   WriteFileAtomic(SidecarPath(checkpoint_path), j.dump(2) + "\n");
 }
 
@@ -152,6 +154,14 @@ CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
       m.env_steps = t.value("env_steps", 0LL);
       m.best_success = t.value("best_success", -1.0);
       m.rng_state = t.value("rng_state", "");
+      field = "trainer.world_size";
+      m.world_size = t.value("world_size", 1);
+      if (m.world_size < 1 || m.world_size > 1000000) throw InputError(path + ": trainer.world_size: must be in [1, 1000000]");
+      field = "trainer.rank_rng_states";
+      m.rank_rng_states = t.value("rank_rng_states", std::vector<std::string>{});
+      if (!m.rank_rng_states.empty() && static_cast<int>(m.rank_rng_states.size()) != m.world_size)
+        throw InputError(path + ": trainer.rank_rng_states: " + std::to_string(m.rank_rng_states.size()) +
+                         " states for world_size " + std::to_string(m.world_size));
     }
   } catch (const json::exception& e) {
     throw InputError(path + ": " + field + ": missing or of the wrong type (" + e.what() + ")");

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/config.h"
 #include "policy/fast_policy.h"
@@ -32,6 +33,10 @@ struct CheckpointMeta {
   long long env_steps = 0;
   double best_success = -1.0;
   std::string rng_state;
+  // Data-parallel training (mpirun -np K swarmnav train): the job's size (absent in the sidecar: 1) and,
+  // in last.pt's sidecar, every rank's RNG state by rank (rank 0's is also rng_state).
+  int world_size = 1;
+  std::vector<std::string> rank_rng_states;
 };
 
 std::string SidecarPath(const std::string& checkpoint_path);

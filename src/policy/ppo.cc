@@ -19,6 +19,8 @@
 #include <sstream>
 
 #include "eval/evaluation.h"
+#include "core/file_hash.h"
+#include "dist/job.h"
 #include "policy/checkpoint.h"
 #include "policy/network.h"
 #include "policy/policy_config.h"
@@ -41,6 +43,61 @@ constexpr int kCollectorThreads = 1;
 void LimitBlasThreads() {
   using SetThreads = void (*)(int);
   if (auto f = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) f(1);
+}
+
+// Rank 0's parameters on every rank (start and --resume).
+void BroadcastParameters(ActorCritic& net) {
+  torch::NoGradGuard ng;
+  for (torch::Tensor& p : net->parameters()) {
+    torch::Tensor c = p.contiguous();
+    std::string bytes(reinterpret_cast<const char*>(c.data_ptr<float>()), sizeof(float) * c.numel());
+    bytes = dist::Broadcast(bytes);
+    std::memcpy(p.data_ptr<float>(), bytes.data(), bytes.size());
+  }
+}
+
+// The mean gradient over the ranks, identical on every rank (summed on rank 0, then broadcast).
+void AverageGradients(ActorCritic& net, int ranks) {
+  std::vector<torch::Tensor> params = net->parameters();
+  size_t total = 0;
+  for (const torch::Tensor& p : params) total += p.numel();
+  std::vector<float> flat(total, 0.0f);
+  size_t at = 0;
+  for (const torch::Tensor& p : params) {
+    if (p.grad().defined()) {
+      const torch::Tensor g = p.grad().contiguous();
+      std::memcpy(flat.data() + at, g.data_ptr<float>(), sizeof(float) * g.numel());
+    }
+    at += p.numel();
+  }
+  dist::SumToAll(flat.data(), flat.size());
+  const float inv = 1.0f / static_cast<float>(ranks);
+  at = 0;
+  for (torch::Tensor& p : params) {
+    if (!p.grad().defined()) p.mutable_grad() = torch::zeros_like(p);
+    float* g = p.mutable_grad().data_ptr<float>();
+    for (int64_t i = 0; i < p.numel(); ++i) g[i] = flat[at + i] * inv;
+    at += p.numel();
+  }
+}
+
+// SHA-256 of every parameter's bytes: in a job of several ranks they must stay bit-identical.
+std::string ParameterHash(ActorCritic& net) {
+  std::string bytes;
+  for (const torch::Tensor& p : net->parameters()) {
+    const torch::Tensor c = p.contiguous();
+    bytes.append(reinterpret_cast<const char*>(c.data_ptr<float>()), sizeof(float) * c.numel());
+  }
+  return Sha256Hex(bytes);
+}
+
+// Throws when the ranks' parameters differ (a collective).
+void CheckRanksAgree(ActorCritic& net, int epoch) {
+  const std::vector<std::string> hashes = dist::AllGather(ParameterHash(net));
+  for (size_t r = 1; r < hashes.size(); ++r)
+    if (hashes[r] != hashes[0])
+      throw std::runtime_error("train: rank " + std::to_string(r) + "'s parameters differ from rank 0's after epoch " +
+                               std::to_string(epoch) + " (data-parallel updates diverged)");
 }
 
 std::string RngState(const std::mt19937_64& rng) {
@@ -71,6 +128,7 @@ CheckpointMeta MakeMeta(const PolicyConfig& pc, const TrainOptions& opt, int sta
   m.env_steps = env_steps;
   m.best_success = best;
   m.rng_state = RngState(rng);
+  m.world_size = dist::Size();
   return m;
 }
 
@@ -104,6 +162,12 @@ const char* kCsvHeader =
 
 TrainResult RunTraining(const TrainOptions& opt) {
   const PolicyConfig pc = LoadPolicyConfig(opt.config_path);
+  // Data-parallel PPO under mpirun (dist/job.h): every rank collects in its own worlds, gradients are
+  // averaged each minibatch, parameters start from rank 0's; only rank 0 evaluates, logs and writes.
+  // This collective also keeps rank 0 from writing before every rank has checked its inputs.
+  dist::RequireSame(Sha256File(opt.config_path), "the config file " + opt.config_path);
+  const bool root = dist::IsRoot();
+  const int ranks = dist::Size();
   const TrainingParams& hp = pc.training;
   const TableI& table = pc.base.table;
   if (opt.threads < 1) throw InputError("--threads: must be >= 1");
@@ -114,7 +178,8 @@ TrainResult RunTraining(const TrainOptions& opt) {
   const std::string last_path = (fs::path(opt.out_dir) / "last.pt").string();
 
   // ---- network, optimiser (two learning rates: l_a for encoder + actor, l_v for the critic) ----
-  std::mt19937_64 rng(opt.seed);
+  // Rank 0 draws from the run seed (a one-process run is unchanged); rank r from a seed derived from it.
+  std::mt19937_64 rng(dist::Rank() == 0 ? opt.seed : TrialSeed(opt.seed, dist::Rank()));
   int start_stage = 0, start_epoch = 0, total_epochs = 0;
   long long env_steps = 0;
   double best = -1.0;
@@ -139,9 +204,21 @@ TrainResult RunTraining(const TrainOptions& opt) {
     total_epochs = meta.total_epochs;
     env_steps = meta.env_steps;
     best = meta.best_success;
-    std::istringstream is(meta.rng_state);
+    if (meta.world_size != ranks)
+      throw InputError(SidecarPath(last_path) + ": trainer.world_size: the run was trained on " +
+                       std::to_string(meta.world_size) + " rank(s); resume it with the same number (now " +
+                       std::to_string(ranks) + ")");
+    std::istringstream is(ranks > 1 && !meta.rank_rng_states.empty() ? meta.rank_rng_states[dist::Rank()] : meta.rng_state);
     is >> rng;
     if (!is) throw InputError(SidecarPath(last_path) + ": trainer.rng_state: unreadable");
+  }
+  if (dist::Active()) {
+    BroadcastParameters(net);
+    int64_t n = 0;
+    for (const torch::Tensor& p : net->parameters()) n += p.numel();
+    if (root && !opt.quiet)
+      std::cerr << "[train] data-parallel PPO on " << ranks << " ranks: " << n << " parameters, a " << 4 * n
+                << "-byte gradient summed on rank 0 and broadcast per minibatch" << std::endl;
   }
   std::vector<torch::optim::OptimizerParamGroup> groups;
   groups.emplace_back(ActorParameters(net), std::make_unique<torch::optim::AdamOptions>(
@@ -152,12 +229,15 @@ TrainResult RunTraining(const TrainOptions& opt) {
   if (opt.resume) LoadOptimizer(last_path, optimizer);
   const std::vector<torch::Tensor> actor_params = ActorParameters(net), critic_params = CriticParameters(net);
 
-  fs::create_directories(opt.out_dir);  // only once the inputs have been read and checked
   const std::string csv_path = (fs::path(opt.out_dir) / "train.csv").string();
-  const bool new_csv = !opt.resume || !fs::exists(csv_path);
-  std::ofstream csv(csv_path, new_csv ? std::ios::trunc : std::ios::app);
-  if (!csv) throw InputError(csv_path + ": cannot write");
-  if (new_csv) csv << kCsvHeader;
+  std::ofstream csv;
+  if (root) {
+    fs::create_directories(opt.out_dir);  // only once the inputs have been read and checked
+    const bool new_csv = !opt.resume || !fs::exists(csv_path);
+    csv.open(csv_path, new_csv ? std::ios::trunc : std::ios::app);
+    if (!csv) throw InputError(csv_path + ": cannot write");
+    if (new_csv) csv << kCsvHeader;
+  }
 
   TrainResult result;
   result.best_success = best;
@@ -248,7 +328,7 @@ TrainResult RunTraining(const TrainOptions& opt) {
         std::vector<int64_t> idx;
         for (size_t k = 0; k < valid.size(); ++k)
           if (valid[k]) idx.push_back(static_cast<int64_t>(k));
-        env_steps += static_cast<long long>(idx.size());
+        env_steps += dist::SumToAll(static_cast<long long>(idx.size()));  // the job's robot-steps
         const torch::Tensor sel = torch::tensor(idx, torch::kInt64);
         const torch::Tensor b_obs = obs_buf.reshape({T * A, D}).index_select(0, sel);
         const torch::Tensor b_act = act_buf.reshape({T * A, 2}).index_select(0, sel);
@@ -263,16 +343,18 @@ TrainResult RunTraining(const TrainOptions& opt) {
         torch::AutoGradMode grad(true);
         const int64_t N = b_obs.size(0);
         const int64_t mb_size = std::max<int64_t>(1, N / hp.minibatches);
+        // Every rank runs the same number of minibatches (the fewest of any rank), as gradients meet.
+        const int64_t n_mb_epoch = dist::MinToAll(N / mb_size), n_min = dist::MinToAll(N);
         std::vector<int64_t> perm(N);
         double pg_sum = 0, v_sum = 0, ent_sum = 0, kl_last = 0, clip_sum = 0;
         int n_mb = 0;
         const int update_epochs = pc.stage_update_epochs(stage);
-        for (int ue = 0; ue < update_epochs && N > 1; ++ue) {
+        for (int ue = 0; ue < update_epochs && n_min > 1; ++ue) {
           std::iota(perm.begin(), perm.end(), 0);
           std::shuffle(perm.begin(), perm.end(), rng);
           double kl_sum = 0;
           int kl_n = 0;
-          for (int64_t start = 0; start + mb_size <= N; start += mb_size) {
+          for (int64_t m = 0, start = 0; m < n_mb_epoch; ++m, start += mb_size) {
             const torch::Tensor mb = torch::tensor(std::vector<int64_t>(perm.begin() + start, perm.begin() + start + mb_size));
             auto [mean, value] = net->Forward(b_obs.index_select(0, mb));
             const torch::Tensor act = b_act.index_select(0, mb);
@@ -298,6 +380,7 @@ TrainResult RunTraining(const TrainOptions& opt) {
             const torch::Tensor loss = pg_loss - hp.ent_coef * entropy + hp.vf_coef * v_loss;
             optimizer.zero_grad();
             loss.backward();
+            if (dist::Active()) AverageGradients(net, ranks);
             // Actor and critic clipped separately, so a large value gradient cannot shrink the policy's.
             torch::nn::utils::clip_grad_norm_(actor_params, hp.max_grad_norm);
             torch::nn::utils::clip_grad_norm_(critic_params, hp.max_grad_norm);
@@ -308,6 +391,7 @@ TrainResult RunTraining(const TrainOptions& opt) {
             ++n_mb;
           }
           kl_last = kl_n ? kl_sum / kl_n : 0.0;
+          if (dist::Active()) kl_last = dist::SumToAll(kl_last) / ranks;  // every rank stops at the same epoch
           if (hp.target_kl > 0 && kl_last > hp.target_kl) break;  // KL early stop
         }
 
@@ -340,17 +424,24 @@ TrainResult RunTraining(const TrainOptions& opt) {
         }
         ++total_epochs;
         const bool stage_end = epoch + 1 == stage.epochs;
-        if ((hp.eval_every > 0 && (epoch + 1) % hp.eval_every == 0) || stage_end) {
+        if ((hp.eval_every > 0 && (epoch + 1) % hp.eval_every == 0) || stage_end) {  // sharded over the ranks
           const EvalResult er = Evaluate(net, pc, stage, hp.eval_trials, opt.threads);
           s.eval_success = er.success_rate;
           if (er.success_rate >= best) {
             best = er.success_rate;
-            SaveCheckpoint((fs::path(opt.out_dir) / ("best-" + stage.name + ".pt")).string(), net,
+            if (root)
+              SaveCheckpoint((fs::path(opt.out_dir) / ("best-" + stage.name + ".pt")).string(), net,
                            MakeMeta(pc, opt, si, epoch + 1, total_epochs, env_steps, best, rng));
           }
         }
         result.epochs.push_back(s);
         result.best_success = best;
+        // last.pt's sidecar holds every rank's RNG state (a collective: every rank takes part).
+        const bool save_last = (epoch + 1) % hp.checkpoint_every == 0 || stage_end;
+        const std::vector<std::string> rank_rngs =
+            save_last && dist::Active() ? dist::AllGather(RngState(rng)) : std::vector<std::string>{};
+        if (save_last && dist::Active()) CheckRanksAgree(net, total_epochs);
+        if (!root) continue;
         csv << si << ',' << stage.name << ',' << epoch << ',' << total_epochs << ',' << s.env_steps << ','
             << s.wall_s << ',' << s.mean_reward << ',' << s.episode_return << ',' << s.episodes << ','
             << s.train_success << ',' << s.arrive_frac << ',' << s.collide_frac << ',' << s.pg_loss << ','
@@ -375,9 +466,11 @@ TrainResult RunTraining(const TrainOptions& opt) {
         // A new stage starts with its own best; the next stage resumes at epoch 0.
         const int next_stage = stage_end ? si + 1 : si, next_epoch = stage_end ? 0 : epoch + 1;
         const double best_to_save = stage_end ? -1.0 : best;
-        if ((epoch + 1) % hp.checkpoint_every == 0 || stage_end)
-          SaveCheckpoint(last_path, net, MakeMeta(pc, opt, next_stage, next_epoch, total_epochs, env_steps, best_to_save, rng),
-                         &optimizer);
+        if (save_last) {
+          CheckpointMeta meta = MakeMeta(pc, opt, next_stage, next_epoch, total_epochs, env_steps, best_to_save, rng);
+          meta.rank_rng_states = rank_rngs;
+          SaveCheckpoint(last_path, net, meta, &optimizer);
+        }
         if (stage_end) {
           SaveCheckpoint((fs::path(opt.out_dir) / (stage.name + ".pt")).string(), net,
                          MakeMeta(pc, opt, next_stage, 0, total_epochs, env_steps, best, rng));
@@ -387,8 +480,15 @@ TrainResult RunTraining(const TrainOptions& opt) {
     }
   }
   const std::string final_path = (fs::path(opt.out_dir) / "final.pt").string();
-  SaveCheckpoint(final_path, net,
-                 MakeMeta(pc, opt, static_cast<int>(pc.stages.size()), 0, total_epochs, env_steps, best, rng));
+  if (dist::Active()) {
+    CheckRanksAgree(net, total_epochs);
+    if (root && !opt.quiet)
+      std::cerr << "[train] parameters bit-identical on " << ranks << " ranks (sha256 " << ParameterHash(net).substr(0, 16)
+                << ")" << std::endl;
+  }
+  if (root)
+    SaveCheckpoint(final_path, net,
+                   MakeMeta(pc, opt, static_cast<int>(pc.stages.size()), 0, total_epochs, env_steps, best, rng));
   result.final_checkpoint = final_path;
   return result;
 }

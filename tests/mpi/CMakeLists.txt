@@ -1,0 +1,18 @@
+# The OpenMPI scale-out under `mpirun --allow-run-as-root --oversubscribe -np 2` (mpi_test.sh, one ctest
+# per case). Built only with SWARMNAV_WITH_MPI and an mpirun on the PATH.
+find_program(MPIRUN_PROGRAM mpirun)
+if(NOT MPIRUN_PROGRAM)
+  message(WARNING "mpirun not found: the MPI tests are skipped")
+  return()
+endif()
+set(cases eval disagree rank_dies)
+if(SWARMNAV_WITH_TORCH)
+  list(APPEND cases table2 train)
+endif()
+if(SWARMNAV_WITH_MUJOCO)
+  list(APPEND cases rollout_table)
+endif()
+foreach(case ${cases})
+  add_test(NAME mpi.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh $<TARGET_FILE:swarmnav> ${PROJECT_SOURCE_DIR} ${case})
+  set_tests_properties(mpi.${case} PROPERTIES LABELS mpi TIMEOUT 120)
+endforeach()
