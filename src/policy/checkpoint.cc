@@ -83,6 +83,14 @@ void WriteSidecar(const std::string& checkpoint_path, const CheckpointMeta& m) {
   j["config"] = json::parse(m.config_json);
   j["trainer"] = {{"stage", m.stage}, {"stage_epoch", m.stage_epoch}, {"total_epochs", m.total_epochs},
                   {"env_steps", m.env_steps}, {"best_success", m.best_success}, {"rng_state", m.rng_state}};
+  if (!m.weights_sha256.empty()) {
+    j["files"] = {{"pt_sha256", m.weights_sha256}};
+    if (!m.optimizer_sha256.empty()) j["files"]["opt_sha256"] = m.optimizer_sha256;
+  }
+  if (!m.tensor_shapes.empty()) {
+    j["tensors"] = json::object();
+    for (const auto& [name, shape] : m.tensor_shapes) j["tensors"][name] = shape;
+  }
   if (m.world_size > 1) j["trainer"]["world_size"] = m.world_size;
   if (!m.rank_rng_states.empty()) j["trainer"]["rank_rng_states"] = m.rank_rng_states;
   WriteFileAtomic(SidecarPath(checkpoint_path), j.dump(2) + "\n");
@@ -163,6 +171,19 @@ CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
         throw InputError(path + ": trainer.rank_rng_states: " + std::to_string(m.rank_rng_states.size()) +
                          " states for world_size " + std::to_string(m.world_size));
     }
+    field = "files";
+    if (j.contains("files")) {
+      m.weights_sha256 = j["files"].at("pt_sha256").get<std::string>();
+      m.optimizer_sha256 = j["files"].value("opt_sha256", std::string());
+      if (m.weights_sha256.size() != 64 || (!m.optimizer_sha256.empty() && m.optimizer_sha256.size() != 64))
+        throw InputError(path + ": files: expected SHA-256 digests of 64 hex digits");
+    }
+    field = "tensors";
+    if (j.contains("tensors"))
+      for (const auto& [name, shape] : j["tensors"].items()) {
+        field = "tensors." + name;
+        m.tensor_shapes.emplace_back(name, shape.get<std::vector<int64_t>>());
+      }
   } catch (const json::exception& e) {
     throw InputError(path + ": " + field + ": missing or of the wrong type (" + e.what() + ")");
   }

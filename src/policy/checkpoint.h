@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/config.h"
@@ -37,6 +38,10 @@ struct CheckpointMeta {
   // in last.pt's sidecar, every rank's RNG state by rank (rank 0's is also rng_state).
   int world_size = 1;
   std::vector<std::string> rank_rng_states;
+  // Integrity (sidecar "files" and "tensors"; absent in sidecars written before them): SHA-256 of the
+  // .pt and of the optimizer state (.pt.opt, "" when none), and each parameter's name and shape.
+  std::string weights_sha256, optimizer_sha256;
+  std::vector<std::pair<std::string, std::vector<int64_t>>> tensor_shapes;
 };
 
 std::string SidecarPath(const std::string& checkpoint_path);

@@ -1,6 +1,10 @@
 #include "policy/network.h"
 
+#include "core/file_hash.h"
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 namespace swarmnav {
@@ -119,27 +123,113 @@ ActorCritic MakeNetwork(const CheckpointMeta& meta) {
   return ActorCritic(meta.network, meta.self_dim, meta.sur_dim, meta.m);
 }
 
-void SaveCheckpoint(const std::string& path, ActorCritic& net, const CheckpointMeta& meta,
+namespace {
+
+std::vector<std::pair<std::string, std::vector<int64_t>>> Shapes(ActorCritic& net) {
+  std::vector<std::pair<std::string, std::vector<int64_t>>> out;
+  for (const auto& p : net->named_parameters()) out.emplace_back(p.key(), p.value().sizes().vec());
+  return out;
+}
+
+std::string ShapeText(const std::vector<int64_t>& shape) {
+  std::string s = "[";
+  for (size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
+  return s + "]";
+}
+
+}  // namespace
+
+void SaveCheckpoint(const std::string& path, ActorCritic& net, const CheckpointMeta& meta_in,
                     torch::optim::Optimizer* optimizer) {
+  CheckpointMeta meta = meta_in;
+  if (optimizer) KeepPrevious(path);  // a resumable checkpoint: the previous whole triple stays as <path>.prev
   const std::string tmp = path + ".tmp";
   torch::save(net, tmp);
-  std::filesystem::rename(tmp, path);
+  meta.weights_sha256 = Sha256File(tmp);
+  meta.tensor_shapes = Shapes(net);
   if (optimizer) {
     torch::save(*optimizer, path + ".opt.tmp");
+    meta.optimizer_sha256 = Sha256File(path + ".opt.tmp");
     std::filesystem::rename(path + ".opt.tmp", path + ".opt");
   }
-  WriteSidecar(path, meta);  // last: a sidecar always describes a complete .pt
+  std::filesystem::rename(tmp, path);
+  // Last: a sidecar always describes a complete .pt; a kill before it leaves a .pt whose hash the old
+  // sidecar does not match, which every loader refuses (--resume then takes <path>.prev, see
+  // ResumeCheckpoint).
+  WriteSidecar(path, meta);
+}
+
+bool CheckpointIsConsistent(const std::string& path, bool with_optimizer) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec) || !fs::is_regular_file(SidecarPath(path), ec)) return false;
+  if (with_optimizer && !fs::is_regular_file(path + ".opt", ec)) return false;
+  try {
+    const CheckpointMeta meta = ReadSidecar(path);
+    if (meta.weights_sha256.empty()) return true;  // written before integrity hashes: trusted as before
+    if (Sha256File(path) != meta.weights_sha256) return false;
+    return !with_optimizer || meta.optimizer_sha256.empty() || Sha256File(path + ".opt") == meta.optimizer_sha256;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+void KeepPrevious(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (!CheckpointIsConsistent(path, fs::exists(path + ".opt"))) return;  // nothing whole to keep
+  // Hard links of the current files, each renamed into place: until all three are linked the current
+  // triple is untouched; afterwards <path>.prev is whole while the new files are renamed in.
+  for (const std::string& suffix : {std::string(".json"), std::string(".opt"), std::string("")}) {
+    const std::string from = (suffix == ".json" ? SidecarPath(path) : path + suffix);
+    const std::string to = (suffix == ".json" ? SidecarPath(path + ".prev") : path + ".prev" + suffix);
+    if (!fs::exists(from)) continue;
+    std::error_code ec;
+    fs::remove(to + ".tmp", ec);
+    fs::create_hard_link(from, to + ".tmp", ec);
+    if (ec) fs::copy_file(from, to + ".tmp", fs::copy_options::overwrite_existing);
+    fs::rename(to + ".tmp", to);
+  }
+}
+
+std::string ResumeCheckpoint(const std::string& last_path) {
+  if (CheckpointIsConsistent(last_path, true)) return last_path;
+  const std::string prev = last_path + ".prev";
+  if (CheckpointIsConsistent(prev, true)) {
+    std::fprintf(stderr, "[train] %s is incomplete (a checkpoint write was cut off): resuming from %s\n",
+                 last_path.c_str(), prev.c_str());
+    return prev;
+  }
+  if (!std::filesystem::exists(last_path))
+    throw InputError(last_path + ": checkpoint file not found (needed by --resume)");
+  throw InputError(last_path + ": the checkpoint and its sidecar or optimizer state do not match, and no whole " +
+                   prev + " is there to resume from");
 }
 
 ActorCritic LoadCheckpoint(const std::string& path, CheckpointMeta* meta_out) {
   CheckpointMeta meta = ReadSidecar(path);  // also refuses a missing .pt
+  if (!meta.weights_sha256.empty() && Sha256File(path) != meta.weights_sha256)
+    throw InputError(path + ": its content does not match files.pt_sha256 in " + SidecarPath(path) +
+                     " (corrupted, or a checkpoint write was cut off)");
   ActorCritic net = MakeNetwork(meta);
+  const auto expected = Shapes(net);  // what the sidecar's network section implies
   try {
     torch::load(net, path);
   } catch (const c10::Error& e) {
     throw InputError(path + ": cannot load the parameters (does the sidecar " + SidecarPath(path) +
                      " match the file?): " + e.what_without_backtrace());
   }
+  const auto loaded = Shapes(net);
+  for (size_t i = 0; i < expected.size(); ++i)
+    if (i >= loaded.size() || loaded[i] != expected[i])
+      throw InputError(path + ": parameter " + expected[i].first + " has shape " +
+                       (i < loaded.size() ? ShapeText(loaded[i].second) : "(missing)") + ", but the network section of " +
+                       SidecarPath(path) + " implies " + ShapeText(expected[i].second));
+  auto sorted = [](std::vector<std::pair<std::string, std::vector<int64_t>>> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  if (!meta.tensor_shapes.empty() && sorted(meta.tensor_shapes) != sorted(loaded))
+    throw InputError(SidecarPath(path) + ": tensors: the recorded parameter shapes differ from " + path + "'s");
   if (meta_out) *meta_out = meta;
   return net;
 }
@@ -147,6 +237,10 @@ ActorCritic LoadCheckpoint(const std::string& path, CheckpointMeta* meta_out) {
 void LoadOptimizer(const std::string& path, torch::optim::Optimizer& optimizer) {
   const std::string opt = path + ".opt";
   if (!std::filesystem::exists(opt)) throw InputError(opt + ": optimizer state not found (needed by --resume)");
+  const CheckpointMeta meta = ReadSidecar(path);
+  if (!meta.optimizer_sha256.empty() && Sha256File(opt) != meta.optimizer_sha256)
+    throw InputError(opt + ": its content does not match files.opt_sha256 in " + SidecarPath(path) +
+                     " (corrupted, or a checkpoint write was cut off)");
   torch::load(optimizer, opt);
 }
 

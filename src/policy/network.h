@@ -44,6 +44,15 @@ PolicyWeights ExportWeights(ActorCritic& net);
 // Builds the network a sidecar describes (layout and sizes).
 ActorCritic MakeNetwork(const CheckpointMeta& meta);
 
+// Whether the .pt (and, with_optimizer, its .opt) match the sidecar's hashes: a whole checkpoint.
+bool CheckpointIsConsistent(const std::string& path, bool with_optimizer);
+// Before a resumable checkpoint (one with optimizer state) is overwritten, its whole files are kept as
+// <path>.prev, <path>.prev.json, <path>.prev.opt (hard links, each renamed into place).
+void KeepPrevious(const std::string& path);
+// The checkpoint --resume continues from: <last_path> when whole, else <last_path>.prev when whole (a
+// kill cut the last write off; said on stderr), else an InputError.
+std::string ResumeCheckpoint(const std::string& last_path);
+
 // `path` (parameters) and its sidecar, atomically; the optimizer state to `path`.opt when given.
 void SaveCheckpoint(const std::string& path, ActorCritic& net, const CheckpointMeta& meta,
                     torch::optim::Optimizer* optimizer = nullptr);

@@ -45,6 +45,21 @@ void LimitBlasThreads() {
   if (auto f = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) f(1);
 }
 
+// Keeps the header and the first `epochs` rows of train.csv (through a temporary file and a rename).
+void TruncateLog(const std::string& path, int epochs) {
+  std::ifstream in(path);
+  std::string text, line;
+  for (int k = 0; k <= epochs && std::getline(in, line); ++k) text += line + "\n";
+  in.close();
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << text;
+    if (!out) throw InputError(tmp + ": cannot write");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
 // Rank 0's parameters on every rank (start and --resume).
 void BroadcastParameters(ActorCritic& net) {
   torch::NoGradGuard ng;
@@ -195,10 +210,12 @@ TrainResult RunTraining(const TrainOptions& opt) {
       throw InputError(SidecarPath(opt.init_checkpoint) + ": network: sizes differ from " + opt.config_path +
                        "'s network section");
   }
+  std::string resume_path = last_path;
   if (opt.resume) {
+    resume_path = ResumeCheckpoint(last_path);
     CheckpointMeta meta;
-    net = LoadCheckpoint(last_path, &meta);
-    CheckLayout(meta, table, last_path);
+    net = LoadCheckpoint(resume_path, &meta);
+    CheckLayout(meta, table, resume_path);
     start_stage = meta.stage;
     start_epoch = meta.stage_epoch;
     total_epochs = meta.total_epochs;
@@ -226,7 +243,7 @@ TrainResult RunTraining(const TrainOptions& opt) {
   groups.emplace_back(CriticParameters(net), std::make_unique<torch::optim::AdamOptions>(
                                                  torch::optim::AdamOptions(pc.lr_critic()).eps(1e-5)));
   torch::optim::Adam optimizer(groups, torch::optim::AdamOptions(pc.lr_actor()).eps(1e-5));
-  if (opt.resume) LoadOptimizer(last_path, optimizer);
+  if (opt.resume) LoadOptimizer(resume_path, optimizer);
   const std::vector<torch::Tensor> actor_params = ActorParameters(net), critic_params = CriticParameters(net);
 
   const std::string csv_path = (fs::path(opt.out_dir) / "train.csv").string();
@@ -234,6 +251,9 @@ TrainResult RunTraining(const TrainOptions& opt) {
   if (root) {
     fs::create_directories(opt.out_dir);  // only once the inputs have been read and checked
     const bool new_csv = !opt.resume || !fs::exists(csv_path);
+    // On --resume the log keeps the header and the epochs the checkpoint holds (rows written after it,
+    // before a kill, are dropped: the resumed run writes them again).
+    if (!new_csv) TruncateLog(csv_path, total_epochs);
     csv.open(csv_path, new_csv ? std::ios::trunc : std::ios::app);
     if (!csv) throw InputError(csv_path + ": cannot write");
     if (new_csv) csv << kCsvHeader;

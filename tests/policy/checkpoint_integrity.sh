@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# checkpoint_integrity.sh SWARMNAV ROOT: a checkpoint's sidecar holds the SHA-256 of its .pt and .opt and
+# the parameter shapes. A flipped byte, a sidecar claiming another network size, a recorded shape that
+# differs, and a .pt beside the sidecar of an earlier write are each exit 2 naming the file; --resume
+# after a cut-off write continues from last.pt.prev.
+set -uo pipefail
+sn=$1; root=$2
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+cd "$d" || exit 1
+export OPENBLAS_NUM_THREADS=1
+fail() { echo "FAILED: $*"; exit 1; }
+expect() {  # expect CODE PATTERN ARGS...
+  local code=$1 pattern=$2; shift 2
+  out=$("$sn" "$@" 2>&1); rc=$?
+  [ "$rc" -eq "$code" ] || fail "expected exit $code, got $rc: $*: $out"
+  grep -qF -- "$pattern" <<<"$out" || fail "missing '$pattern' in: $out"
+}
+ev=(eval --method swarmnav --robots 2 --map 4 --trials 1)
+"$sn" train --config "$root/tests/mpi/tiny_train.yaml" --out run --seed 2 --threads 1 >/dev/null 2>&1 || fail "train"
+grep -q '"pt_sha256"' run/last.pt.json && grep -q '"opt_sha256"' run/last.pt.json || fail "no hashes in the sidecar"
+grep -q '"gru.weight_ih_l0": \[' run/final.pt.json || fail "no tensor shapes in the sidecar"
+expect 0 "method=swarmnav" "${ev[@]}" --policy run/final.pt
+[ -e run/last.pt.prev ] && [ -e run/last.pt.prev.json ] && [ -e run/last.pt.prev.opt ] || fail "no previous checkpoint kept"
+
+cp run/final.pt flip.pt; cp run/final.pt.json flip.pt.json
+printf '\x55\xaa\x55\xaa' | dd of=flip.pt bs=1 seek=1500 conv=notrunc 2>/dev/null
+expect 2 "flip.pt: its content does not match files.pt_sha256 in flip.pt.json" "${ev[@]}" --policy flip.pt
+
+cp run/final.pt wide.pt
+sed -e 's/"gru_hidden": 8/"gru_hidden": 16/' run/final.pt.json | grep -v '"pt_sha256"' > wide.pt.json
+sed -i '/"files": {/,/}/d; /"tensors": {/,/^  }/d' wide.pt.json
+expect 2 "wide.pt: parameter gru.weight_ih_l0 has shape [24, 8], but the network section of wide.pt.json implies [48, 8]" \
+  "${ev[@]}" --policy wide.pt
+
+cp run/final.pt shape.pt
+sed 's/"a1.bias": \[/"a1.bias": [99, /' run/final.pt.json > shape.pt.json
+sed -i '/"files": {/,/}/d' shape.pt.json
+expect 2 "shape.pt.json: tensors: the recorded parameter shapes differ from shape.pt's" "${ev[@]}" --policy shape.pt
+
+# A write cut off after the new .pt was renamed in, before its sidecar: the .pt no longer matches.
+cp run/first.pt run/last.pt
+expect 2 "run/last.pt: its content does not match files.pt_sha256" "${ev[@]}" --policy run/last.pt
+expect 0 "resuming from run/last.pt.prev" train --config "$root/tests/mpi/tiny_train.yaml" --out run --seed 2 --threads 1 --resume
+exit 0

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# kill_train.sh SWARMNAV ROOT: SIGKILL `swarmnav train` at random instants (checkpoint writes included,
+# one after every epoch), then --resume, until the run ends. After every kill a whole checkpoint is
+# there (last.pt, or last.pt.prev when the kill cut a write off) and loads; the finished run's
+# train.csv has one row per epoch, in order; final.pt loads.
+set -uo pipefail
+sn=$1; root=$2
+cfg=$root/tests/policy/kill_train.yaml
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+export OPENBLAS_NUM_THREADS=1
+fail() { echo "FAILED: $*"; exit 1; }
+loads() { "$sn" eval --method swarmnav --policy "$1" --robots 2 --map 4 --trials 1 >/dev/null 2>&1; }
+RANDOM=7
+kills=0
+args=(train --config "$cfg" --out "$d/run" --seed 3 --threads 1)
+for round in $(seq 12); do
+  "$sn" "${args[@]}" $([ -e "$d/run/last.pt" ] && echo --resume) >/dev/null 2>"$d/err" &
+  pid=$!
+  # Once it trains (its first epoch line: torch start-up takes a variable time), a random 0-0.5 s more.
+  for _ in $(seq 200); do [ -s "$d/err" ] && break; kill -0 "$pid" 2>/dev/null || break; sleep 0.05; done
+  sleep "0.$((RANDOM % 5))$((RANDOM % 10))"
+  if kill -9 "$pid" 2>/dev/null; then
+    wait "$pid" 2>/dev/null
+    kills=$((kills + 1))
+    [ -e "$d/run/last.pt" ] || continue   # killed before the first checkpoint: starts over
+    loads "$d/run/last.pt" || loads "$d/run/last.pt.prev" || fail "no whole checkpoint after kill $kills"
+  else
+    wait "$pid" || fail "train exited with an error: $(tail -3 "$d/err")"
+    break
+  fi
+done
+if [ ! -e "$d/run/final.pt" ]; then
+  "$sn" "${args[@]}" $([ -e "$d/run/last.pt" ] && echo --resume) >/dev/null 2>"$d/err" || fail "the last run failed: $(tail -3 "$d/err")"
+fi
+[ "$kills" -ge 3 ] || fail "only $kills kills landed (the run is too short for the test)"
+loads "$d/run/final.pt" || fail "final.pt does not load"
+rows=$(($(wc -l < "$d/run/train.csv") - 1))
+[ "$rows" -eq 120 ] || fail "train.csv has $rows epoch rows, expected 120"
+awk -F, 'NR > 1 && $4 != NR - 1 { bad = 1 } END { exit bad }' "$d/run/train.csv" || fail "train.csv epochs out of order"
+echo "ok: $kills kills"
+exit 0
