@@ -1,6 +1,7 @@
 #include "plugin/plugin_config.h"
 
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "planners/factory.h"
@@ -94,10 +95,24 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   const std::string* agents = r.Text("swarmnav/agents");
   if (!agents || Words(*agents).empty())
     throw InputError(keys.source + ": <custom> has no <text name=\"swarmnav/agents\"> listing the cars");
+  // The arena (optional here; the scene generator writes it): goals must lie in it.
+  double half_map = 1e4;
+  if (auto ms = r.Numeric("swarmnav/map_size", 1)) {
+    if (!((*ms)[0] > 0.0 && (*ms)[0] <= 1e4)) throw InputError(r.Where("swarmnav/map_size") + " must be in (0, 10000] m");
+    half_map = (*ms)[0] / 2.0;
+  }
+  std::set<std::string> seen;
   for (const std::string& a : Words(*agents)) {
+    if (!seen.insert(a).second)
+      throw InputError(r.Where("swarmnav/agents") + " lists '" + a + "' twice (every car once)");
     const std::string key = "swarmnav/goal/" + a;
     const std::vector<double>* g = r.Numeric(key, 2);
     if (!g) throw InputError(keys.source + ": <custom> has no <numeric name=\"" + key + "\"> (agent goal x y)");
+    // A goal may sit up to 1 m outside the arena's square (a car parked beyond the boundary line).
+    for (double v : *g)
+      if (!(std::fabs(v) <= half_map + 1.0))
+        throw InputError(r.Where(key) + " lies outside the arena: |x| and |y| must be <= swarmnav/map_size / 2 + 1 m" +
+                         (half_map < 1e4 ? "" : " (no map_size: 1e4 m)"));
     c.agents.push_back({a, {(*g)[0], (*g)[1]}});
   }
   if (const std::string* p = r.Text("swarmnav/pedestrians")) c.pedestrians = Words(*p);
@@ -105,7 +120,11 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   if (!(c.control_rate > 0.0)) throw InputError(r.Where("swarmnav/control_rate") + " must be > 0");
   r.Scalar("swarmnav/goal_radius", c.goal_radius);
   if (!(c.goal_radius > 0.0)) throw InputError(r.Where("swarmnav/goal_radius") + " must be > 0");
-  r.Scalar("swarmnav/time_limit", c.time_limit);
+  if (r.Numeric("swarmnav/time_limit", 1)) {
+    r.Scalar("swarmnav/time_limit", c.time_limit);
+    if (!(c.time_limit > 0.0 && c.time_limit <= 1e6))
+      throw InputError(r.Where("swarmnav/time_limit") + " must be in (0, 1e6] s (leave the key out for the default)");
+  }
   if (const std::string* p = r.Text("swarmnav/planner")) c.planner = *p;
   if (const std::string* p = r.Text("swarmnav/policy")) c.policy = *p;
   if (auto s = r.Numeric("swarmnav/run_seed", 1)) {

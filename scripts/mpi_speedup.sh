@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # OpenMPI speed-up on this machine, 1 vs 2 ranks (one thread each), written to media/mpi_speedup.md:
-#   eval: SwarmNav, 1000 circle trials of 60 robots in the 20 m map (Table III's setting), seed 4242;
+#   eval: SwarmNav, 1000 circle trials of 60 robots in the 20 m map, starts jittered 5 cm (Table III jitter), seed 4242;
 #   train: robot-steps/s of 8 PPO epochs of scripts/mpi_train_throughput.yaml (collection + update).
 # Usage: scripts/mpi_speedup.sh [OUT.md]   (build first; takes about 6 minutes on 2 cores)
 set -euo pipefail
@@ -14,7 +14,7 @@ trap 'rm -rf "$t"' EXIT
 now() { date +%s.%N; }
 since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }'; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
-eval_args=(eval --method swarmnav --map 20 --robots 60 --trials 1000 --seed 4242 --threads 1)
+eval_args=(eval --method swarmnav --map 20 --robots 60 --start-jitter 0.05 --trials 1000 --seed 4242 --threads 1)
 echo "[mpi_speedup] eval, 1 rank" >&2
 a=$(now); "$sn" "${eval_args[@]}" --json "$t/e1.json" > /dev/null; e1=$(since "$a")
 echo "[mpi_speedup] eval, 2 ranks" >&2
@@ -41,7 +41,7 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')
   echo
   echo "| Job | 1 rank | 2 ranks | Speed-up |"
   echo "|---|---|---|---|"
-  printf '| eval: SwarmNav, 1000 circle trials, 60 robots, 20 m map (wall s) | %.1f | %.1f | %s× |\n' "$e1" "$e2" "$(ratio "$e1" "$e2")"
+  printf '| eval: SwarmNav, 1000 circle trials, 60 robots, 20 m map, 5 cm start jitter (wall s) | %.1f | %.1f | %s× |\n' "$e1" "$e2" "$(ratio "$e1" "$e2")"
   printf '| train: 8 PPO epochs, 15–30 robots (robot-steps/s) | %s | %s | %s× |\n' "$r1" "$r2" "$(ratio "$r2" "$r1")"
   echo
   echo "- eval: the two-rank JSON is $same to the one-rank JSON apart from the timing fields (success rate $success)."

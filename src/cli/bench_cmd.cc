@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <regex>
 #include <map>
 #include <sstream>
 
@@ -183,6 +184,11 @@ int RunBench(const BenchArgs& a) {
       ->Unit(benchmark::kSecond);
 #endif
   std::string min_time = "--benchmark_min_time=" + std::to_string(a.min_time);
+  try {
+    const std::regex check(a.filter);  // Google Benchmark would report a bad pattern and run nothing
+  } catch (const std::regex_error& e) {
+    throw InputError("--filter: '" + a.filter + "' is not a valid regular expression (" + e.what() + ")");
+  }
   std::string filter = "--benchmark_filter=" + a.filter;
   std::vector<char*> argv = {const_cast<char*>("swarmnav-bench"), min_time.data(), filter.data()};
   int argc = static_cast<int>(argv.size());

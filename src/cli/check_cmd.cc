@@ -1,9 +1,16 @@
 // swarmnav check FILE.xml: loads a model with the clear-error loader and steps it, reporting MuJoCo
-// warnings (contact/constraint buffer overflow, bad accelerations), NaN and state resets.
+// warnings (contact/constraint buffer overflow, bad accelerations), NaN and state resets. A scene with
+// swarmnav/ keys is first read as the plugin reads it (every key checked, the cars' sensors and
+// actuators bound), so a bad key is exit 2 here as in rollout.
 #include <iostream>
 #include <memory>
 
+#include <cmath>
+
 #include "cli/command.h"
+#include "core/config.h"
+#include "plugin/mujoco_host.h"
+#include "sim/custom_keys.h"
 #include "sim/mj_model.h"
 #include "sim/step_check.h"
 
@@ -23,9 +30,23 @@ SWARMNAV_COMMAND("check", "Load MJCF models and step them, reporting MuJoCo warn
   sub.add_option("--sensor-rate", a->options.sensor_rate, "sensor evaluation rate [Hz]")->capture_default_str();
   sub.add_option("--seed", a->options.seed, "pedestrian walk seed")->capture_default_str()->check(::swarmnav::cli::SeedDigits());
   return [a]() {
+    const swarmnav::CheckOptions& o = a->options;
+    if (!std::isfinite(o.seconds) || o.seconds <= 0 || o.seconds > 1e5)
+      throw swarmnav::InputError("--seconds: must be a finite number in (0, 1e5] s");
+    if (!std::isfinite(o.drive_speed) || std::fabs(o.drive_speed) > 100)
+      throw swarmnav::InputError("--drive: must be a finite speed within ±100 m/s");
+    if (!std::isfinite(o.sensor_rate) || o.sensor_rate <= 0 || o.sensor_rate > 1e5)
+      throw swarmnav::InputError("--sensor-rate: must be a finite rate in (0, 1e5] Hz");
     int failed = 0;
     for (const std::string& f : a->files) {
       swarmnav::MjModelPtr m = swarmnav::LoadModel(f);
+      if (swarmnav::CustomText(m.get(), "swarmnav/agents")) {  // a SwarmNav scene: read its keys as rollout does
+        swarmnav::MjDataPtr d = swarmnav::MakeData(m.get());
+        swarmnav::HostOptions ho;
+        ho.source = f;
+        ho.options = "planner=orca";  // the scene's planner choice is checked; its checkpoint is rollout's
+        swarmnav::MujocoHost::Attach(m.get(), d.get(), ho);
+      }
       const swarmnav::CheckReport r = swarmnav::CheckModel(m.get(), a->options, f);
       std::cout << f << ": " << (r.ok() ? "ok" : "PROBLEMS") << ", " << r.steps << " steps to t=" << r.sim_time
                 << " s, max ncon " << r.max_ncon << "/" << r.nconmax << ", max nefc " << r.max_nefc << "/" << r.njmax

@@ -20,18 +20,19 @@ std::vector<std::string> SplitList(const std::string& s) {
 
 Config LoadCliConfig(const std::string& path) { return LoadConfig(ResolveDataPath(path)); }
 
-PlannerFactory MakePlannerFactory(const std::string& method, const std::string& policy_path, const Config& config) {
+PlannerFactory MakePlannerFactory(const std::string& method, const std::string& policy_path, const Config& config,
+                                  const std::string& option) {
   if (IsLearnedMethod(method)) {
 #ifdef SWARMNAV_WITH_TORCH
     const std::string path = ResolveDataPath(policy_path.empty() ? DefaultPolicyPath(method) : policy_path);
     LoadPolicyPlanner(path, config);  // fail early on a missing or mismatched checkpoint
     return [path, config] { return LoadPolicyPlanner(path, config); };
 #else
-    throw InputError("--method: '" + method + "' needs the learned policy, but this build has no libtorch");
+    throw InputError(option + ": '" + method + "' needs the learned policy, but this build has no libtorch");
 #endif
   }
   if (method != "orca" && method != "rvo" && method != "pca")
-    throw InputError("--method: unknown method '" + method + "' (expected orca, rvo, pca, swarmnav or rl-rvo)");
+    throw InputError(option + ": unknown method '" + method + "' (expected orca, rvo, pca, swarmnav or rl-rvo)");
   MakeGeometricPlanner(method, config);
   return [method, config] { return MakeGeometricPlanner(method, config); };
 }

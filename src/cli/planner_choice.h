@@ -19,6 +19,8 @@ Config LoadCliConfig(const std::string& path);
 // "orca" | "rvo" | "pca" | "swarmnav" | "rl-rvo" (the last two need the torch build and a checkpoint,
 // by default models/policies/<method>.pt). Throws InputError for an unknown method or a bad checkpoint;
 // the checkpoint is loaded once here, so errors surface before any trial runs.
-PlannerFactory MakePlannerFactory(const std::string& method, const std::string& policy_path, const Config& config);
+// `option` names the command-line option in messages ("--method", or "--methods" for the tables).
+PlannerFactory MakePlannerFactory(const std::string& method, const std::string& policy_path, const Config& config,
+                                  const std::string& option = "--method");
 
 }  // namespace swarmnav::cli

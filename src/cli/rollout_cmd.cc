@@ -40,7 +40,7 @@ int RunRolloutCommand(const RolloutArgs& a) {
   ro.fps = a.fps;
   ro.render.camera = render::ParseCameraSpec(a.camera);
   render::ParseFrameSize(a.size, "--size", &ro.render.width, &ro.render.height);
-  if (!(a.fps > 0.0)) throw InputError("--fps: must be > 0");
+  if (!(a.fps > 0.0 && a.fps <= 240.0)) throw InputError("--fps: must be in (0, 240] frames per simulated second");
   std::unique_ptr<render::Recorder> recorder;
   int frames = 0;
   if (!a.video.empty() || !a.frames.empty()) {
@@ -75,8 +75,11 @@ int RunRolloutCommand(const RolloutArgs& a) {
             << " s simulated at "
             << r.real_time_factor << "x real time; " << a.out << "/metrics.json";
   if (!a.video.empty()) std::cout << ", " << a.video;
+  if (!r.health.empty()) std::cout << "; UNHEALTHY simulation: " << r.health;
   std::cout << "\n";
-  return 0;
+  // An unhealthy simulation (contact buffer overflow, NaN, a silent reset: sim/step_check.h) is not a
+  // result to trust: exit 1, as `swarmnav check` does.
+  return r.health.empty() ? 0 : 1;
 }
 
 SWARMNAV_COMMAND("rollout", "Run a MuJoCo scene headless with the plugin; trajectories, metrics, video",

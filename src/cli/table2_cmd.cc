@@ -32,7 +32,7 @@ int RunTable2(const Table2Args& a) {
   const std::vector<std::string> methods = SplitList(a.methods);
   if (methods.empty()) throw InputError("--methods: empty list");
   std::vector<PlannerFactory> factories;
-  for (const auto& m : methods) factories.push_back(MakePlannerFactory(m, "", config));
+  for (const auto& m : methods) factories.push_back(MakePlannerFactory(m, "", config, "--methods"));
   // Optional subset of rows, "10x10/5,20x30/10" = map x robots / obstacles.
   std::vector<TableRowKey> rows = paper.rows;
   if (!a.rows.empty()) {

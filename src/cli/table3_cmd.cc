@@ -67,7 +67,7 @@ int RunTable3(const Table3Args& a) {
   const std::vector<std::string> methods = SplitList(a.methods);
   if (methods.empty()) throw InputError("--methods: empty list");
   std::vector<PlannerFactory> factories;
-  for (const auto& m : methods) factories.push_back(MakePlannerFactory(m, "", config));
+  for (const auto& m : methods) factories.push_back(MakePlannerFactory(m, "", config, "--methods"));
   std::vector<double> maps;
   for (const auto& m : SplitList(a.maps)) {
     try {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <filesystem>
 #include <set>
 #include <utility>
 
@@ -14,6 +15,9 @@ using yaml_fields::Fail;
 using yaml_fields::ReadMap;
 
 Config LoadConfig(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": " + (std::filesystem::exists(path, ec) ? "not a file" : "config file not found"));
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);

@@ -1,5 +1,7 @@
 #include "plot/png.h"
 
+#include "core/config.h"
+
 #include <cairo.h>
 
 #include <cstdio>
@@ -32,7 +34,7 @@ void WriteRgbPng(const std::string& path, int width, int height, const uint8_t* 
   cairo_surface_destroy(s);
   if (st != CAIRO_STATUS_SUCCESS) {
     std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write PNG " + path + ": " + cairo_status_to_string(st));
+    throw InputError(path + ": cannot write the PNG (" + std::string(cairo_status_to_string(st)) + ")");
   }
   CommitTempFile(tmp, path);
 }

@@ -249,7 +249,9 @@ TrainResult RunTraining(const TrainOptions& opt) {
   const std::string csv_path = (fs::path(opt.out_dir) / "train.csv").string();
   std::ofstream csv;
   if (root) {
-    fs::create_directories(opt.out_dir);  // only once the inputs have been read and checked
+    std::error_code dir_error;
+    fs::create_directories(opt.out_dir, dir_error);  // only once the inputs have been read and checked
+    if (dir_error) throw InputError("--out " + opt.out_dir + ": cannot create the directory (" + dir_error.message() + ")");
     const bool new_csv = !opt.resume || !fs::exists(csv_path);
     // On --resume the log keeps the header and the epochs the checkpoint holds (rows written after it,
     // before a kill, are dropped: the resumed run writes them again).

@@ -24,6 +24,11 @@ LidarRing::Config LidarRing::Config::FromModel(const mjModel* m, const std::stri
       throw InputError(source + ": rangefinder sensor '" + name + "' is missing");
     c.sensor_adr.push_back(m->sensor_adr[id]);
   }
+  // Every rangefinder of the ring is read: a ray count below the sensors there would leave some unread.
+  const std::string extra = names.Ray(static_cast<int>(rays));
+  if (mj_name2id(m, mjOBJ_SENSOR, extra.c_str()) >= 0)
+    throw InputError(source + ": <numeric name=\"swarmnav/lidar/rays\"> is " + std::to_string(static_cast<int>(rays)) +
+                     ", but car '" + prefix + "' has more rangefinders (" + extra + " exists)");
   return c;
 }
 

@@ -1,5 +1,6 @@
 #include "sim/mj_model.h"
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <vector>
@@ -13,6 +14,35 @@ thread_local std::string last_warning;
 
 void ThrowingErrorHandler(const char* msg) { throw MujocoError(std::string("MuJoCo error: ") + msg); }
 void RecordingWarningHandler(const char* msg) { last_warning = msg ? msg : ""; }
+
+std::string Named(const mjModel* m, int type, int id, const char* kind) {
+  const char* n = mj_id2name(m, type, id);
+  return std::string("<") + kind + (n && *n ? std::string(" name=\"") + n + "\"" : " #" + std::to_string(id)) + ">";
+}
+
+// MuJoCo compiles numbers it cannot simulate (a zero or NaN timestep hangs or poisons a run; an
+// infinite position or a 1e300 mass ends in NaN): refused here, before any step, naming the element.
+void CheckNumbers(const mjModel* m, const std::string& name) {
+  auto bad = [](double v, double limit) { return !std::isfinite(v) || std::fabs(v) > limit; };
+  auto fail = [&](const std::string& where, const std::string& what) {
+    throw InputError(name + ": " + where + ": " + what);
+  };
+  if (!std::isfinite(m->opt.timestep) || m->opt.timestep <= 0 || m->opt.timestep > 0.1)
+    fail("<option timestep>", "must be a finite number in (0, 0.1] s (got " + std::to_string(m->opt.timestep) + ")");
+  for (int k = 0; k < 3; ++k)
+    if (bad(m->opt.gravity[k], 1e3)) fail("<option gravity>", "must be finite, |g| <= 1000 m/s^2");
+  for (int b = 0; b < m->nbody; ++b) {
+    if (!std::isfinite(m->body_mass[b]) || m->body_mass[b] < 0 || m->body_mass[b] > 1e6)
+      fail(Named(m, mjOBJ_BODY, b, "body"), "mass must be a finite number in [0, 1e6] kg");
+    for (int k = 0; k < 3; ++k)
+      if (bad(m->body_pos[3 * b + k], 1e5)) fail(Named(m, mjOBJ_BODY, b, "body"), "pos must be finite, within 1e5 m");
+  }
+  for (int g = 0; g < m->ngeom; ++g)
+    for (int k = 0; k < 3; ++k)
+      if (bad(m->geom_size[3 * g + k], 1e5)) fail(Named(m, mjOBJ_GEOM, g, "geom"), "size must be finite, within 1e5 m");
+  for (int q = 0; q < m->nq; ++q)
+    if (bad(m->qpos0[q], 1e5)) fail("qpos0[" + std::to_string(q) + "]", "must be finite, within 1e5");
+}
 
 MjModelPtr Checked(mjModel* m, const std::string& name, const char* err) {
   if (!m) {
@@ -28,7 +58,9 @@ MjModelPtr Checked(mjModel* m, const std::string& name, const char* err) {
     while (!text.empty() && (text.back() == ' ' || text.back() == ';')) text.pop_back();
     throw InputError(name + ": MuJoCo could not load the model: " + (text.empty() ? "unknown error" : text));
   }
-  return MjModelPtr(m);
+  MjModelPtr model(m);
+  CheckNumbers(model.get(), name);
+  return model;
 }
 
 }  // namespace

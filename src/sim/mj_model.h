@@ -39,7 +39,9 @@ void InstallMujocoErrorHandlers();
 std::string TakeMujocoWarningText();
 
 // Loads an MJCF (or URDF) file. Throws InputError "<path>: ..." when the file is missing or MuJoCo
-// rejects it (the message carries MuJoCo's own text, which names the element and line).
+// rejects it (the message carries MuJoCo's own text, which names the element and line), and when a
+// number it compiled cannot be simulated: a timestep outside (0, 0.1] s or not finite, a body mass
+// outside [0, 1e6] kg, a position, size, gravity or qpos0 that is not finite or beyond 1e5.
 MjModelPtr LoadModel(const std::string& path);
 
 // Compiles MJCF text held in memory; `name` stands for the file in messages. <include> is not

@@ -225,6 +225,10 @@ std::string Join(const std::vector<std::string>& words) {
 
 void ValidateSceneSpec(const SceneSpec& s) {
   if (s.cars < 1) throw InputError("--cars: must be >= 1 (got " + std::to_string(s.cars) + ")");
+  // A MuJoCo scene of more cars is far beyond what steps in reasonable time (each car: ~90 sensors).
+  if (s.cars > 1000) throw InputError("--cars: must be <= 1000 (got " + std::to_string(s.cars) + ")");
+  if (s.pedestrians > 1000) throw InputError("--pedestrians: must be <= 1000");
+  if (s.static_obstacles > 1000) throw InputError("--static-obstacles: must be <= 1000");
   if (s.pedestrians < 0) throw InputError("--pedestrians: must be >= 0");
   if (s.static_obstacles < 0) throw InputError("--static-obstacles: must be >= 0");
   if (!(s.map_size > 0.0)) throw InputError("--map: must be > 0");
@@ -245,6 +249,14 @@ std::string SceneXml(const SceneSpec& spec, const CarSpec& car) {
   ValidateSceneSpec(spec);
   ValidateCarSpec(car);
   const Layout lay = MakeLayout(spec);
+  // Cars whose starts are closer than a car's footprint would start inside each other.
+  const double footprint = std::hypot(car.wheelbase + 2.0 * car.wheel_radius, car.track + car.wheel_width);
+  for (size_t i = 0; i < lay.starts.size(); ++i)
+    for (size_t j = i + 1; j < lay.starts.size(); ++j)
+      if (Norm(lay.starts[i] - lay.starts[j]) < footprint)
+        throw InputError("--cars: " + std::to_string(spec.cars) + " cars do not fit the " + Num(spec.map_size) +
+                         " m map: two starts are " + Num(Norm(lay.starts[i] - lay.starts[j])) + " m apart, a car needs " +
+                         Num(footprint) + " m (use a larger --map or fewer --cars)");
   std::vector<std::string> cars, peds, obstacles;
   for (int i = 0; i < spec.cars; ++i) cars.push_back("car" + std::to_string(i));
   for (int i = 0; i < spec.pedestrians; ++i) peds.push_back("ped" + std::to_string(i));

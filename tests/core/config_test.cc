@@ -42,7 +42,8 @@ TEST(Config, RejectsBadInputNamingFileAndField) {
   ExpectError(WriteTemp("sn_range.yaml", "table_i:\n  v_min: 2\n"), "table_i.v_min: must be in [-100, v_max)");
   ExpectError(WriteTemp("sn_section.yaml", "tabel_i:\n  m: 5\n"), "tabel_i: unknown section");
   ExpectError(WriteTemp("sn_syntax.yaml", "table_i: [1, 2\n"), "line");
-  ExpectError("/nonexistent/swarmnav.yaml", "cannot open");
+  ExpectError("/nonexistent/swarmnav.yaml", "config file not found");
+  ExpectError("/tmp", "not a file");
   ExpectError(WriteTemp("sn_dyn.yaml", "world:\n  dynamics: tank\n"), "world.dynamics: must be holonomic or ackermann");
   ExpectError(WriteTemp("sn_steer.yaml", "world:\n  car_max_steer: 2\n"), "world.car_max_steer: must be in (0, pi/2)");
   // Numbers must be finite and within a range that keeps runs bounded (issue #19).

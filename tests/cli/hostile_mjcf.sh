@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# hostile_mjcf.sh SWARMNAV ROOT: variants of a shipped scene with numbers MuJoCo compiles but nobody can
+# simulate, or swarmnav/ keys that are wrong. `check` and `rollout` each exit 2 within 10 s, naming the
+# element or key, and rollout writes no output folder. A scene whose contact buffer overflows is exit 1
+# for both, the reason in rollout's summary line.
+set -uo pipefail
+sn=$1; root=$2
+src=$root/models/scenes/real_random.xml
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+fail() { echo "FAILED: $*"; exit 1; }
+n=0
+case_() {  # case_ NAME SED-EXPRESSION EXPECTED-MESSAGE
+  local name=$1 expr=$2 message=$3
+  sed "$expr" "$src" > "$d/$name.xml"
+  cmp -s "$src" "$d/$name.xml" && fail "$name: the edit did not change the scene"
+  for cmd in check rollout; do
+    args=("$d/$name.xml")
+    [ $cmd = rollout ] && args+=(--planner orca --seconds 2 --out "$d/out_$name")
+    out=$(timeout 10 "$sn" $cmd "${args[@]}" 2>&1); rc=$?
+    [ "$rc" -eq 2 ] || fail "$name: $cmd exited $rc (expected 2): $out"
+    grep -qF -- "$message" <<<"$out" || fail "$name: $cmd: missing '$message' in: $out"
+  done
+  [ -e "$d/out_$name" ] && fail "$name: rollout wrote its output folder"
+  n=$((n + 1))
+}
+case_ timestep_zero 's/timestep="0.002"/timestep="0"/' '<option timestep>: must be a finite number in (0, 0.1] s'
+case_ timestep_negative 's/timestep="0.002"/timestep="-0.01"/' '<option timestep>: must be a finite number'
+case_ timestep_nan 's/timestep="0.002"/timestep="nan"/' '<option timestep>: must be a finite number'
+case_ position_inf '0,/<body name="car0_chassis" pos="[^"]*"/s//<body name="car0_chassis" pos="inf 0 0"/' '<body name="car0_chassis">: pos must be finite'
+case_ mass_huge '0,/mass="1.5"/s//mass="1e300"/' '<body name="car0_chassis">: mass must be a finite number in [0, 1e6] kg'
+case_ map_negative 's|"swarmnav/map_size" data="5"|"swarmnav/map_size" data="-5"|' 'swarmnav/map_size" must be in (0, 10000] m'
+case_ time_limit_zero 's|"swarmnav/time_limit" data="[^"]*"|"swarmnav/time_limit" data="0"|' 'swarmnav/time_limit" must be in (0, 1e6] s'
+case_ duplicate_agent 's|data="car0 car1 car2 car3"|data="car0 car0 car2 car3"|' "lists 'car0' twice"
+case_ goal_outside 's|"swarmnav/goal/car0" data="[^"]*"|"swarmnav/goal/car0" data="100 100"|' 'swarmnav/goal/car0" lies outside the arena'
+case_ rays_below_sensors 's|"swarmnav/lidar/rays" data="72"|"swarmnav/lidar/rays" data="5"|' "has more rangefinders (car0_lidar_05 exists)"
+# A contact buffer too small for the scene: the run is unhealthy; check and rollout exit 1 and say why.
+sed 's/<size nconmax="80"/<size nconmax="4"/' "$src" > "$d/ncon.xml"
+out=$(timeout 20 "$sn" rollout "$d/ncon.xml" --planner orca --seconds 2 --out "$d/out_ncon" 2>&1); rc=$?
+[ "$rc" -eq 1 ] && grep -qF "UNHEALTHY simulation: contact buffer full" <<<"$out" || fail "ncon: rollout rc $rc: $out"
+out=$(timeout 20 "$sn" check "$d/ncon.xml" --seconds 2 2>&1); rc=$?
+[ "$rc" -eq 1 ] && grep -qF "PROBLEMS" <<<"$out" || fail "ncon: check rc $rc: $out"
+echo "ok: $n cases"
+exit 0
