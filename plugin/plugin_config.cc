@@ -18,7 +18,12 @@ class Reader {
 
   const std::vector<double>* Numeric(const std::string& key, int size) const {
     auto it = k_.numeric.find(key);
-    if (it == k_.numeric.end()) return nullptr;
+    if (it == k_.numeric.end()) {
+      // A number key given as text (--set "safety/range=nan", <text name=...>) is refused, not ignored.
+      auto t = k_.text.find(key);
+      if (t != k_.text.end()) throw InputError(Where(key) + " must be a number, got '" + t->second + "'");
+      return nullptr;
+    }
     if (size >= 0 && static_cast<int>(it->second.size()) != size)
       throw InputError(Where(key) + " must hold " + std::to_string(size) + " value(s), has " +
                        std::to_string(it->second.size()));

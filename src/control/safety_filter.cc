@@ -41,7 +41,8 @@ SafetyFilter SafetyFilter::Create(const SafetyFilterParams& p, const AckermannPa
   if (!(p.margin >= 0.0) || !std::isfinite(p.margin)) bad("margin", "must be >= 0");
   if (!(p.half_length > 0.0) || !std::isfinite(p.half_length)) bad("half_length", "must be > 0");
   if (!(p.half_width > 0.0) || !std::isfinite(p.half_width)) bad("half_width", "must be > 0");
-  if (!(p.sample_time > 0.0) || !std::isfinite(p.sample_time)) bad("sample_time", "must be > 0");
+  // Below 1 ms the path check takes thousands of samples per candidate and control step.
+  if (!(p.sample_time >= 1e-3 && p.sample_time <= 1.0)) bad("sample_time", "must be in [0.001, 1] s");
   if (!(p.recovery_time > 0.0) || !std::isfinite(p.recovery_time)) bad("recovery_time", "must be > 0");
   if (!(p.recovery_speed > 0.0 && p.recovery_speed <= std::min(car.max_speed, car.max_reverse_speed)))
     bad("recovery_speed", "must be in (0, min(max_speed, max_reverse_speed)]");

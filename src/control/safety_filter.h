@@ -103,7 +103,7 @@ const char* SafetyActionName(SafetyAction action);
 class SafetyFilter {
  public:
   // Validates `params` (InputError "<source>/<field> ..."): range, margin ≥ 0; half_length, half_width,
-  // sample_time, recovery_time > 0; recovery_speed in (0, min(max_speed, max_reverse_speed)].
+  // recovery_time > 0; sample_time in [0.001, 1] s; recovery_speed in (0, min(max_speed, max_reverse_speed)].
   // `rear_axle_x` places the rear axle (the bicycle model's reference point) in the chassis frame.
   static SafetyFilter Create(const SafetyFilterParams& params, const AckermannParams& car, double rear_axle_x,
                              const std::string& source = "safety filter");

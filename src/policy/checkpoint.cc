@@ -115,6 +115,7 @@ CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
       throw InputError(path + ": format: expected " + std::string(kCheckpointFormat));
     field = "method";
     m.method = j.at("method").get<std::string>();
+    if (m.method != "swarmnav" && m.method != "rl-rvo") throw InputError(path + ": method: expected swarmnav or rl-rvo, got '" + m.method + "'");
     field = "layout";
     m.self_dim = j.at("layout").at("self_dim").get<int>();
     m.sur_dim = j.at("layout").at("sur_dim").get<int>();
@@ -142,6 +143,9 @@ CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
     field = "action";
     m.action_clip = j.at("action").at("clip").get<double>();
     m.mu = j.at("action").at("mu").get<double>();
+    if (!std::isfinite(m.action_clip) || m.action_clip <= 0 || m.action_clip > 100)
+      throw InputError(path + ": action.clip: must be a finite number in (0, 100]");
+    if (!std::isfinite(m.mu) || m.mu <= 0 || m.mu > 100) throw InputError(path + ": action.mu: must be a finite number in (0, 100]");
     field = "seed";
     m.seed = j.at("seed").get<uint64_t>();
     field = "commit";

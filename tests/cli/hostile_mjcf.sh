@@ -34,6 +34,16 @@ case_ time_limit_zero 's|"swarmnav/time_limit" data="[^"]*"|"swarmnav/time_limit
 case_ duplicate_agent 's|data="car0 car1 car2 car3"|data="car0 car0 car2 car3"|' "lists 'car0' twice"
 case_ goal_outside 's|"swarmnav/goal/car0" data="[^"]*"|"swarmnav/goal/car0" data="100 100"|' 'swarmnav/goal/car0" lies outside the arena'
 case_ rays_below_sensors 's|"swarmnav/lidar/rays" data="72"|"swarmnav/lidar/rays" data="5"|' "has more rangefinders (car0_lidar_05 exists)"
+# Plugin options through --set: a number given as text and a path-check step that would never finish.
+for opt in "safety/range=nan|\"swarmnav/safety/range\" must be a number, got 'nan'" \
+           "safety/sample_time=1e-12|swarmnav/safety/sample_time must be in [0.001, 1] s" \
+           "seed=abc|\"swarmnav/run_seed\" must be a number, got 'abc'"; do
+  set_=${opt%%|*}; message=${opt#*|}
+  out=$(timeout 10 "$sn" rollout "$src" --planner orca --seconds 2 --set "$set_" --out "$d/out_set" 2>&1); rc=$?
+  [ "$rc" -eq 2 ] && grep -qF -- "$message" <<<"$out" || fail "--set $set_: rc $rc: $out"
+  [ -e "$d/out_set" ] && fail "--set $set_: rollout wrote its output folder"
+  n=$((n + 1))
+done
 # A contact buffer too small for the scene: the run is unhealthy; check and rollout exit 1 and say why.
 sed 's/<size nconmax="80"/<size nconmax="4"/' "$src" > "$d/ncon.xml"
 out=$(timeout 20 "$sn" rollout "$d/ncon.xml" --planner orca --seconds 2 --out "$d/out_ncon" 2>&1); rc=$?

@@ -38,6 +38,12 @@ sed 's/"a1.bias": \[/"a1.bias": [99, /' run/final.pt.json > shape.pt.json
 sed -i '/"files": {/,/}/d' shape.pt.json
 expect 2 "shape.pt.json: tensors: the recorded parameter shapes differ from shape.pt's" "${ev[@]}" --policy shape.pt
 
+# Sidecar values outside what any trained policy has: refused, naming the field.
+cp run/final.pt foo.pt; sed 's/"method": "swarmnav"/"method": "foo"/' run/final.pt.json > foo.pt.json
+expect 2 "foo.pt.json: method: expected swarmnav or rl-rvo, got 'foo'" "${ev[@]}" --policy foo.pt
+cp run/final.pt clip.pt; sed 's/"clip": 1.5/"clip": -1/' run/final.pt.json > clip.pt.json
+expect 2 "clip.pt.json: action.clip: must be a finite number in (0, 100]" "${ev[@]}" --policy clip.pt
+
 # A write cut off after the new .pt was renamed in, before its sidecar: the .pt no longer matches.
 cp run/first.pt run/last.pt
 expect 2 "run/last.pt: its content does not match files.pt_sha256" "${ev[@]}" --policy run/last.pt
