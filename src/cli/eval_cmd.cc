@@ -52,8 +52,10 @@ int RunEval(const EvalArgs& a) {
   const EvalResult r = RunEvaluation(a.method, spec, config, factory, [&](int done, int total) {
     ReportProgress("[eval " + a.method + "] trial", done, total);
   });
-  if (!a.json.empty()) WriteFileAtomic(a.json, EvalResultJson(r, config) + "\n");
-  if (!a.trace.empty()) WriteFileAtomic(a.trace, TraceCsv(r.first_trace));
+  std::vector<std::pair<std::string, std::string>> files;
+  if (!a.json.empty()) files.emplace_back(a.json, EvalResultJson(r, config) + "\n");
+  if (!a.trace.empty()) files.emplace_back(a.trace, TraceCsv(r.first_trace));
+  WriteFilesAtomic(files);
 #ifdef SWARMNAV_WITH_PLOT
   if (!a.plot.empty()) {
     char title[160];

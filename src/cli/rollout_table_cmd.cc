@@ -35,6 +35,7 @@ std::string Stem(const std::string& path) {
 }
 
 int RunTable(const TableArgs& a) {
+  RecoverCommit(a.out + "/" + a.name + ".md");  // a killed earlier run: complete its set of files first
   if (a.seeds < 1) throw InputError("--seeds: must be >= 1");
   if (a.threads < 1) throw InputError("--threads: must be >= 1");
   std::vector<std::string> scenes;
@@ -126,8 +127,7 @@ int RunTable(const TableArgs& a) {
       << a.first_seed << (a.seconds > 0.0 ? " --seconds " + Num(a.seconds) : "") << (a.extra.empty() ? "" : " --set \"" + a.extra + "\"")
       << " --out " << a.out << " --name " << a.name << "`.\n\n"
       << md.str();
-  WriteFileAtomic(a.out + "/" + a.name + ".md", doc.str());
-  WriteFileAtomic(a.out + "/" + a.name + ".csv", csv.str());
+  WriteFilesAtomic({{a.out + "/" + a.name + ".md", doc.str()}, {a.out + "/" + a.name + ".csv", csv.str()}});
   std::printf("%s\nwrote %s/%s.md and .csv\n", md.str().c_str(), a.out.c_str(), a.name.c_str());
   return 0;
 }

@@ -21,6 +21,7 @@ struct Table2Args {
 };
 
 int RunTable2(const Table2Args& a) {
+  RecoverCommit(a.out + "/table2.md");  // a killed earlier run: complete its set of files first
   const Config config = LoadCliConfig(a.config);
   const PaperTable2 paper = LoadPaperTable2(ResolveDataPath(a.paper));
   std::string notes;  // read first: a bad path must fail before hours of trials, not after
@@ -80,9 +81,9 @@ int RunTable2(const Table2Args& a) {
         "averaged over successful trials; computation time is per control step for all robots together.\n"
      << Table2Markdown(paper, results, methods);
   if (!notes.empty()) md << "\n" << notes;
-  WriteFileAtomic(a.out + "/table2.md", md.str());
-  WriteFileAtomic(a.out + "/table2.csv", Table2Csv(paper, results, methods));
-  WriteFileAtomic(a.out + "/table2.json", json);
+  WriteFilesAtomic({{a.out + "/table2.md", md.str()},
+                    {a.out + "/table2.csv", Table2Csv(paper, results, methods)},
+                    {a.out + "/table2.json", json}});
   std::printf("%s", Table2Markdown(paper, results, methods).c_str());
   std::printf("\nwrote %s/table2.md, table2.csv, table2.json\n", a.out.c_str());
   return 0;

@@ -62,6 +62,7 @@ std::string Cell(double ours, const std::map<std::string, std::pair<double, doub
 }
 
 int RunTable3(const Table3Args& a) {
+  RecoverCommit(a.out + "/" + a.name + ".md");  // a killed earlier run: complete its set of files first
   const Config config = LoadCliConfig(a.config);
   const auto paper = LoadPaperTable3(ResolveDataPath(a.paper));
   const std::vector<std::string> methods = SplitList(a.methods);
@@ -132,8 +133,7 @@ int RunTable3(const Table3Args& a) {
     }
   }
   json << "\n]\n";
-  WriteFileAtomic(a.out + "/" + a.name + ".md", md.str());
-  WriteFileAtomic(a.out + "/" + a.name + ".json", json.str());
+  WriteFilesAtomic({{a.out + "/" + a.name + ".md", md.str()}, {a.out + "/" + a.name + ".json", json.str()}});
   std::printf("%s\nwrote %s/%s.md, %s.json\n", md.str().c_str(), a.out.c_str(), a.name.c_str(), a.name.c_str());
   return 0;
 }

@@ -205,4 +205,68 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
   }
 }
 
+namespace {
+
+std::filesystem::path JournalFor(const std::string& first_path) {
+  const std::filesystem::path p(first_path);
+  return p.parent_path() / (".swarmnav-commit-" + p.filename().string());
+}
+
+}  // namespace
+
+void RecoverCommit(const std::string& first_path) {
+  if (!dist::IsRoot()) return;
+  namespace fs = std::filesystem;
+  const fs::path journal = JournalFor(first_path);
+  std::error_code ec;
+  if (!fs::exists(journal, ec)) return;
+  std::ifstream in(journal);
+  std::vector<std::string> paths;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) paths.push_back(line);
+  in.close();
+  int done = 0;
+  for (const std::string& p : paths)
+    if (fs::exists(p + ".tmp", ec)) {
+      fs::rename(p + ".tmp", p, ec);
+      if (ec) throw InputError(p + ": cannot complete an interrupted write (" + ec.message() + ")");
+      ++done;
+    }
+  fs::remove(journal, ec);
+  std::fprintf(stderr, "swarmnav: completed an interrupted write of %zu files (%d renamed), journal %s\n",
+               paths.size(), done, journal.string().c_str());
+}
+
+void WriteFilesAtomic(const std::vector<std::pair<std::string, std::string>>& files) {
+  if (!dist::IsRoot() || files.empty()) return;
+  namespace fs = std::filesystem;
+  RecoverCommit(files.front().first);
+  for (const auto& [path, content] : files) {
+    const fs::path target(path);
+    std::error_code ec;
+    if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+    std::ofstream out(path + ".tmp", std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path + ": cannot write the output file");
+    out << content;
+    out.close();
+    if (!out) throw InputError(path + ": write failed");
+  }
+  const fs::path journal = JournalFor(files.front().first);
+  {
+    const std::string tmp = journal.string() + ".tmp";
+    std::ofstream j(tmp, std::ios::trunc);
+    for (const auto& f : files) j << f.first << "\n";
+    j.close();
+    if (!j) throw InputError(journal.string() + ": cannot write the commit journal");
+    fs::rename(tmp, journal);  // from here on the new set is committed
+  }
+  for (const auto& f : files) {
+    std::error_code ec;
+    fs::rename(f.first + ".tmp", f.first, ec);
+    if (ec) throw InputError(f.first + ": cannot rename the temporary file into place");
+  }
+  std::error_code ec;
+  fs::remove(journal, ec);
+}
+
 }  // namespace swarmnav

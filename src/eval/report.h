@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "eval/evaluation.h"
@@ -48,5 +49,17 @@ std::string TraceCsv(const TrialTrace& trace);
 // Writes `content` to `path` atomically (temp file + rename). Throws InputError when it cannot. In an MPI
 // job (dist/job.h) only rank 0 writes; the other ranks hold the same gathered results and skip it.
 void WriteFileAtomic(const std::string& path, const std::string& content);
+
+// Writes files that belong together (a table's .md, .csv and .json) as one unit: every file goes to
+// <path>.tmp first; once all are complete, a journal <dir of the first>/.swarmnav-commit-<name of the
+// first> lists them, the renames follow, and the journal is removed. A kill before the journal leaves
+// the old set; a kill during the renames leaves the journal, which RecoverCommit (called here first,
+// and by every command writing such a set) completes, so readers get the whole old or the whole new
+// set once a command has started again. Only rank 0 of an MPI job writes.
+void WriteFilesAtomic(const std::vector<std::pair<std::string, std::string>>& files);
+
+// Completes an interrupted WriteFilesAtomic whose first file was `first_path` (its journal), if any;
+// says so on stderr.
+void RecoverCommit(const std::string& first_path);
 
 }  // namespace swarmnav

@@ -82,3 +82,6 @@ if(SWARMNAV_WITH_RENDER)
   swarmnav_cli_test(rollout_huge_fps 2 "--fps: must be in (0, 240]"
                     rollout models/scenes/real_random.xml --fps 1e9 --frames /tmp/sn_cli_frames --out /tmp/sn_cli_fps)
 endif()
+# SIGKILLs at random instants of table2 never leave a mixed table (WriteFilesAtomic + RecoverCommit).
+add_test(NAME cli.kill_table2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_table2.sh ${SN})
+set_tests_properties(cli.kill_table2 PROPERTIES TIMEOUT 180)

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 namespace swarmnav {
 namespace {
@@ -52,6 +53,41 @@ TEST(WriteFileAtomic, WritesAndLeavesNoTemp) {
   in >> s;
   EXPECT_EQ(s, "hello");
   EXPECT_FALSE(std::filesystem::exists(dir / "a.txt.tmp"));
+}
+
+std::string ReadAll(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(WriteFilesAtomic, WritesEveryFileAndLeavesNoJournal) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sn_files_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  WriteFilesAtomic({{(dir / "t.md").string(), "md"}, {(dir / "t.csv").string(), "csv"}});
+  EXPECT_EQ(ReadAll(dir / "t.md"), "md");
+  EXPECT_EQ(ReadAll(dir / "t.csv"), "csv");
+  EXPECT_FALSE(std::filesystem::exists(dir / ".swarmnav-commit-t.md"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "t.md.tmp"));
+  std::filesystem::remove_all(dir);
+}
+
+// A kill after the journal and the first rename, before the second: the next start completes the set.
+TEST(WriteFilesAtomic, RecoverCommitCompletesAnInterruptedSet) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sn_recover_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "t.md") << "new md";       // already renamed
+  std::ofstream(dir / "t.csv") << "old csv";     // still the old run's
+  std::ofstream(dir / "t.csv.tmp") << "new csv";  // the new one, complete
+  std::ofstream(dir / ".swarmnav-commit-t.md") << (dir / "t.md").string() << "\n" << (dir / "t.csv").string() << "\n";
+  RecoverCommit((dir / "t.md").string());
+  EXPECT_EQ(ReadAll(dir / "t.md"), "new md");
+  EXPECT_EQ(ReadAll(dir / "t.csv"), "new csv");
+  EXPECT_FALSE(std::filesystem::exists(dir / ".swarmnav-commit-t.md"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "t.csv.tmp"));
+  RecoverCommit((dir / "t.md").string());  // nothing to do
+  EXPECT_EQ(ReadAll(dir / "t.csv"), "new csv");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
