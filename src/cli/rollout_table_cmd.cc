@@ -22,7 +22,7 @@ struct TableArgs {
   std::string scenes =
       "models/scenes/real_random.xml,models/scenes/real_corridor.xml,models/scenes/real_circle_static.xml,"
       "models/scenes/real_circle_pedestrians.xml";
-  std::string planner = "orca", policy, extra, out = "media", name = "realworld";
+  std::string planner, policy, extra, out = "media", name = "realworld";  // planner "": each scene's
   int seeds = 20, first_seed = 1, threads = 2;
   double seconds = 0.0;  // 0: each scene's swarmnav/time_limit
 };
@@ -72,7 +72,7 @@ int RunTable(const TableArgs& a) {
     runs.push_back(std::move(o));
   }
   const std::vector<RolloutResult> results = RunRollouts(runs, a.threads, [&](int done, int total) {
-    ReportProgress("[rollout-table " + a.planner + "] rollout", done, total);
+    ReportProgress("[rollout-table " + (a.planner.empty() ? std::string("scene planners") : a.planner) + "] rollout", done, total);
   });
 
   std::ostringstream md, csv;
@@ -114,16 +114,17 @@ int RunTable(const TableArgs& a) {
     md << row;
   }
   std::ostringstream doc;
-  doc << "# MuJoCo rollouts: " << a.planner << (a.policy.empty() ? "" : " (" + a.policy + ")") << "\n\n"
+  const bool default_scenes = a.scenes == TableArgs{}.scenes;
+  doc << "# MuJoCo rollouts: " << (a.planner.empty() ? std::string("each scene's planner (swarmnav/planner)") : a.planner)
+      << (a.policy.empty() ? "" : " (" + a.policy + ")") << "\n\n"
       << "Seeds " << a.first_seed << "–" << a.first_seed + a.seeds - 1 << ", "
       << (a.seconds > 0.0 ? Num(a.seconds) + " s per run" : "each scene's time limit (swarmnav/time_limit)")
       << ", LiDAR-only perception (plugin defaults" << (a.extra.empty() ? "" : ", --set \"" + a.extra + "\"")
       << ")"
-      << (a.policy.empty() && IsLearnedMethod(a.planner)
-              ? ", each scene's policy (its swarmnav/policy key)"
-              : "")
-      << ".\nMade by `swarmnav rollout-table --planner " << a.planner
-      << (a.policy.empty() ? "" : " --policy " + a.policy) << " --seeds " << a.seeds << " --first-seed "
+      << (a.policy.empty() && IsLearnedMethod(a.planner) ? ", each scene's policy (its swarmnav/policy key)" : "")
+      << (a.policy.empty() && a.planner.empty() ? ", each scene's policy (its swarmnav/policy key) where its planner is learned" : "")
+      << ".\nMade by `swarmnav rollout-table" << (default_scenes ? "" : " --scenes " + a.scenes)
+      << (a.planner.empty() ? "" : " --planner " + a.planner) << (a.policy.empty() ? "" : " --policy " + a.policy) << " --seeds " << a.seeds << " --first-seed "
       << a.first_seed << (a.seconds > 0.0 ? " --seconds " + Num(a.seconds) : "") << (a.extra.empty() ? "" : " --set \"" + a.extra + "\"")
       << " --out " << a.out << " --name " << a.name << "`.\n\n"
       << md.str();
@@ -135,7 +136,7 @@ int RunTable(const TableArgs& a) {
 SWARMNAV_COMMAND("rollout-table", "Seeded MuJoCo rollouts of several scenes → success/collision table", [](CLI::App& sub) {
   auto a = std::make_shared<TableArgs>();
   sub.add_option("--scenes", a->scenes, "comma-separated MJCF scenes (default: the four real-world scenes)");
-  sub.add_option("--planner", a->planner, "orca | rvo | pca | swarmnav | rl-rvo")->capture_default_str();
+  sub.add_option("--planner", a->planner, "orca | rvo | pca | swarmnav | rl-rvo (default: each scene's swarmnav/planner)");
   sub.add_option("--policy", a->policy, "checkpoint for swarmnav / rl-rvo (default: each scene's swarmnav/policy key, else models/policies/<method>.pt)");
   sub.add_option("--seeds", a->seeds, "number of seeds per scene")->capture_default_str();
   sub.add_option("--first-seed", a->first_seed, "first seed")->capture_default_str();
