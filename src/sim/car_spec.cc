@@ -1,5 +1,7 @@
 #include "sim/car_spec.h"
 
+#include <console_bridge/console.h>
+
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -88,8 +90,23 @@ void ValidateCarSpec(const CarSpec& s) {
 CarSpec CarSpecFromUrdf(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": no such URDF file");
+  // urdfdom logs what it could not parse (e.g. "Inertial: mass [nan] is not a float") and may still
+  // return a model with that element dropped: its first error is the message, not a later symptom.
+  struct Capture : console_bridge::OutputHandler {
+    std::string first_error;
+    void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+      if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+    }
+  } capture;
+  console_bridge::useOutputHandler(&capture);
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
-  if (!model) throw InputError(path + ": urdfdom could not parse the URDF (see the message above)");
+  console_bridge::restorePreviousOutputHandler();
+  auto trim = [](std::string t) {
+    while (!t.empty() && (t.back() == '\n' || t.back() == ' ')) t.pop_back();
+    return t;
+  };
+  if (!capture.first_error.empty()) throw InputError(path + ": " + trim(capture.first_error));
+  if (!model) throw InputError(path + ": urdfdom could not parse the URDF");
   const Reader r{path, model};
   CarSpec s;
   s.source = path;

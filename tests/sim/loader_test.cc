@@ -78,7 +78,14 @@ TEST(Urdf, BrokenUrdfsNameTheFileAndWhatIsMissing) {
     CarSpecFromUrdf(kData + "not_xml.urdf");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(kData + "not_xml.urdf: urdfdom could not parse", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(kData + "not_xml.urdf: ", 0), 0u) << e.what();
+  }
+  // urdfdom drops an element it cannot parse and goes on: its own first error is the message.
+  try {
+    CarSpecFromUrdf(kData + "nan_mass.urdf");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), kData + "nan_mass.urdf: Inertial: mass [nan] is not a float");
   }
   EXPECT_THROW(CarSpecFromUrdf(kData + "none.urdf"), InputError);
 }
