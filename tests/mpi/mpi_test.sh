@@ -3,6 +3,7 @@
 #   eval          sharded eval equals the single-process JSON exactly (timing fields aside)
 #   table2        a two-rank table2 writes the same tables as one process (timing aside)
 #   rollout_table a two-rank rollout-table writes the same CSV as one process (timing aside)
+#   regress       a two-rank regress record writes the same golden file; a two-rank check holds
 #   train         two-rank PPO: parameters bit-identical on both ranks (checked by the trainer at every
 #                 checkpoint and at the end), world_size in the sidecar, a stage-boundary --resume equals
 #                 the uninterrupted two-rank run, --resume with another world size is exit 2
@@ -43,6 +44,15 @@ rollout_table)
   mv out one
   "${mpi[@]}" "$sn" "${args[@]}" >/dev/null 2>err || fail "two ranks: $(cat err)"
   diff <(cut -d, -f1-8 one/t.csv) <(cut -d, -f1-8 out/t.csv) || fail "rollout-table CSV differs"
+  ;;
+regress)
+  args=(regress record --scenes models/scenes/real_random.xml,models/scenes/real_circle_static.xml --seeds 2 --planner orca --threads 1)
+  "$sn" "${args[@]}" -o one.json >/dev/null 2>&1 || fail "one process"
+  "${mpi[@]}" "$sn" "${args[@]}" -o two.json >/dev/null 2>err || fail "two ranks: $(cat err)"
+  diff <(grep -v '"command"' one.json) <(grep -v '"command"' two.json) || fail "two-rank golden file differs"
+  "${mpi[@]}" "$sn" regress check one.json --threads 1 --junit j.xml >out 2>err || fail "two-rank check: $(cat out err)"
+  grep -q "4 runs, 4 hold" out || fail "check summary: $(cat out)"
+  [ "$(grep -c '<testcase ' j.xml)" -eq 4 ] || fail "JUnit from the two-rank check"
   ;;
 train)
   cfg=$root/tests/mpi/tiny_train.yaml
