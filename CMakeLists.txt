@@ -6,6 +6,7 @@ option(SWARMNAV_WITH_TORCH  "Build the learned policy (libtorch)"           ON)
 option(SWARMNAV_WITH_MUJOCO "Build the MuJoCo simulation, models and plugin" ON)
 option(SWARMNAV_WITH_RENDER "Build the OSMesa renderer and cairo plots"     ON)
 option(SWARMNAV_BUILD_TESTS "Build the GoogleTest suites"                   ON)
+option(SWARMNAV_BUILD_FUZZ  "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 option(SWARMNAV_WITH_MPI    "Run under mpirun (OpenMPI): sharded eval/tables/rollouts, data-parallel PPO" ON)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -79,6 +80,9 @@ endif()
 add_subdirectory(src/cli)  # last: it links every layer, the plugin included
 include(cmake/Install.cmake)
 include(cmake/SwarmNavRegression.cmake)  # swarmnav_add_scene_regression for the project's own scene tests
+if(SWARMNAV_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(SWARMNAV_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -14,7 +14,20 @@ namespace swarmnav {
 using yaml_fields::Fail;
 using yaml_fields::ReadMap;
 
+namespace {
+Config ReadConfig(const std::string& path);
+}  // namespace
+
 Config LoadConfig(const std::string& path) {
+  try {
+    return ReadConfig(path);
+  } catch (const YAML::Exception& e) {  // a structure the field readers did not foresee
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+namespace {
+Config ReadConfig(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(path + ": " + (std::filesystem::exists(path, ec) ? "not a file" : "config file not found"));
@@ -29,7 +42,7 @@ Config LoadConfig(const std::string& path) {
   if (!root.IsMap()) throw InputError(path + ": expected a YAML mapping at the top level");
   static const std::set<std::string> kSections = {"table_i", "world", "training", "network", "stages", "observation"};
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = yaml_fields::KeyOf(kv.first, path, "");
     if (!kSections.count(key)) Fail(path, key, "unknown section");
   }
 
@@ -63,6 +76,7 @@ Config LoadConfig(const std::string& path) {
   ValidateConfig(c);
   return c;
 }
+}  // namespace
 
 void ValidateConfig(const Config& c) {
   const std::string& s = c.source.empty() ? std::string("<config>") : c.source;

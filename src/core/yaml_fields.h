@@ -37,6 +37,12 @@ T As(const YAML::Node& node, const std::string& file, const std::string& field) 
   }
 }
 
+// A mapping key as text; a key that is not a plain scalar (a list, a mapping, "? [a, b]") is an error.
+inline std::string KeyOf(const YAML::Node& key, const std::string& file, const std::string& section) {
+  if (!key.IsScalar()) Fail(file, section.empty() ? "(top level)" : section, "keys must be plain names");
+  return key.Scalar();
+}
+
 // key → reader of that key's node (the second argument is the dotted field name for messages).
 using Fields = std::map<std::string, std::function<void(const YAML::Node&, const std::string&)>>;
 
@@ -46,7 +52,7 @@ inline void ReadMap(const YAML::Node& section, const std::string& file, const st
   if (!section) return;
   if (!section.IsMap()) Fail(file, name, "expected a mapping");
   for (const auto& kv : section) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = KeyOf(kv.first, file, name);
     auto it = fields.find(key);
     if (it == fields.end()) Fail(file, name + "." + key, "unknown key");
     it->second(kv.second, name + "." + key);

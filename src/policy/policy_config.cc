@@ -55,7 +55,22 @@ std::vector<StageParams> DefaultStages(const TableI& t) {
   return {s1, s2};
 }
 
+namespace {
+PolicyConfig ReadPolicyConfig(const std::string& path);
+}  // namespace
+
+// Any YAML structure the field readers did not foresee (a non-scalar key, a sequence where a mapping
+// belongs) is still refused naming the file, never an unhandled yaml-cpp exception.
 PolicyConfig LoadPolicyConfig(const std::string& path) {
+  try {
+    return ReadPolicyConfig(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+namespace {
+PolicyConfig ReadPolicyConfig(const std::string& path) {
   PolicyConfig pc;
   pc.base = LoadConfig(path);  // opens, parses and checks table_i / world
   const YAML::Node root = YAML::LoadFile(path);
@@ -238,5 +253,6 @@ PolicyConfig LoadPolicyConfig(const std::string& path) {
   }
   return pc;
 }
+}  // namespace
 
 }  // namespace swarmnav

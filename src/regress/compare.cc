@@ -44,7 +44,7 @@ Tolerances LoadTolerances(const std::string& path) {
                           {"min_separation", reader(t.min_separation)},
                           {"safety_interventions", reader(t.safety_interventions)}};
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = yf::KeyOf(kv.first, path, "");
     auto it = fields.find(key);
     if (it == fields.end())
       yf::Fail(path, key, "unknown metric (arrival_time, path_length, min_separation, safety_interventions)");
