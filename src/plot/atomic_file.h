@@ -6,7 +6,8 @@
 
 namespace swarmnav::plot {
 
-// "<path>.partial-<pid>": same directory, so the final rename is atomic.
+// "<path>.partial-<pid>": same directory, so the final rename is atomic. Partial files of `path` left
+// by a killed run (their pid no longer runs), and their logs, are removed first, saying so on stderr.
 std::string TempPathFor(const std::string& path);
 
 // Renames `tmp` to `path`; on failure removes `tmp` and throws std::runtime_error naming `path`.

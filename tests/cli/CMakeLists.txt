@@ -81,6 +81,8 @@ if(SWARMNAV_WITH_RENDER)
   swarmnav_cli_test(render_unwritable 2 "/proc/sn.png: cannot write the PNG" render -o /proc/sn.png models/scenes/real_random.xml)
   swarmnav_cli_test(rollout_huge_fps 2 "--fps: must be in (0, 240]"
                     rollout models/scenes/real_random.xml --fps 1e9 --frames /tmp/sn_cli_frames --out /tmp/sn_cli_fps)
+  add_test(NAME cli.kill_video COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_video.sh ${SN} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.kill_video PROPERTIES TIMEOUT 120)
 endif()
 # SIGKILLs at random instants of table2 never leave a mixed table (WriteFilesAtomic + RecoverCommit).
 add_test(NAME cli.kill_table2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_table2.sh ${SN})
