@@ -30,6 +30,7 @@ case_ timestep_nan 's/timestep="0.002"/timestep="nan"/' '<option timestep>: must
 case_ position_inf '0,/<body name="car0_chassis" pos="[^"]*"/s//<body name="car0_chassis" pos="inf 0 0"/' '<body name="car0_chassis">: pos must be finite'
 case_ mass_huge '0,/mass="1.5"/s//mass="1e300"/' '<body name="car0_chassis">: mass must be a finite number in [0, 1e6] kg'
 case_ map_negative 's|"swarmnav/map_size" data="5"|"swarmnav/map_size" data="-5"|' 'swarmnav/map_size" must be in (0, 10000] m'
+case_ map_nan 's|"swarmnav/map_size" data="5"|"swarmnav/map_size" data="nan"|' 'swarmnav/map_size" must be finite'
 case_ time_limit_zero 's|"swarmnav/time_limit" data="[^"]*"|"swarmnav/time_limit" data="0"|' 'swarmnav/time_limit" must be in (0, 1e6] s'
 case_ duplicate_agent 's|data="car0 car1 car2 car3"|data="car0 car0 car2 car3"|' "lists 'car0' twice"
 case_ goal_outside 's|"swarmnav/goal/car0" data="[^"]*"|"swarmnav/goal/car0" data="100 100"|' 'swarmnav/goal/car0" lies outside the arena'
