@@ -6,16 +6,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <atomic>
 #include <map>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "core/parallel.h"
 #include "dist/bytes.h"
 #include "dist/job.h"
+#include "eval/report.h"
 #include "planners/factory.h"
 #include "plugin/mujoco_host.h"
 #include "sim/mj_model.h"
@@ -77,6 +76,7 @@ RolloutResult RunRollout(const RolloutOptions& o) {
     if (!problem.empty() && r.health.empty()) r.health = problem;
     const double t = data->time;
     if (host->controlled_last_step()) {
+      if (o.on_control) o.on_control(data->time - t0);
       compute_sum += host->last_control_seconds();
       r.compute_ms_max = std::max(r.compute_ms_max, 1e3 * host->last_control_seconds());
       ++r.control_steps;
@@ -226,45 +226,13 @@ std::vector<RolloutResult> RunRollouts(const std::vector<RolloutOptions>& runs, 
   std::vector<RolloutResult> results(runs.size());
   // In an MPI job (dist/job.h) rank r runs r, r + K, ...; every rank then gathers them all.
   const std::vector<size_t> mine = dist::MyShare(runs.size());
-  std::atomic<size_t> next{0};
-  std::mutex mu;
-  int done = 0;
-  std::exception_ptr error;
-  auto worker = [&] {
-    try {
-      for (size_t i = next++; i < mine.size(); i = next++) {
-        results[mine[i]] = RunRollout(runs[mine[i]]);
-        std::lock_guard<std::mutex> lock(mu);
-        ++done;
-        if (progress) progress(done, static_cast<int>(mine.size()));
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mu);
-      if (!error) error = std::current_exception();
-      next = mine.size();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min<int>(threads, static_cast<int>(mine.size())); ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+  ParallelFor(
+      mine, threads, [&] { return [&](size_t j) { results[j] = RunRollout(runs[j]); }; }, progress);
   dist::AllGatherShares(results, PutRollout, GetRollout);
   return results;
 }
 
 namespace {
-
-void WriteAtomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw InputError(tmp.string() + ": cannot write");
-    out << text;
-    if (!out) throw InputError(tmp.string() + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 nlohmann::json FiniteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -284,12 +252,10 @@ void WriteRollout(const RolloutResult& r, const std::string& dir) {
          << row.x << "," << row.y << "," << row.heading << "," << row.cmd_vx << "," << row.cmd_vy << "," << row.vx
          << "," << row.vy << "," << row.speed << "," << row.steering << "," << (row.pedestrian ? "pedestrian" : "car")
          << "," << (row.pedestrian ? "" : SafetyActionName(row.safety)) << "\n";
-  WriteAtomically(d / "trajectories.csv", traj.str());
 
   std::ostringstream ev;
   ev << std::setprecision(4) << std::fixed << "time,agent,event,other\n";
   for (const RolloutEvent& e : r.events) ev << e.time << "," << e.agent << "," << e.type << "," << e.other << "\n";
-  WriteAtomically(d / "events.csv", ev.str());
 
   nlohmann::json j;
   j["scene"] = r.scene;
@@ -317,7 +283,10 @@ void WriteRollout(const RolloutResult& r, const std::string& dir) {
                            {"safety_steps", {{"adjusted", a.safety_adjusted},
                                              {"braking", a.safety_braking},
                                              {"recovering", a.safety_recovering}}}});
-  WriteAtomically(d / "metrics.json", j.dump(2) + "\n");
+  // The three files of a run as one unit (eval/report.h): a kill never leaves them from two runs.
+  WriteFilesAtomic({{(d / "trajectories.csv").string(), traj.str()},
+                    {(d / "events.csv").string(), ev.str()},
+                    {(d / "metrics.json").string(), j.dump(2) + "\n"}});
 }
 
 }  // namespace swarmnav

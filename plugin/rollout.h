@@ -28,6 +28,8 @@ struct RolloutOptions {
   PluginPlannerFactory planner_factory = MakeDefaultPlanner;
   // Called once after attaching (t = t0) and after every physics step, e.g. to record video frames.
   std::function<void(const mjModel*, mjData*)> on_step;
+  // Called after every control step with the simulated time since the start [s] (e.g. progress lines).
+  std::function<void(double sim_time)> on_control;
 };
 
 struct RolloutEvent {
@@ -93,8 +95,8 @@ RolloutResult RunRollout(const RolloutOptions& options);
 std::vector<RolloutResult> RunRollouts(const std::vector<RolloutOptions>& runs, int threads,
                                        const std::function<void(int done, int total)>& progress = {});
 
-// Writes trajectories.csv, events.csv and metrics.json into `dir` (created if missing), each through a
-// temporary file renamed into place.
+// Writes trajectories.csv, events.csv and metrics.json into `dir` (created if missing) as one unit
+// (WriteFilesAtomic, eval/report.h).
 void WriteRollout(const RolloutResult& result, const std::string& dir);
 
 }  // namespace swarmnav

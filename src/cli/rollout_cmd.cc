@@ -4,7 +4,6 @@
 // when the cars did not all arrive: metrics.json says so.
 #include <chrono>
 #include <filesystem>
-#include <functional>
 #include <iostream>
 #include <memory>
 
@@ -58,27 +57,18 @@ int RunRolloutCommand(const RolloutArgs& a) {
         std::cerr << "rollout: t = " << d->time << " s, " << frames << " frames\n";
     };
   }
-#endif
-  // Progress on stderr while it runs: after 2 s of wall time, then every 5 s.
-  {
-    auto next = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now() +
-                                                                         std::chrono::seconds(2));
-    auto steps = std::make_shared<long long>(0);
-    std::function<void(const mjModel*, mjData*)> inner = o.on_step;
-    o.on_step = [inner, next, steps](const mjModel* m, mjData* d) {
-      if (inner) inner(m, d);
-      if (++*steps % 200 != 0) return;
-      const auto now = std::chrono::steady_clock::now();
-      if (now < *next) return;
-      *next = now + std::chrono::seconds(5);
-      std::cerr << "rollout: t = " << Num(d->time) << " s simulated" << std::endl;
-    };
-  }
-#ifdef SWARMNAV_RENDER_LAYER
 #else
   if (!a.video.empty() || !a.frames.empty())
     throw InputError("--video/--frames: this build has no renderer (OSMesa/cairo missing)");
 #endif
+  // Progress on stderr while it runs: after 2 s of wall time, then every 5 s.
+  auto next = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  o.on_control = [&next](double sim_time) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next) return;
+    next = now + std::chrono::seconds(5);
+    std::cerr << "rollout: t = " << Num(sim_time) << " s simulated" << std::endl;
+  };
   std::cerr << "rollout: " << o.scene << " seed " << o.seed << ", up to "
             << (o.seconds > 0.0 ? Num(o.seconds) + " s\n" : "the scene's swarmnav/time_limit\n");
   const RolloutResult r = RunRollout(o);

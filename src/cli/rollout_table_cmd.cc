@@ -3,6 +3,7 @@
 // measurement behind the real-world scenes' results in media/.
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -28,11 +29,8 @@ struct TableArgs {
 };
 
 
-std::string Stem(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  std::string s = slash == std::string::npos ? path : path.substr(slash + 1);
-  return s.size() > 4 && s.substr(s.size() - 4) == ".xml" ? s.substr(0, s.size() - 4) : s;
-}
+// The scene's name in the table: its file stem (as regress names scenes).
+std::string Stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
 int RunTable(const TableArgs& a) {
   RecoverCommit(a.out + "/" + a.name + ".md");  // a killed earlier run: complete its set of files first

@@ -1,5 +1,6 @@
 #include "eval/evaluation.h"
 
+#include "core/parallel.h"
 #include "dist/bytes.h"
 #include "dist/job.h"
 
@@ -162,34 +163,15 @@ EvalResult RunEvaluation(const std::string& method, const EvalSpec& spec, const 
   // In an MPI job (dist/job.h) rank r runs trials r, r + K, r + 2K, ... and every rank then gathers them
   // all: trial k's seed depends only on k, so the result equals a single process's whatever K.
   const std::vector<size_t> mine = dist::MyShare(spec.trials);
-  const int n_mine = static_cast<int>(mine.size());
-  std::atomic<int> next{0};
-  int done = 0;
-  std::mutex mu;
-  std::exception_ptr error;
-  auto worker = [&] {
-    try {
-      std::unique_ptr<Planner> planner = factory();
-      for (int i = next++; i < n_mine; i = next++) {
-        const int k = static_cast<int>(mine[i]);
-        TrialTrace* trace = (k == 0 && spec.trace_first) ? &out.first_trace : nullptr;
-        out.trials[k] = RunTrial(spec.scenario, config, TrialSeed(spec.seed, k), *planner, trace);
-        std::lock_guard<std::mutex> lock(mu);
-        ++done;
-        if (progress) progress(done, n_mine);
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mu);
-      if (!error) error = std::current_exception();
-      next = n_mine;
-    }
-  };
-  const int nthreads = std::max(1, std::min(spec.threads, n_mine));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < nthreads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+  ParallelFor(
+      mine, spec.threads,
+      [&] {
+        return [&, planner = std::shared_ptr<Planner>(factory())](size_t k) {
+          TrialTrace* trace = (k == 0 && spec.trace_first) ? &out.first_trace : nullptr;
+          out.trials[k] = RunTrial(spec.scenario, config, TrialSeed(spec.seed, static_cast<int>(k)), *planner, trace);
+        };
+      },
+      progress);
   dist::AllGatherShares(out.trials, PutTrial, GetTrial);
 
   int success = 0, collision = 0, timeout = 0;
