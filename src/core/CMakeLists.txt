@@ -1,7 +1,7 @@
 # The paper's mathematics: no I/O beyond reading its YAML config and locating data files, no MuJoCo,
 # no torch.
 add_library(swarmnav_core STATIC
-  velocity_obstacle.cc observation.cc goal_region.cc reward.cc config.cc data_path.cc file_hash.cc)
+  velocity_obstacle.cc observation.cc goal_region.cc reward.cc config.cc data_path.cc file_hash.cc crash_point.cc)
 target_compile_definitions(swarmnav_core PRIVATE SWARMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(swarmnav_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swarmnav_core PRIVATE yaml-cpp OpenSSL::Crypto ${CMAKE_DL_LIBS})

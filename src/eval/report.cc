@@ -1,5 +1,6 @@
 #include "eval/report.h"
 
+#include "core/crash_point.h"
 #include "dist/job.h"
 
 #include <cmath>
@@ -251,6 +252,7 @@ void WriteFilesAtomic(const std::vector<std::pair<std::string, std::string>>& fi
     out.close();
     if (!out) throw InputError(path + ": write failed");
   }
+  CrashPoint("commit.temporaries");
   const fs::path journal = JournalFor(files.front().first);
   {
     const std::string tmp = journal.string() + ".tmp";
@@ -260,10 +262,12 @@ void WriteFilesAtomic(const std::vector<std::pair<std::string, std::string>>& fi
     if (!j) throw InputError(journal.string() + ": cannot write the commit journal");
     fs::rename(tmp, journal);  // from here on the new set is committed
   }
+  CrashPoint("commit.journal");
   for (const auto& f : files) {
     std::error_code ec;
     fs::rename(f.first + ".tmp", f.first, ec);
     if (ec) throw InputError(f.first + ": cannot rename the temporary file into place");
+    CrashPoint("commit.rename");
   }
   std::error_code ec;
   fs::remove(journal, ec);

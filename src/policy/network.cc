@@ -1,5 +1,6 @@
 #include "policy/network.h"
 
+#include "core/crash_point.h"
 #include "core/file_hash.h"
 
 #include <algorithm>
@@ -143,6 +144,7 @@ void SaveCheckpoint(const std::string& path, ActorCritic& net, const CheckpointM
                     torch::optim::Optimizer* optimizer) {
   CheckpointMeta meta = meta_in;
   if (optimizer) KeepPrevious(path);  // a resumable checkpoint: the previous whole triple stays as <path>.prev
+  CrashPoint("checkpoint.prev");
   const std::string tmp = path + ".tmp";
   torch::save(net, tmp);
   meta.weights_sha256 = Sha256File(tmp);
@@ -151,12 +153,15 @@ void SaveCheckpoint(const std::string& path, ActorCritic& net, const CheckpointM
     torch::save(*optimizer, path + ".opt.tmp");
     meta.optimizer_sha256 = Sha256File(path + ".opt.tmp");
     std::filesystem::rename(path + ".opt.tmp", path + ".opt");
+    CrashPoint("checkpoint.opt");
   }
   std::filesystem::rename(tmp, path);
+  CrashPoint("checkpoint.pt");
   // Last: a sidecar always describes a complete .pt; a kill before it leaves a .pt whose hash the old
   // sidecar does not match, which every loader refuses (--resume then takes <path>.prev, see
   // ResumeCheckpoint).
   WriteSidecar(path, meta);
+  CrashPoint("checkpoint.sidecar");
 }
 
 bool CheckpointIsConsistent(const std::string& path, bool with_optimizer) {
@@ -188,6 +193,7 @@ void KeepPrevious(const std::string& path) {
     fs::create_hard_link(from, to + ".tmp", ec);
     if (ec) fs::copy_file(from, to + ".tmp", fs::copy_options::overwrite_existing);
     fs::rename(to + ".tmp", to);
+    CrashPoint("checkpoint.prev_link");
   }
 }
 

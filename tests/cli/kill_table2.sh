@@ -32,6 +32,31 @@ for round in $(seq 16); do
   fi
   consistent
 done
+# Then at every instant of the commit itself (core/crash_point.h), deterministically: after the
+# temporaries are written, after the journal, after each of the three renames. Each kill leaves the old
+# set or a journal that the next start completes into the new one, never a mix.
+"$sn" "${args[@]}" --trials 3 >/dev/null 2>&1 || fail "a full run before the crash points"
+for point in commit.temporaries commit.journal commit.rename:1 commit.rename:2 commit.rename:3; do
+  trials=$([ "$(grep -m1 '"trials"' out/table2.json | tr -dc '0-9')" = 3 ] && echo 4 || echo 3)
+  { SWARMNAV_CRASH_AT=$point "$sn" "${args[@]}" --trials "$trials" >/dev/null 2>&1; } 2>/dev/null
+  rc=$?
+  [ "$rc" -eq 137 ] || fail "crash point $point was not reached (exit $rc)"
+  kills=$((kills + 1))
+  journal=$(ls out/.swarmnav-commit-* 2>/dev/null | wc -l)
+  case $point in
+    commit.temporaries) [ "$journal" -eq 0 ] || fail "$point: a journal before the commit" ;;
+    *) [ "$journal" -eq 1 ] || fail "$point: no journal left to complete" ;;
+  esac
+  "$sn" "${args[@]}" --trials 0 >/dev/null 2>&1   # refused (exit 2), but it completes the interrupted set first
+  ls out/.swarmnav-commit-* >/dev/null 2>&1 && fail "$point: the journal was not completed"
+  consistent
+  now=$(grep -m1 '"trials"' out/table2.json | tr -dc '0-9')
+  if [ "$point" = commit.temporaries ]; then
+    [ "$now" != "$trials" ] || fail "$point: the uncommitted run replaced the table"
+  else
+    [ "$now" = "$trials" ] || fail "$point: the committed run ($trials trials) was not completed (table says $now)"
+  fi
+done
 out=$("$sn" "${args[@]}" --trials 3 2>&1) || fail "a last full run: $out"
 consistent
 ls out/*.tmp >/dev/null 2>&1 && fail "temporary files left behind"

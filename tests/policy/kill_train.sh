@@ -38,5 +38,28 @@ loads "$d/run/final.pt" || fail "final.pt does not load"
 rows=$(($(wc -l < "$d/run/train.csv") - 1))
 [ "$rows" -eq 120 ] || fail "train.csv has $rows epoch rows, expected 120"
 awk -F, 'NR > 1 && $4 != NR - 1 { bad = 1 } END { exit bad }' "$d/run/train.csv" || fail "train.csv epochs out of order"
+# Then at every instant of a checkpoint write (core/crash_point.h), deterministically, each in a process
+# resumed from the run before: between the hard links that keep last.pt.prev, after them, after the
+# .opt and the .pt renames, after the sidecar. After each kill a whole checkpoint loads and --resume goes
+# on; the run that ends has every epoch once, and the epochs before the first kill are the uninterrupted
+# run's (a mid-stage resume restarts the episodes in flight, so later epochs differ: src/policy/README.md).
+"$sn" train --config "$cfg" --out "$d/clean" --seed 3 --threads 1 >/dev/null 2>&1 || fail "the uninterrupted run failed"
+rm -rf "$d/run"
+{ SWARMNAV_CRASH_AT=checkpoint.sidecar:2 "$sn" "${args[@]}" >/dev/null 2>&1; } 2>/dev/null
+[ $? -eq 137 ] || fail "crash point checkpoint.sidecar:2 was not reached"
+for point in checkpoint.prev_link:1 checkpoint.prev_link:2 checkpoint.prev_link:3 checkpoint.prev \
+             checkpoint.opt checkpoint.pt checkpoint.sidecar; do
+  { SWARMNAV_CRASH_AT=$point "$sn" "${args[@]}" --resume >/dev/null 2>"$d/err"; } 2>/dev/null
+  rc=$?
+  [ "$rc" -eq 137 ] || fail "crash point $point was not reached (exit $rc: $(tail -2 "$d/err"))"
+  kills=$((kills + 1))
+  loads "$d/run/last.pt" || loads "$d/run/last.pt.prev" || fail "$point: no whole checkpoint"
+done
+"$sn" "${args[@]}" --resume >/dev/null 2>"$d/err" || fail "resume after the crash points: $(tail -3 "$d/err")"
+rows=$(($(wc -l < "$d/run/train.csv") - 1))
+[ "$rows" -eq 120 ] || fail "after the crash points train.csv has $rows epoch rows, expected 120"
+awk -F, 'NR > 1 && $4 != NR - 1 { bad = 1 } END { exit bad }' "$d/run/train.csv" || fail "train.csv epochs out of order after the crash points"
+untimed() { sed -n 2,3p "$1" | cut -d, -f1-5,7-18; }   # epochs 0-1 without wall_s, rollout_s, update_s
+[ "$(untimed "$d/run/train.csv")" = "$(untimed "$d/clean/train.csv")" ] || fail "the epochs before the first kill changed"
 echo "ok: $kills kills"
 exit 0
