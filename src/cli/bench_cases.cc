@@ -69,41 +69,43 @@ Config OrcaClassicCase::ClassicConfig() {
   return c;
 }
 
-void OrcaClassicCase::RunStep(benchmark::State& state) {
+OrcaClassicCase::Run OrcaClassicCase::RunOnce(int member, SwarmStepper::SensingPath path) {
   const Config c = ClassicConfig();
   OrcaParams params = OrcaParams::FromConfig(c);
   params.time_horizon = 10.0;
   params.time_horizon_obstacle = 10.0;
-  auto make_planner = [&] { return OrcaPlanner::Create(params); };
-  ScenarioSpec spec{"circle", 400.0, 250, 0, 0};
-  if (!ran_) {  // one complete run, outside the timed loop: steps until all arrive
-    World w(MakeScenario(spec, c, 0), c, 0);
-    auto p = make_planner();
-    SwarmStepper stepper;
-    Rvo2PrefVelocity(w, stepper, 1.0);
-    const auto t0 = std::chrono::steady_clock::now();
-    while (!w.done()) stepper.Step(w, *p);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    summary_.all_arrived = w.status() == TrialStatus::kSuccess;
-    summary_.overlap_steps = w.overlap_steps();
-    summary_.min_separation = w.min_separation();
-    summary_.steps = w.steps();
-    summary_.seconds_per_step = s / std::max(1, w.steps());
-    ran_ = true;
+  Scenario scenario = MakeScenario(ScenarioSpec{"circle", 400.0, 250, 0, 0}, c, 0);
+  const double angle = member * 1e-6;
+  for (Robot& r : scenario.robots) {
+    r.position = r.start = Rotated(r.start, angle);
+    r.goal = Rotated(r.goal, angle);
+    r.heading += angle;
   }
-  auto w = std::make_unique<World>(MakeScenario(spec, c, 0), c, 0);
-  auto p = make_planner();
+  World w(std::move(scenario), c, 0);
+  auto planner = OrcaPlanner::Create(params);
   SwarmStepper stepper;
-  Rvo2PrefVelocity(*w, stepper, 1.0);
+  stepper.sensing_path = path;
+  stepper.measure_cpu = true;
+  Rvo2PrefVelocity(w, stepper, 1.0);
+  while (!w.done()) stepper.Step(w, *planner);
+  Run r;
+  r.all_arrived = w.status() == TrialStatus::kSuccess;
+  r.steps = w.steps();
+  r.overlap_steps = w.overlap_steps();
+  r.min_separation = w.min_separation();
+  r.cpu = stepper.cpu;
+  return r;
+}
+
+void OrcaClassicCase::RunEnsemble(benchmark::State& state, SwarmStepper::SensingPath path) {
+  std::vector<Run>& out = path == SwarmStepper::SensingPath::kNearest ? nearest_ : gather_;
   for (auto _ : state) {
-    stepper.Step(*w, *p);
-    if (w->done()) {
-      state.PauseTiming();
-      w = std::make_unique<World>(MakeScenario(spec, c, 0), c, 0);
-      Rvo2PrefVelocity(*w, stepper, 1.0);
-      state.ResumeTiming();
-    }
+    out.clear();
+    for (int k = 0; k < ensemble_; ++k) out.push_back(RunOnce(k, path));
   }
+  long long steps = 0;
+  for (const Run& r : out) steps += r.steps;
+  state.counters["steps"] = static_cast<double>(steps);
 }
 
 }  // namespace swarmnav::cli

@@ -31,24 +31,32 @@ class BenchCase {
 
 // RVO2's classic circle benchmark with ORCA: 250 agents on a circle of radius 200 going to antipodes,
 // time step 0.25, neighbour distance 15, 10 neighbours, time horizons 10/10, radius 1.5, max speed 2,
-// preferred speed 1 (RVO2's example normalises the goal vector).
+// preferred speed 1 (RVO2's example normalises the goal vector). Whole runs (every step until all
+// arrive) of an ensemble of starts: member k has the layout rotated by k·1e-6 rad (the scenario is
+// chaotic: its step count moves with the last bits of the starts). Each member runs on both sensing
+// paths (same neighbours, so the same run) with this thread's CPU time split into sense / plan / world.
 class OrcaClassicCase {
  public:
-  void RunStep(benchmark::State& state);  // times one full step (sense + plan + integrate)
-  bool ran() const { return ran_; }
-  struct Result {
+  explicit OrcaClassicCase(int ensemble) : ensemble_(ensemble) {}
+  struct Run {
     bool all_arrived = false;
     int steps = 0;
-    long long overlap_steps = 0;   // agent-steps spent overlapping another agent
-    double min_separation = 0.0;   // smallest surface gap [m]
-    double seconds_per_step = 0.0;
+    long long overlap_steps = 0;  // agent-steps spent overlapping another agent
+    double min_separation = 0.0;  // smallest surface gap [m]
+    SwarmStepper::PhaseTimes cpu;  // CPU seconds per phase over the whole run
+    double cpu_total() const { return cpu.sense + cpu.plan + cpu.world; }
   };
-  Result Summary() const { return summary_; }
+  static Run RunOnce(int member, SwarmStepper::SensingPath path);
+  // The benchmark body: the whole ensemble on `path` (Iterations(1)).
+  void RunEnsemble(benchmark::State& state, SwarmStepper::SensingPath path);
+  const std::vector<Run>& runs(SwarmStepper::SensingPath path) const {
+    return path == SwarmStepper::SensingPath::kNearest ? nearest_ : gather_;
+  }
   static Config ClassicConfig();
 
  private:
-  bool ran_ = false;
-  Result summary_;
+  int ensemble_;
+  std::vector<Run> nearest_, gather_;
 };
 
 }  // namespace swarmnav::cli

@@ -123,9 +123,67 @@ void TrainBench(benchmark::State& state, int threads, TrainThroughput& out) {
 }
 #endif
 
+// Median and range of `values` as "median (min-max)".
+std::string Spread(std::vector<double> values, const char* format) {
+  if (values.empty()) return "n/a";
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  const double median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  char buf[128];
+  std::string f = std::string(format) + " (" + format + "-" + format + ")";
+  std::snprintf(buf, sizeof buf, f.c_str(), median, values.front(), values.back());
+  return buf;
+}
+
+void PrintClassicSummary(const OrcaClassicCase& classic) {
+  using Path = SwarmStepper::SensingPath;
+  const auto& base = classic.runs(Path::kGatherAndSort);
+  const auto& knn = classic.runs(Path::kNearest);
+  if (base.empty() && knn.empty()) return;
+  std::printf("\nORCA classic circle (250 agents, radius 200, dt 0.25, neighbour dist 15, 10 neighbours, horizons "
+              "10/10, radius 1.5, max speed 2, preferred speed 1), whole runs of %zu starts rotated by k*1e-6 rad; "
+              "CPU time per step, median (range) over the ensemble:\n",
+              std::max(base.size(), knn.size()));
+  std::vector<double> steps, overlaps;
+  for (const auto& r : knn.empty() ? base : knn) {
+    steps.push_back(r.steps);
+    overlaps.push_back(static_cast<double>(r.overlap_steps));
+  }
+  std::printf("  steps until all arrive %s, agent-steps overlapping %s\n", Spread(steps, "%.0f").c_str(),
+              Spread(overlaps, "%.0f").c_str());
+  std::printf("  %-16s %22s %22s %22s %22s\n", "sensing", "step us", "sense us", "plan us", "world us");
+  for (const auto& [name, runs] : {std::pair<const char*, const std::vector<OrcaClassicCase::Run>*>{"gather_and_sort", &base},
+                                   {"nearest (k-NN)", &knn}}) {
+    if (runs->empty()) continue;
+    std::vector<double> total, sense, plan, world;
+    for (const auto& r : *runs) {
+      total.push_back(r.cpu_total() * 1e6 / r.steps);
+      sense.push_back(r.cpu.sense * 1e6 / r.steps);
+      plan.push_back(r.cpu.plan * 1e6 / r.steps);
+      world.push_back(r.cpu.world * 1e6 / r.steps);
+    }
+    std::printf("  %-16s %22s %22s %22s %22s\n", name, Spread(total, "%.1f").c_str(), Spread(sense, "%.1f").c_str(),
+                Spread(plan, "%.1f").c_str(), Spread(world, "%.1f").c_str());
+  }
+  if (base.size() == knn.size()) {
+    std::vector<double> step_ratio, sense_ratio;
+    bool same = true;
+    for (size_t k = 0; k < base.size(); ++k) {
+      step_ratio.push_back(base[k].cpu_total() / knn[k].cpu_total());
+      sense_ratio.push_back(base[k].cpu.sense / knn[k].cpu.sense);
+      same = same && base[k].steps == knn[k].steps && base[k].overlap_steps == knn[k].overlap_steps &&
+             base[k].min_separation == knn[k].min_separation;
+    }
+    std::printf("  gather_and_sort / nearest, per member: whole step %sx, sensing %sx; the runs are %s\n",
+                Spread(step_ratio, "%.2f").c_str(), Spread(sense_ratio, "%.2f").c_str(),
+                same ? "identical on both paths (steps, overlaps, min gap)" : "NOT IDENTICAL on the two paths");
+  }
+}
+
 struct BenchArgs {
   std::string methods = "orca,rvo,pca", filter = ".", config = "models/configs/swarmnav.yaml";
   double min_time = 0.2;
+  int ensemble = 5;
   bool with_policy = true;
 };
 
@@ -161,9 +219,16 @@ int RunBench(const BenchArgs& a) {
       std::fprintf(stderr, "bench: skipping the learned policy: %s\n", e.what());
     }
   }
-  OrcaClassicCase classic;
-  benchmark::RegisterBenchmark("orca_classic_250/step", [&](benchmark::State& st) { classic.RunStep(st); })
-      ->Unit(benchmark::kMicrosecond);
+  OrcaClassicCase classic(a.ensemble);
+  using Path = SwarmStepper::SensingPath;
+  benchmark::RegisterBenchmark("orca_classic_250/whole_runs/gather_and_sort",
+                               [&](benchmark::State& st) { classic.RunEnsemble(st, Path::kGatherAndSort); })
+      ->Iterations(1)
+      ->Unit(benchmark::kSecond);
+  benchmark::RegisterBenchmark("orca_classic_250/whole_runs/nearest",
+                               [&](benchmark::State& st) { classic.RunEnsemble(st, Path::kNearest); })
+      ->Iterations(1)
+      ->Unit(benchmark::kSecond);
 
 #ifdef SWARMNAV_BENCH_VIDEO
   benchmark::RegisterBenchmark("rollout_30s_4cars/no_video", [](benchmark::State& st) { RolloutWithVideo(st, false); })
@@ -212,14 +277,7 @@ int RunBench(const BenchArgs& a) {
       std::printf("%-10s %7d %14.3f %16.2f %14.2f\n", m.c_str(), n, us, us / get(m, 10), us / get("orca", n));
     }
   }
-  if (classic.ran()) {
-    const auto r = classic.Summary();
-    std::printf("\nORCA classic circle (250 agents, radius 200, dt 0.25, neighbour dist 15, 10 neighbours, "
-                "horizons 10/10, radius 1.5, max speed 2, preferred speed 1): %s after %d steps (%.1f s simulated), "
-                "%.1f us per step (%.3f us per agent); %lld agent-steps overlapping, min gap %.3f m\n",
-                r.all_arrived ? "all arrived" : "NOT all arrived", r.steps, r.steps * 0.25, r.seconds_per_step * 1e6,
-                r.seconds_per_step * 1e6 / 250.0, r.overlap_steps, r.min_separation);
-  }
+  PrintClassicSummary(classic);
 #ifdef SWARMNAV_WITH_TORCH
   if (!std::isnan(train1.collect) || !std::isnan(train2.collect)) {
     std::printf("\nTraining throughput (4 PPO epochs, 8 worlds of 20-40 robots, robot-steps per wall second):\n");
@@ -250,6 +308,9 @@ SWARMNAV_COMMAND("bench", "Benchmark planner/policy step time against swarm size
   sub.add_option("--methods", a->methods, "geometric planners to measure")->capture_default_str();
   sub.add_option("--filter", a->filter, "benchmark name regex")->capture_default_str();
   sub.add_option("--min-time", a->min_time, "seconds per benchmark")->capture_default_str();
+  sub.add_option("--ensemble", a->ensemble, "ORCA classic circle: whole runs per sensing path (perturbed starts)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   sub.add_option("--config", a->config, "YAML config")->capture_default_str();
   sub.add_flag("!--no-policy", a->with_policy, "skip the learned policy");
   return [a] { return RunBench(*a); };

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <mutex>
 #include <thread>
+#include <time.h>
 
 namespace swarmnav {
 
@@ -23,7 +24,18 @@ uint64_t TrialSeed(uint64_t seed, int trial) {
   return z ^ (z >> 31);
 }
 
+namespace {
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
+
 double SwarmStepper::Step(World& world, Planner& planner) {
+  const double c0 = measure_cpu ? ThreadCpuSeconds() : 0.0;
   const int n = static_cast<int>(world.robots().size());
   SensingParams sensing = SensingParams::FromTable(world.config().table);
   sensing.max_speed = world.config().world.MaxSpeed(sensing.max_speed);
@@ -32,7 +44,10 @@ double SwarmStepper::Step(World& world, Planner& planner) {
   size_t count = 0;
   for (int i = 0; i < n; ++i) {
     if (!world.robots()[i].active()) continue;
-    world.Perceive(i, candidates_);
+    if (sensing_path == SensingPath::kNearest)
+      world.PerceiveNearest(i, sensing.max_neighbors, candidates_, std::min(sensing.range, world.config().table.r_max));
+    else
+      world.Perceive(i, candidates_);  // everything in range; MakeLocalView keeps the nearest
     if (views_.size() <= count) views_.emplace_back();  // views keep their neighbour buffers
     MakeLocalView(world.Self(i), candidates_, sensing, views_[count]);
     if (adjust) adjust(i, views_[count]);
@@ -40,11 +55,19 @@ double SwarmStepper::Step(World& world, Planner& planner) {
     ++count;
   }
   planned_.assign(count, Vec2{});
+  const double c1 = measure_cpu ? ThreadCpuSeconds() : 0.0;
   const auto t0 = std::chrono::steady_clock::now();
   planner.Plan(std::span<const LocalView>(views_.data(), count), planned_);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double c2 = measure_cpu ? ThreadCpuSeconds() : 0.0;
   for (size_t k = 0; k < count; ++k) commands_[index_[k]] = planned_[k];
   world.Step(commands_);
+  if (measure_cpu) {
+    const double c3 = ThreadCpuSeconds();
+    cpu.sense += c1 - c0;
+    cpu.plan += c2 - c1;
+    cpu.world += c3 - c2;
+  }
   return seconds;
 }
 

@@ -78,6 +78,18 @@ uint64_t TrialSeed(uint64_t seed, int trial);
 // trial runner and the benchmarks share it.
 class SwarmStepper {
  public:
+  // kNearest (default): World::PerceiveNearest hands each view its nearest few. kGatherAndSort: the
+  // earlier path, World::Perceive's every candidate in range, MakeLocalView keeping the nearest; same
+  // neighbours in the same order (tested), kept as the benchmark's baseline.
+  enum class SensingPath { kNearest, kGatherAndSort };
+  SensingPath sensing_path = SensingPath::kNearest;
+  // With measure_cpu set, each Step adds this thread's CPU time in sensing (perception and views),
+  // planning and the world step to `cpu` [s] (for `swarmnav bench`).
+  struct PhaseTimes {
+    double sense = 0.0, plan = 0.0, world = 0.0;
+  };
+  bool measure_cpu = false;
+  PhaseTimes cpu;
   // Called on each robot's view before planning (e.g. a benchmark's own preferred-velocity rule).
   std::function<void(int robot, LocalView& view)> adjust;
   // Returns the wall time spent inside Planner::Plan [s].

@@ -130,6 +130,15 @@ void VecEnv::Reset(int e) {
   ObserveWorld(e, scratch_[0]);
 }
 
+void VecEnv::PerceiveForObservation(const World& w, int k, std::vector<Neighbor>& candidates) const {
+  // Eq. (4) keeps the m nearest: only those are needed (the same ones, in the same order, as from every
+  // candidate in range). The highest-risk selection ranks every candidate in range.
+  if (opt_.observation.selection == NeighborSelection::kNearest)
+    w.PerceiveNearest(k, config_.table.m, candidates);
+  else
+    w.Perceive(k, candidates);
+}
+
 void VecEnv::ObserveWorld(int e, Scratch& sc) {
   const World& w = *worlds_[e];
   for (int k = 0; k < slots_per_env_; ++k) {
@@ -139,7 +148,7 @@ void VecEnv::ObserveWorld(int e, Scratch& sc) {
       std::fill(out.begin(), out.end(), 0.0f);
       continue;
     }
-    w.Perceive(k, sc.candidates);
+    PerceiveForObservation(w, k, sc.candidates);
     ScaledPolicyObservation(w.Self(k), sc.candidates, frame_, config_.table, out, sc.features, sc.scaled,
                             opt_.observation);
   }
@@ -223,7 +232,7 @@ bool VecEnv::StepWorld(int e, std::span<const float> actions, std::vector<float>
     const bool arrived = std::find(ev.arrived.begin(), ev.arrived.end(), k) != ev.arrived.end();
     const bool collided = sc.collided[k], cut = sc.cut[k];
     std::span<float> out(obs_.data() + static_cast<size_t>(s) * obs_dim_, obs_dim_);
-    w.Perceive(k, sc.candidates);
+    PerceiveForObservation(w, k, sc.candidates);
     RewardInput in;
     in.self = ScaledPolicyObservation(w.Self(k), sc.candidates, frame_, t, out, sc.features, sc.scaled,
                                       opt_.observation);

@@ -99,6 +99,7 @@ class VecEnv {
   };
   void Reset(int e);
   void ObserveWorld(int e, Scratch& scratch);
+  void PerceiveForObservation(const World& w, int k, std::vector<Neighbor>& candidates) const;
   // Steps world e and fills its slots' rewards and dones; returns true when its episode is over.
   bool StepWorld(int e, std::span<const float> actions, std::vector<float>& rewards, std::vector<uint8_t>& dones,
                  EpisodeStats& stats, Scratch& scratch);

@@ -1,32 +1,132 @@
 #include "world/spatial_grid.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace swarmnav {
 
+namespace {
+
+// The most cells a grid of n points keeps: max(kMinCells, kCellsPerPoint · n); a sparse swarm (few
+// points far apart) gets coarser cells instead.
+constexpr long long kCellsPerPoint = 8;
+constexpr long long kMinCells = 256;
+
+}  // namespace
+
+long long SpatialGrid::CellX(double x) const { return static_cast<long long>(std::floor(x / cell_)) - x0_; }
+long long SpatialGrid::CellY(double y) const { return static_cast<long long>(std::floor(y / cell_)) - y0_; }
+
 void SpatialGrid::Build(std::span<const Vec2> points) {
-  points_.assign(points.begin(), points.end());
-  for (auto& kv : cells_) kv.second.clear();
-  for (int i = 0; i < static_cast<int>(points_.size()); ++i) {
-    const auto ix = static_cast<long long>(std::floor(points_[i].x / cell_));
-    const auto iy = static_cast<long long>(std::floor(points_[i].y / cell_));
-    cells_[Key(ix, iy)].push_back(i);
+  const int n = static_cast<int>(points.size());
+  nx_ = ny_ = 0;
+  start_.assign(1, 0);
+  order_.clear();
+  if (n == 0) return;
+  // The points' bounding box; cells of `cell_` unless that makes more than the budget of cells (a
+  // sparse swarm over a big map), then of 2, 4, ... times it: queries are exact at any cell size.
+  double xmin = points[0].x, xmax = xmin, ymin = points[0].y, ymax = ymin;
+  for (const Vec2& q : points) {
+    xmin = std::min(xmin, q.x);
+    xmax = std::max(xmax, q.x);
+    ymin = std::min(ymin, q.y);
+    ymax = std::max(ymax, q.y);
   }
+  const double budget = static_cast<double>(std::max(kMinCells, kCellsPerPoint * n));
+  cell_ = base_cell_;
+  while (((xmax - xmin) / cell_ + 2.0) * ((ymax - ymin) / cell_ + 2.0) > budget) cell_ *= 2.0;
+  x0_ = static_cast<long long>(std::floor(xmin / cell_));
+  y0_ = static_cast<long long>(std::floor(ymin / cell_));
+  nx_ = static_cast<long long>(std::floor(xmax / cell_)) - x0_ + 1;
+  ny_ = static_cast<long long>(std::floor(ymax / cell_)) - y0_ + 1;
+  const size_t cells = static_cast<size_t>(nx_ * ny_);
+  start_.assign(cells + 1, 0);
+  cell_of_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    cell_of_[i] = static_cast<int>(CellX(points[i].x) * ny_ + CellY(points[i].y));
+    ++start_[cell_of_[i] + 1];
+  }
+  for (size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+  order_.resize(n);
+  fill_.assign(start_.begin(), start_.end() - 1);
+  for (int i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = i;  // index order within each cell
+  sorted_.resize(n);
+  for (int k = 0; k < n; ++k) sorted_[k] = points[order_[k]];
+}
+
+template <typename Visit>
+void SpatialGrid::ForCell(long long cx, long long cy, Visit&& visit) const {
+  if (cx < 0 || cy < 0 || cx >= nx_ || cy >= ny_) return;
+  const size_t c = static_cast<size_t>(cx * ny_ + cy);
+  for (int k = start_[c]; k < start_[c + 1]; ++k) visit(order_[k], sorted_[k]);
 }
 
 void SpatialGrid::Query(Vec2 p, double radius, std::vector<int>& out) const {
   const double r2 = radius * radius;
-  const auto x0 = static_cast<long long>(std::floor((p.x - radius) / cell_));
-  const auto x1 = static_cast<long long>(std::floor((p.x + radius) / cell_));
-  const auto y0 = static_cast<long long>(std::floor((p.y - radius) / cell_));
-  const auto y1 = static_cast<long long>(std::floor((p.y + radius) / cell_));
-  for (long long ix = x0; ix <= x1; ++ix)
-    for (long long iy = y0; iy <= y1; ++iy) {
-      auto it = cells_.find(Key(ix, iy));
-      if (it == cells_.end()) continue;
-      for (int i : it->second)
-        if (NormSq(points_[i] - p) <= r2) out.push_back(i);
+  if (nx_ == 0) return;  // no points
+  const long long x0 = std::max(0LL, CellX(p.x - radius)), x1 = std::min(nx_ - 1, CellX(p.x + radius));
+  const long long y0 = std::max(0LL, CellY(p.y - radius)), y1 = std::min(ny_ - 1, CellY(p.y + radius));
+  for (long long cx = x0; cx <= x1; ++cx)
+    for (long long cy = y0; cy <= y1; ++cy)
+      ForCell(cx, cy, [&](int i, Vec2 q) {
+        if (NormSq(q - p) <= r2) out.push_back(i);
+      });
+}
+
+void SpatialGrid::Nearest(Vec2 p, double radius, int k, int skip, std::vector<std::pair<double, int>>& out) const {
+  out.clear();
+  if (k <= 0 || nx_ == 0) return;
+  using Item = std::pair<double, int>;
+  const double r2 = radius * radius;
+  // `out` stays sorted by (distance², index) and holds at most k entries; `worst` is the bound a point
+  // must not exceed to enter (the radius until k are held, then the k-th).
+  out.reserve(static_cast<size_t>(std::min(k, 64)));
+  double worst = r2;
+  auto offer = [&](int i, Vec2 q) {
+    const double d2 = NormSq(q - p);
+    if (d2 > worst || i == skip) return;
+    const Item item{d2, i};
+    size_t n = out.size();
+    if (static_cast<int>(n) == k) {
+      if (!(item < out.back())) return;
+    } else {
+      out.emplace_back();
+      ++n;
     }
+    size_t at = n - 1;  // insertion from the back: the new point is usually among the farthest
+    while (at > 0 && item < out[at - 1]) {
+      out[at] = out[at - 1];
+      --at;
+    }
+    out[at] = item;
+    if (static_cast<int>(n) == k) worst = out.back().first;
+  };
+  const long long pcx = CellX(p.x), pcy = CellY(p.y);
+  // Rings of cells around p's cell, nearest first, until the k-th nearest is closer than any cell not
+  // yet visited or the radius lies within. Every point not yet visited lies at least
+  // `inner` + ring · cell from p (`inner`: p's distance to the edge of its cell, less a margin for the
+  // rounding of floor(x / cell)).
+  const double fx = p.x / cell_ - std::floor(p.x / cell_), fy = p.y / cell_ - std::floor(p.y / cell_);
+  const double inner = std::max(0.0, std::min({fx, 1.0 - fx, fy, 1.0 - fy}) * cell_ - 1e-9 * (1.0 + cell_));
+  const long long max_ring = std::max({pcx, nx_ - 1 - pcx, pcy, ny_ - 1 - pcy});  // beyond: outside the grid
+  for (long long ring = 0; ring <= max_ring; ++ring) {
+    if (ring == 0) {
+      ForCell(pcx, pcy, offer);
+    } else {
+      for (long long cx = pcx - ring; cx <= pcx + ring; ++cx) {  // top and bottom rows of the ring
+        ForCell(cx, pcy - ring, offer);
+        ForCell(cx, pcy + ring, offer);
+      }
+      for (long long cy = pcy - ring + 1; cy <= pcy + ring - 1; ++cy) {  // its left and right columns
+        ForCell(pcx - ring, cy, offer);
+        ForCell(pcx + ring, cy, offer);
+      }
+    }
+    const double reach = inner + static_cast<double>(ring) * cell_;
+    const double reach2 = reach * reach;
+    if (reach2 > r2) return;                                                     // the radius lies within
+    if (static_cast<int>(out.size()) == k && out.back().first < reach2) return;  // none can be nearer
+  }
 }
 
 }  // namespace swarmnav

@@ -1,8 +1,13 @@
-// A uniform hash grid over points, rebuilt every step: neighbour queries in O(k) for swarms of 1000+.
+// A uniform grid over points, rebuilt every step: radius and k-nearest queries in O(k) for swarms of
+// 1000+. Cells are squares anchored at the origin (cell (ix, iy) holds the points with
+// floor(x / cell) = ix, floor(y / cell) = iy), stored densely over the points' bounding box with each
+// cell's points in index order (counting sort), so a query visits cells in a fixed order and never
+// hashes. The cell is `cell_size`, or a power-of-two multiple of it when the points are spread so thin
+// that the dense storage would exceed 8 cells per point; query results never depend on it.
 #pragma once
 
 #include <span>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "core/vec2.h"
@@ -11,17 +16,32 @@ namespace swarmnav {
 
 class SpatialGrid {
  public:
-  explicit SpatialGrid(double cell_size = 4.0) : cell_(cell_size) {}
+  explicit SpatialGrid(double cell_size = 4.0) : base_cell_(cell_size), cell_(cell_size) {}
   void Build(std::span<const Vec2> points);
-  // Appends to `out` the indices of points within `radius` of `p` (unordered).
+  // Appends to `out` the indices of points within `radius` of `p` (distance² <= radius²), cell by cell
+  // (x, then y), each cell in index order.
   void Query(Vec2 p, double radius, std::vector<int>& out) const;
-  double cell_size() const { return cell_; }
+  // The (at most) k points nearest to `p` within `radius` (distance² <= radius²), other than `skip`, as
+  // (distance², index) pairs in increasing order (ties by index): exactly the first k of every point in
+  // range sorted that way. Searches ring by ring around p's cell and stops once no unvisited cell can
+  // hold a nearer point. `out` is overwritten.
+  void Nearest(Vec2 p, double radius, int k, int skip, std::vector<std::pair<double, int>>& out) const;
+  double cell_size() const { return cell_; }  // of the last Build
 
  private:
-  static long long Key(long long ix, long long iy) { return (ix << 32) ^ (iy & 0xffffffffLL); }
-  double cell_;
-  std::vector<Vec2> points_;
-  std::unordered_map<long long, std::vector<int>> cells_;
+  long long CellX(double x) const;
+  long long CellY(double y) const;
+  // Visits the points of dense cell (cx, cy) (relative to x0_, y0_), if it lies in the grid.
+  template <typename Visit>
+  void ForCell(long long cx, long long cy, Visit&& visit) const;
+
+  double base_cell_, cell_;
+  long long x0_ = 0, y0_ = 0;  // the first cell's (ix, iy)
+  long long nx_ = 0, ny_ = 0;  // cells along x and y
+  std::vector<int> start_;     // cell c's points are order_[start_[c] .. start_[c + 1]), c = cx * ny_ + cy
+  std::vector<int> order_;
+  std::vector<Vec2> sorted_;          // points_[order_[k]]: each cell's points contiguous
+  std::vector<int> cell_of_, fill_;  // Build's scratch
 };
 
 }  // namespace swarmnav

@@ -27,7 +27,9 @@ Vec2 StaticObstacle::ClosestPoint(Vec2 p) const {
 double StaticObstacle::Distance(Vec2 p) const { return Norm(p - ClosestPoint(p)); }
 
 World::World(Scenario scenario, Config config, uint64_t seed)
-    : s_(std::move(scenario)), config_(std::move(config)), rng_(seed), grid_(std::max(config_.table.r_max, 1.0)) {
+    // Cells of half the sensing range: a k-nearest query in a crowd stops within a few cells, a radius
+    // query over r_max visits at most 5 x 5 (measured on the ORCA classic circle and 60-robot rows).
+    : s_(std::move(scenario)), config_(std::move(config)), rng_(seed), grid_(std::max(config_.table.r_max / 2.0, 0.5)) {
   if (config_.world.ackermann()) {
     AckermannParams p;
     p.max_speed = config_.world.car_max_speed;
@@ -74,6 +76,49 @@ void World::Perceive(int i, std::vector<Neighbor>& out, double range) const {
     } else {
       const Vec2 q = o.ClosestPoint(p);
       if (NormSq(q - p) <= r2) out.push_back({q, {}, 0.0, Neighbor::Kind::kStaticObstacle});
+    }
+  }
+}
+
+void World::PerceiveNearest(int i, int k, std::vector<Neighbor>& out, double range) const {
+  out.clear();
+  if (k <= 0) return;
+  if (range < 0.0) range = config_.table.r_max;
+  const Vec2 p = s_.robots[i].position;
+  const double r2 = range * range;
+  // Keys in Perceive's order: robot j -> j, dynamic obstacle d -> n + d, static obstacle s -> n + D + s.
+  const int n = static_cast<int>(s_.robots.size());
+  const int n_dyn = static_cast<int>(s_.dynamic_obstacles.size());
+  grid_.Nearest(p, range, k, i, nearest_);  // the k nearest robots, (distance², index) ascending
+  const size_t robots_found = nearest_.size();
+  for (int d = 0; d < n_dyn; ++d) {
+    const double d2 = NormSq(s_.dynamic_obstacles[d].position - p);
+    if (d2 <= r2) nearest_.emplace_back(d2, n + d);
+  }
+  for (int s = 0; s < static_cast<int>(s_.static_obstacles.size()); ++s) {
+    const StaticObstacle& o = s_.static_obstacles[s];
+    const double d2 = NormSq((o.shape == StaticObstacle::Shape::kDisc ? o.center : o.ClosestPoint(p)) - p);
+    if (d2 <= r2) nearest_.emplace_back(d2, n + n_dyn + s);
+  }
+  if (nearest_.size() > robots_found) {  // merge in the obstacles: the k smallest (distance², key)
+    const size_t keep = std::min<size_t>(nearest_.size(), static_cast<size_t>(k));
+    std::partial_sort(nearest_.begin(), nearest_.begin() + keep, nearest_.end());
+    nearest_.resize(keep);
+  }
+  for (const auto& [d2, key] : nearest_) {
+    if (key < n) {
+      const Robot& o = s_.robots[key];
+      out.push_back({o.position, o.velocity, o.radius,
+                     o.active() ? Neighbor::Kind::kRobot : Neighbor::Kind::kStaticObstacle});
+    } else if (key < n + n_dyn) {
+      const DynamicObstacle& o = s_.dynamic_obstacles[key - n];
+      out.push_back({o.position, o.velocity, o.radius, Neighbor::Kind::kDynamicObstacle});
+    } else {
+      const StaticObstacle& o = s_.static_obstacles[key - n - n_dyn];
+      if (o.shape == StaticObstacle::Shape::kDisc)
+        out.push_back({o.center, {}, o.radius, Neighbor::Kind::kStaticObstacle});
+      else
+        out.push_back({o.ClosestPoint(p), {}, 0.0, Neighbor::Kind::kStaticObstacle});
     }
   }
 }
@@ -157,8 +202,12 @@ void World::DetectEvents(StepEvents& ev) {
   // The deepest overlap of each robot this step (what it hit), for its CollisionRecord.
   std::vector<CollisionRecord>& deepest = deepest_;  // reused: DetectEvents runs every step
   deepest.assign(n, CollisionRecord{});
+  // Equal depths: the first kind (robot, dynamic, static), then the lowest index, whatever order the
+  // grid lists the robots in.
   auto note = [&](int i, HitKind kind, int other, double gap) {
-    if (-gap > deepest[i].depth || deepest[i].other < 0) {
+    const CollisionRecord& d = deepest[i];
+    if (d.other < 0 || -gap > d.depth ||
+        (-gap == d.depth && std::pair(static_cast<int>(kind), other) < std::pair(static_cast<int>(d.other_kind), d.other))) {
       deepest[i].other_kind = kind;
       deepest[i].other = other;
       deepest[i].depth = -gap;
@@ -174,6 +223,10 @@ void World::DetectEvents(StepEvents& ev) {
     for (int j : query_) {
       if (j <= i) continue;
       const Robot& b = s_.robots[j];
+      // Only a gap below the smallest so far or the margin matters: skip the square root for pairs
+      // clearly farther apart (the slack keeps the exact test below the one that decides).
+      const double reach = std::max(min_separation_, margin) + a.radius + b.radius;
+      if (reach > 0.0 && NormSq(a.position - b.position) > reach * reach * (1.0 + 1e-9) + 1e-12) continue;
       const double gap = Norm(a.position - b.position) - a.radius - b.radius;
       min_separation_ = std::min(min_separation_, gap);
       // A collision needs at least one robot that is still moving; frozen robots are already counted.

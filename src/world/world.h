@@ -63,6 +63,12 @@ class World {
   // no longer react, so reciprocal avoidance would leave them half of a manoeuvre they never make).
   void Perceive(int i, std::vector<Neighbor>& out, double range = -1.0) const;
 
+  // The k nearest of what Perceive(i, out, range) lists, nearest first by centre distance (for boxes:
+  // closest point), ties in Perceive's order: exactly the first k of Perceive's list stably sorted by
+  // distance, found without gathering everything in range (SpatialGrid::Nearest for the robots). What
+  // every planner (MakeLocalView) and the policy's observation (eq. 4's m nearest) keep of Perceive.
+  void PerceiveNearest(int i, int k, std::vector<Neighbor>& out, double range = -1.0) const;
+
   // One step of dt. `velocities[i]` is robot i's commanded velocity v^{t+1}; it is clamped per component
   // to [v_min, v_max] and in norm to v_max (eq. 6), ignored for inactive robots. Under
   // world.dynamics = ackermann the command goes through the robot's AckermannController instead and
@@ -112,6 +118,7 @@ class World {
   std::vector<Vec2> robot_pos_;
   std::vector<AckermannController> cars_;  // one per robot under world.dynamics = ackermann
   mutable std::vector<int> query_;
+  mutable std::vector<std::pair<double, int>> nearest_;  // PerceiveNearest's scratch: (distance², key)
 };
 
 }  // namespace swarmnav

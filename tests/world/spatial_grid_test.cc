@@ -37,5 +37,70 @@ TEST(SpatialGrid, BoundaryAndNegativeCells) {
   EXPECT_EQ(got, (std::vector<int>{0, 1, 2}));
 }
 
+// Brute force: every point in range but `skip`, sorted by (distance², index), the first k.
+std::vector<std::pair<double, int>> NearestByBruteForce(const std::vector<Vec2>& pts, Vec2 c, double radius, int k,
+                                                        int skip) {
+  std::vector<std::pair<double, int>> all;
+  for (int i = 0; i < static_cast<int>(pts.size()); ++i)
+    if (i != skip && NormSq(pts[i] - c) <= radius * radius) all.emplace_back(NormSq(pts[i] - c), i);
+  std::sort(all.begin(), all.end());
+  if (static_cast<int>(all.size()) > k) all.resize(k);
+  return all;
+}
+
+TEST(SpatialGrid, NearestMatchesBruteForceOnRandomPointsAndLatticeTies) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-30, 30);
+  for (int world = 0; world < 40; ++world) {
+    std::vector<Vec2> pts;
+    if (world % 2 == 0) {
+      for (int i = 0; i < 600; ++i) pts.push_back({u(rng), u(rng)});
+    } else {  // a lattice (every query has many exact ties), some points doubled
+      for (int x = -12; x <= 12; ++x)
+        for (int y = -12; y <= 12; ++y) pts.push_back({x * 1.5, y * 1.5});
+      for (int i = 0; i < 40; ++i) pts.push_back(pts[static_cast<size_t>(rng() % pts.size())]);
+    }
+    const double cell = world % 4 < 2 ? 4.0 : 1.5;
+    SpatialGrid g(cell);
+    g.Build(pts);
+    for (int q = 0; q < 60; ++q) {
+      const int skip = static_cast<int>(rng() % pts.size());
+      const Vec2 c = q % 3 == 0 ? pts[skip] : Vec2{u(rng), u(rng)};  // from a point, or anywhere
+      const double radius = q % 4 == 0 ? 100.0 : 1.0 + 10.0 * (q % 5) / 4.0;
+      const int k = 1 + q % 12;
+      std::vector<std::pair<double, int>> got;
+      g.Nearest(c, radius, k, skip, got);
+      ASSERT_EQ(got, NearestByBruteForce(pts, c, radius, k, skip)) << "world " << world << " query " << q;
+    }
+  }
+}
+
+TEST(SpatialGrid, NearestBreaksTiesByIndexAndStopsAtTheRadius) {
+  SpatialGrid g(1.0);
+  // Around the origin: points 1, 2, 3 all at distance 1, point 0 at 0.5, point 4 at 3.
+  const std::vector<Vec2> pts = {{0.5, 0}, {0, 1}, {-1, 0}, {0, -1}, {3, 0}};
+  g.Build(pts);
+  std::vector<std::pair<double, int>> got;
+  g.Nearest({0, 0}, 2.0, 3, -1, got);
+  EXPECT_EQ(got, (std::vector<std::pair<double, int>>{{0.25, 0}, {1.0, 1}, {1.0, 2}}));
+  g.Nearest({0, 0}, 2.0, 10, 1, got);  // skipping point 1; point 4 lies beyond the radius
+  EXPECT_EQ(got, (std::vector<std::pair<double, int>>{{0.25, 0}, {1.0, 2}, {1.0, 3}}));
+  g.Nearest({0, 0}, 1.0, 10, -1, got);  // distance exactly the radius: included
+  EXPECT_EQ(got.size(), 4u);
+}
+
+TEST(SpatialGrid, SparsePointsOverAHugeMapFallBackToAScan) {
+  SpatialGrid g(1.0);
+  const std::vector<Vec2> pts = {{-5000, -5000}, {5000, 5000}, {4999, 5000}};
+  g.Build(pts);
+  std::vector<std::pair<double, int>> got;
+  g.Nearest({5000, 5000}, 10.0, 5, 1, got);
+  EXPECT_EQ(got, (std::vector<std::pair<double, int>>{{1.0, 2}}));
+  std::vector<int> in;
+  g.Query({0, 0}, 1e5, in);
+  std::sort(in.begin(), in.end());
+  EXPECT_EQ(in, (std::vector<int>{0, 1, 2}));
+}
+
 }  // namespace
 }  // namespace swarmnav
