@@ -1,62 +1,89 @@
 #include "dist/job.h"
 
+#include "dist/backend.h"
 #include "dist/bytes.h"
+
+#include <dlfcn.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <memory>
 #include <stdexcept>
 
 #include "core/config.h"
-
-#ifdef SWARMNAV_WITH_MPI
-#define OMPI_SKIP_MPICXX 1  // the C API only (the deprecated C++ bindings need libmpi_cxx)
-#define MPICH_SKIP_MPICXX 1
-#include <mpi.h>
-#endif
 
 namespace swarmnav::dist {
 namespace {
 
 int g_rank = 0, g_size = 1;
+std::unique_ptr<Backend> g_backend;  // set only under mpirun (the MPI module loaded)
 
+constexpr const char* kModule = "libswarmnav_dist_mpi.so";
+
+// The MPI module: $SWARMNAV_DIST_MPI, else beside the binary that holds this code (build tree: bin/ and
+// lib/ side by side; an install: <prefix>/bin and <prefix>/lib).
+std::unique_ptr<Backend> LoadBackend() {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> candidates;
+  if (const char* env = std::getenv("SWARMNAV_DIST_MPI"); env && *env) {
+    candidates.emplace_back(env);
+  } else {
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&LoadBackend), &info) && info.dli_fname) {
+      std::error_code ec;
+      const fs::path self = fs::canonical(info.dli_fname, ec);
+      const fs::path dir = ec ? fs::path(info.dli_fname).parent_path() : self.parent_path();
+      candidates.push_back(dir / kModule);
+      candidates.push_back(dir.parent_path() / "lib" / kModule);
+      candidates.push_back(dir.parent_path() / SWARMNAV_INSTALL_LIBDIR / kModule);
+    }
+  }
+  std::string tried;
+  for (const fs::path& path : candidates) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) {
+      tried += (tried.empty() ? "" : ", ") + path.string();
+      continue;
+    }
+    // RTLD_GLOBAL: OpenMPI's own components, which it dlopens, resolve their symbols in libmpi.
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
+    if (!handle) throw InputError(path.string() + ": cannot load the MPI module: " + dlerror());
+    auto make = reinterpret_cast<Backend* (*)()>(dlsym(handle, "swarmnav_dist_mpi_backend"));
+    if (!make) throw InputError(path.string() + ": not a SwarmNav MPI module (no swarmnav_dist_mpi_backend)");
+    return std::unique_ptr<Backend>(make());
+  }
 #ifdef SWARMNAV_WITH_MPI
-bool g_started = false;
-
-void Check(int rc, const char* what) {
-  if (rc != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
-}
+  throw InputError("launched by mpirun, but the MPI module " + std::string(kModule) + " is not there (looked for " +
+                   tried + "; SWARMNAV_DIST_MPI names it)");
+#else
+  return nullptr;  // built without MPI: every rank runs as a job of one process, as before
 #endif
+}
 
 }  // namespace
 
 void Init(int* argc, char*** argv) {
-#ifdef SWARMNAV_WITH_MPI
-  if (g_started || (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMIX_RANK"))) return;
-  Check(MPI_Init(argc, argv), "MPI_Init");
-  MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &g_size);
-  g_started = true;
+  if (g_backend || (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMIX_RANK"))) return;
+  try {
+    g_backend = LoadBackend();
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "swarmnav: %s\n", e.what());
+    std::exit(2);
+  }
+  if (!g_backend) return;
+  g_backend->Init(argc, argv, &g_rank, &g_size);
   if (g_rank != 0 && !std::freopen("/dev/null", "w", stdout)) std::fclose(stdout);
-#else
-  (void)argc;
-  (void)argv;
-#endif
 }
 
 void Finalize() {
-#ifdef SWARMNAV_WITH_MPI
-  if (g_started) MPI_Finalize();
-  g_started = false;
-#endif
+  if (g_backend) g_backend->Finalize();
 }
 
 void Abort(int code) {
   std::fflush(stdout);
   std::fflush(stderr);
-#ifdef SWARMNAV_WITH_MPI
-  if (g_started && g_size > 1) MPI_Abort(MPI_COMM_WORLD, code);
-  if (g_started) MPI_Finalize();
-#endif
+  if (g_backend) g_backend->Abort(code);
   std::exit(code);
 }
 
@@ -72,78 +99,24 @@ bool Active() { return g_size > 1; }
 
 std::vector<std::string> AllGather(const std::string& bytes) {
   if (!Active()) return {bytes};
-#ifdef SWARMNAV_WITH_MPI
-  int mine = static_cast<int>(bytes.size());
-  if (bytes.size() > static_cast<size_t>(INT32_MAX)) throw std::runtime_error("MPI: message over 2 GiB");
-  std::vector<int> sizes(g_size), offsets(g_size);
-  Check(MPI_Allgather(&mine, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD), "MPI_Allgather");
-  long long total = 0;
-  for (int r = 0; r < g_size; ++r) {
-    offsets[r] = static_cast<int>(total);
-    total += sizes[r];
-  }
-  if (total > INT32_MAX) throw std::runtime_error("MPI: gathered results over 2 GiB");
-  std::string all(static_cast<size_t>(total), '\0');
-  Check(MPI_Allgatherv(bytes.data(), mine, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, MPI_COMM_WORLD),
-        "MPI_Allgatherv");
-  std::vector<std::string> out(g_size);
-  for (int r = 0; r < g_size; ++r) out[r] = all.substr(offsets[r], sizes[r]);
-  return out;
-#else
-  return {bytes};
-#endif
+  return g_backend->AllGather(bytes);
 }
 
 std::string Broadcast(const std::string& bytes) {
   if (!Active()) return bytes;
-#ifdef SWARMNAV_WITH_MPI
-  long long n = static_cast<long long>(bytes.size());
-  Check(MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD), "MPI_Bcast");
-  if (n > INT32_MAX) throw std::runtime_error("MPI: broadcast over 2 GiB");
-  std::string out = g_rank == 0 ? bytes : std::string(static_cast<size_t>(n), '\0');
-  Check(MPI_Bcast(out.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD), "MPI_Bcast");
-  return out;
-#else
-  return bytes;
-#endif
+  return g_backend->Broadcast(bytes);
 }
-
-#ifdef SWARMNAV_WITH_MPI
-namespace {
-template <typename T>
-void ReduceThenBroadcast(T* data, size_t n, MPI_Datatype type, MPI_Op op) {
-  if (n > static_cast<size_t>(INT32_MAX)) throw std::runtime_error("MPI: reduction over 2^31 values");
-  std::vector<T> sum(g_rank == 0 ? n : 0);
-  Check(MPI_Reduce(data, g_rank == 0 ? sum.data() : nullptr, static_cast<int>(n), type, op, 0, MPI_COMM_WORLD),
-        "MPI_Reduce");
-  if (g_rank == 0) std::copy(sum.begin(), sum.end(), data);
-  Check(MPI_Bcast(data, static_cast<int>(n), type, 0, MPI_COMM_WORLD), "MPI_Bcast");
-}
-}  // namespace
-#endif
 
 void SumToAll(float* data, size_t n) {
-#ifdef SWARMNAV_WITH_MPI
-  if (Active()) ReduceThenBroadcast(data, n, MPI_FLOAT, MPI_SUM);
-#else
-  (void)data;
-  (void)n;
-#endif
+  if (Active()) g_backend->SumToAll(data, n);
 }
 
 void SumToAll(double* data, size_t n) {
-#ifdef SWARMNAV_WITH_MPI
-  if (Active()) ReduceThenBroadcast(data, n, MPI_DOUBLE, MPI_SUM);
-#else
-  (void)data;
-  (void)n;
-#endif
+  if (Active()) g_backend->SumToAll(data, n);
 }
 
 long long SumToAll(long long v) {
-#ifdef SWARMNAV_WITH_MPI
-  if (Active()) ReduceThenBroadcast(&v, 1, MPI_LONG_LONG, MPI_SUM);
-#endif
+  if (Active()) g_backend->SumToAll(&v, 1);
   return v;
 }
 
@@ -153,16 +126,12 @@ double SumToAll(double v) {
 }
 
 long long MinToAll(long long v) {
-#ifdef SWARMNAV_WITH_MPI
-  if (Active()) ReduceThenBroadcast(&v, 1, MPI_LONG_LONG, MPI_MIN);
-#endif
+  if (Active()) g_backend->MinToAll(&v, 1);
   return v;
 }
 
 void Barrier() {
-#ifdef SWARMNAV_WITH_MPI
-  if (Active()) Check(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
-#endif
+  if (Active()) g_backend->Barrier();
 }
 
 void RequireSame(const std::string& value, const std::string& what) {

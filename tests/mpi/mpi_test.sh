@@ -10,6 +10,9 @@
 #   disagree      ranks that see different config contents or command lines are refused (exit 2), as is
 #                 a command that does not split its work (it would race on its files)
 #   rank_dies     a rank killed mid-run fails the job (non-zero exit) and leaves no result file
+#   module        only mpirun loads MPI: swarmnav and libswarmnav_mujoco.so do not link libmpi, a plain run
+#                 never maps it, a two-rank run does (the module libswarmnav_dist_mpi.so); a missing module
+#                 under mpirun is exit 2 naming it
 set -uo pipefail
 sn=$1; root=$2; case=$3
 mpi=(mpirun --allow-run-as-root --oversubscribe -np 2)
@@ -82,6 +85,17 @@ disagree)
   out=$("${mpi[@]}" "$sn" scene --cars 2 -o s.xml 2>&1); rc=$?
   [ "$rc" -eq 2 ] && grep -qF "'scene' does not run under mpirun" <<<"$out" || fail "unsharded command: rc $rc $out"
   [ -e s.xml ] && fail "an unsharded command wrote its output under mpirun"
+  ;;
+module)
+  lib=$(dirname "$sn")/../lib
+  ldd "$sn" | grep -q libmpi && fail "swarmnav links libmpi"
+  [ ! -e "$lib/libswarmnav_mujoco.so" ] || ! ldd "$lib/libswarmnav_mujoco.so" | grep -q libmpi || fail "the plugin links libmpi"
+  maps() { "$sn" eval --method orca --trials 2000 --robots 30 --map 10 --threads 1 >/dev/null 2>&1 & local p=$!; sleep 1.5; grep -c libmpi /proc/$p/maps; kill $p 2>/dev/null; wait $p 2>/dev/null; }
+  [ "$(maps)" -eq 0 ] || fail "a plain run mapped libmpi"
+  "${mpi[@]}" "$sn" eval --method orca --trials 4 --seed 1 --threads 1 --json two.json >/dev/null 2>err || fail "two ranks: $(cat err)"
+  out=$(SWARMNAV_DIST_MPI=/nonexistent/libswarmnav_dist_mpi.so "${mpi[@]}" -x SWARMNAV_DIST_MPI "$sn" eval --trials 2 --json x.json 2>&1); rc=$?
+  [ "$rc" -eq 2 ] && grep -qF "the MPI module libswarmnav_dist_mpi.so is not there" <<<"$out" || fail "missing module: rc $rc $out"
+  [ -e x.json ] && fail "a run without its MPI module wrote its output"
   ;;
 rank_dies)
   "${mpi[@]}" "$sn" eval --method orca --map 20 --robots 60 --trials 400 --threads 1 --json out.json >out 2>err &
