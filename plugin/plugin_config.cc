@@ -1,5 +1,6 @@
 #include "plugin/plugin_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -91,6 +92,69 @@ void ReadScalars(const CustomKeys& keys, const Reader& r, const std::string& pre
   for (const ScalarField& f : fields) r.Scalar(prefix + f.name, *f.field);
 }
 
+// The keys outside the groups that check their own names (CheckKnown / ReadScalars below): every
+// swarmnav/ key must be one of these, lie in such a group, or be an agent's goal or a pedestrian's key.
+// A typo (swarmnav/goal_raduis, --set plannr=orca) is refused instead of ignored.
+void CheckTopLevelKeys(const CustomKeys& keys, const std::vector<std::string>& agents,
+                       const std::vector<std::string>& pedestrians) {
+  static const std::vector<const char*> kTop = {
+      "agents", "pedestrians", "static_obstacles", "layout", "seed", "run_seed", "map_size", "control_rate",
+      "goal_radius", "time_limit", "planner", "policy"};
+  static const std::vector<const char*> kGroups = {  // groups whose names are checked where they are read
+      "control/", "approach/", "escape/", "keep_right/", "safety/", "perception/", "localization/", "sensing/", "orca/"};
+  static const std::vector<const char*> kLidar = {"rays", "range", "noise", "height"};
+  static const std::vector<const char*> kCar = {"wheelbase", "track", "front_track", "wheel_radius", "rear_axle_x",
+                                                "steer_limit", "steer_rate", "wheel_speed_limit", "limits"};
+  static const std::vector<const char*> kPed = {"mode", "speed", "waypoints", "turn_mean"};
+  auto in = [](const std::vector<const char*>& names, const std::string& n) {
+    return std::any_of(names.begin(), names.end(), [&](const char* k) { return n == k; });
+  };
+  auto list = [](const std::vector<const char*>& names) {
+    std::string out;
+    for (const char* k : names) out += std::string(out.empty() ? "" : ", ") + k;
+    return out;
+  };
+  auto check = [&](const std::string& key) {
+    const std::string prefix = "swarmnav/";
+    if (key.rfind(prefix, 0) != 0) return;
+    const std::string n = key.substr(prefix.size());
+    if (in(kTop, n)) return;
+    for (const char* g : kGroups)
+      if (n.rfind(g, 0) == 0) return;
+    auto fail = [&](const std::string& why) {
+      throw InputError(keys.source + ": unknown <custom> key \"" + key + "\" (" + why + ")");
+    };
+    if (n.rfind("lidar/", 0) == 0) {
+      if (!in(kLidar, n.substr(6))) fail("known under swarmnav/lidar/: " + list(kLidar));
+      return;
+    }
+    if (n.rfind("car/", 0) == 0) {
+      if (!in(kCar, n.substr(4))) fail("known under swarmnav/car/: " + list(kCar));
+      return;
+    }
+    if (n.rfind("goal/", 0) == 0) {
+      if (std::find(agents.begin(), agents.end(), n.substr(5)) == agents.end())
+        fail("'" + n.substr(5) + "' is not in swarmnav/agents");
+      return;
+    }
+    if (n.rfind("ped/", 0) == 0) {
+      const size_t slash = n.find('/', 4);
+      const std::string name = n.substr(4, slash == std::string::npos ? std::string::npos : slash - 4);
+      if (std::find(pedestrians.begin(), pedestrians.end(), name) == pedestrians.end())
+        fail("'" + name + "' is not in swarmnav/pedestrians");
+      if (slash == std::string::npos || !in(kPed, n.substr(slash + 1)))
+        fail("known under swarmnav/ped/<name>/: " + list(kPed));
+      return;
+    }
+    std::string groups;
+    for (const char* g : {"lidar/", "car/", "goal/<agent>", "ped/<name>/"}) groups += std::string(", ") + g;
+    for (const char* g : kGroups) groups += std::string(", ") + g;
+    fail("known: " + list(kTop) + groups);
+  };
+  for (const auto& [key, v] : keys.numeric) check(key);
+  for (const auto& [key, v] : keys.text) check(key);
+}
+
 }  // namespace
 
 PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
@@ -100,6 +164,9 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   const std::string* agents = r.Text("swarmnav/agents");
   if (!agents || Words(*agents).empty())
     throw InputError(keys.source + ": <custom> has no <text name=\"swarmnav/agents\"> listing the cars");
+  if (const std::string* layout = r.Text("swarmnav/layout"))
+    if (*layout != "circle" && *layout != "random" && *layout != "corridor")
+      throw InputError(r.Where("swarmnav/layout") + " must be circle, random or corridor, not '" + *layout + "'");
   // The arena (optional here; the scene generator writes it): goals must lie in it.
   double half_map = 1e4;
   if (auto ms = r.Numeric("swarmnav/map_size", 1)) {
@@ -121,6 +188,7 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
     c.agents.push_back({a, {(*g)[0], (*g)[1]}});
   }
   if (const std::string* p = r.Text("swarmnav/pedestrians")) c.pedestrians = Words(*p);
+  CheckTopLevelKeys(keys, Words(*agents), c.pedestrians);
   r.Scalar("swarmnav/control_rate", c.control_rate);
   if (!(c.control_rate > 0.0)) throw InputError(r.Where("swarmnav/control_rate") + " must be > 0");
   r.Scalar("swarmnav/goal_radius", c.goal_radius);
@@ -131,6 +199,9 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
       throw InputError(r.Where("swarmnav/time_limit") + " must be in (0, 1e6] s (leave the key out for the default)");
   }
   if (const std::string* p = r.Text("swarmnav/planner")) c.planner = *p;
+  if (c.planner != "orca" && c.planner != "rvo" && c.planner != "pca" && !IsLearnedMethod(c.planner))
+    throw InputError(r.Where("swarmnav/planner") + " must be orca, rvo, pca, swarmnav or rl-rvo, not '" + c.planner +
+                     "'");
   if (const std::string* p = r.Text("swarmnav/policy")) c.policy = *p;
   if (auto s = r.Numeric("swarmnav/run_seed", 1)) {
     if ((*s)[0] < 0 || (*s)[0] != std::floor((*s)[0])) throw InputError(r.Where("swarmnav/run_seed") + " must be a non-negative integer");
