@@ -17,9 +17,15 @@
 #if defined(SWARMNAV_ROLLOUT_LAYER) && defined(SWARMNAV_RENDER_LAYER)
 #include <filesystem>
 
+#include <chrono>
+
+#include "core/data_path.h"
 #include "plugin/rollout.h"
 #include "render/recorder.h"
 #include "render/scene_agents.h"
+#include "sim/car_spec.h"
+#include "sim/mjcf_text.h"
+#include "sim/scene.h"
 #define SWARMNAV_BENCH_VIDEO 1
 #endif
 #ifdef SWARMNAV_WITH_TORCH
@@ -45,17 +51,44 @@ class CollectingReporter : public benchmark::ConsoleReporter {
 };
 
 #ifdef SWARMNAV_BENCH_VIDEO
-// A full 30 s rollout of the 4-car circle-with-pedestrians scene (ORCA brain), with or without a
-// 640×480, 30 fps H.264 recording: the "< 45 s wall" budget, against the same run without video.
-void RolloutWithVideo(benchmark::State& state, bool video) {
-  const std::string scene = ResolveDataPath("models/scenes/real_circle_pedestrians.xml");
+// MuJoCo rollouts with the ORCA brain, every physics step and the whole control loop (LiDAR,
+// perception, planner, controller, safety filter), timed end to end: the shipped 4-car circle with 2
+// pedestrians (72-ray LiDAR) for 30 s, the same with a 640x480, 30 fps H.264 recording, and a generated
+// 30-car circle with 4 pedestrians for 20 s. Each reports simulated / wall seconds (real-time factor).
+struct RolloutBench {
+  std::string scene;     // "" for the generated 30-car scene
+  double seconds = 30.0;
+  bool video = false;
+  double sim_time = std::nan(""), wall_time = std::nan("");
+  int frames = 0;
+};
+
+std::string ThirtyCarScene() {
+  SceneSpec spec;
+  spec.layout = "circle";
+  spec.cars = 30;
+  spec.pedestrians = 4;
+  spec.map_size = 12.0;
+  spec.seed = 3;
+  spec.planner = "orca";
+  spec.command = "swarmnav scene --layout circle --cars 30 --pedestrians 4 --map 12 --seed 3 --planner orca";
+  CarSpec car = CarSpecFromUrdf(ResolveDataPath("models/cars/ackermann_car.urdf"));
+  ValidateCarSpec(car);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("swarmnav_bench_30cars_" + std::to_string(::getpid()) + ".xml")).string();
+  WriteTextFileAtomically(path, SceneXml(spec, car));
+  return path;
+}
+
+void RolloutCase(benchmark::State& state, RolloutBench& b) {
+  const std::string scene = b.scene.empty() ? ThirtyCarScene() : ResolveDataPath(b.scene);
   const std::string mp4 =
       (std::filesystem::temp_directory_path() / ("swarmnav_bench_" + std::to_string(::getpid()) + ".mp4")).string();
   for (auto _ : state) {
     RolloutOptions o;
     o.scene = scene;
     o.planner = "orca";
-    o.seconds = 30.0;
+    o.seconds = b.seconds;
     o.seed = 1;
     o.stop_when_done = false;
     render::RecorderOptions ro;
@@ -63,16 +96,23 @@ void RolloutWithVideo(benchmark::State& state, bool video) {
     ro.render.width = 640;
     ro.render.height = 480;
     std::unique_ptr<render::Recorder> rec;
-    if (video)
+    if (b.video)
       o.on_step = [&](const mjModel* m, mjData* d) {
         if (!rec) rec = render::Recorder::Create(m, ro, render::AgentTracksFromScene(m, scene));
         rec->Observe(d);
       };
-    benchmark::DoNotOptimize(RunRollout(o).sim_time);
-    if (rec) rec->Finish();
+    const auto t0 = std::chrono::steady_clock::now();
+    const RolloutResult r = RunRollout(o);
+    if (rec) {
+      rec->Finish();
+      b.frames = rec->frames();
+    }
+    b.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    b.sim_time = r.sim_time;
   }
   std::error_code ec;
   std::filesystem::remove(mp4, ec);
+  if (b.scene.empty()) std::filesystem::remove(scene, ec);
 }
 #endif
 
@@ -231,13 +271,17 @@ int RunBench(const BenchArgs& a) {
       ->Unit(benchmark::kSecond);
 
 #ifdef SWARMNAV_BENCH_VIDEO
-  benchmark::RegisterBenchmark("rollout_30s_4cars/no_video", [](benchmark::State& st) { RolloutWithVideo(st, false); })
-      ->Iterations(1)
-      ->Unit(benchmark::kSecond);
-  benchmark::RegisterBenchmark("rollout_30s_4cars/video_640x480_30fps",
-                               [](benchmark::State& st) { RolloutWithVideo(st, true); })
-      ->Iterations(1)
-      ->Unit(benchmark::kSecond);
+  RolloutBench four{"models/scenes/real_circle_pedestrians.xml", 30.0, false};
+  RolloutBench four_video{"models/scenes/real_circle_pedestrians.xml", 30.0, true};
+  RolloutBench thirty{"", 20.0, false};
+  for (auto& [name, b] : {std::pair<const char*, RolloutBench*>{"rollout/4cars_2peds_30s/no_video", &four},
+                          {"rollout/4cars_2peds_30s/video_640x480_30fps", &four_video},
+                          {"rollout/30cars_4peds_20s/no_video", &thirty}}) {
+    RolloutBench* bp = b;
+    benchmark::RegisterBenchmark(name, [bp](benchmark::State& st) { RolloutCase(st, *bp); })
+        ->Iterations(1)
+        ->Unit(benchmark::kSecond);
+  }
 #endif
 #ifdef SWARMNAV_WITH_TORCH
   TrainThroughput train1, train2;
@@ -289,17 +333,21 @@ int RunBench(const BenchArgs& a) {
                   train2.update / train1.update);
   }
 #endif
-  auto rollout = [&](const char* name) {
-    const std::string prefix = std::string("rollout_30s_4cars/") + name;  // Google Benchmark appends "/iterations:1"
-    for (const auto& [key, sec] : reporter.seconds)
-      if (key.rfind(prefix, 0) == 0) return sec;
-    return std::nan("");
-  };
-  if (!std::isnan(rollout("video_640x480_30fps")))
-    std::printf("\n30 s rollout, 4 cars (real_circle_pedestrians, ORCA): %.1f s wall without video, %.1f s with a "
-                "640x480 30 fps mp4 (%.2fx the run without video; budget 45 s)\n",
-                rollout("no_video"), rollout("video_640x480_30fps"),
-                rollout("video_640x480_30fps") / rollout("no_video"));
+#ifdef SWARMNAV_BENCH_VIDEO
+  if (!std::isnan(four.wall_time) || !std::isnan(thirty.wall_time) || !std::isnan(four_video.wall_time)) {
+    std::printf("\nMuJoCo rollouts (ORCA brain, 72-ray LiDAR, whole control loop; simulated / wall seconds):\n");
+    for (const auto& [name, b] : {std::pair<const char*, const RolloutBench*>{"4 cars + 2 pedestrians, 30 s (real_circle_pedestrians)", &four},
+                                  {"  the same with a 640x480 30 fps mp4", &four_video},
+                                  {"30 cars + 4 pedestrians, 20 s (generated circle, 12 m)", &thirty}}) {
+      if (std::isnan(b->wall_time)) continue;
+      std::printf("  %-58s %6.2f s wall  %6.2fx real time", name, b->wall_time, b->sim_time / b->wall_time);
+      if (b->video) std::printf("  %5.1f frames per wall second", b->frames / b->wall_time);
+      std::printf("\n");
+    }
+    if (!std::isnan(four.wall_time) && !std::isnan(four_video.wall_time))
+      std::printf("  video / no video wall time: %.2fx\n", four_video.wall_time / four.wall_time);
+  }
+#endif
   return 0;
 }
 
