@@ -1,9 +1,11 @@
 // The only plugin file that calls the MuJoCo API (see mujoco_host.h).
 #include "plugin/mujoco_host.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <random>
 
 #include "sim/car_names.h"
 #include "sim/lidar.h"
@@ -125,6 +127,7 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
 }
 
 void MujocoHost::Reset(uint64_t seed) {
+  JitterStarts(seed);
   brain_->Reset(seed);
   for (size_t i = 0; i < b_->cars.size(); ++i) b_->cars[i].lidar->Reset(seed * 31u + i * 7u + 3u);
   for (size_t k = 0; k < b_->pedestrians.size(); ++k) b_->pedestrians[k].Reset(seed * 131u + k * 17u + 5u);
@@ -132,6 +135,31 @@ void MujocoHost::Reset(uint64_t seed) {
   next_control_ = d_->time;
   control_steps_ = 0;
   controlled_ = false;
+}
+
+void MujocoHost::JitterStarts(uint64_t seed) {
+  const PluginConfig& c = config();
+  if (c.start_position_sigma <= 0.0 && c.start_heading_sigma <= 0.0) return;
+  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + 0x243F6A8885A308D3ULL);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  auto draw = [&](double sigma) { return sigma * std::clamp(unit(rng), -3.0, 3.0); };
+  for (const Bindings::Car& car : b_->cars) {
+    const int j = m_->body_jntadr[car.body];
+    if (j < 0 || m_->jnt_type[j] != mjJNT_FREE) continue;  // a car fixed to the world (tests): no start pose to move
+    const int q = m_->jnt_qposadr[j], v = m_->jnt_dofadr[j];
+    for (int k = 0; k < 7; ++k) d_->qpos[q + k] = m_->qpos0[q + k];
+    for (int k = 0; k < 6; ++k) d_->qvel[v + k] = 0.0;
+    d_->qpos[q] += draw(c.start_position_sigma);
+    d_->qpos[q + 1] += draw(c.start_position_sigma);
+    // Turn about the world z axis: q' = (cos δ/2, 0, 0, sin δ/2) ⊗ q.
+    const double half = 0.5 * draw(c.start_heading_sigma);
+    const mjtNum turn[4] = {std::cos(half), 0.0, 0.0, std::sin(half)};
+    mjtNum out[4];
+    mju_mulQuat(out, turn, d_->qpos + q + 3);
+    mju_normalize4(out);
+    for (int k = 0; k < 4; ++k) d_->qpos[q + 3 + k] = out[k];
+  }
+  mj_forward(m_, d_);
 }
 
 void MujocoHost::Step() {

@@ -40,7 +40,9 @@ class MujocoHost {
   static std::unique_ptr<MujocoHost> Attach(mjModel* m, mjData* d, const HostOptions& options);
 
   // Reseeds noise, walks and planner, forgets tracks, and schedules a control step at d->time. Call it
-  // after mj_resetData (or anything that moves d->time back).
+  // after mj_resetData (or anything that moves d->time back). With start jitter configured
+  // (swarmnav/start/*), every car is put at its start pose (the model's qpos0) moved by this seed's
+  // jitter, at rest, and mj_forward runs.
   void Reset(uint64_t seed);
 
   // One physics step with the plugin in the loop: mj_step1; if a control step is due (every
@@ -71,6 +73,7 @@ class MujocoHost {
   MujocoHost() = default;
   struct Bindings;
   void Control();
+  void JitterStarts(uint64_t seed);
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
   std::unique_ptr<SwarmBrain> brain_;

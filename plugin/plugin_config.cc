@@ -101,11 +101,12 @@ void CheckTopLevelKeys(const CustomKeys& keys, const std::vector<std::string>& a
       "agents", "pedestrians", "static_obstacles", "layout", "seed", "run_seed", "map_size", "control_rate",
       "goal_radius", "time_limit", "planner", "policy"};
   static const std::vector<const char*> kGroups = {  // groups whose names are checked where they are read
-      "control/", "approach/", "escape/", "keep_right/", "safety/", "perception/", "localization/", "sensing/", "orca/"};
+      "control/", "approach/", "escape/", "keep_right/", "safety/", "perception/", "localization/", "sensing/", "orca/",
+      "start/"};
   static const std::vector<const char*> kLidar = {"rays", "range", "noise", "height"};
   static const std::vector<const char*> kCar = {"wheelbase", "track", "front_track", "wheel_radius", "rear_axle_x",
                                                 "steer_limit", "steer_rate", "wheel_speed_limit", "limits"};
-  static const std::vector<const char*> kPed = {"mode", "speed", "waypoints", "turn_mean"};
+  static const std::vector<const char*> kPed = {"mode", "speed", "waypoints", "turn_mean", "speed_spread"};
   auto in = [](const std::vector<const char*>& names, const std::string& n) {
     return std::any_of(names.begin(), names.end(), [&](const char* k) { return n == k; });
   };
@@ -207,6 +208,14 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
     if ((*s)[0] < 0 || (*s)[0] != std::floor((*s)[0])) throw InputError(r.Where("swarmnav/run_seed") + " must be a non-negative integer");
     c.seed = static_cast<uint64_t>((*s)[0]);
   }
+
+  // Start-pose jitter.
+  ReadScalars(keys, r, "swarmnav/start/",
+              {{"position_sigma", &c.start_position_sigma}, {"heading_sigma", &c.start_heading_sigma}});
+  if (!(c.start_position_sigma >= 0.0 && c.start_position_sigma <= 0.2))
+    throw InputError(r.Where("swarmnav/start/position_sigma") + " must be in [0, 0.2] m");
+  if (!(c.start_heading_sigma >= 0.0 && c.start_heading_sigma <= 0.3))
+    throw InputError(r.Where("swarmnav/start/heading_sigma") + " must be in [0, 0.3] rad");
 
   // LiDAR.
   r.Integer("swarmnav/lidar/rays", c.lidar_rays);

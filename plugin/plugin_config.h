@@ -43,6 +43,10 @@ struct PluginConfig {
   std::string planner = "orca";          // swarmnav/planner, or option planner=
   std::string policy;                    // swarmnav/policy, or option policy= (for a learned planner)
   uint64_t seed = 0;                     // swarmnav/run_seed, or option seed= (noise, pedestrian walks)
+  // Start-pose jitter: each Reset(seed) puts every car at its start pose moved by N(0, σ) in x and y
+  // and turned by N(0, σ_heading), each clipped to 3 σ (0: the scene's pose exactly).
+  double start_position_sigma = 0.0;     // swarmnav/start/position_sigma [m], in [0, 0.2]
+  double start_heading_sigma = 0.0;      // swarmnav/start/heading_sigma [rad], in [0, 0.3]
   int lidar_rays = 72;                   // swarmnav/lidar/rays
   double lidar_range = 4.0;              // swarmnav/lidar/range (r_max)
   double lidar_noise = 0.0;              // swarmnav/lidar/noise [m]

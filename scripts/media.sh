@@ -36,9 +36,8 @@ done
 "$sn" plot velocities "$tmp/orca_real_circle_pedestrians/trajectories.csv" \
   -o media/real_circle_pedestrians_orca_velocities.png --title "circle with 2 pedestrians (ORCA, seed 1)"
 # The 20-seed tables: the scenes' policy, ORCA, and swarmnav_stage6.pt (stage 6) without the static-obstacle
-# fine-tune; LiDAR-only perception with noise.
-noise="lidar/noise=0.01;localization/position_sigma=0.01;localization/heading_sigma=0.01"
-"$sn" rollout-table --planner swarmnav --seeds 20 --set "$noise" --out media --name realworld_swarmnav
-"$sn" rollout-table --planner orca --seeds 20 --set "$noise" --out media --name realworld_orca
-"$sn" rollout-table --planner swarmnav --policy models/policies/swarmnav_stage6.pt --seeds 20 --set "$noise" \
+# fine-tune; LiDAR-only perception with the scenes' own noise and start jitter (models/scenes/README.md).
+"$sn" rollout-table --planner swarmnav --seeds 20 --out media --name realworld_swarmnav
+"$sn" rollout-table --planner orca --seeds 20 --out media --name realworld_orca
+"$sn" rollout-table --planner swarmnav --policy models/policies/swarmnav_stage6.pt --seeds 20 \
   --out media --name realworld_swarmnav_stage6

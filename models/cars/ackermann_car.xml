@@ -46,7 +46,7 @@
     <numeric name="swarmnav/car/limits" data="0.6 1.1 0.5"/>
     <numeric name="swarmnav/lidar/rays" data="72"/>
     <numeric name="swarmnav/lidar/range" data="4"/>
-    <numeric name="swarmnav/lidar/noise" data="0"/>
+    <numeric name="swarmnav/lidar/noise" data="0.02"/>
     <numeric name="swarmnav/lidar/height" data="0.15"/>
   </custom>
   <worldbody>

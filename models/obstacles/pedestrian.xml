@@ -25,6 +25,7 @@
     <numeric name="swarmnav/ped/ped0/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped0/waypoints" data="0 0 1 0"/>
     <numeric name="swarmnav/ped/ped0/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped0/speed_spread" data="0"/>
   </custom>
   <worldbody>
     <light name="swarmnav_sun" pos="0 0 15" dir="0 0 -1" directional="true"/>

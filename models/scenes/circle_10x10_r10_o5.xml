@@ -73,29 +73,38 @@
     <numeric name="swarmnav/car/limits" data="0.6 1.1 0.5"/>
     <numeric name="swarmnav/lidar/rays" data="72"/>
     <numeric name="swarmnav/lidar/range" data="4"/>
-    <numeric name="swarmnav/lidar/noise" data="0"/>
+    <numeric name="swarmnav/lidar/noise" data="0.02"/>
     <numeric name="swarmnav/lidar/height" data="0.15"/>
     <text name="swarmnav/pedestrians" data="ped0 ped1 ped2 ped3 ped4"/>
     <text name="swarmnav/ped/ped0/mode" data="random"/>
     <numeric name="swarmnav/ped/ped0/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped0/waypoints" data="0.718597833 0.82976319 -0.718597833 -0.82976319"/>
     <numeric name="swarmnav/ped/ped0/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped0/speed_spread" data="0.15"/>
     <text name="swarmnav/ped/ped1/mode" data="random"/>
     <numeric name="swarmnav/ped/ped1/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped1/waypoints" data="-2.81572845 0.523350494 2.81572845 -0.523350494"/>
     <numeric name="swarmnav/ped/ped1/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped1/speed_spread" data="0.15"/>
     <text name="swarmnav/ped/ped2/mode" data="random"/>
     <numeric name="swarmnav/ped/ped2/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped2/waypoints" data="-0.841941904 -0.310181516 0.841941904 0.310181516"/>
     <numeric name="swarmnav/ped/ped2/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped2/speed_spread" data="0.15"/>
     <text name="swarmnav/ped/ped3/mode" data="random"/>
     <numeric name="swarmnav/ped/ped3/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped3/waypoints" data="-0.389857459 1.44776119 0.389857459 -1.44776119"/>
     <numeric name="swarmnav/ped/ped3/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped3/speed_spread" data="0.15"/>
     <text name="swarmnav/ped/ped4/mode" data="random"/>
     <numeric name="swarmnav/ped/ped4/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped4/waypoints" data="-0.0101741509 -1.60445406 0.0101741509 1.60445406"/>
     <numeric name="swarmnav/ped/ped4/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped4/speed_spread" data="0.15"/>
+    <numeric name="swarmnav/localization/position_sigma" data="0.01"/>
+    <numeric name="swarmnav/localization/heading_sigma" data="0.01"/>
+    <numeric name="swarmnav/start/position_sigma" data="0.03"/>
+    <numeric name="swarmnav/start/heading_sigma" data="0.05"/>
   </custom>
   <worldbody>
     <light name="swarmnav_sun" pos="0 0 15" dir="0 0 -1" directional="true"/>

@@ -83,49 +83,63 @@
     <numeric name="swarmnav/car/limits" data="0.6 1.1 0.5"/>
     <numeric name="swarmnav/lidar/rays" data="72"/>
     <numeric name="swarmnav/lidar/range" data="4"/>
-    <numeric name="swarmnav/lidar/noise" data="0"/>
+    <numeric name="swarmnav/lidar/noise" data="0.02"/>
     <numeric name="swarmnav/lidar/height" data="0.15"/>
     <text name="swarmnav/pedestrians" data="ped0 ped1 ped2 ped3 ped4 ped5 ped6 ped7 ped8 ped9"/>
     <text name="swarmnav/ped/ped0/mode" data="random"/>
     <numeric name="swarmnav/ped/ped0/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped0/waypoints" data="1.43719567 1.65952638 -1.43719567 -1.65952638"/>
     <numeric name="swarmnav/ped/ped0/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped0/speed_spread" data="0.15"/>
     <text name="swarmnav/ped/ped1/mode" data="random"/>
     <numeric name="swarmnav/ped/ped1/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped1/waypoints" data="-5.6314569 1.04670099 5.6314569 -1.04670099"/>
     <numeric name="swarmnav/ped/ped1/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped1/speed_spread" data="0.15"/>
     <text name="swarmnav/ped/ped2/mode" data="random"/>
     <numeric name="swarmnav/ped/ped2/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped2/waypoints" data="-1.68388381 -0.620363033 1.68388381 0.620363033"/>
     <numeric name="swarmnav/ped/ped2/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped2/speed_spread" data="0.15"/>
     <text name="swarmnav/ped/ped3/mode" data="random"/>
     <numeric name="swarmnav/ped/ped3/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped3/waypoints" data="-0.779714918 2.89552239 0.779714918 -2.89552239"/>
     <numeric name="swarmnav/ped/ped3/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped3/speed_spread" data="0.15"/>
     <text name="swarmnav/ped/ped4/mode" data="random"/>
     <numeric name="swarmnav/ped/ped4/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped4/waypoints" data="-0.0203483019 -3.20890812 0.0203483019 3.20890812"/>
     <numeric name="swarmnav/ped/ped4/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped4/speed_spread" data="0.15"/>
     <text name="swarmnav/ped/ped5/mode" data="random"/>
     <numeric name="swarmnav/ped/ped5/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped5/waypoints" data="1.47701283 1.37575435 -1.47701283 -1.37575435"/>
     <numeric name="swarmnav/ped/ped5/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped5/speed_spread" data="0.15"/>
     <text name="swarmnav/ped/ped6/mode" data="random"/>
     <numeric name="swarmnav/ped/ped6/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped6/waypoints" data="-4.16301306 3.33417477 4.16301306 -3.33417477"/>
     <numeric name="swarmnav/ped/ped6/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped6/speed_spread" data="0.15"/>
     <text name="swarmnav/ped/ped7/mode" data="random"/>
     <numeric name="swarmnav/ped/ped7/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped7/waypoints" data="3.54252487 -2.99034857 -3.54252487 2.99034857"/>
     <numeric name="swarmnav/ped/ped7/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped7/speed_spread" data="0.15"/>
     <text name="swarmnav/ped/ped8/mode" data="random"/>
     <numeric name="swarmnav/ped/ped8/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped8/waypoints" data="-0.417287357 5.62999425 0.417287357 -5.62999425"/>
     <numeric name="swarmnav/ped/ped8/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped8/speed_spread" data="0.15"/>
     <text name="swarmnav/ped/ped9/mode" data="random"/>
     <numeric name="swarmnav/ped/ped9/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped9/waypoints" data="-4.65155291 -3.78473071 4.65155291 3.78473071"/>
     <numeric name="swarmnav/ped/ped9/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped9/speed_spread" data="0.15"/>
+    <numeric name="swarmnav/localization/position_sigma" data="0.01"/>
+    <numeric name="swarmnav/localization/heading_sigma" data="0.01"/>
+    <numeric name="swarmnav/start/position_sigma" data="0.03"/>
+    <numeric name="swarmnav/start/heading_sigma" data="0.05"/>
   </custom>
   <worldbody>
     <light name="swarmnav_sun" pos="0 0 25" dir="0 0 -1" directional="true"/>

@@ -67,17 +67,23 @@
     <numeric name="swarmnav/car/limits" data="0.6 1.1 0.5"/>
     <numeric name="swarmnav/lidar/rays" data="72"/>
     <numeric name="swarmnav/lidar/range" data="4"/>
-    <numeric name="swarmnav/lidar/noise" data="0"/>
+    <numeric name="swarmnav/lidar/noise" data="0.02"/>
     <numeric name="swarmnav/lidar/height" data="0.15"/>
     <text name="swarmnav/pedestrians" data="ped0 ped1"/>
     <text name="swarmnav/ped/ped0/mode" data="waypoints"/>
     <numeric name="swarmnav/ped/ped0/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped0/waypoints" data="0.359298916 0.414881595 -0.359298916 -0.414881595"/>
     <numeric name="swarmnav/ped/ped0/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped0/speed_spread" data="0.15"/>
     <text name="swarmnav/ped/ped1/mode" data="waypoints"/>
     <numeric name="swarmnav/ped/ped1/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped1/waypoints" data="-1.40786422 0.261675247 1.40786422 -0.261675247"/>
     <numeric name="swarmnav/ped/ped1/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped1/speed_spread" data="0.15"/>
+    <numeric name="swarmnav/localization/position_sigma" data="0.01"/>
+    <numeric name="swarmnav/localization/heading_sigma" data="0.01"/>
+    <numeric name="swarmnav/start/position_sigma" data="0.03"/>
+    <numeric name="swarmnav/start/heading_sigma" data="0.05"/>
   </custom>
   <worldbody>
     <light name="swarmnav_sun" pos="0 0 10" dir="0 0 -1" directional="true"/>

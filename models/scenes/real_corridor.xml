@@ -67,9 +67,13 @@
     <numeric name="swarmnav/car/limits" data="0.6 1.1 0.5"/>
     <numeric name="swarmnav/lidar/rays" data="72"/>
     <numeric name="swarmnav/lidar/range" data="4"/>
-    <numeric name="swarmnav/lidar/noise" data="0"/>
+    <numeric name="swarmnav/lidar/noise" data="0.02"/>
     <numeric name="swarmnav/lidar/height" data="0.15"/>
     <text name="swarmnav/static_obstacles" data="obstacle0 obstacle1 obstacle2 obstacle3"/>
+    <numeric name="swarmnav/localization/position_sigma" data="0.01"/>
+    <numeric name="swarmnav/localization/heading_sigma" data="0.01"/>
+    <numeric name="swarmnav/start/position_sigma" data="0.03"/>
+    <numeric name="swarmnav/start/heading_sigma" data="0.05"/>
   </custom>
   <worldbody>
     <light name="swarmnav_sun" pos="0 0 10" dir="0 0 -1" directional="true"/>

@@ -117,8 +117,8 @@ int RunTable(const TableArgs& a) {
       << (a.policy.empty() ? "" : " (" + a.policy + ")") << "\n\n"
       << "Seeds " << a.first_seed << "–" << a.first_seed + a.seeds - 1 << ", "
       << (a.seconds > 0.0 ? Num(a.seconds) + " s per run" : "each scene's time limit (swarmnav/time_limit)")
-      << ", LiDAR-only perception (plugin defaults" << (a.extra.empty() ? "" : ", --set \"" + a.extra + "\"")
-      << ")"
+      << ", LiDAR-only perception with each scene's sensor noise and start jitter (its <custom> keys"
+      << (a.extra.empty() ? "" : "; --set \"" + a.extra + "\"") << ")"
       << (a.policy.empty() && IsLearnedMethod(a.planner) ? ", each scene's policy (its swarmnav/policy key)" : "")
       << (a.policy.empty() && a.planner.empty() ? ", each scene's policy (its swarmnav/policy key) where its planner is learned" : "")
       << ".\nMade by `swarmnav rollout-table" << (default_scenes ? "" : " --scenes " + a.scenes)

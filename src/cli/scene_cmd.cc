@@ -17,7 +17,7 @@ struct SceneArgs {
   std::string urdf = std::string(SWARMNAV_SOURCE_DIR) + "/models/cars/ackermann_car.urdf";
   std::string output;
   int rays = 72;
-  double range = 4.0, noise = 0.0;
+  double range = 4.0, noise = swarmnav::CarSpec{}.lidar_noise;
   bool pedestrian_model = false;
 };
 
@@ -33,6 +33,17 @@ std::function<int()> SetupScene(CLI::App& sub) {
   sub.add_option("--pedestrian-speed", a->spec.pedestrian_speed, "[m/s]")->capture_default_str();
   sub.add_option("--pedestrian-radius", a->spec.pedestrian_radius, "[m]")->capture_default_str();
   sub.add_option("--control-rate", a->spec.control_rate, "policy/sensor rate [Hz]")->capture_default_str();
+  sub.add_option("--position-noise", a->spec.localization_position_sigma, "localisation position noise std [m]")
+      ->capture_default_str();
+  sub.add_option("--heading-noise", a->spec.localization_heading_sigma, "localisation heading noise std [rad]")
+      ->capture_default_str();
+  sub.add_option("--start-jitter", a->spec.start_position_sigma, "start position jitter std per run [m]")
+      ->capture_default_str();
+  sub.add_option("--start-heading-jitter", a->spec.start_heading_sigma, "start heading jitter std per run [rad]")
+      ->capture_default_str();
+  sub.add_option("--pedestrian-speed-spread", a->spec.pedestrian_speed_spread,
+                 "walking speed spread per run (relative std)")
+      ->capture_default_str();
   sub.add_option("--planner", a->spec.planner, "planner recorded in the scene (swarmnav, rl-rvo, orca, rvo, pca)")->capture_default_str();
   sub.add_option("--policy", a->spec.policy, "policy file recorded in the scene")->capture_default_str();
   sub.add_option("--car", a->urdf, "car URDF")->capture_default_str();
@@ -54,7 +65,8 @@ std::function<int()> SetupScene(CLI::App& sub) {
       // The header comment records the options that shape the scene (not -o or --car).
       std::string cmd = swarmnav::SceneCommand(a->spec);
       for (const char* opt : {"--pedestrian-speed", "--pedestrian-radius", "--control-rate", "--planner", "--policy", "--rays",
-                              "--range", "--noise"})
+                              "--range", "--noise", "--position-noise", "--heading-noise", "--start-jitter",
+                              "--start-heading-jitter", "--pedestrian-speed-spread"})
         if (sub.count(opt) > 0) cmd += std::string(" ") + opt + " " + sub.get_option(opt)->as<std::string>();
       a->spec.command = cmd;
       xml = swarmnav::SceneXml(a->spec, car);

@@ -14,7 +14,7 @@ namespace {
 struct Urdf2MjcfArgs {
   std::string urdf, output;
   int rays = 72;
-  double range = 4.0, noise = 0.0;
+  double range = 4.0, noise = swarmnav::CarSpec{}.lidar_noise;
 };
 
 SWARMNAV_COMMAND("urdf2mjcf", "Generate the MJCF Ackermann car from its URDF", [](CLI::App& sub) {

@@ -42,7 +42,7 @@ struct CarSpec {
   // LiDAR ring (a horizontal slice of the Mid-360): rays evenly spaced over 360 deg from +x, CCW.
   int lidar_rays = 72;
   double lidar_range = 4.0;    // r_max [m]; a farther hit reads as -1 (see sim/lidar.h)
-  double lidar_noise = 0.0;    // Gaussian range noise std [m]; 0 = off
+  double lidar_noise = 0.02;   // Gaussian range noise std [m]: the Livox Mid-360's 1-2 cm (models/scenes/README.md); 0 = off
 };
 
 // Parses `path` with urdfdom. Expects the links base_link, steer_{fl,fr}_link, wheel_{fl,fr,rl,rr}_link,

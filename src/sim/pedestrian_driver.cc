@@ -1,5 +1,6 @@
 #include "sim/pedestrian_driver.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/config.h"
@@ -35,6 +36,11 @@ PedestrianDriver::Config PedestrianDriver::Config::FromModel(const mjModel* m, c
     throw InputError(source + ": <numeric name=\"" + key + "waypoints\"> must hold x y pairs");
   for (size_t i = 0; i < wp.size(); i += 2) c.waypoints.push_back({wp[i], wp[i + 1]});
   c.turn_mean = RequireScalar(m, key + "turn_mean", source);
+  if (auto spread = CustomNumeric(m, key + "speed_spread")) {
+    if (spread->size() != 1 || !(std::isfinite((*spread)[0]) && (*spread)[0] >= 0.0 && (*spread)[0] <= 0.5))
+      throw InputError(source + ": <numeric name=\"" + key + "speed_spread\"> must be one number in [0, 0.5]");
+    c.speed_spread = (*spread)[0];
+  }
   c.half_extent = RequireScalar(m, "swarmnav/map_size", source) / 2;
   const int body = Find(m, mjOBJ_BODY, name, "body", source);
   const int jx = Find(m, mjOBJ_JOINT, name + "_x", "joint", source);
@@ -64,6 +70,7 @@ PedestrianDriver PedestrianDriver::Create(const Config& c) {
   if (c.mode == Mode::kRandom && !(c.turn_mean > 0.0)) throw InputError(who + "turn_mean must be > 0");
   if (c.mode == Mode::kRandom && !(c.half_extent > c.radius)) throw InputError(who + "map_size/2 must exceed the radius");
   if (!(c.switch_distance > 0.0)) throw InputError(who + "switch_distance must be > 0");
+  if (!(c.speed_spread >= 0.0 && c.speed_spread <= 0.5)) throw InputError(who + "speed_spread must be in [0, 0.5]");
   if (c.qpos_x < 0 || c.qpos_y < 0 || c.act_x < 0 || c.act_y < 0) throw InputError(who + "model indices unset");
   return PedestrianDriver(c);
 }
@@ -74,6 +81,11 @@ void PedestrianDriver::Reset(uint64_t seed) {
   started_ = false;
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
   heading_ = FromPolar(1.0, angle(rng_));
+  speed_ = config_.speed;
+  if (config_.speed_spread > 0.0) {  // drawn after the heading, so a spread of 0 leaves the walk as before
+    std::normal_distribution<double> factor(1.0, config_.speed_spread);
+    speed_ = config_.speed * std::clamp(factor(rng_), 0.5, 1.5);
+  }
   next_turn_ = 0.0;
 }
 
@@ -90,7 +102,7 @@ Vec2 PedestrianDriver::Compute(const mjModel* m, mjData* d) {
     for (size_t tries = 0; tries < n && Norm(config_.waypoints[target_] - p) < config_.switch_distance; ++tries)
       target_ = (target_ + 1) % n;
     const Vec2 to = config_.waypoints[target_] - p;
-    v = Norm(to) < config_.switch_distance ? Vec2{} : Normalized(to) * config_.speed;
+    v = Norm(to) < config_.switch_distance ? Vec2{} : Normalized(to) * speed_;
   } else {
     std::exponential_distribution<double> turn(1.0 / config_.turn_mean);
     std::uniform_real_distribution<double> angle(-M_PI, M_PI);
@@ -103,7 +115,7 @@ Vec2 PedestrianDriver::Compute(const mjModel* m, mjData* d) {
     const double lim = config_.half_extent - config_.radius;
     if ((p.x > lim && heading_.x > 0) || (p.x < -lim && heading_.x < 0)) heading_.x = -heading_.x;
     if ((p.y > lim && heading_.y > 0) || (p.y < -lim && heading_.y < 0)) heading_.y = -heading_.y;
-    v = heading_ * config_.speed;
+    v = heading_ * speed_;
   }
   started_ = true;
   d->ctrl[config_.act_x] = v.x;

@@ -199,7 +199,7 @@ void WritePedestrianSensors(std::ostream& os, const std::string& name) {
 }
 
 void WritePedestrianCustom(std::ostream& os, const std::string& name, const std::string& mode, double speed,
-                           const std::vector<Vec2>& waypoints) {
+                           double speed_spread, const std::vector<Vec2>& waypoints) {
   std::string wp;
   for (Vec2 w : waypoints) {
     if (!wp.empty()) wp += ' ';
@@ -209,7 +209,8 @@ void WritePedestrianCustom(std::ostream& os, const std::string& name, const std:
      << "    <numeric name=\"swarmnav/ped/" << name << "/speed\" data=\"" << Num(speed) << "\"/>\n"
      << "    <numeric name=\"swarmnav/ped/" << name << "/waypoints\" data=\"" << wp << "\"/>\n"
      << "    <numeric name=\"swarmnav/ped/" << name << "/turn_mean\" data=\"" << Num(Config{}.world.obstacle_turn_mean)
-     << "\"/>\n";
+     << "\"/>\n"
+     << "    <numeric name=\"swarmnav/ped/" << name << "/speed_spread\" data=\"" << Num(speed_spread) << "\"/>\n";
 }
 
 std::string Join(const std::vector<std::string>& words) {
@@ -238,6 +239,12 @@ void ValidateSceneSpec(const SceneSpec& s) {
     throw InputError("--planner: unknown planner '" + s.planner + "' (expected swarmnav, rl-rvo, orca, rvo or pca)");
   if (s.walk != "random" && s.walk != "waypoints")
     throw InputError("--walk: unknown mode '" + s.walk + "' (expected random or waypoints)");
+  auto in = [](double v, double hi) { return std::isfinite(v) && v >= 0.0 && v <= hi; };
+  if (!in(s.localization_position_sigma, 0.5)) throw InputError("--position-noise: must be in [0, 0.5] m");
+  if (!in(s.localization_heading_sigma, 0.5)) throw InputError("--heading-noise: must be in [0, 0.5] rad");
+  if (!in(s.start_position_sigma, 0.2)) throw InputError("--start-jitter: must be in [0, 0.2] m");
+  if (!in(s.start_heading_sigma, 0.3)) throw InputError("--start-heading-jitter: must be in [0, 0.3] rad");
+  if (!in(s.pedestrian_speed_spread, 0.5)) throw InputError("--pedestrian-speed-spread: must be in [0, 0.5]");
   if (!(s.pedestrian_speed > 0.0)) throw InputError("--pedestrian-speed: must be > 0");
   if (!(s.pedestrian_radius > 0.0 && s.pedestrian_radius < kPedestrianHeight / 2))
     throw InputError("--pedestrian-radius: must be in (0, 0.85)");
@@ -299,8 +306,15 @@ std::string SceneXml(const SceneSpec& spec, const CarSpec& car) {
   if (!peds.empty()) {
     os << "    <text name=\"swarmnav/pedestrians\" data=\"" << Join(peds) << "\"/>\n";
     for (int i = 0; i < spec.pedestrians; ++i)
-      WritePedestrianCustom(os, peds[i], spec.walk, spec.pedestrian_speed, lay.pedestrians[i].waypoints);
+      WritePedestrianCustom(os, peds[i], spec.walk, spec.pedestrian_speed, spec.pedestrian_speed_spread,
+                            lay.pedestrians[i].waypoints);
   }
+  os << "    <numeric name=\"swarmnav/localization/position_sigma\" data=\"" << Num(spec.localization_position_sigma)
+     << "\"/>\n"
+     << "    <numeric name=\"swarmnav/localization/heading_sigma\" data=\"" << Num(spec.localization_heading_sigma)
+     << "\"/>\n"
+     << "    <numeric name=\"swarmnav/start/position_sigma\" data=\"" << Num(spec.start_position_sigma) << "\"/>\n"
+     << "    <numeric name=\"swarmnav/start/heading_sigma\" data=\"" << Num(spec.start_heading_sigma) << "\"/>\n";
   os << "  </custom>\n  <worldbody>\n";
   WriteFloor(os, spec.map_size);
   // Arena border: flat visual strips on the floor, below every scan plane (no contacts, no ray hits).
@@ -358,7 +372,7 @@ std::string PedestrianModelXml(double radius, double speed) {
   os << "  </default>\n  <custom>\n"
      << "    <numeric name=\"swarmnav/map_size\" data=\"10\"/>\n"
      << "    <text name=\"swarmnav/pedestrians\" data=\"ped0\"/>\n";
-  WritePedestrianCustom(os, "ped0", "waypoints", speed, {{0, 0}, {1, 0}});
+  WritePedestrianCustom(os, "ped0", "waypoints", speed, 0.0, {{0, 0}, {1, 0}});
   os << "  </custom>\n  <worldbody>\n";
   WriteFloor(os, 10.0);
   WritePedestrianBody(os, "ped0", {0, 0}, radius);

@@ -23,6 +23,13 @@ struct SceneSpec {
   double control_rate = 10.0;     // [Hz] policy/sensor rate (the real cars' 10 Hz localisation)
   std::string planner = "swarmnav";  // swarmnav/planner: what the plugin runs unless the host says otherwise
   std::string policy = "models/policies/swarmnav_statics.pt";  // the MuJoCo scenes' policy (src/policy/README.md)
+  // Run-to-run variation, so that seeds vary a scene's runs (values and sources: models/scenes/README.md,
+  // "Noise and jitter"). The LiDAR's range noise is the car's (CarSpec::lidar_noise, --noise).
+  double localization_position_sigma = 0.01;  // swarmnav/localization/position_sigma [m]
+  double localization_heading_sigma = 0.01;   // swarmnav/localization/heading_sigma [rad]
+  double start_position_sigma = 0.03;         // swarmnav/start/position_sigma [m]
+  double start_heading_sigma = 0.05;          // swarmnav/start/heading_sigma [rad]
+  double pedestrian_speed_spread = 0.15;      // swarmnav/ped/<name>/speed_spread (relative)
   std::string command;            // the command line that generated the scene, for the header comment
 };
 

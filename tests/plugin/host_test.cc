@@ -129,6 +129,8 @@ TEST(PluginHost, TwoScenesInOneProcessDoNotInterfere) {
   MjDataPtr da = MakeData(ma.get()), db = MakeData(mb.get());
   auto a = MujocoHost::Attach(ma.get(), da.get(), HostOptions{scene, "planner=orca;seed=4"});
   auto b = MujocoHost::Attach(mb.get(), db.get(), HostOptions{scene, "planner=orca;seed=4"});
+  mj_forward(ma.get(), da.get());  // as run_alone does
+  mj_forward(mb.get(), db.get());
   while (da->time < 3.0) {
     a->Step();
     b->Step();
@@ -141,6 +143,41 @@ TEST(PluginHost, TwoScenesInOneProcessDoNotInterfere) {
     // The cars did move: a 1 s ramp to 0.6 m/s covers 0.33 m, so well over 0.3 m in 3 s.
     EXPECT_GT(Norm(alone[4 + i].position - alone[i].position), 0.3) << i;
   }
+}
+
+// Start jitter (swarmnav/start/*, models/scenes/README.md): each reset puts every car at its start pose
+// moved by N(0, σ) in x and y, turned by N(0, σ_h), clipped to 3 σ; the same seed the same poses, another
+// seed other poses; σ = 0 leaves the scene's pose exactly.
+TEST(PluginHost, StartJitterMovesEachCarWithinThreeSigmaPerSeed) {
+  const std::string scene = testing::kRoot + "/models/scenes/real_random.xml";
+  MjModelPtr m = LoadModel(scene);
+  auto starts = [&](const std::string& options) {
+    MjDataPtr d = MakeData(m.get());
+    auto h = MujocoHost::Attach(m.get(), d.get(), HostOptions{scene, "planner=orca;" + options});
+    mj_forward(m.get(), d.get());
+    std::vector<Pose2> out;
+    for (int i = 0; i < h->brain().size(); ++i) out.push_back(h->TruePose(i));
+    return out;
+  };
+  const auto exact = starts("seed=1;start/position_sigma=0;start/heading_sigma=0");
+  const auto exact2 = starts("seed=2;start/position_sigma=0;start/heading_sigma=0");
+  const auto a = starts("seed=1;start/position_sigma=0.03;start/heading_sigma=0.05");
+  const auto a2 = starts("seed=1;start/position_sigma=0.03;start/heading_sigma=0.05");
+  const auto b = starts("seed=2;start/position_sigma=0.03;start/heading_sigma=0.05");
+  ASSERT_EQ(exact.size(), 4u);
+  double moved = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(exact[i].position, exact2[i].position);  // no jitter: the seed does not move the start
+    EXPECT_EQ(a[i].position, a2[i].position);          // same seed, same start
+    EXPECT_EQ(a[i].heading, a2[i].heading);
+    EXPECT_NE(a[i].position, b[i].position);            // another seed, another start
+    const Vec2 da = a[i].position - exact[i].position;
+    EXPECT_LE(std::abs(da.x), 3 * 0.03 + 1e-9);
+    EXPECT_LE(std::abs(da.y), 3 * 0.03 + 1e-9);
+    EXPECT_LE(std::abs(WrapAngle(a[i].heading - exact[i].heading)), 3 * 0.05 + 1e-9);
+    moved += Norm(da);
+  }
+  EXPECT_GT(moved, 0.0);
 }
 
 TEST(PluginHost, AttachNamesWhatIsMissing) {

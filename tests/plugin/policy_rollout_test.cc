@@ -1,6 +1,6 @@
 // Scene regression with the scenes' policy (their swarmnav/policy key: models/policies/swarmnav_stage6.pt for
 // the corridor, swarmnav_statics.pt for the others) in the loop: headless rollouts of the real-world scenes with
-// LiDAR-only perception and the sensor noise of media/realworld_swarmnav.md, asserting success (every
+// LiDAR-only perception and the scenes' own sensor noise and start jitter (media/realworld_swarmnav.md), asserting success (every
 // car at its goal), zero collisions, a healthy simulation and no car faster on average than its v_max,
 // for fixed seeds. The seeds are ones for which the run succeeds today; the success rate over seeds
 // 1..20 per scene is media/realworld_swarmnav.md (not 100%: see issue #5).
@@ -17,15 +17,12 @@
 namespace swarmnav {
 namespace {
 
-const char* kNoise = "lidar/noise=0.01;localization/position_sigma=0.01;localization/heading_sigma=0.01";
-
 RolloutResult RunPolicy(const std::string& scene, uint64_t seed) {
   RolloutOptions o;
   o.scene = testing::kRoot + "/models/scenes/" + scene + ".xml";
   o.planner = "swarmnav";
   o.seed = seed;
   o.seconds = 30.0;
-  o.extra_options = kNoise;
   o.planner_factory = MakePolicyOrDefaultPlanner;  // the policy the scene names in swarmnav/policy
   return RunRollout(o);
 }
@@ -43,7 +40,7 @@ void ExpectSuccess(const std::string& scene, uint64_t seed) {
 }
 
 TEST(PolicySceneRollout, RealRandom) { for (uint64_t s : {1, 2}) ExpectSuccess("real_random", s); }
-TEST(PolicySceneRollout, RealCorridor) { for (uint64_t s : {13, 15}) ExpectSuccess("real_corridor", s); }
+TEST(PolicySceneRollout, RealCorridor) { for (uint64_t s : {2, 13}) ExpectSuccess("real_corridor", s); }
 TEST(PolicySceneRollout, RealCircleStatic) { for (uint64_t s : {7, 8}) ExpectSuccess("real_circle_static", s); }
 TEST(PolicySceneRollout, RealCirclePedestrians) {
   for (uint64_t s : {1, 2}) ExpectSuccess("real_circle_pedestrians", s);
@@ -56,7 +53,7 @@ TEST(PluginCApiPolicy, TheSceneCheckpointDrivesTheCarsToTheirGoals) {
   MjModelPtr m = LoadModel(testing::kRoot + "/models/scenes/real_circle_pedestrians.xml");
   MjDataPtr d = MakeData(m.get());
   char err[512] = "untouched";
-  const std::string options = std::string("planner=swarmnav;seed=1;") + kNoise;
+  const std::string options = "planner=swarmnav;seed=1";
   swarmnav_handle* h = swarmnav_attach(m.get(), d.get(), options.c_str(), err, sizeof err);
   ASSERT_NE(h, nullptr) << err;
   while (d->time < 30.0) ASSERT_EQ(swarmnav_step(h), 0) << swarmnav_error(h);

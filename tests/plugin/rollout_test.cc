@@ -1,7 +1,7 @@
 // Scene regression with ORCA: short headless rollouts with LiDAR-only perception, asserting success
 // (every car at its goal) and zero collisions for fixed seeds. The seeds are ones for which the run
-// succeeds today, sensor noise off (`swarmnav rollout-table --planner orca --seeds 20` lists them); ORCA
-// on Ackermann cars fails many seeds of the corridor and circle scenes (media/realworld_orca.md, noise on).
+// succeeds today with the scenes' own noise and start jitter (media/realworld_orca.md lists every seed);
+// ORCA on Ackermann cars fails many seeds of the corridor and circle scenes.
 // The shipped learned policy's scene regression is tests/plugin/policy_rollout_test.cc.
 #include <gtest/gtest.h>
 
@@ -42,11 +42,11 @@ TEST(SceneRollout, RealRandom) {
   for (uint64_t seed : {1, 2}) ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_random.xml", seed));
 }
 
-TEST(SceneRollout, RealCorridor) { ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_corridor.xml", 3)); }
+TEST(SceneRollout, RealCorridor) { ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_corridor.xml", 4)); }
 TEST(SceneRollout, RealCircleStatic) { ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_circle_static.xml", 5)); }
 
 TEST(SceneRollout, RealCirclePedestrians) {
-  ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_circle_pedestrians.xml", 8));
+  ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_circle_pedestrians.xml", 1));
 }
 
 // A scene written elsewhere with the documented keys (here: the generator with 2 cars, other goals)
@@ -182,6 +182,21 @@ TEST(SceneRollout, WritesPedestrianRows) {
   EXPECT_EQ(cars, 40);
   EXPECT_EQ(pedestrians, 20);
   EXPECT_EQ(first_ped0, "0.000000,ped0,0.359299,0.414882,0.000000,0.000000,0.000000,0.000000,0.000000,0.000000,0.000000,pedestrian,");
+}
+
+// The shipped scenes carry sensor noise and start jitter (models/scenes/README.md, "Noise and jitter"):
+// two seeds give two runs, the same seed the same run.
+TEST(SceneRollout, SeedsVaryTheRunsOfAShippedScene) {
+  auto rows = [](uint64_t seed) {
+    const RolloutResult r = RunScene(testing::kRoot + "/models/scenes/real_random.xml", seed, 5.0);
+    std::vector<double> out;
+    for (const RolloutResult::Row& row : r.trajectory) out.insert(out.end(), {row.x, row.y, row.heading});
+    return out;
+  };
+  const auto a = rows(1), a2 = rows(1), b = rows(2);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, a2);
+  EXPECT_NE(a, b);
 }
 
 }  // namespace

@@ -62,11 +62,16 @@ TEST(Pedestrian, RandomWalkKeepsSpeedStaysInsideAndRepeatsPerSeed) {
   auto run = [&](uint64_t seed) {
     MjDataPtr d = MakeData(m.get());
     std::vector<PedestrianDriver> peds = PedestrianDriversFromModel(m.get(), "random_walk");
-    for (size_t i = 0; i < peds.size(); ++i) peds[i].Reset(seed + i);
+    for (size_t i = 0; i < peds.size(); ++i) {
+      peds[i].Reset(seed + i);
+      // This run's speed: 0.3 m/s × (1 + N(0, 0.15)) within [0.15, 0.45] m/s.
+      EXPECT_GE(peds[i].speed(), 0.15);
+      EXPECT_LE(peds[i].speed(), 0.45);
+    }
     while (d->time < 30.0) {
       for (PedestrianDriver& p : peds) {
         const Vec2 v = p.Compute(m.get(), d.get());
-        EXPECT_NEAR(Norm(v), 0.3, 1e-12);  // the commanded speed is always 0.3 m/s
+        EXPECT_NEAR(Norm(v), p.speed(), 1e-12);  // the commanded speed is always the run's speed
         const Vec2 pos = p.Position(d.get());
         // Reflection at |x|, |y| = 2.5 - 0.15 keeps the body inside the arena (one step of overshoot).
         EXPECT_LT(std::abs(pos.x), 2.5);
@@ -79,6 +84,43 @@ TEST(Pedestrian, RandomWalkKeepsSpeedStaysInsideAndRepeatsPerSeed) {
   const auto a = run(11), b = run(11), c = run(12);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
+}
+
+// speed_spread: each Reset draws speed × (1 + N(0, spread)) clipped to [0.5, 1.5] × speed; spread 0 is
+// the speed itself. Over 2000 seeds at spread 0.15 around 0.3 m/s: mean 0.3, std 0.045 (the clip at
+// 3.3 σ changes neither visibly).
+TEST(Pedestrian, SpeedSpreadDrawsEachRunsSpeedFromTheSeed) {
+  const CarSpec car = CarSpecFromUrdf(kRoot + "/models/cars/ackermann_car.urdf");
+  SceneSpec s;
+  s.cars = 1;
+  s.pedestrians = 1;
+  s.walk = "waypoints";
+  s.pedestrian_speed_spread = 0.0;
+  MjModelPtr flat = LoadModelFromString(SceneXml(s, car), "flat");
+  PedestrianDriver p0 = PedestrianDriversFromModel(flat.get(), "flat")[0];
+  for (uint64_t seed : {1, 2, 3}) {
+    p0.Reset(seed);
+    EXPECT_EQ(p0.speed(), 0.3);
+  }
+  s.pedestrian_speed_spread = 0.15;
+  MjModelPtr m = LoadModelFromString(SceneXml(s, car), "spread");
+  PedestrianDriver p = PedestrianDriversFromModel(m.get(), "spread")[0];
+  double sum = 0.0, sum2 = 0.0;
+  const int n = 2000;
+  for (int seed = 0; seed < n; ++seed) {
+    p.Reset(seed);
+    EXPECT_GE(p.speed(), 0.15);
+    EXPECT_LE(p.speed(), 0.45);
+    sum += p.speed();
+    sum2 += p.speed() * p.speed();
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 0.3, 0.004);  // standard error 0.045 / sqrt(2000) = 0.001
+  EXPECT_NEAR(sd, 0.045, 0.004);
+  p.Reset(7);
+  const double first = p.speed();
+  p.Reset(7);
+  EXPECT_EQ(p.speed(), first);
 }
 
 }  // namespace
