@@ -15,7 +15,7 @@ class Reader {
  public:
   explicit Reader(const CustomKeys& keys) : k_(keys) {}
 
-  std::string Where(const std::string& key) const { return k_.source + ": <custom> key \"" + key + "\""; }
+  std::string Where(const std::string& key) const { return KeyWhere(k_, key); }
 
   const std::vector<double>* Numeric(const std::string& key, int size) const {
     auto it = k_.numeric.find(key);
@@ -70,7 +70,7 @@ void CheckKnown(const CustomKeys& keys, const std::string& prefix, const std::ve
       if (key == prefix + k) return;
     std::string list;
     for (const char* k : known) list += std::string(list.empty() ? "" : ", ") + k;
-    throw InputError(keys.source + ": unknown <custom> key \"" + key + "\" (known under " + prefix + ": " + list +
+    throw InputError(KeyWhere(keys, key) + ": unknown key (known under " + prefix + ": " + list +
                      ")");
   };
   for (const auto& [key, v] : keys.numeric) check(key);
@@ -123,7 +123,7 @@ void CheckTopLevelKeys(const CustomKeys& keys, const std::vector<std::string>& a
     for (const char* g : kGroups)
       if (n.rfind(g, 0) == 0) return;
     auto fail = [&](const std::string& why) {
-      throw InputError(keys.source + ": unknown <custom> key \"" + key + "\" (" + why + ")");
+      throw InputError(KeyWhere(keys, key) + ": unknown key (" + why + ")");
     };
     if (n.rfind("lidar/", 0) == 0) {
       if (!in(kLidar, n.substr(6))) fail("known under swarmnav/lidar/: " + list(kLidar));
@@ -157,6 +157,15 @@ void CheckTopLevelKeys(const CustomKeys& keys, const std::vector<std::string>& a
 }
 
 }  // namespace
+
+std::string KeyWhere(const CustomKeys& keys, const std::string& key) {
+  if (keys.from_options.count(key)) {
+    std::string shown = key.rfind("swarmnav/", 0) == 0 ? key.substr(9) : key;
+    if (shown == "run_seed") shown = "seed";
+    return keys.source + ": option \"" + shown + "\" (--set or the host's options)";
+  }
+  return keys.source + ": <custom> key \"" + key + "\"";
+}
 
 PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   const Reader r(keys);
@@ -390,6 +399,7 @@ void ApplyOptions(const std::string& options, CustomKeys& keys) {
     double x;
     while (nums >> x) v.push_back(x);
     const bool numeric = !v.empty() && nums.eof();
+    keys.from_options.insert(key);
     if (numeric) {
       keys.text.erase(key);
       keys.numeric[key] = v;

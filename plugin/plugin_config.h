@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,12 @@ struct CustomKeys {
   std::string source;  // the scene file, for messages
   std::map<std::string, std::vector<double>> numeric;
   std::map<std::string, std::string> text;
+  std::set<std::string> from_options;  // keys set by ApplyOptions (--set, the host's options), for messages
 };
+
+// Where `key` came from, for a message: "<source>: <custom> key \"swarmnav/x\"", or for a key given by
+// the options "<source>: option \"x\" (--set or the host's options)".
+std::string KeyWhere(const CustomKeys& keys, const std::string& key);
 
 struct AgentConfig {
   std::string name;  // car prefix, e.g. "car0" (names: models/cars/README.md)

@@ -35,17 +35,17 @@ case_ time_limit_zero 's|"swarmnav/time_limit" data="[^"]*"|"swarmnav/time_limit
 case_ duplicate_agent 's|data="car0 car1 car2 car3"|data="car0 car0 car2 car3"|' "lists 'car0' twice"
 case_ goal_outside 's|"swarmnav/goal/car0" data="[^"]*"|"swarmnav/goal/car0" data="100 100"|' 'swarmnav/goal/car0" lies outside the arena'
 case_ rays_below_sensors 's|"swarmnav/lidar/rays" data="72"|"swarmnav/lidar/rays" data="5"|' "has more rangefinders (car0_lidar_05 exists)"
-case_ key_typo 's|"swarmnav/goal_radius"|"swarmnav/goal_raduis"|' 'unknown <custom> key "swarmnav/goal_raduis" (known: agents,'
+case_ key_typo 's|"swarmnav/goal_radius"|"swarmnav/goal_raduis"|' '<custom> key "swarmnav/goal_raduis": unknown key (known: agents,'
 case_ layout_unknown 's|"swarmnav/layout" data="random"|"swarmnav/layout" data="room"|' 'swarmnav/layout" must be circle, random or corridor, not '"'room'"
 # Plugin options through --set: a number given as text, a path-check step that would never finish,
 # unknown keys at the top level and in a group, a planner that does not exist.
-for opt in "safety/range=nan|\"swarmnav/safety/range\" must be a number, got 'nan'" \
+for opt in "safety/range=nan|option \"safety/range\" (--set or the host's options) must be a number, got 'nan'" \
            "safety/sample_time=1e-12|swarmnav/safety/sample_time must be in [0.001, 1] s" \
-           "seed=abc|\"swarmnav/run_seed\" must be a number, got 'abc'" \
-           "plannr=orca|unknown <custom> key \"swarmnav/plannr\"" \
-           "lidar/nois=0.1|unknown <custom> key \"swarmnav/lidar/nois\" (known under swarmnav/lidar/: rays, range, noise, height)" \
-           "perception/gate=abc|\"swarmnav/perception/gate\" must be a number, got 'abc'" \
-           "planner=foo|\"swarmnav/planner\" must be orca, rvo, pca, swarmnav or rl-rvo, not 'foo'"; do
+           "seed=abc|option \"seed\" (--set or the host's options) must be a number, got 'abc'" \
+           "plannr=orca|option \"plannr\" (--set or the host's options): unknown key (known: agents," \
+           "lidar/nois=0.1|option \"lidar/nois\" (--set or the host's options): unknown key (known under swarmnav/lidar/: rays, range, noise, height)" \
+           "perception/gate=abc|option \"perception/gate\" (--set or the host's options) must be a number, got 'abc'" \
+           "planner=foo|option \"planner\" (--set or the host's options) must be orca, rvo, pca, swarmnav or rl-rvo, not 'foo'"; do
   set_=${opt%%|*}; message=${opt#*|}
   out=$(timeout 10 "$sn" rollout "$src" --planner orca --seconds 2 --set "$set_" --out "$d/out_set" 2>&1); rc=$?
   [ "$rc" -eq 2 ] && grep -qF -- "$message" <<<"$out" || fail "--set $set_: rc $rc: $out"

@@ -191,7 +191,7 @@ TEST(PluginConfig, RefusesBadSafetyAndKeepRightKeysNamingThem) {
   EXPECT_NE(message(k).find("swarmnav/keep_right/angle"), std::string::npos) << message(k);
   k = MinimalKeys();
   k.numeric["swarmnav/keep_right/side"] = {1.0};
-  EXPECT_NE(message(k).find("unknown <custom> key \"swarmnav/keep_right/side\""), std::string::npos) << message(k);
+  EXPECT_NE(message(k).find("key \"swarmnav/keep_right/side\": unknown key"), std::string::npos) << message(k);
 }
 
 TEST(PluginConfig, OptionsOverrideKeys) {
