@@ -1,5 +1,5 @@
-# The paper's mathematics: no I/O beyond reading its YAML config and locating data files, no MuJoCo,
-# no torch.
+# The paper's mathematics: no I/O beyond reading its YAML config, locating data files and hashing them, no MuJoCo,
+# no torch; plus crash_point, the kill tests' hook that the writers in eval and policy share.
 add_library(swarmnav_core STATIC
   velocity_obstacle.cc observation.cc goal_region.cc reward.cc config.cc data_path.cc file_hash.cc crash_point.cc)
 target_compile_definitions(swarmnav_core PRIVATE SWARMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
