@@ -8,7 +8,7 @@ target_link_libraries(swarmnav_plugin PUBLIC swarmnav_sim swarmnav_perception sw
   swarmnav_core swarmnav_dist PRIVATE swarmnav_eval nlohmann_json::nlohmann_json)
 
 add_library(swarmnav_mujoco SHARED c_api.cc)
-target_link_libraries(swarmnav_mujoco PRIVATE swarmnav_plugin PUBLIC mujoco::mujoco)
+target_link_libraries(swarmnav_mujoco PRIVATE swarmnav_plugin nlohmann_json::nlohmann_json PUBLIC mujoco::mujoco)
 target_include_directories(swarmnav_mujoco PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 

@@ -53,6 +53,7 @@ class MujocoHost {
   const PluginConfig& config() const { return brain_->config(); }
   const SwarmBrain& brain() const { return *brain_; }
   bool controlled_last_step() const { return controlled_; }
+  double time() const { return d_->time; }  // the simulation time of the host's mjData [s]
   int control_steps() const { return control_steps_; }
   double last_control_seconds() const { return last_control_seconds_; }  // wall time of the last brain step
   const std::vector<AckermannCommand>& commands() const { return commands_; }

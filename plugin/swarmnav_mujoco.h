@@ -42,6 +42,24 @@ const char* swarmnav_error(const swarmnav_handle* h);
 int swarmnav_agents(const swarmnav_handle* h);
 int swarmnav_at_goal(const swarmnav_handle* h, int i);
 
+/* Agent i (0 <= i < swarmnav_agents): its name (the name prefix of its bodies, e.g. "car0"; NULL for a
+ * bad index; valid while the handle lives); its true pose out[0..2] = x, y, heading [m, m, rad] and
+ * velocity out[0..1] = vx, vy [m/s] of the chassis, world frame, from the current mjData; its goal
+ * out[0..1] [m]. Each returns 0, or -1 for a null handle or a bad index (out untouched). */
+const char* swarmnav_agent_name(const swarmnav_handle* h, int i);
+int swarmnav_agent_pose(const swarmnav_handle* h, int i, double out[3]);
+int swarmnav_agent_velocity(const swarmnav_handle* h, int i, double out[2]);
+int swarmnav_agent_goal(const swarmnav_handle* h, int i, double out[2]);
+
+/* 1 once agent i has touched anything but the ground since attach or the last reset (checked after
+ * every swarmnav_step), else 0. */
+int swarmnav_collided(const swarmnav_handle* h, int i);
+
+/* The run so far as one JSON object: {"schema": "swarmnav.capi.metrics", "schema_version": 1, "time",
+ * "control_steps", "arrived", "collided", "agents": [{"name", "x", "y", "heading", "vx", "vy", "goal",
+ * "at_goal", "collided"}]} (units as above). Valid until the next call on this handle. */
+const char* swarmnav_metrics_json(swarmnav_handle* h);
+
 void swarmnav_detach(swarmnav_handle* h);
 
 #ifdef __cplusplus
