@@ -25,11 +25,16 @@ grep -q "100% tests passed" "$p/ctest.log" || fail "example ctest: $(cat "$p/cte
 [ "$(grep -c '<testcase ' "$p/example/two_cars.junit.xml")" -eq 6 ] || fail "expected 6 testcases (2 scenes x 3 seeds)"
 # The C and C++ hosts of plugin/examples/clients, built with find_package(SwarmNav), run the installed
 # scene through the installed library; the C one again built with the pkg-config flags alone.
-cmake -S "$root/plugin/examples/clients" -B "$p/clients" -DCMAKE_PREFIX_PATH="$p/prefix" >"$p/clients.log" 2>&1 &&
+# The clients are built with the tree's own compile and link flags (a sanitizer build's library needs
+# its runtime in the host too).
+cxxflags=$(sed -n 's/^CMAKE_CXX_FLAGS:STRING=//p' "$build/CMakeCache.txt")
+ldflags=$(sed -n 's/^CMAKE_EXE_LINKER_FLAGS:STRING=//p' "$build/CMakeCache.txt")
+cmake -S "$root/plugin/examples/clients" -B "$p/clients" -DCMAKE_PREFIX_PATH="$p/prefix" \
+  -DCMAKE_C_FLAGS="$cxxflags" -DCMAKE_CXX_FLAGS="$cxxflags" -DCMAKE_EXE_LINKER_FLAGS="$ldflags" >"$p/clients.log" 2>&1 &&
   cmake --build "$p/clients" >>"$p/clients.log" 2>&1 || { cat "$p/clients.log"; fail "build the client examples"; }
 ctest --test-dir "$p/clients" --output-on-failure >"$p/clients_ctest.log" 2>&1 || { cat "$p/clients_ctest.log"; fail "the clients' ctest"; }
 grep -q "100% tests passed, 0 tests failed out of 2" "$p/clients_ctest.log" || fail "clients ctest: $(cat "$p/clients_ctest.log")"
-cc "$root/plugin/examples/clients/c_client.c" $flags -o "$p/c_client_pc" || fail "cc with the pkg-config flags"
+cc "$root/plugin/examples/clients/c_client.c" $cxxflags $flags $ldflags -o "$p/c_client_pc" || fail "cc with the pkg-config flags"
 out=$(LD_LIBRARY_PATH="$p/prefix/lib" "$p/c_client_pc" "$p/prefix/share/swarmnav/models/scenes/real_random.xml" 2>&1) ||
   fail "the pkg-config-built client: $out"
 grep -q '"schema":"swarmnav.capi.metrics"' <<<"$out" || fail "no metrics JSON: $out"
