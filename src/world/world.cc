@@ -53,30 +53,38 @@ SelfState World::Self(int i) const {
   return {r.position, r.velocity, r.heading, r.goal, r.arrived};
 }
 
+Neighbor World::RobotNeighbor(int j) const {
+  const Robot& o = s_.robots[j];
+  // A robot parked at its goal (or frozen after a collision) no longer reacts: it is a static obstacle.
+  return {o.position, o.velocity, o.radius, o.active() ? Neighbor::Kind::kRobot : Neighbor::Kind::kStaticObstacle};
+}
+
+Neighbor World::DynamicNeighbor(int d) const {
+  const DynamicObstacle& o = s_.dynamic_obstacles[d];
+  return {o.position, o.velocity, o.radius, Neighbor::Kind::kDynamicObstacle};
+}
+
+Neighbor World::StaticNeighbor(int s, Vec2 p) const {
+  const StaticObstacle& o = s_.static_obstacles[s];
+  if (o.shape == StaticObstacle::Shape::kDisc) return {o.center, {}, o.radius, Neighbor::Kind::kStaticObstacle};
+  return {o.ClosestPoint(p), {}, 0.0, Neighbor::Kind::kStaticObstacle};  // a box: its closest point
+}
+
 void World::Perceive(int i, std::vector<Neighbor>& out, double range) const {
   out.clear();
   if (range < 0.0) range = config_.table.r_max;
   const Vec2 p = s_.robots[i].position;
   query_.clear();
   grid_.Query(p, range, query_);
-  std::sort(query_.begin(), query_.end());  // deterministic order whatever the hash layout
-  for (int j : query_) {
-    if (j == i) continue;
-    const Robot& o = s_.robots[j];
-    // A robot parked at its goal (or frozen after a collision) no longer reacts: it is a static obstacle.
-    out.push_back({o.position, o.velocity, o.radius,
-                   o.active() ? Neighbor::Kind::kRobot : Neighbor::Kind::kStaticObstacle});
-  }
+  std::sort(query_.begin(), query_.end());  // deterministic order whatever the grid layout
+  for (int j : query_)
+    if (j != i) out.push_back(RobotNeighbor(j));
   const double r2 = range * range;
-  for (const DynamicObstacle& o : s_.dynamic_obstacles)
-    if (NormSq(o.position - p) <= r2) out.push_back({o.position, o.velocity, o.radius, Neighbor::Kind::kDynamicObstacle});
-  for (const StaticObstacle& o : s_.static_obstacles) {
-    if (o.shape == StaticObstacle::Shape::kDisc) {
-      if (NormSq(o.center - p) <= r2) out.push_back({o.center, {}, o.radius, Neighbor::Kind::kStaticObstacle});
-    } else {
-      const Vec2 q = o.ClosestPoint(p);
-      if (NormSq(q - p) <= r2) out.push_back({q, {}, 0.0, Neighbor::Kind::kStaticObstacle});
-    }
+  for (int d = 0; d < static_cast<int>(s_.dynamic_obstacles.size()); ++d)
+    if (NormSq(s_.dynamic_obstacles[d].position - p) <= r2) out.push_back(DynamicNeighbor(d));
+  for (int s = 0; s < static_cast<int>(s_.static_obstacles.size()); ++s) {
+    const Neighbor nb = StaticNeighbor(s, p);
+    if (NormSq(nb.position - p) <= r2) out.push_back(nb);
   }
 }
 
@@ -96,8 +104,7 @@ void World::PerceiveNearest(int i, int k, std::vector<Neighbor>& out, double ran
     if (d2 <= r2) nearest_.emplace_back(d2, n + d);
   }
   for (int s = 0; s < static_cast<int>(s_.static_obstacles.size()); ++s) {
-    const StaticObstacle& o = s_.static_obstacles[s];
-    const double d2 = NormSq((o.shape == StaticObstacle::Shape::kDisc ? o.center : o.ClosestPoint(p)) - p);
+    const double d2 = NormSq(StaticNeighbor(s, p).position - p);
     if (d2 <= r2) nearest_.emplace_back(d2, n + n_dyn + s);
   }
   if (nearest_.size() > robots_found) {  // merge in the obstacles: the k smallest (distance², key)
@@ -105,22 +112,8 @@ void World::PerceiveNearest(int i, int k, std::vector<Neighbor>& out, double ran
     std::partial_sort(nearest_.begin(), nearest_.begin() + keep, nearest_.end());
     nearest_.resize(keep);
   }
-  for (const auto& [d2, key] : nearest_) {
-    if (key < n) {
-      const Robot& o = s_.robots[key];
-      out.push_back({o.position, o.velocity, o.radius,
-                     o.active() ? Neighbor::Kind::kRobot : Neighbor::Kind::kStaticObstacle});
-    } else if (key < n + n_dyn) {
-      const DynamicObstacle& o = s_.dynamic_obstacles[key - n];
-      out.push_back({o.position, o.velocity, o.radius, Neighbor::Kind::kDynamicObstacle});
-    } else {
-      const StaticObstacle& o = s_.static_obstacles[key - n - n_dyn];
-      if (o.shape == StaticObstacle::Shape::kDisc)
-        out.push_back({o.center, {}, o.radius, Neighbor::Kind::kStaticObstacle});
-      else
-        out.push_back({o.ClosestPoint(p), {}, 0.0, Neighbor::Kind::kStaticObstacle});
-    }
-  }
+  for (const auto& [d2, key] : nearest_)
+    out.push_back(key < n ? RobotNeighbor(key) : key < n + n_dyn ? DynamicNeighbor(key - n) : StaticNeighbor(key - n - n_dyn, p));
 }
 
 void World::Respawn(int i) {

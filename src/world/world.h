@@ -103,6 +103,10 @@ class World {
   void MoveObstacles(double dt);
   void DetectEvents(StepEvents& ev);
   int RankBefore(int robot, HitKind kind, int other) const;
+  // What Perceive and PerceiveNearest report for robot j, dynamic obstacle d, static obstacle s seen from p.
+  Neighbor RobotNeighbor(int j) const;
+  Neighbor DynamicNeighbor(int d) const;
+  Neighbor StaticNeighbor(int s, Vec2 p) const;
 
   Scenario s_;
   Config config_;
