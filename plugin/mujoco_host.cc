@@ -8,6 +8,7 @@
 #include <random>
 
 #include "sim/car_names.h"
+#include "sim/custom_keys.h"
 #include "sim/lidar.h"
 #include "sim/mj_model.h"
 #include "sim/pedestrian_driver.h"
@@ -16,24 +17,6 @@ namespace swarmnav {
 
 namespace {
 
-constexpr const char* kPrefix = "swarmnav/";
-
-CustomKeys ReadCustomKeys(const mjModel* m, const std::string& source) {
-  CustomKeys keys;
-  keys.source = source;
-  for (int i = 0; i < m->nnumeric; ++i) {
-    const char* name = m->names + m->name_numericadr[i];
-    if (std::strncmp(name, kPrefix, std::strlen(kPrefix)) != 0) continue;
-    const mjtNum* v = m->numeric_data + m->numeric_adr[i];
-    keys.numeric[name] = std::vector<double>(v, v + m->numeric_size[i]);
-  }
-  for (int i = 0; i < m->ntext; ++i) {
-    const char* name = m->names + m->name_textadr[i];
-    if (std::strncmp(name, kPrefix, std::strlen(kPrefix)) != 0) continue;
-    keys.text[name] = std::string(m->text_data + m->text_adr[i]);
-  }
-  return keys;
-}
 
 int Require(const mjModel* m, mjtObj type, const std::string& name, const char* what, const std::string& source) {
   const int id = mj_name2id(m, type, name.c_str());
@@ -71,6 +54,7 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
   CustomKeys keys = ReadCustomKeys(m, src);
   ApplyOptions(options.options, keys);
   PluginConfig config = PluginConfigFromKeys(keys);
+  const KeyReader reader(keys);
 
   std::unique_ptr<MujocoHost> h(new MujocoHost());
   h->m_ = m;
@@ -92,7 +76,7 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
     car.steer_fr = Require(m, mjOBJ_ACTUATOR, n.ActSteerFR(), "actuator", src);
     car.drive_rl = Require(m, mjOBJ_ACTUATOR, n.ActDriveRL(), "actuator", src);
     car.drive_rr = Require(m, mjOBJ_ACTUATOR, n.ActDriveRR(), "actuator", src);
-    LidarRing::Config lc = LidarRing::Config::FromModel(m, a.name, src);
+    LidarRing::Config lc = LidarRing::Config::FromModel(m, a.name, reader);
     lc.range = config.lidar_range;
     lc.noise = config.lidar_noise;
     car.lidar = std::make_unique<LidarRing>(LidarRing::Create(lc));
@@ -108,7 +92,7 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
       config.perception.sensor_offset = {m->site_pos[3 * site], m->site_pos[3 * site + 1]};
   }
   b.ring_angles = RingAngles(config.lidar_rays);
-  if (options.drive_pedestrians && !config.pedestrians.empty()) b.pedestrians = PedestrianDriversFromModel(m, src);
+  if (options.drive_pedestrians && !config.pedestrians.empty()) b.pedestrians = PedestrianDriversFromModel(m, reader);
   b.agent_of_root.assign(m->nbody, -1);
   b.pedestrian_of_root.assign(m->nbody, -1);
   for (int i = 0; i < static_cast<int>(b.cars.size()); ++i) b.agent_of_root[m->body_rootid[b.cars[i].body]] = i;

@@ -1,11 +1,10 @@
 // Everything one scene run needs, read from the scene's MJCF <custom> keys (models/scenes/README.md and
 // plugin/README.md) and the host's option string. MuJoCo-free: the host (mujoco_host.cc) gathers the
-// keys into a CustomKeys table, this file interprets them.
+// keys into a CustomKeys table (sim/custom_keys.h) and applies the options (ApplyOptions), this file
+// interprets them.
 #pragma once
 
 #include <cstdint>
-#include <map>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -14,6 +13,7 @@
 #include "control/safety_filter.h"
 #include "core/config.h"
 #include "core/vec2.h"
+#include "keys/custom_keys.h"
 #include "perception/localization.h"
 #include "perception/perception_params.h"
 #include "planners/planner.h"
@@ -21,18 +21,6 @@
 #include "planners/stuck_escape.h"
 
 namespace swarmnav {
-
-// The scene's <numeric> and <text> elements whose names start with "swarmnav/", by name.
-struct CustomKeys {
-  std::string source;  // the scene file, for messages
-  std::map<std::string, std::vector<double>> numeric;
-  std::map<std::string, std::string> text;
-  std::set<std::string> from_options;  // keys set by ApplyOptions (--set, the host's options), for messages
-};
-
-// Where `key` came from, for a message: "<source>: <custom> key \"swarmnav/x\"", or for a key given by
-// the options "<source>: option \"x\" (--set or the host's options)".
-std::string KeyWhere(const CustomKeys& keys, const std::string& key);
 
 struct AgentConfig {
   std::string name;  // car prefix, e.g. "car0" (names: models/cars/README.md)
@@ -87,18 +75,11 @@ struct PluginConfig {
   double orca_time_horizon_obstacle = 0.0;
 };
 
-// Interprets `keys`. Required: swarmnav/agents, swarmnav/goal/<agent> (2 values),
-// swarmnav/car/{wheelbase, track, wheel_radius, steer_limit} ; everything else has the default above.
-// Keys under swarmnav/control/, swarmnav/perception/, swarmnav/localization/, swarmnav/sensing/ that
-// are not known are refused (typos), as are values of the wrong size or range: InputError naming
-// keys.source and the key.
+// Interprets `keys` through the key table (keys/scene_keys.h: every key's type, default and range;
+// unknown keys, wrong types, sizes and ranges are refused, InputError naming keys.source and the key).
+// Required: swarmnav/agents, swarmnav/goal/<agent>, swarmnav/car/{wheelbase, track, wheel_radius,
+// steer_limit}. Cross-key rules (a goal inside the arena, approach/speed <= control/reverse_max_command,
+// ...) are the parameter structs' own Create/Validate checks.
 PluginConfig PluginConfigFromKeys(const CustomKeys& keys);
-
-// Applies host options "key=value;key=value" on top of the scene's keys: each entry sets the custom
-// key "swarmnav/<key>" (numeric when the value is a list of numbers, text otherwise), e.g.
-// "planner=orca;seed=3;perception/gate=0.5;localization/latency=0.1". "seed" is the run seed
-// (swarmnav/run_seed; the scene's own swarmnav/seed is the generator's). Throws InputError naming
-// "options" for an entry without '='.
-void ApplyOptions(const std::string& options, CustomKeys& keys);
 
 }  // namespace swarmnav

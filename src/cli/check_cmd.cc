@@ -40,7 +40,7 @@ SWARMNAV_COMMAND("check", "Load MJCF models and step them, reporting MuJoCo warn
     int failed = 0;
     for (const std::string& f : a->files) {
       swarmnav::MjModelPtr m = swarmnav::LoadModel(f);
-      if (swarmnav::CustomText(m.get(), "swarmnav/agents")) {  // a SwarmNav scene: read its keys as rollout does
+      if (swarmnav::IsSwarmnavScene(swarmnav::ReadCustomKeys(m.get(), f))) {  // a SwarmNav scene: read its keys as rollout does
         swarmnav::MjDataPtr d = swarmnav::MakeData(m.get());
         swarmnav::HostOptions ho;
         ho.source = f;

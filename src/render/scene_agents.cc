@@ -8,7 +8,7 @@ namespace swarmnav::render {
 
 std::vector<AgentTrack> AgentTracksFromScene(const mjModel* m, const std::string& source) {
   std::vector<AgentTrack> tracks;
-  if (CustomText(m, "swarmnav/agents")) {
+  if (IsSwarmnavScene(ReadCustomKeys(m, source))) {
     const SceneConfig sc = SceneConfig::FromModel(m, source);
     for (size_t i = 0; i < sc.agents.size(); ++i) {
       AgentTrack t;

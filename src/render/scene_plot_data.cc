@@ -8,7 +8,7 @@
 namespace swarmnav::render {
 
 void AddSceneToPlot(const mjModel* m, const std::string& source, plot::TrajectoryData* data) {
-  if (!CustomText(m, "swarmnav/agents")) return;
+  if (!IsSwarmnavScene(ReadCustomKeys(m, source))) return;
   const SceneConfig sc = SceneConfig::FromModel(m, source);
   if (data->map_size <= 0.0 && sc.map_size > 0.0) data->map_size = sc.map_size;
   data->goal_radius = sc.goal_radius;

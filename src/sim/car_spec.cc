@@ -1,5 +1,7 @@
 #include "sim/car_spec.h"
 
+#include "keys/scene_keys.h"
+
 #include <console_bridge/console.h>
 
 #include <cmath>
@@ -73,9 +75,10 @@ struct Reader {
 
 void ValidateCarSpec(const CarSpec& s) {
   auto fail = [&](const std::string& what) { throw InputError(s.source + ": " + what); };
-  if (s.lidar_rays < 1 || s.lidar_rays > 1000) fail("lidar rays (--rays) must be in [1, 1000]");
-  if (!(s.lidar_range > 0.0)) fail("lidar range (--range) must be > 0");
-  if (!(s.lidar_noise >= 0.0)) fail("lidar noise (--noise) must be >= 0");
+  // The ranges of the scene keys these become (keys/scene_keys.cc).
+  CheckKeyValue("lidar/rays", s.lidar_rays, s.source + ": lidar rays (--rays)");
+  CheckKeyValue("lidar/range", s.lidar_range, s.source + ": lidar range (--range)");
+  CheckKeyValue("lidar/noise", s.lidar_noise, s.source + ": lidar noise (--noise)");
   if (!(s.v_max > 0.0 && s.omega_max > 0.0 && s.a_max > 0.0)) fail("v_max, omega_max, a_max must be > 0");
   if (!(s.wheelbase > 0.0)) fail("wheelbase (front axle x - rear axle x) must be > 0");
   if (!(s.track > 0.0)) fail("track (left wheel y - right wheel y) must be > 0");

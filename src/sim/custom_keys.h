@@ -1,26 +1,20 @@
-// Reading SwarmNav's configuration from an MJCF model's <custom> section (<numeric>/<text> elements
-// named "swarmnav/..."; the key set is documented in models/scenes/README.md).
+// The one reader of a model's <custom> section: gathers every <numeric> and <text> element named
+// "swarmnav/..." into a CustomKeys table (keys/custom_keys.h), which KeyReader then checks against the
+// key table (keys/scene_keys.h) and reads. Nothing else in SwarmNav looks at numeric_data or text_data.
 #pragma once
 
-#include <optional>
 #include <string>
-#include <vector>
 
 #include <mujoco/mujoco.h>
 
+#include "keys/custom_keys.h"
+
 namespace swarmnav {
 
-// The values of <numeric name="key">, or nullopt when the model has no such element.
-std::optional<std::vector<double>> CustomNumeric(const mjModel* m, const std::string& key);
-// The string of <text name="key">, or nullopt.
-std::optional<std::string> CustomText(const mjModel* m, const std::string& key);
+// `source` names the file in messages.
+CustomKeys ReadCustomKeys(const mjModel* m, const std::string& source);
 
-// Required variants: throw InputError "<source>: <custom> <numeric name=key> ..." when the key is
-// missing or (for numeric) does not hold exactly `size` values (size < 0: any size >= 1).
-std::vector<double> RequireNumeric(const mjModel* m, const std::string& key, int size, const std::string& source);
-double RequireScalar(const mjModel* m, const std::string& key, const std::string& source);
-std::string RequireText(const mjModel* m, const std::string& key, const std::string& source);
-// Whitespace-separated words of a text value ("car0 car1" -> {"car0", "car1"}).
-std::vector<std::string> SplitWords(const std::string& text);
+// Whether the model is a SwarmNav scene (it lists its cars in swarmnav/agents).
+bool IsSwarmnavScene(const CustomKeys& keys);
 
 }  // namespace swarmnav

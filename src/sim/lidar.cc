@@ -9,15 +9,19 @@
 namespace swarmnav {
 
 LidarRing::Config LidarRing::Config::FromModel(const mjModel* m, const std::string& prefix, const std::string& source) {
+  const CustomKeys keys = ReadCustomKeys(m, source);
+  return FromModel(m, prefix, KeyReader(keys));
+}
+
+LidarRing::Config LidarRing::Config::FromModel(const mjModel* m, const std::string& prefix, const KeyReader& r) {
+  const std::string& source = r.keys().source;
   Config c;
   c.prefix = prefix;
-  const double rays = RequireScalar(m, "swarmnav/lidar/rays", source);
-  if (!(rays >= 1 && rays == std::floor(rays)))
-    throw InputError(source + ": <numeric name=\"swarmnav/lidar/rays\"> must be a positive integer");
-  c.range = RequireScalar(m, "swarmnav/lidar/range", source);
-  c.noise = RequireScalar(m, "swarmnav/lidar/noise", source);
+  const int rays = r.Integer("lidar/rays");
+  c.range = r.Number("lidar/range");
+  c.noise = r.Number("lidar/noise");
   const CarNames names{prefix};
-  for (int k = 0; k < static_cast<int>(rays); ++k) {
+  for (int k = 0; k < rays; ++k) {
     const std::string name = names.Ray(k);
     const int id = mj_name2id(m, mjOBJ_SENSOR, name.c_str());
     if (id < 0 || m->sensor_type[id] != mjSENS_RANGEFINDER)
@@ -25,9 +29,9 @@ LidarRing::Config LidarRing::Config::FromModel(const mjModel* m, const std::stri
     c.sensor_adr.push_back(m->sensor_adr[id]);
   }
   // Every rangefinder of the ring is read: a ray count below the sensors there would leave some unread.
-  const std::string extra = names.Ray(static_cast<int>(rays));
+  const std::string extra = names.Ray(rays);
   if (mj_name2id(m, mjOBJ_SENSOR, extra.c_str()) >= 0)
-    throw InputError(source + ": <numeric name=\"swarmnav/lidar/rays\"> is " + std::to_string(static_cast<int>(rays)) +
+    throw InputError(r.Where("lidar/rays") + " is " + std::to_string(rays) +
                      ", but car '" + prefix + "' has more rangefinders (" + extra + " exists)");
   return c;
 }

@@ -14,6 +14,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "keys/custom_keys.h"
+
 namespace swarmnav {
 
 class LidarRing {
@@ -27,6 +29,8 @@ class LidarRing {
     // Rays from swarmnav/lidar/rays, range and noise from swarmnav/lidar/range and /noise; finds the
     // rangefinders "<prefix>_lidar_%02d". Throws InputError naming `source` and what is missing.
     static Config FromModel(const mjModel* m, const std::string& prefix, const std::string& source);
+    // The same from keys already read (the host's, with its options applied).
+    static Config FromModel(const mjModel* m, const std::string& prefix, const KeyReader& keys);
   };
 
   // Refuses range <= 0, noise < 0 or no rays (InputError).

@@ -19,29 +19,25 @@ int Find(const mjModel* m, mjtObj type, const std::string& name, const char* wha
 
 PedestrianDriver::Config PedestrianDriver::Config::FromModel(const mjModel* m, const std::string& name,
                                                               const std::string& source) {
+  const CustomKeys keys = ReadCustomKeys(m, source);
+  return FromModel(m, name, KeyReader(keys));
+}
+
+PedestrianDriver::Config PedestrianDriver::Config::FromModel(const mjModel* m, const std::string& name,
+                                                              const KeyReader& r) {
+  const std::string& source = r.keys().source;
   Config c;
   c.name = name;
-  const std::string key = "swarmnav/ped/" + name + "/";
-  const std::string mode = RequireText(m, key + "mode", source);
-  if (mode == "waypoints") {
-    c.mode = Mode::kWaypoints;
-  } else if (mode == "random") {
-    c.mode = Mode::kRandom;
-  } else {
-    throw InputError(source + ": <text name=\"" + key + "mode\"> must be 'waypoints' or 'random' (got '" + mode + "')");
+  const std::string key = "ped/" + name + "/";
+  c.mode = r.RequireText(key + "mode") == "waypoints" ? Mode::kWaypoints : Mode::kRandom;  // a choice (key table)
+  c.speed = r.RequireNumber(key + "speed");
+  if (c.mode == Mode::kWaypoints || r.Has(key + "waypoints")) {
+    const std::vector<double> wp = r.RequireNumbers(key + "waypoints");
+    for (size_t i = 0; i < wp.size(); i += 2) c.waypoints.push_back({wp[i], wp[i + 1]});
   }
-  c.speed = RequireScalar(m, key + "speed", source);
-  const std::vector<double> wp = RequireNumeric(m, key + "waypoints", -1, source);
-  if (wp.size() % 2 != 0)
-    throw InputError(source + ": <numeric name=\"" + key + "waypoints\"> must hold x y pairs");
-  for (size_t i = 0; i < wp.size(); i += 2) c.waypoints.push_back({wp[i], wp[i + 1]});
-  c.turn_mean = RequireScalar(m, key + "turn_mean", source);
-  if (auto spread = CustomNumeric(m, key + "speed_spread")) {
-    if (spread->size() != 1 || !(std::isfinite((*spread)[0]) && (*spread)[0] >= 0.0 && (*spread)[0] <= 0.5))
-      throw InputError(source + ": <numeric name=\"" + key + "speed_spread\"> must be one number in [0, 0.5]");
-    c.speed_spread = (*spread)[0];
-  }
-  c.half_extent = RequireScalar(m, "swarmnav/map_size", source) / 2;
+  c.turn_mean = r.Number(key + "turn_mean");
+  c.speed_spread = r.Number(key + "speed_spread");
+  if (c.mode == Mode::kRandom) c.half_extent = r.RequireNumber("map_size") / 2;
   const int body = Find(m, mjOBJ_BODY, name, "body", source);
   const int jx = Find(m, mjOBJ_JOINT, name + "_x", "joint", source);
   const int jy = Find(m, mjOBJ_JOINT, name + "_y", "joint", source);
@@ -125,11 +121,14 @@ Vec2 PedestrianDriver::Compute(const mjModel* m, mjData* d) {
 }
 
 std::vector<PedestrianDriver> PedestrianDriversFromModel(const mjModel* m, const std::string& source) {
+  const CustomKeys keys = ReadCustomKeys(m, source);
+  return PedestrianDriversFromModel(m, KeyReader(keys));
+}
+
+std::vector<PedestrianDriver> PedestrianDriversFromModel(const mjModel* m, const KeyReader& keys) {
   std::vector<PedestrianDriver> out;
-  const auto names = CustomText(m, "swarmnav/pedestrians");
-  if (!names) return out;
-  for (const std::string& name : SplitWords(*names))
-    out.push_back(PedestrianDriver::Create(PedestrianDriver::Config::FromModel(m, name, source)));
+  for (const std::string& name : keys.Names("pedestrians"))
+    out.push_back(PedestrianDriver::Create(PedestrianDriver::Config::FromModel(m, name, keys)));
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include <mujoco/mujoco.h>
 
 #include "core/vec2.h"
+#include "keys/custom_keys.h"
 
 namespace swarmnav {
 
@@ -35,10 +36,12 @@ class PedestrianDriver {
     int qpos_x = -1, qpos_y = -1, act_x = -1, act_y = -1;
     Vec2 origin;                 // the body's position at qpos = 0 (world frame)
 
-    // Reads swarmnav/ped/<name>/{mode,speed,waypoints,turn_mean[,speed_spread]} and swarmnav/map_size, and finds the
+    // Reads swarmnav/ped/<name>/{mode,speed,waypoints,turn_mean,speed_spread} and swarmnav/map_size, and finds the
     // body, its slide joints <name>_x/<name>_y and actuators <name>_vx/<name>_vy. Throws InputError
     // naming `source` (the model file) and the missing or bad key.
     static Config FromModel(const mjModel* m, const std::string& name, const std::string& source);
+    // The same from keys already read (the host's, with its options applied).
+    static Config FromModel(const mjModel* m, const std::string& name, const KeyReader& keys);
   };
 
   // Refuses a bad config (speed <= 0, no waypoints, half_extent <= radius, ...) with InputError.
@@ -71,5 +74,6 @@ class PedestrianDriver {
 
 // One driver per name in swarmnav/pedestrians (empty when the key is absent).
 std::vector<PedestrianDriver> PedestrianDriversFromModel(const mjModel* m, const std::string& source);
+std::vector<PedestrianDriver> PedestrianDriversFromModel(const mjModel* m, const KeyReader& keys);
 
 }  // namespace swarmnav

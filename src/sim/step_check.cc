@@ -54,12 +54,14 @@ CheckReport CheckModel(mjModel* m, const CheckOptions& opt, const std::string& s
   rep.nconmax = m->nconmax;
   rep.njmax = m->njmax;
   MjDataPtr d = MakeData(m);
-  std::vector<PedestrianDriver> peds = PedestrianDriversFromModel(m, source);
+  const CustomKeys keys = ReadCustomKeys(m, source);
+  const KeyReader r(keys);
+  std::vector<PedestrianDriver> peds = PedestrianDriversFromModel(m, r);
   for (size_t i = 0; i < peds.size(); ++i) peds[i].Reset(opt.seed * 1000003ULL + i);
   std::vector<int> drive;
-  if (auto agents = CustomText(m, "swarmnav/agents")) {
-    const double r = CustomNumeric(m, "swarmnav/car/wheel_radius").value_or(std::vector<double>{0.04})[0];
-    for (const std::string& a : SplitWords(*agents)) {
+  if (IsSwarmnavScene(keys)) {
+    const double wheel_radius = r.RequireNumber("car/wheel_radius");
+    for (const std::string& a : r.Names("agents")) {
       const CarNames n{a};
       for (const std::string& act : {n.ActDriveRL(), n.ActDriveRR()}) {
         const int id = mj_name2id(m, mjOBJ_ACTUATOR, act.c_str());
@@ -67,7 +69,7 @@ CheckReport CheckModel(mjModel* m, const CheckOptions& opt, const std::string& s
         drive.push_back(id);
       }
     }
-    for (int id : drive) d->ctrl[id] = opt.drive_speed / r;
+    for (int id : drive) d->ctrl[id] = opt.drive_speed / wheel_radius;
   }
   StepMonitor monitor;
   monitor.Reset(d.get());

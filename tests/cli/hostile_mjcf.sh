@@ -31,16 +31,16 @@ case_ position_inf '0,/<body name="car0_chassis" pos="[^"]*"/s//<body name="car0
 case_ mass_huge '0,/mass="1.5"/s//mass="1e300"/' '<body name="car0_chassis">: mass must be a finite number in [0, 1e6] kg'
 case_ map_negative 's|"swarmnav/map_size" data="5"|"swarmnav/map_size" data="-5"|' 'swarmnav/map_size" must be in (0, 10000] m'
 case_ map_nan 's|"swarmnav/map_size" data="5"|"swarmnav/map_size" data="nan"|' 'swarmnav/map_size" must be finite'
-case_ time_limit_zero 's|"swarmnav/time_limit" data="[^"]*"|"swarmnav/time_limit" data="0"|' 'swarmnav/time_limit" must be in (0, 1e6] s'
+case_ time_limit_zero 's|"swarmnav/time_limit" data="[^"]*"|"swarmnav/time_limit" data="0"|' 'swarmnav/time_limit" must be in (0, 1e6] s, got 0'
 case_ duplicate_agent 's|data="car0 car1 car2 car3"|data="car0 car0 car2 car3"|' "lists 'car0' twice"
 case_ goal_outside 's|"swarmnav/goal/car0" data="[^"]*"|"swarmnav/goal/car0" data="100 100"|' 'swarmnav/goal/car0" lies outside the arena'
 case_ rays_below_sensors 's|"swarmnav/lidar/rays" data="72"|"swarmnav/lidar/rays" data="5"|' "has more rangefinders (car0_lidar_05 exists)"
 case_ key_typo 's|"swarmnav/goal_radius"|"swarmnav/goal_raduis"|' '<custom> key "swarmnav/goal_raduis": unknown key (known: agents,'
-case_ layout_unknown 's|"swarmnav/layout" data="random"|"swarmnav/layout" data="room"|' 'swarmnav/layout" must be circle, random or corridor, not '"'room'"
+case_ layout_unknown 's|"swarmnav/layout" data="random"|"swarmnav/layout" data="room"|' 'swarmnav/layout" must be circle, random, corridor or custom, not '"'room'"
 # Plugin options through --set: a number given as text, a path-check step that would never finish,
 # unknown keys at the top level and in a group, a planner that does not exist.
 for opt in "safety/range=nan|option \"safety/range\" (--set or the host's options) must be a number, got 'nan'" \
-           "safety/sample_time=1e-12|swarmnav/safety/sample_time must be in [0.001, 1] s" \
+           "safety/sample_time=1e-12|option \"safety/sample_time\" (--set or the host's options) must be in [0.001, 1] s, got 1e-12" \
            "seed=abc|option \"seed\" (--set or the host's options) must be a number, got 'abc'" \
            "plannr=orca|option \"plannr\" (--set or the host's options): unknown key (known: agents," \
            "lidar/nois=0.1|option \"lidar/nois\" (--set or the host's options): unknown key (known under swarmnav/lidar/: rays, range, noise, height)" \

@@ -1,4 +1,4 @@
-// libFuzzer target: the plugin's reader of a scene's <custom> keys (PluginConfigFromKeys), fed through
+// libFuzzer target: the plugin's reader of a scene's <custom> keys (PluginConfigFromKeys, the key table), fed through
 // the host-option syntax "key=value;..." (ApplyOptions) on top of a valid two-car scene's keys, so the
 // fuzzer reaches every group. Every input must be read or refused with InputError. Run by scripts/fuzz.sh.
 #include <cstdint>

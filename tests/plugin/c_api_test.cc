@@ -45,6 +45,11 @@ TEST(PluginCApi, AttachFailureReportsTheError) {
   char err[256];
   EXPECT_EQ(swarmnav_attach(m.get(), d.get(), "perception/alpha=5", err, sizeof err), nullptr);
   EXPECT_NE(std::string(err).find("alpha"), std::string::npos) << err;
+  // A number key given as text through the C ABI's options: refused naming the option (issue #18).
+  EXPECT_EQ(swarmnav_attach(m.get(), d.get(), "perception/gate=abc", err, sizeof err), nullptr);
+  EXPECT_NE(std::string(err).find("option \"perception/gate\" (--set or the host's options) must be a number, got 'abc'"),
+            std::string::npos)
+      << err;
   EXPECT_EQ(swarmnav_attach(m.get(), d.get(), "planner=nonsense", err, sizeof err), nullptr);
   EXPECT_NE(std::string(err).find("nonsense"), std::string::npos) << err;
   EXPECT_EQ(swarmnav_attach(nullptr, d.get(), "", err, sizeof err), nullptr);

@@ -109,7 +109,8 @@ TEST(PluginConfig, RefusesMissingAndBadKeysNamingThem) {
   EXPECT_NE(message(k).find("swarmnav/approach/radiuss"), std::string::npos);
   k = MinimalKeys();
   k.numeric["swarmnav/escape/angle"] = {4.0};
-  EXPECT_NE(message(k).find("scene.xml: <custom> key swarmnav/escape/angle"), std::string::npos);
+  EXPECT_NE(message(k).find("scene.xml: <custom> key \"swarmnav/escape/angle\" must be in (0, pi) rad, got 4"), std::string::npos)
+      << message(k);
   k = MinimalKeys();
   k.numeric["swarmnav/safety/recovery_speed"] = {0.5};  // above control/max_reverse_speed (0.3)
   EXPECT_NE(message(k).find("scene.xml: <custom> key swarmnav/safety/recovery_speed"), std::string::npos);

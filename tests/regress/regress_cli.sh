@@ -85,7 +85,7 @@ expect 2 "--scenes: nosuch.xml: scene not found" regress record --scenes nosuch.
 [ -e g/x.json ] && fail "golden written for a missing scene"
 expect 2 "--seeds: must be in [1, 100000]" regress record --scenes scene.xml --seeds 0 -o g/x.json
 expect 2 "must be a non-negative integer" regress record --scenes scene.xml --first-seed -1 -o g/x.json
-expect 2 "option \"lidar/rays\" (--set or the host's options) must be >= 1" regress record --scenes scene.xml --set "lidar/rays=0" -o g/x.json
+expect 2 "option \"lidar/rays\" (--set or the host's options) must be in [1, 1000], got 0" regress record --scenes scene.xml --set "lidar/rays=0" -o g/x.json
 [ -e g/x.json ] && fail "golden written for bad input"
 ls g/*.tmp 2>/dev/null && fail "temporary file left behind"
 ;;

@@ -22,10 +22,11 @@ struct Car {
   MjModelPtr m = LoadModel(kCar);
   MjDataPtr d = MakeData(m.get());
   CarNames n{"car0"};
-  double L = RequireScalar(m.get(), "swarmnav/car/wheelbase", kCar);      // 0.2 m
-  double w = RequireScalar(m.get(), "swarmnav/car/track", kCar);          // 0.17 m
-  double r = RequireScalar(m.get(), "swarmnav/car/wheel_radius", kCar);   // 0.04 m
-  double x_rear = RequireScalar(m.get(), "swarmnav/car/rear_axle_x", kCar);  // -0.1 m
+  CustomKeys keys = ReadCustomKeys(m.get(), kCar);
+  double L = KeyReader(keys).RequireNumber("car/wheelbase");         // 0.2 m
+  double w = KeyReader(keys).RequireNumber("car/track");             // 0.17 m
+  double r = KeyReader(keys).RequireNumber("car/wheel_radius");      // 0.04 m
+  double x_rear = KeyReader(keys).RequireNumber("car/rear_axle_x");  // -0.1 m
   StepMonitor monitor;
 
   int Act(const std::string& name) const {
@@ -136,7 +137,7 @@ TEST(CarDynamics, RightTurnRadiusSixtyCentimetres) { ExpectTurnRadius(-0.6); }
 
 TEST(CarDynamics, SteeringLimitHolds) {
   Car car;
-  const double limit = RequireScalar(car.m.get(), "swarmnav/car/steer_limit", kCar);  // 0.5 rad
+  const double limit = KeyReader(car.keys).RequireNumber("car/steer_limit");  // 0.5 rad
   car.Run(1.0, [&](double) {
     car.d->ctrl[car.Act(car.n.ActSteerFL())] = 1.0;  // beyond the limit: MuJoCo clamps to ctrlrange
     car.d->ctrl[car.Act(car.n.ActSteerFR())] = -1.0;

@@ -134,21 +134,24 @@ TEST(StepMonitor, NanStateAndTimeResetAreReported) {
 }
 
 TEST(SceneConfig, MissingKeysAreNamed) {
+  // Only the cars and their goals are required; everything else has the key table's default.
   auto m = LoadModelFromString(
       "<mujoco><custom><text name=\"swarmnav/layout\" data=\"circle\"/></custom></mujoco>", "partial.xml");
   try {
     SceneConfig::FromModel(m.get(), "partial.xml");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "partial.xml: <custom> has no <numeric name=\"swarmnav/map_size\">");
+    EXPECT_EQ(std::string(e.what()), "partial.xml: <custom> has no <text name=\"swarmnav/agents\"> listing them");
   }
-  auto m2 = LoadModelFromString("<mujoco><custom><numeric name=\"swarmnav/goal/car0\" data=\"1 2 3\"/></custom></mujoco>",
-                                "goal.xml");
+  auto m2 = LoadModelFromString(
+      "<mujoco><custom><text name=\"swarmnav/agents\" data=\"car0\"/>"
+      "<numeric name=\"swarmnav/goal/car0\" data=\"1 2 3\"/></custom></mujoco>",
+      "goal.xml");
   try {
-    RequireNumeric(m2.get(), "swarmnav/goal/car0", 2, "goal.xml");
+    SceneConfig::FromModel(m2.get(), "goal.xml");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "goal.xml: <numeric name=\"swarmnav/goal/car0\"> must hold 2 values (has 3)");
+    EXPECT_EQ(std::string(e.what()), "goal.xml: <custom> key \"swarmnav/goal/car0\" must hold 2 value(s), has 3");
   }
 }
 

@@ -1,0 +1,75 @@
+// The scene-key table: every `swarmnav/` key a scene's MJCF <custom> section, `--set` or the C ABI's
+// options may hold, declared once with its type, unit, default, allowed range or choices, when it is
+// required and a one-line doc. MuJoCo-free. Everything that reads a key goes through `KeyReader`
+// (keys/custom_keys.h), which checks the key against this table; `swarmnav keys` prints it and the key
+// reference in plugin/README.md is generated from it (scripts/key_reference.sh; a test keeps them equal).
+#pragma once
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace swarmnav {
+
+enum class KeyType {
+  kNumber,   // <numeric>, one finite value
+  kInteger,  // <numeric>, one integer value
+  kNumbers,  // <numeric>, exactly `size` finite values
+  kPoints,   // <numeric>, x y pairs (at least one pair)
+  kText,     // <text>, any string (e.g. a path)
+  kChoice,   // <text>, one of `choices`
+  kNames,    // <text>, whitespace-separated names, each at most once
+};
+
+// An interval of allowed values; open ends exclude the bound.
+struct KeyRange {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false, hi_open = false;
+
+  bool Contains(double v) const;
+  // "(0, 10000]", ">= 0", "> 0", "any" (when unbounded).
+  std::string Text() const;
+};
+
+struct SceneKey {
+  // After the "swarmnav/" prefix. A segment in angle brackets stands for a name the scene lists:
+  // "<car>" one of swarmnav/agents, "<ped>" one of swarmnav/pedestrians.
+  std::string name;
+  KeyType type = KeyType::kNumber;
+  int size = 1;                           // values of a kNumbers key
+  std::string unit;                       // "m", "s", "rad", "m/s", "Hz", "" (dimensionless)
+  std::optional<double> default_number;   // kNumber/kInteger default (absent: required or derived)
+  std::string default_text;               // kText/kChoice default, or how a derived default is made
+  KeyRange range;                         // each value of a numeric key
+  std::vector<std::string> choices;       // kChoice
+  std::string required;                   // "" optional, else when: e.g. "scene", "pedestrians"
+  std::string doc;                        // one line
+
+  // The group a key belongs to: "" for top-level keys, else its first segment with the slash ("lidar/").
+  std::string Group() const;
+  // Shown in the reference: "0.3", "`orca`", or the derived default's description.
+  std::string DefaultText() const;
+  // "number", "integer", "2 numbers", "x y pairs", "text", "choice", "names".
+  std::string TypeText() const;
+};
+
+// Every key, grouped: top-level keys first, then each group in a fixed order.
+const std::vector<SceneKey>& SceneKeyTable();
+
+// The declaration `name` (after "swarmnav/") matches, or nullptr. Placeholder segments match any
+// non-empty segment; `placeholder` (if given) receives the name that stood for it ("car0").
+const SceneKey* FindSceneKey(const std::string& name, std::string* placeholder = nullptr);
+
+// The declaration of a key the code reads; an undeclared name is a programming error (std::logic_error).
+const SceneKey& DeclaredKey(const std::string& name);
+
+// Checks one numeric value against `name`'s declaration (integer, finite, range); throws InputError
+// "<where> must be ..." otherwise. For option values outside a scene (e.g. `swarmnav scene --rays`).
+void CheckKeyValue(const std::string& name, double value, const std::string& where);
+
+// The table as Markdown (the key reference of plugin/README.md).
+std::string SceneKeysMarkdown();
+
+}  // namespace swarmnav
