@@ -2,9 +2,9 @@
 #   swarmnav_plugin      static: config, per-car stack, brain, the MuJoCo seam (mujoco_host.cc), rollouts
 #   swarmnav_mujoco      shared: libswarmnav_mujoco.so, the C ABI of swarmnav_mujoco.h
 add_library(swarmnav_plugin STATIC
-  plugin_config.cc car_agent.cc swarm_brain.cc planner_factory.cc mujoco_host.cc rollout.cc)
+  plugin_config.cc swarm_brain.cc planner_factory.cc mujoco_host.cc rollout.cc)
 target_include_directories(swarmnav_plugin PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(swarmnav_plugin PUBLIC swarmnav_keys swarmnav_sim swarmnav_perception swarmnav_control swarmnav_planners
+target_link_libraries(swarmnav_plugin PUBLIC swarmnav_onboard swarmnav_keys swarmnav_sim swarmnav_perception swarmnav_control swarmnav_planners
   swarmnav_core swarmnav_dist PRIVATE swarmnav_eval nlohmann_json::nlohmann_json)
 
 add_library(swarmnav_mujoco SHARED c_api.cc)

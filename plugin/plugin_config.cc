@@ -169,7 +169,31 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   c.planner_config.table.v_max = c.sensing.max_speed;
   c.planner_config.table.v_min = -c.sensing.max_speed;
   c.planner_config.table.R_goal = c.goal_radius;
+  c.stages.stuck_escape = r.Integer("escape/enabled") != 0;
+  c.stages.keep_right = r.Integer("keep_right/enabled") != 0;
+  c.stages.goal_approach = r.Integer("approach/enabled") != 0;
+  c.stages.safety_filter = r.Integer("safety/enabled") != 0;
   return c;
+}
+
+OnboardConfig PluginConfig::Onboard(int i) const {
+  OnboardConfig o;
+  o.name = agents.at(i).name;
+  o.goal = agents.at(i).goal;
+  o.goal_radius = goal_radius;
+  o.localization = localization;
+  o.perception = perception;
+  o.escape = escape;
+  o.keep_right = keep_right;
+  o.sensing = sensing;
+  o.pref_perturbation = pref_perturbation;
+  o.self_velocity_command = self_velocity_command;
+  o.approach = approach;
+  o.car = car;
+  o.rear_axle_x = rear_axle_x;
+  o.safety = safety;
+  o.stages = stages;
+  return o;
 }
 
 }  // namespace swarmnav

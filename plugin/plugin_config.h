@@ -9,16 +9,17 @@
 #include <vector>
 
 #include "control/ackermann_params.h"
-#include "control/goal_approach.h"
-#include "control/safety_filter.h"
+#include "onboard/goal_approach.h"
+#include "onboard/safety_filter.h"
 #include "core/config.h"
 #include "core/vec2.h"
 #include "keys/custom_keys.h"
+#include "onboard/onboard_config.h"
 #include "perception/localization.h"
 #include "perception/perception_params.h"
 #include "planners/planner.h"
-#include "planners/keep_right.h"
-#include "planners/stuck_escape.h"
+#include "onboard/keep_right.h"
+#include "onboard/stuck_escape.h"
 
 namespace swarmnav {
 
@@ -46,10 +47,10 @@ struct PluginConfig {
   double lidar_noise = 0.0;              // swarmnav/lidar/noise [m]
   double rear_axle_x = 0.0;              // swarmnav/car/rear_axle_x: rear axle in the chassis frame [m]
   AckermannParams car;                   // swarmnav/car/* and swarmnav/control/*
-  GoalApproachParams approach;           // swarmnav/approach/* (control/goal_approach.h; radius 0 = off)
-  StuckEscapeParams escape;              // swarmnav/escape/* (planners/stuck_escape.h; stuck_time 0 = off)
-  KeepRightParams keep_right;            // swarmnav/keep_right/* (planners/keep_right.h; angle 0 = off)
-  SafetyFilterParams safety;             // swarmnav/safety/* (control/safety_filter.h; range 0 = off)
+  GoalApproachParams approach;           // swarmnav/approach/* (onboard/goal_approach.h; radius 0 = off)
+  StuckEscapeParams escape;              // swarmnav/escape/* (onboard/stuck_escape.h; stuck_time 0 = off)
+  KeepRightParams keep_right;            // swarmnav/keep_right/* (onboard/keep_right.h; angle 0 = off)
+  SafetyFilterParams safety;             // swarmnav/safety/* (onboard/safety_filter.h; range 0 = off)
   PerceptionParams perception;           // swarmnav/perception/*
   LocalizationParams localization;       // swarmnav/localization/*
   // swarmnav/sensing/*: what the planner is given. range = the LiDAR's r_max, radius = Table I's R_c,
@@ -73,6 +74,11 @@ struct PluginConfig {
   // obstacles; ≤ 0 (the default) keeps OrcaParams::FromConfig's values.
   double orca_time_horizon = 0.0;
   double orca_time_horizon_obstacle = 0.0;
+  // swarmnav/{escape,keep_right,approach,safety}/enabled: the hand-written stages around the planner.
+  OnboardStages stages;
+
+  // Car i's onboard pipeline configuration (its goal, every stage's params and the switches).
+  OnboardConfig Onboard(int i) const;
 };
 
 // Interprets `keys` through the key table (keys/scene_keys.h: every key's type, default and range;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "control/safety_filter.h"
+#include "onboard/safety_filter.h"
 #include "plugin/planner_factory.h"
 
 namespace swarmnav {

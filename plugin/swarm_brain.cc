@@ -6,14 +6,14 @@ SwarmBrain::SwarmBrain(const PluginConfig& config, std::unique_ptr<Planner> plan
     : config_(config), planner_(std::move(planner)) {
   if (!planner_) throw InputError(config.source + ": no planner");
   agents_.reserve(config.agents.size());
-  for (int i = 0; i < static_cast<int>(config.agents.size()); ++i) agents_.emplace_back(config_, i);
+  for (int i = 0; i < static_cast<int>(config.agents.size()); ++i) agents_.emplace_back(config_.Onboard(i), i);
   views_.resize(agents_.size());
   velocities_.resize(agents_.size());
 }
 
 void SwarmBrain::Reset(uint64_t seed) {
   planner_->Reset(seed);
-  for (CarAgent& a : agents_) a.Reset(seed);
+  for (OnboardPipeline& a : agents_) a.Reset(seed);
   for (Vec2& v : velocities_) v = {};
 }
 

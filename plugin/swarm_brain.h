@@ -1,11 +1,11 @@
-// The decision side of a scene, MuJoCo-free: one CarAgent per car and one (batched) Planner for all.
+// The decision side of a scene, MuJoCo-free: one OnboardPipeline per car (src/onboard) and one (batched) Planner for all.
 #pragma once
 
 #include <memory>
 #include <span>
 #include <vector>
 
-#include "plugin/car_agent.h"
+#include "onboard/onboard_pipeline.h"
 #include "plugin/plugin_config.h"
 
 namespace swarmnav {
@@ -22,7 +22,7 @@ class SwarmBrain {
 
   const PluginConfig& config() const { return config_; }
   int size() const { return static_cast<int>(agents_.size()); }
-  const CarAgent& agent(int i) const { return agents_[i]; }
+  const OnboardPipeline& agent(int i) const { return agents_[i]; }
   const LocalView& view(int i) const { return views_[i]; }
   Vec2 velocity_command(int i) const { return velocities_[i]; }
   const Planner& planner() const { return *planner_; }
@@ -30,7 +30,7 @@ class SwarmBrain {
  private:
   PluginConfig config_;
   std::unique_ptr<Planner> planner_;
-  std::vector<CarAgent> agents_;
+  std::vector<OnboardPipeline> agents_;
   std::vector<LocalView> views_;
   std::vector<Vec2> velocities_;
 };

@@ -1,9 +1,9 @@
 # Layers point one way (README.md, "Layout"):
-#   core <- dist <- control <- world <- planners <- eval <- policy (torch) <- perception <- keys <- sim (MuJoCo)
+#   core <- dist <- control <- world <- planners <- eval <- policy (torch) <- perception <- onboard <- keys <- sim (MuJoCo)
 #   <- plugin
 #   <- render/plot <- cli
 # A layer directory without a CMakeLists.txt yet is skipped.
-foreach(layer core dist control world planners eval plot policy perception keys sim render)
+foreach(layer core dist control world planners eval plot policy perception onboard keys sim render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     if(layer STREQUAL "policy" AND NOT SWARMNAV_WITH_TORCH)
       continue()

@@ -1,6 +1,6 @@
 # One test directory per layer (tests/<layer>/CMakeLists.txt), each adding GoogleTest binaries with
 # gtest_discover_tests. Tests that need models/ or the paper's tables get SWARMNAV_SOURCE_DIR.
-foreach(layer core dist world planners eval plot policy perception control keys sim render plugin regress mpi cli)
+foreach(layer core dist world planners eval plot policy perception control onboard keys sim render plugin regress mpi cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     if(layer STREQUAL "policy" AND NOT SWARMNAV_WITH_TORCH)
       continue()

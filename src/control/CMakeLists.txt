@@ -1,4 +1,3 @@
 # Ackermann controller: holonomic velocity command → feasible (speed, steering) → wheel/knuckle targets.
-add_library(swarmnav_control STATIC ackermann_params.cc ackermann_geometry.cc ackermann_controller.cc goal_approach.cc
-            safety_filter.cc)
+add_library(swarmnav_control STATIC ackermann_params.cc ackermann_geometry.cc ackermann_controller.cc)
 target_link_libraries(swarmnav_control PUBLIC swarmnav_core)

@@ -7,13 +7,15 @@
 #include <stdexcept>
 
 #include "control/ackermann_params.h"
-#include "control/goal_approach.h"
-#include "control/safety_filter.h"
 #include "core/config.h"
+#include "onboard/goal_approach.h"
+#include "onboard/keep_right.h"
+#include "onboard/safety_filter.h"
+#include "onboard/stuck_escape.h"
 #include "perception/localization.h"
 #include "perception/perception_params.h"
-#include "planners/keep_right.h"
-#include "planners/stuck_escape.h"
+#include "onboard/keep_right.h"
+#include "onboard/stuck_escape.h"
 
 namespace swarmnav {
 namespace {
@@ -170,7 +172,8 @@ std::vector<SceneKey> MakeTable() {
              "a reverse episode ends after this distance, the car then turns round forward (0: no limit)"),
       Number("control/max_reverse_speed", "m/s", car.max_reverse_speed, Above(0), "reverse speed limit"),
       Number("control/stop_speed", "m/s", car.stop_speed, AtLeast(0), "slower commands mean stop"),
-      // GoalApproach (control/goal_approach.h).
+      // GoalApproach (onboard/goal_approach.h).
+      Integer("approach/enabled", 1, Closed(0, 1), "1: the goal-approach stage runs; 0: the planner's command goes to the controller as it is"),
       Number("approach/radius", "m", ap.radius, AtLeast(0), "GoalApproach acts this close to the goal (0 with drive_radius 0: off)"),
       Number("approach/speed", "m/s", ap.speed, Above(0),
              "speed of its reversing and turning manoeuvres (<= control/reverse_max_command)"),
@@ -182,7 +185,8 @@ std::vector<SceneKey> MakeTable() {
              "a manoeuvre is skipped while an object is this close to the swept centre line (0: only one across it)"),
       Number("approach/sweep", "m", ap.sweep, AtLeast(0), "length of a back-out / pull-out checked for clearance"),
       Number("approach/half_length", "m", ap.half_length, AtLeast(0), "the car's half-length, added to the swept segment"),
-      // StuckEscape (planners/stuck_escape.h).
+      // StuckEscape (onboard/stuck_escape.h).
+      Integer("escape/enabled", 1, Closed(0, 1), "1: the stuck-escape stage runs; 0: the planner always steers for the goal"),
       Number("escape/stuck_time", "s", es.stuck_time, AtLeast(0), "no `progress` towards the goal for this long: stuck (0: off)"),
       Number("escape/progress", "m", es.progress, Above(0), "what counts as progress towards the goal"),
       Number("escape/escape_time", "s", es.escape_time, Above(0), "how long a substitute goal is kept"),
@@ -192,12 +196,14 @@ std::vector<SceneKey> MakeTable() {
       Number("escape/clearance", "m", es.clearance, AtLeast(0), "a static return this close to a way out's line blocks it"),
       Number("escape/min_free", "m", es.min_free, AtLeast(0),
              "a way out blocked nearer than this is not taken (<= distance; 0: sides not checked)"),
-      // KeepRight (planners/keep_right.h).
+      // KeepRight (onboard/keep_right.h).
+      Integer("keep_right/enabled", 1, Closed(0, 1), "1: the keep-right stage runs; 0: the goal direction is never turned"),
       Number("keep_right/angle", "rad", kr.angle, ClosedOpen(0, pi / 2),
              "the goal direction turns this far right while an oncoming mover is ahead (0: off)"),
       Number("keep_right/distance", "m", kr.distance, Above(0), "... closer than this (and than the goal)"),
       Number("keep_right/cone", "rad", kr.cone, OpenClosed(0, pi), "... its bearing within this of the goal direction"),
-      // SafetyFilter (control/safety_filter.h).
+      // SafetyFilter (onboard/safety_filter.h).
+      Integer("safety/enabled", 1, Closed(0, 1), "1: the safety-filter stage runs; 0: the controller's command is applied unchecked"),
       Number("safety/range", "m", sf.range, AtLeast(0), "SafetyFilter checks scan returns this close to the chassis centre (0: off)"),
       Number("safety/margin", "m", sf.margin, AtLeast(0), "clearance kept around the car's rectangle"),
       Number("safety/half_length", "m", sf.half_length, Above(0), "the car's rectangle about the chassis centre: half-length"),

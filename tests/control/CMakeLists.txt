@@ -1,3 +1,3 @@
-add_executable(control_test ackermann_test.cc goal_approach_test.cc safety_filter_test.cc)
+add_executable(control_test ackermann_test.cc)
 target_link_libraries(control_test PRIVATE swarmnav_control GTest::gtest_main)
 gtest_discover_tests(control_test)

@@ -6,12 +6,12 @@
 #include <set>
 #include <stdexcept>
 
-#include "control/safety_filter.h"
+#include "onboard/safety_filter.h"
 #include "core/config.h"
 #include "keys/custom_keys.h"
 #include "keys/scene_keys.h"
 #include "perception/perception_params.h"
-#include "planners/stuck_escape.h"
+#include "onboard/stuck_escape.h"
 
 namespace swarmnav {
 namespace {

@@ -1,4 +1,4 @@
-#include "planners/stuck_escape.h"
+#include "onboard/stuck_escape.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "planners/keep_right.h"
+#include "onboard/keep_right.h"
 
 #include <cmath>
 

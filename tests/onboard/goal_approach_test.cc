@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "control/ackermann_controller.h"
-#include "control/goal_approach.h"
+#include "onboard/goal_approach.h"
 #include "core/config.h"
 
 namespace swarmnav {

@@ -1,4 +1,4 @@
-#include "control/goal_approach.h"
+#include "onboard/goal_approach.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,12 +1,14 @@
-#include "plugin/car_agent.h"
+#include "onboard/onboard_pipeline.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace swarmnav {
 
-CarAgent::CarAgent(const PluginConfig& config, int index)
-    : agent_(config.agents.at(index)),
+OnboardPipeline::OnboardPipeline(const OnboardConfig& config, int index)
+    : name_(config.name),
+      goal_(config.goal),
+      stages_(config.stages),
       index_(index),
       goal_radius_(config.goal_radius),
       sensing_(config.sensing),
@@ -22,7 +24,7 @@ CarAgent::CarAgent(const PluginConfig& config, int index)
       range_min_(std::max(config.perception.range_min, 0.0)),
       self_velocity_command_(config.self_velocity_command) {}
 
-void CarAgent::Reset(uint64_t seed) {
+void OnboardPipeline::Reset(uint64_t seed) {
   localizer_.Reset(seed * 7919u + static_cast<uint64_t>(index_) * 104729u + 1u);
   rng_.seed(seed * 6151u + static_cast<uint64_t>(index_) * 3571u + 2u);
   perception_.Reset();
@@ -42,7 +44,7 @@ void CarAgent::Reset(uint64_t seed) {
   last_command_ = {};
 }
 
-void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
+void OnboardPipeline::Perceive(const CarMeasurement& m, LocalView& view) {
   localizer_.Observe(m.time, m.pose, m.velocity, m.yaw_rate);
   estimate_ = localizer_.Estimate(m.time);
   perception_.Update(m.scan, estimate_.pose, m.time);
@@ -65,7 +67,7 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
                            [&](const auto& c) { return NormSq(r.point - c.first) <= c.second; });
   }
   FilterPoints(ring_, safety_.params(), scan_points_, moving_points_, &fixed_points_);
-  if (safety_.params().previous_scan != 0.0) {
+  if (stages_.safety_filter && safety_.params().previous_scan != 0.0) {
     // The previous scan's static returns, carried into this chassis frame by the command applied since.
     const std::vector<Vec2> previous = std::move(previous_fixed_);
     previous_fixed_ = fixed_points_;
@@ -75,16 +77,18 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
     has_previous_ = true;
     previous_time_ = m.time;
   }
-  if (NormSq(estimate_.pose.position - agent_.goal) <= goal_radius_ * goal_radius_) at_goal_ = true;
+  if (NormSq(estimate_.pose.position - goal_) <= goal_radius_ * goal_radius_) at_goal_ = true;
   SelfState self;
   self.position = estimate_.pose.position;
   self.velocity = self_velocity_command_ ? last_command_ : estimate_.velocity;
   self.heading = estimate_.pose.heading;
   // The planner steers for the goal, or for StuckEscape's substitute while it resolves a deadlock,
   // turned right while an oncoming car or pedestrian is ahead (KeepRight).
-  self.goal = at_goal_ ? agent_.goal
-                      : escape_.Goal(m.time, self.position, agent_.goal, fixed_points_, self.heading);
-  if (!at_goal_) self.goal = KeepRightGoal(keep_right_, self.position, self.goal, perception_.neighbors());
+  self.goal = at_goal_ || !stages_.stuck_escape
+                  ? goal_
+                  : escape_.Goal(m.time, self.position, goal_, fixed_points_, self.heading);
+  if (!at_goal_ && stages_.keep_right)
+    self.goal = KeepRightGoal(keep_right_, self.position, self.goal, perception_.neighbors());
   self.at_goal = at_goal_;
   MakeLocalView(self, perception_.neighbors(), sensing_, view);
   if (perturbation_ > 0.0 && !at_goal_) {
@@ -96,20 +100,22 @@ void CarAgent::Perceive(const CarMeasurement& m, LocalView& view) {
   }
 }
 
-AckermannCommand CarAgent::Act(Vec2 velocity_command, double dt) {
+AckermannCommand OnboardPipeline::Act(Vec2 velocity_command, double dt) {
   if (at_goal_) {
     // A car that has reached its goal parks there (zero command: the controller brakes at a_max), as
     // the 2-D world's arrived robots rest at their goals: the policy was never trained to hold a position.
     velocity_command = {};
-  } else if (auto manoeuvre = approach_.Compute(estimate_.pose.position, estimate_.pose.heading, agent_.goal,
-                                                goal_radius_, perception_.neighbors())) {
-    velocity_command = *manoeuvre;
+  } else if (stages_.goal_approach) {
+    if (auto manoeuvre = approach_.Compute(estimate_.pose.position, estimate_.pose.heading, goal_, goal_radius_,
+                                           perception_.neighbors()))
+      velocity_command = *manoeuvre;
   }
   last_command_ = ClampNorm(velocity_command, sensing_.max_speed);
   const AckermannControllerState previous = controller_.state();
   const AckermannCommand nominal = controller_.Compute({estimate_.pose.heading}, velocity_command, dt);
   const double heading_error = WrapAngle(Angle(velocity_command) - estimate_.pose.heading);
-  const AckermannCommand command = safety_.Filter(previous, nominal, heading_error, scan_points_, moving_points_, dt);
+  const AckermannCommand command =
+      stages_.safety_filter ? safety_.Filter(previous, nominal, heading_error, scan_points_, moving_points_, dt) : nominal;
   // The controller's rate limits go on from what was applied.
   if (safety_.action() != SafetyAction::kPass) controller_.Applied(command.speed, command.steering);
   applied_ = command;

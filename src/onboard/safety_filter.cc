@@ -1,4 +1,4 @@
-#include "control/safety_filter.h"
+#include "onboard/safety_filter.h"
 
 #include <algorithm>
 #include <cmath>

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "control/safety_filter.h"
+#include "onboard/safety_filter.h"
 #include "core/config.h"
 
 namespace swarmnav {

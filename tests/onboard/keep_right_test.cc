@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/config.h"
-#include "planners/keep_right.h"
+#include "onboard/keep_right.h"
 
 namespace swarmnav {
 namespace {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/config.h"
-#include "planners/stuck_escape.h"
+#include "onboard/stuck_escape.h"
 
 namespace swarmnav {
 namespace {

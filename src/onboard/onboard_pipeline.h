@@ -1,5 +1,11 @@
-// One car's onboard stack, MuJoCo-free: localisation → LiDAR perception → LocalView (for the planner)
-// and, once the planner has answered, the Ackermann controller → actuator targets.
+// One car's onboard pipeline, MuJoCo-free, as one object with its stages in order:
+//   Perceive: localisation → LiDAR perception → goal modifiers (StuckEscape, then KeepRight) → LocalView
+//   (the planner or policy answers with a velocity command, batched over the cars by plugin/swarm_brain)
+//   Act:      goal approach (GoalApproach) → Ackermann controller → safety filter (SafetyFilter) → command
+// Each stage has its own params struct (OnboardConfig) and an explicit on/off (OnboardStages; the scene
+// keys escape/enabled, keep_right/enabled, approach/enabled, safety/enabled), so a gap study can switch
+// the hand-written layers off and measure what the planner alone does. Only the car uses what is here;
+// src/control holds what both worlds share (the Ackermann controller).
 #pragma once
 
 #include <cstdint>
@@ -8,14 +14,14 @@
 #include <vector>
 
 #include "control/ackermann_controller.h"
-#include "control/goal_approach.h"
-#include "control/safety_filter.h"
+#include "onboard/goal_approach.h"
+#include "onboard/keep_right.h"
+#include "onboard/onboard_config.h"
+#include "onboard/safety_filter.h"
+#include "onboard/stuck_escape.h"
 #include "perception/localization.h"
 #include "perception/perception.h"
 #include "planners/planner.h"
-#include "planners/keep_right.h"
-#include "planners/stuck_escape.h"
-#include "plugin/plugin_config.h"
 
 namespace swarmnav {
 
@@ -29,10 +35,10 @@ struct CarMeasurement {
   LidarScan scan;         // the ring, angles in the car frame (LiDAR at the chassis centre)
 };
 
-class CarAgent {
+class OnboardPipeline {
  public:
   // `index` decorrelates the agents' noise streams under one run seed. Throws InputError for bad params.
-  CarAgent(const PluginConfig& config, int index);
+  OnboardPipeline(const OnboardConfig& config, int index);
 
   void Reset(uint64_t seed);
 
@@ -47,14 +53,18 @@ class CarAgent {
   AckermannCommand Act(Vec2 velocity_command, double dt);
   Vec2 last_command() const { return last_command_; }
 
-  const AgentConfig& agent() const { return agent_; }
+  const std::string& name() const { return name_; }
+  Vec2 goal() const { return goal_; }
+  const OnboardStages& stages() const { return stages_; }
   const PoseEstimate& estimate() const { return estimate_; }
   const Perception& perception() const { return perception_; }
   bool at_goal() const { return at_goal_; }
   const SafetyFilter& safety() const { return safety_; }
 
  private:
-  AgentConfig agent_;
+  std::string name_;
+  Vec2 goal_;
+  OnboardStages stages_;
   int index_;
   double goal_radius_;
   SensingParams sensing_;

@@ -1,0 +1,3 @@
+add_executable(onboard_test goal_approach_test.cc safety_filter_test.cc stuck_escape_test.cc keep_right_test.cc)
+target_link_libraries(onboard_test PRIVATE swarmnav_onboard GTest::gtest_main)
+gtest_discover_tests(onboard_test)
