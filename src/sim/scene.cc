@@ -21,44 +21,31 @@ constexpr double kPedestrianHeight = 1.7;  // [m]
 constexpr double kPedestrianMass = 70.0;   // [kg]
 constexpr double kCorridorWidth = 1.2;     // [m], inner width
 constexpr double kWallThickness = 0.1;     // [m]
-constexpr double kGoalRadius = 0.2;        // R_goal of Table I [m]
+constexpr double kGoalRadius = kSceneGoalRadius;
 
-struct Obstacle {
-  bool box = false;
-  Vec2 center;
-  double radius = 0.0;  // disc
-  Vec2 half;            // box
-};
+// The radius of the circle around an obstacle (Clear's distance rule).
+double Reach(const SceneObstacle& o) {
+  return o.shape == SceneObstacle::Shape::kBox ? std::hypot(o.half.x, o.half.y) : o.radius;
+}
 
-struct Pedestrian {
-  Vec2 start;
-  std::vector<Vec2> waypoints;
-};
-
-struct Layout {
-  std::vector<Vec2> starts, goals;
-  std::vector<double> yaws;
-  std::vector<Obstacle> obstacles;
-  std::vector<Pedestrian> pedestrians;
-};
-
-bool Clear(Vec2 p, double r, const std::vector<Vec2>& points, const std::vector<Obstacle>& obs, double gap) {
+bool Clear(Vec2 p, double r, const std::vector<Vec2>& points, const std::vector<SceneObstacle>& obs, double gap) {
   for (Vec2 q : points)
     if (Norm(p - q) < r + gap) return false;
-  for (const Obstacle& o : obs)
-    if (Norm(p - o.center) < r + o.radius + gap) return false;
+  for (const SceneObstacle& o : obs)
+    if (Norm(p - o.center) < r + Reach(o) + gap) return false;
   return true;
 }
 
 // Static discs of radius 0.2-0.4 m drawn in the disc of radius `region` (circle) or the arena (random),
 // at least 3 robot radii (0.6 m) from starts, goals and each other; the last draw is kept after 1000 tries.
-void PlaceDiscs(Layout& lay, int count, double half, bool in_disc, double region, std::mt19937_64& rng) {
+void PlaceDiscs(SceneLayout& lay, int count, double half, bool in_disc, double region, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> rad(0.2, 0.4), unit(0.0, 1.0);
-  std::vector<Vec2> taken = lay.starts;
-  taken.insert(taken.end(), lay.goals.begin(), lay.goals.end());
-  for (const Pedestrian& p : lay.pedestrians) taken.push_back(p.start);
+  std::vector<Vec2> taken;
+  for (const SceneCar& c : lay.cars) taken.push_back(c.start);
+  for (const SceneCar& c : lay.cars) taken.push_back(c.goal);
+  for (const ScenePedestrian& p : lay.pedestrians) taken.push_back(p.start);
   for (int i = 0; i < count; ++i) {
-    Obstacle o;
+    SceneObstacle o;
     o.radius = rad(rng);
     for (int tries = 0; tries < 1000; ++tries) {
       if (in_disc) {
@@ -77,8 +64,14 @@ std::vector<Vec2> Waypoints(Vec2 start, Vec2 mirrored) {
   return {start, mirrored};
 }
 
-Layout MakeCorridor(const SceneSpec& spec, std::mt19937_64& rng) {
-  Layout lay;
+std::string CarName(size_t i) { return "car" + std::to_string(i); }
+
+ScenePedestrian Walker(const SceneSpec& spec, size_t i, Vec2 start, Vec2 mirrored) {
+  return {"ped" + std::to_string(i), start, spec.walk, Waypoints(start, mirrored), spec.pedestrian_speed};
+}
+
+SceneLayout MakeCorridor(const SceneSpec& spec, std::mt19937_64& rng) {
+  SceneLayout lay;
   const double half = spec.map_size / 2;
   const int left = (spec.cars + 1) / 2, right = spec.cars / 2;
   // Lanes across the corridor, rows of at most 3 cars 0.5 m apart along x, 0.4 m in from the arena ends.
@@ -93,14 +86,10 @@ Layout MakeCorridor(const SceneSpec& spec, std::mt19937_64& rng) {
   for (int i = 0; i < spec.cars; ++i) {
     if (i % 2 == 0) {
       const Vec2 s = place(li++, left, -half + 0.4, +1.0);
-      lay.starts.push_back(s);
-      lay.goals.push_back({-s.x, s.y});
-      lay.yaws.push_back(0.0);
+      lay.cars.push_back({CarName(i), s, 0.0, {-s.x, s.y}});
     } else {
       const Vec2 s = place(ri++, right, half - 0.4, -1.0);
-      lay.starts.push_back(s);
-      lay.goals.push_back({-s.x, s.y});
-      lay.yaws.push_back(M_PI);
+      lay.cars.push_back({CarName(i), s, M_PI, {-s.x, s.y}});
     }
   }
   // Walls: ceil(S/2) boxes along y = +(W/2 + t/2), floor(S/2) along y = -(W/2 + t/2), each side's
@@ -110,26 +99,23 @@ Layout MakeCorridor(const SceneSpec& spec, std::mt19937_64& rng) {
   for (const auto& [count, sign] : {std::pair{top, 1.0}, std::pair{bottom, -1.0}}) {
     for (int k = 0; k < count; ++k) {
       const double len = span / count - 0.2;
-      Obstacle o;
-      o.box = true;
+      SceneObstacle o;
+      o.shape = SceneObstacle::Shape::kBox;
       o.center = {-span / 2 + span * (k + 0.5) / count, sign * (kCorridorWidth / 2 + kWallThickness / 2)};
       o.half = {len / 2, kWallThickness / 2};
-      o.radius = std::hypot(o.half.x, o.half.y);
       lay.obstacles.push_back(o);
     }
   }
   std::uniform_real_distribution<double> ux(-span / 2, span / 2),
       uy(-kCorridorWidth / 2 + spec.pedestrian_radius, kCorridorWidth / 2 - spec.pedestrian_radius);
   for (int i = 0; i < spec.pedestrians; ++i) {
-    Pedestrian p;
-    p.start = {ux(rng), uy(rng)};
-    p.waypoints = Waypoints(p.start, {-p.start.x, p.start.y});
-    lay.pedestrians.push_back(p);
+    const Vec2 start{ux(rng), uy(rng)};
+    lay.pedestrians.push_back(Walker(spec, i, start, {-start.x, start.y}));
   }
   return lay;
 }
 
-Layout MakeLayout(const SceneSpec& spec) {
+SceneLayout PlacePaperLayout(const SceneSpec& spec) {
   std::mt19937_64 rng(spec.seed ^ 0x5357524d4e4156ULL);  // stream for what world/scenario.h does not place
   if (spec.layout == "corridor") return MakeCorridor(spec, rng);
   ScenarioSpec ss;
@@ -139,24 +125,16 @@ Layout MakeLayout(const SceneSpec& spec) {
   ss.dynamic_obstacles = spec.pedestrians;
   ss.static_obstacles = spec.layout == "random" ? spec.static_obstacles : 0;
   const Scenario sc = MakeScenario(ss, Config{}, spec.seed);
-  Layout lay;
-  for (const Robot& r : sc.robots) {
-    lay.starts.push_back(r.start);
-    lay.goals.push_back(r.goal);
-    lay.yaws.push_back(r.heading);
-  }
+  SceneLayout lay;
+  for (const Robot& r : sc.robots) lay.cars.push_back({CarName(lay.cars.size()), r.start, r.heading, r.goal});
   for (const StaticObstacle& s : sc.static_obstacles) {
-    Obstacle o;
+    SceneObstacle o;
     o.center = s.center;
     o.radius = s.radius;
     lay.obstacles.push_back(o);
   }
-  for (const DynamicObstacle& d : sc.dynamic_obstacles) {
-    Pedestrian p;
-    p.start = d.position;
-    p.waypoints = Waypoints(p.start, -p.start);
-    lay.pedestrians.push_back(p);
-  }
+  for (const DynamicObstacle& d : sc.dynamic_obstacles)
+    lay.pedestrians.push_back(Walker(spec, lay.pedestrians.size(), d.position, -d.position));
   if (spec.layout == "circle") PlaceDiscs(lay, spec.static_obstacles, spec.map_size / 2, true, 0.6 * spec.map_size / 2, rng);
   return lay;
 }
@@ -252,37 +230,57 @@ void ValidateSceneSpec(const SceneSpec& s) {
   if (s.layout == "corridor" && s.map_size < 2.0) throw InputError("--map: the corridor layout needs L >= 2 m");
 }
 
+SceneLayout MakeLayout(const SceneSpec& spec) {
+  ValidateSceneSpec(spec);
+  return PlacePaperLayout(spec);
+}
+
+double CarFootprint(const CarSpec& car) {
+  return std::hypot(car.wheelbase + 2.0 * car.wheel_radius, car.track + car.wheel_width);
+}
+
+double DefaultTimeLimit(const SceneLayout& layout, const CarSpec& car) {
+  double longest = 0.0;
+  for (const SceneCar& c : layout.cars) longest = std::max(longest, Norm(c.goal - c.start));
+  const WorldParams world = Config{}.world;
+  return world.time_limit_factor * longest / car.v_max + world.time_limit_slack;
+}
+
 std::string SceneXml(const SceneSpec& spec, const CarSpec& car) {
   ValidateSceneSpec(spec);
   ValidateCarSpec(car);
-  const Layout lay = MakeLayout(spec);
+  const SceneLayout lay = MakeLayout(spec);
   // Cars whose starts are closer than a car's footprint would start inside each other.
-  const double footprint = std::hypot(car.wheelbase + 2.0 * car.wheel_radius, car.track + car.wheel_width);
-  for (size_t i = 0; i < lay.starts.size(); ++i)
-    for (size_t j = i + 1; j < lay.starts.size(); ++j)
-      if (Norm(lay.starts[i] - lay.starts[j]) < footprint)
+  const double footprint = CarFootprint(car);
+  for (size_t i = 0; i < lay.cars.size(); ++i)
+    for (size_t j = i + 1; j < lay.cars.size(); ++j) {
+      const double apart = Norm(lay.cars[i].start - lay.cars[j].start);
+      if (apart < footprint)
         throw InputError("--cars: " + std::to_string(spec.cars) + " cars do not fit the " + Num(spec.map_size) +
-                         " m map: two starts are " + Num(Norm(lay.starts[i] - lay.starts[j])) + " m apart, a car needs " +
-                         Num(footprint) + " m (use a larger --map or fewer --cars)");
+                         " m map: two starts are " + Num(apart) + " m apart, a car needs " + Num(footprint) +
+                         " m (use a larger --map or fewer --cars)");
+    }
+  return SceneXml(spec, lay, car);
+}
+
+std::string SceneXml(const SceneSpec& spec, const SceneLayout& lay, const CarSpec& car) {
+  if (lay.cars.empty()) throw InputError("scene: the layout has no cars");
   std::vector<std::string> cars, peds, obstacles;
-  for (int i = 0; i < spec.cars; ++i) cars.push_back("car" + std::to_string(i));
-  for (int i = 0; i < spec.pedestrians; ++i) peds.push_back("ped" + std::to_string(i));
+  for (const SceneCar& c : lay.cars) cars.push_back(c.name);
+  for (const ScenePedestrian& p : lay.pedestrians) peds.push_back(p.name);
   for (size_t i = 0; i < lay.obstacles.size(); ++i) obstacles.push_back("obstacle" + std::to_string(i));
-  double longest = 0.0;
-  for (size_t i = 0; i < lay.starts.size(); ++i) longest = std::max(longest, Norm(lay.goals[i] - lay.starts[i]));
-  const WorldParams world = Config{}.world;
-  const double time_limit = world.time_limit_factor * longest / car.v_max + world.time_limit_slack;
+  const double time_limit = spec.time_limit > 0.0 ? spec.time_limit : DefaultTimeLimit(lay, car);
   const double half = spec.map_size / 2;
 
   std::ostringstream os;
   os << "<!-- SwarmNav scene, generated by `" << XmlEscape(spec.command.empty() ? "swarmnav scene" : spec.command)
-     << "`.\n     Layout " << spec.layout << ", " << spec.cars << " cars, " << spec.pedestrians << " pedestrians, "
+     << "`.\n     Layout " << spec.layout << ", " << cars.size() << " cars, " << peds.size() << " pedestrians, "
      << lay.obstacles.size() << " static obstacles, " << Num(spec.map_size) << " x " << Num(spec.map_size)
      << " m arena, seed " << spec.seed << ". Keys and names: models/scenes/README.md. -->\n"
      << "<mujoco model=\"swarmnav_" << spec.layout << "\">\n"
      << "  <compiler angle=\"radian\"/>\n"
      << "  <option timestep=\"" << Num(kSimTimestep) << "\"/>\n";
-  WriteSize(os, spec.cars, spec.pedestrians);
+  WriteSize(os, static_cast<int>(cars.size()), static_cast<int>(peds.size()));
   os << "  <statistic center=\"0 0 0.3\" extent=\"" << Num(spec.map_size) << "\"/>\n";
   WriteArenaAssets(os);
   os << "  <default>\n";
@@ -298,16 +296,14 @@ std::string SceneXml(const SceneSpec& spec, const CarSpec& car) {
      << "    <text name=\"swarmnav/planner\" data=\"" << XmlEscape(spec.planner) << "\"/>\n"
      << "    <text name=\"swarmnav/policy\" data=\"" << XmlEscape(spec.policy) << "\"/>\n"
      << "    <text name=\"swarmnav/agents\" data=\"" << Join(cars) << "\"/>\n";
-  for (int i = 0; i < spec.cars; ++i)
-    os << "    <numeric name=\"swarmnav/goal/" << cars[i] << "\" data=\"" << Nums({lay.goals[i].x, lay.goals[i].y})
-       << "\"/>\n";
+  for (const SceneCar& c : lay.cars)
+    os << "    <numeric name=\"swarmnav/goal/" << c.name << "\" data=\"" << Nums({c.goal.x, c.goal.y}) << "\"/>\n";
   WriteCarCustom(os, car);
   if (!obstacles.empty()) os << "    <text name=\"swarmnav/static_obstacles\" data=\"" << Join(obstacles) << "\"/>\n";
   if (!peds.empty()) {
     os << "    <text name=\"swarmnav/pedestrians\" data=\"" << Join(peds) << "\"/>\n";
-    for (int i = 0; i < spec.pedestrians; ++i)
-      WritePedestrianCustom(os, peds[i], spec.walk, spec.pedestrian_speed, spec.pedestrian_speed_spread,
-                            lay.pedestrians[i].waypoints);
+    for (const ScenePedestrian& p : lay.pedestrians)
+      WritePedestrianCustom(os, p.name, p.mode, p.speed, spec.pedestrian_speed_spread, p.waypoints);
   }
   os << "    <numeric name=\"swarmnav/localization/position_sigma\" data=\"" << Num(spec.localization_position_sigma)
      << "\"/>\n"
@@ -315,6 +311,18 @@ std::string SceneXml(const SceneSpec& spec, const CarSpec& car) {
      << "\"/>\n"
      << "    <numeric name=\"swarmnav/start/position_sigma\" data=\"" << Num(spec.start_position_sigma) << "\"/>\n"
      << "    <numeric name=\"swarmnav/start/heading_sigma\" data=\"" << Num(spec.start_heading_sigma) << "\"/>\n";
+  for (const SceneKey& k : spec.keys) {
+    if (k.is_text) {
+      os << "    <text name=\"swarmnav/" << XmlEscape(k.name) << "\" data=\"" << XmlEscape(k.text) << "\"/>\n";
+    } else {
+      std::string data;
+      for (double v : k.numbers) {
+        if (!data.empty()) data += ' ';
+        data += Num(v);
+      }
+      os << "    <numeric name=\"swarmnav/" << XmlEscape(k.name) << "\" data=\"" << data << "\"/>\n";
+    }
+  }
   os << "  </custom>\n  <worldbody>\n";
   WriteFloor(os, spec.map_size);
   // Arena border: flat visual strips on the floor, below every scan plane (no contacts, no ray hits).
@@ -327,17 +335,17 @@ std::string SceneXml(const SceneSpec& spec, const CarSpec& car) {
        << Nums({h.x, h.y, 0.001}) << "\" contype=\"0\" conaffinity=\"0\" rgba=\"0.9 0.9 0.9 1\"/>\n";
   }
   for (size_t i = 0; i < lay.obstacles.size(); ++i) {
-    const Obstacle& o = lay.obstacles[i];
-    os << "    <geom name=\"" << obstacles[i] << "\" class=\"swarmnav_obstacle\" type=\"" << (o.box ? "box" : "cylinder")
+    const SceneObstacle& o = lay.obstacles[i];
+    const bool box = o.shape == SceneObstacle::Shape::kBox;
+    os << "    <geom name=\"" << obstacles[i] << "\" class=\"swarmnav_obstacle\" type=\"" << (box ? "box" : "cylinder")
        << "\" pos=\"" << Nums({o.center.x, o.center.y, kObstacleHeight / 2}) << "\" size=\""
-       << (o.box ? Nums({o.half.x, o.half.y, kObstacleHeight / 2}) : Nums({o.radius, kObstacleHeight / 2})) << "\"/>\n";
+       << (box ? Nums({o.half.x, o.half.y, kObstacleHeight / 2}) : Nums({o.radius, kObstacleHeight / 2})) << "\"/>\n";
   }
-  for (int i = 0; i < spec.cars; ++i)
-    os << "    <site name=\"" << cars[i] << "_goal\" type=\"cylinder\" pos=\"" << Nums({lay.goals[i].x, lay.goals[i].y, 0.002})
+  for (const SceneCar& c : lay.cars)
+    os << "    <site name=\"" << c.name << "_goal\" type=\"cylinder\" pos=\"" << Nums({c.goal.x, c.goal.y, 0.002})
        << "\" size=\"" << Nums({kGoalRadius, 0.002}) << "\" rgba=\"0.2 0.8 0.3 0.6\"/>\n";
-  for (int i = 0; i < spec.cars; ++i) WriteCarBody(os, car, cars[i], lay.starts[i].x, lay.starts[i].y, lay.yaws[i]);
-  for (int i = 0; i < spec.pedestrians; ++i)
-    WritePedestrianBody(os, peds[i], lay.pedestrians[i].start, spec.pedestrian_radius);
+  for (const SceneCar& c : lay.cars) WriteCarBody(os, car, c.name, c.start.x, c.start.y, c.yaw);
+  for (const ScenePedestrian& p : lay.pedestrians) WritePedestrianBody(os, p.name, p.start, spec.pedestrian_radius);
   os << "  </worldbody>\n  <contact>\n";
   for (const std::string& c : cars) WriteCarExcludes(os, c);
   os << "  </contact>\n  <actuator>\n";

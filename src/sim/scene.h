@@ -1,17 +1,31 @@
 // The scene generator: a complete MJCF scene (arena, static obstacles, cars, pedestrians, goals and the
-// <custom> run configuration) for the paper's layouts. Deterministic in the seed; the output uses only
-// standard MJCF, so every scene opens unchanged in MuJoCo's own viewer.
+// <custom> run configuration) from a SceneLayout: the paper's layouts (MakeLayout, deterministic in the
+// seed) or a user's YAML spec (sim/scene_spec_yaml.h). The output uses only standard MJCF, so every scene
+// opens unchanged in MuJoCo's own viewer.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "core/vec2.h"
 #include "sim/car_spec.h"
 
 namespace swarmnav {
 
+inline constexpr double kSceneGoalRadius = 0.2;  // swarmnav/goal_radius of every scene: R_goal of Table I [m]
+
+// One extra <custom> key of a scene (a YAML spec's `keys:`), written after the generator's own keys as
+// <numeric name="swarmnav/<name>"> (numbers) or <text name="swarmnav/<name>"> (text).
+struct SceneKey {
+  std::string name;             // without the swarmnav/ prefix, e.g. "safety/range"
+  bool is_text = false;
+  std::vector<double> numbers;  // when !is_text
+  std::string text;             // when is_text
+};
+
 struct SceneSpec {
-  std::string layout = "circle";  // "circle" | "random" | "corridor"
+  std::string layout = "circle";  // "circle" | "random" | "corridor" (MakeLayout); a YAML spec also "custom"
   int cars = 4;
   int pedestrians = 0;
   int static_obstacles = 0;
@@ -30,7 +44,43 @@ struct SceneSpec {
   double start_position_sigma = 0.03;         // swarmnav/start/position_sigma [m]
   double start_heading_sigma = 0.05;          // swarmnav/start/heading_sigma [rad]
   double pedestrian_speed_spread = 0.15;      // swarmnav/ped/<name>/speed_spread (relative)
+  // swarmnav/time_limit [s]; 0: the default, time_limit_factor x the longest start-goal distance / the car's
+  // v_max + time_limit_slack (core/config.h WorldParams). Only a YAML spec sets it (sim/scene_spec_yaml.h).
+  double time_limit = 0.0;
+  std::vector<SceneKey> keys;     // extra <custom> keys (a YAML spec's `keys:`), in order
   std::string command;            // the command line that generated the scene, for the header comment
+};
+
+// What a scene holds, placed: the value both the paper's layouts (MakeLayout) and a user's YAML spec
+// (sim/scene_spec_yaml.h) produce, and the one SceneXml writes.
+struct SceneCar {
+  std::string name;  // the car's name prefix (sim/car_names.h), e.g. "car0"
+  Vec2 start;        // [m]
+  double yaw = 0.0;  // start heading [rad] from +x, CCW
+  Vec2 goal;         // [m]
+};
+
+// A static obstacle, 0.5 m tall, standing on the floor: an axis-aligned box or a vertical cylinder.
+struct SceneObstacle {
+  enum class Shape { kBox, kCylinder };
+  Shape shape = Shape::kCylinder;
+  Vec2 center;        // [m]
+  Vec2 half;          // box: half extents along x and y [m]
+  double radius = 0;  // cylinder: radius [m]
+};
+
+struct ScenePedestrian {
+  std::string name;              // body name, e.g. "ped0"
+  Vec2 start;                    // [m]
+  std::string mode = "random";   // "random" | "waypoints" (sim/pedestrian_driver.h)
+  std::vector<Vec2> waypoints;   // visited cyclically in "waypoints" mode; at least one point
+  double speed = 0.3;            // [m/s]
+};
+
+struct SceneLayout {
+  std::vector<SceneCar> cars;
+  std::vector<SceneObstacle> obstacles;   // written as geoms obstacle0, obstacle1, ...
+  std::vector<ScenePedestrian> pedestrians;
 };
 
 // Throws InputError (naming the CLI option) for cars < 1, negative counts, map_size <= 0, an unknown
@@ -48,7 +98,24 @@ void ValidateSceneSpec(const SceneSpec& spec);
 // "waypoints" mode each walks back and forth between its start and the start mirrored through the arena
 // centre (corridor: mirrored in x); in "random" mode it walks at constant speed on headings re-drawn at
 // exponential intervals, reflecting at the arena edge (sim/pedestrian_driver.h).
+// Checks `spec` (ValidateSceneSpec) and returns its layout: cars car0..., pedestrians ped0... walking in
+// spec.walk mode at spec.pedestrian_speed.
+SceneLayout MakeLayout(const SceneSpec& spec);
+// The scene of MakeLayout(spec); throws InputError (naming --cars) when two car starts overlap.
 std::string SceneXml(const SceneSpec& spec, const CarSpec& car);
+
+// Writes the MJCF of `layout` with the header comment, <custom> settings and extra keys of `spec`
+// (spec.layout is only the swarmnav/layout label; spec.cars, pedestrians, static_obstacles, walk and
+// pedestrian_speed are not used: the layout holds them). Expects a checked layout (MakeLayout, or
+// sim/scene_spec_yaml.h's reader): names valid and unique, starts apart, sizes > 0. Throws InputError
+// for a layout without cars.
+std::string SceneXml(const SceneSpec& spec, const SceneLayout& layout, const CarSpec& car);
+
+// The diameter of the circle around a car's wheels [m]: two car starts closer than this overlap.
+double CarFootprint(const CarSpec& car);
+
+// The swarmnav/time_limit SceneXml writes when spec.time_limit is 0 [s].
+double DefaultTimeLimit(const SceneLayout& layout, const CarSpec& car);
 
 // The canonical command line for `spec` ("swarmnav scene --layout circle --cars 4 --pedestrians 0
 // --static-obstacles 0 --map 5 --seed 1", plus "--walk MODE" when there are pedestrians); the CLI puts it
