@@ -175,8 +175,8 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   if (!agents || Words(*agents).empty())
     throw InputError(keys.source + ": <custom> has no <text name=\"swarmnav/agents\"> listing the cars");
   if (const std::string* layout = r.Text("swarmnav/layout"))
-    if (*layout != "circle" && *layout != "random" && *layout != "corridor")
-      throw InputError(r.Where("swarmnav/layout") + " must be circle, random or corridor, not '" + *layout + "'");
+    if (*layout != "circle" && *layout != "random" && *layout != "corridor" && *layout != "custom")
+      throw InputError(r.Where("swarmnav/layout") + " must be circle, random, corridor or custom, not '" + *layout + "'");
   // The arena (optional here; the scene generator writes it): goals must lie in it.
   double half_map = 1e4;
   if (auto ms = r.Numeric("swarmnav/map_size", 1)) {

@@ -1,14 +1,20 @@
 // swarmnav scene --layout circle|random|corridor --cars N ... -o scene.xml: a complete MJCF scene
-// (models/scenes/README.md). --pedestrian-model writes the standalone pedestrian model instead.
+// (models/scenes/README.md); --spec FILE.yaml -o scene.xml: the scene a user's YAML spec describes
+// ("Writing a scene" there). --pedestrian-model writes the standalone pedestrian model instead. A scene
+// is loaded by MuJoCo and read by the plugin (every key checked, as `swarmnav check` does) before it is
+// written, so a bad scene writes no file.
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "cli/command.h"
+#include "core/config.h"
+#include "plugin/mujoco_host.h"
 #include "sim/car_spec.h"
 #include "sim/mj_model.h"
 #include "sim/mjcf_text.h"
 #include "sim/scene.h"
+#include "sim/scene_spec_yaml.h"
 
 namespace {
 
@@ -16,6 +22,7 @@ struct SceneArgs {
   swarmnav::SceneSpec spec;
   std::string urdf = std::string(SWARMNAV_SOURCE_DIR) + "/models/cars/ackermann_car.urdf";
   std::string output;
+  std::string spec_file;  // --spec
   int rays = 72;
   double range = 4.0, noise = swarmnav::CarSpec{}.lidar_noise;
   bool pedestrian_model = false;
@@ -51,10 +58,26 @@ std::function<int()> SetupScene(CLI::App& sub) {
   sub.add_option("--range", a->range, "LiDAR range r_max [m]")->capture_default_str();
   sub.add_option("--noise", a->noise, "LiDAR range noise std [m]")->capture_default_str();
   sub.add_flag("--pedestrian-model", a->pedestrian_model, "write the standalone pedestrian model instead");
+  sub.add_option("--spec", a->spec_file,
+                 "YAML scene spec (map, cars, obstacles, pedestrians, keys: models/scenes/README.md, \"Writing a "
+                 "scene\"); it sets the whole scene, so only -o and --car go with it");
   sub.add_option("-o,--output", a->output, "MJCF file to write")->required();
   return [a, &sub]() {
-    std::string xml;
-    if (a->pedestrian_model) {
+    std::string xml, source = a->output;
+    if (sub.count("--spec") > 0) {
+      // The spec file is the scene's one source: an option that would also shape it is refused.
+      for (const CLI::Option* opt : sub.get_options())
+        if (opt->count() > 0 && opt->get_name() != "--spec" && opt->get_name() != "--output" &&
+            opt->get_name() != "--car" && opt->get_name() != "--help")
+          throw swarmnav::InputError("--spec and " + opt->get_name() +
+                                     " cannot be combined: the spec file sets the whole scene (put the setting "
+                                     "into the spec: models/scenes/README.md, \"Writing a scene\")");
+      const swarmnav::SceneSpecFile f = swarmnav::ReadSceneSpecFile(a->spec_file, swarmnav::CarSpecFromUrdf(a->urdf));
+      swarmnav::SceneSpec settings = f.settings;
+      settings.command = "swarmnav scene --spec " + a->spec_file;
+      xml = swarmnav::SceneXml(settings, f.layout, f.car);
+      source = a->spec_file;
+    } else if (a->pedestrian_model) {
       xml = swarmnav::PedestrianModelXml(a->spec.pedestrian_radius, a->spec.pedestrian_speed);
     } else {
       swarmnav::CarSpec car = swarmnav::CarSpecFromUrdf(a->urdf);
@@ -72,6 +95,13 @@ std::function<int()> SetupScene(CLI::App& sub) {
       xml = swarmnav::SceneXml(a->spec, car);
     }
     auto model = swarmnav::LoadModelFromString(xml, a->output);  // refuse to write a model MuJoCo rejects
+    if (!a->pedestrian_model) {  // and a scene the plugin rejects (a `keys:` entry of a spec, e.g.)
+      swarmnav::MjDataPtr d = swarmnav::MakeData(model.get());
+      swarmnav::HostOptions ho;
+      ho.source = source;
+      ho.options = "planner=orca";  // the scene's planner choice is checked; its checkpoint is rollout's
+      swarmnav::MujocoHost::Attach(model.get(), d.get(), ho);
+    }
     swarmnav::WriteTextFileAtomically(a->output, xml);
     std::cout << "wrote " << a->output << " (nbody " << model->nbody << ", nsensor " << model->nsensor
               << ", nconmax " << model->nconmax << ", njmax " << model->njmax << ")\n";

@@ -71,6 +71,19 @@ if(SWARMNAV_WITH_MUJOCO)
   swarmnav_cli_test(scene_too_many_cars 2 "--cars: must be <= 1000" scene --cars 100000 -o /tmp/sn_cli_many.xml)
   swarmnav_cli_test(scene_infinite_map 2 "--map: must be a finite size <= 10000 m" scene --map inf -o /tmp/sn_cli_inf.xml)
   swarmnav_cli_test(scene_cars_overlap 2 "--cars: 200 cars do not fit the 5 m map" scene --cars 200 --map 5 -o /tmp/sn_cli_overlap.xml)
+  # scene --spec (models/scenes/README.md, "Writing a scene"): a bad field, a key the plugin refuses and an
+  # option the spec also sets each exit 2 and write nothing; the example spec's scene runs.
+  swarmnav_cli_test(scene_spec_bad_goal 2 "scene_bad_goal.yaml: cars[1].goal: must be a list of 2 finite numbers"
+                    scene --spec tests/cli/data/scene_bad_goal.yaml -o /tmp/sn_cli_spec_goal.xml)
+  swarmnav_cli_test(scene_spec_bad_key 2 "scene_bad_key.yaml: <custom> key swarmnav/safety/range must be >= 0"
+                    scene --spec tests/cli/data/scene_bad_key.yaml -o /tmp/sn_cli_spec_key.xml)
+  swarmnav_cli_test(scene_spec_missing 2 "nosuch.yaml: scene spec file not found" scene --spec nosuch.yaml -o /tmp/sn_cli_spec_none.xml)
+  swarmnav_cli_test(scene_spec_and_cars 2 "--spec and --cars cannot be combined"
+                    scene --spec models/scenes/examples/warehouse.yaml --cars 3 -o /tmp/sn_cli_spec_cars.xml)
+  add_test(NAME cli.scene_spec_rollout COMMAND bash -c
+    "d=$(mktemp -d) && $<TARGET_FILE:swarmnav> scene --spec models/scenes/examples/warehouse.yaml -o $d/w.xml >/dev/null && $<TARGET_FILE:swarmnav> rollout $d/w.xml --planner orca --seconds 3 --out $d/run >/dev/null && test -s $d/run/metrics.json; rc=$?; rm -rf $d; exit $rc")
+  set_tests_properties(cli.scene_spec_rollout PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 120
+                       ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
   add_test(NAME cli.hostile_mjcf COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_mjcf.sh ${SN} ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.hostile_mjcf PROPERTIES TIMEOUT 120)
 endif()

@@ -36,7 +36,7 @@ case_ duplicate_agent 's|data="car0 car1 car2 car3"|data="car0 car0 car2 car3"|'
 case_ goal_outside 's|"swarmnav/goal/car0" data="[^"]*"|"swarmnav/goal/car0" data="100 100"|' 'swarmnav/goal/car0" lies outside the arena'
 case_ rays_below_sensors 's|"swarmnav/lidar/rays" data="72"|"swarmnav/lidar/rays" data="5"|' "has more rangefinders (car0_lidar_05 exists)"
 case_ key_typo 's|"swarmnav/goal_radius"|"swarmnav/goal_raduis"|' '<custom> key "swarmnav/goal_raduis": unknown key (known: agents,'
-case_ layout_unknown 's|"swarmnav/layout" data="random"|"swarmnav/layout" data="room"|' 'swarmnav/layout" must be circle, random or corridor, not '"'room'"
+case_ layout_unknown 's|"swarmnav/layout" data="random"|"swarmnav/layout" data="room"|' 'swarmnav/layout" must be circle, random, corridor or custom, not '"'room'"
 # Plugin options through --set: a number given as text, a path-check step that would never finish,
 # unknown keys at the top level and in a group, a planner that does not exist.
 for opt in "safety/range=nan|option \"safety/range\" (--set or the host's options) must be a number, got 'nan'" \

@@ -1,0 +1,458 @@
+#include "sim/scene_spec_yaml.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "core/config.h"
+#include "core/yaml_fields.h"
+#include "sim/mjcf_text.h"
+
+namespace swarmnav {
+namespace {
+
+using yaml_fields::Fail;
+
+constexpr int kMaxItems = 1000;  // cars, obstacles, pedestrians, waypoints per pedestrian, keys
+
+// "cars[2]" + ".goal" -> "cars[2].goal"; "" + "map" -> "map".
+std::string Join(const std::string& parent, const std::string& key) { return parent.empty() ? key : parent + "." + key; }
+
+std::string Indexed(const std::string& list, size_t i) { return list + "[" + std::to_string(i) + "]"; }
+
+// Letters, digits and underscores (a car's name is the prefix of all its MJCF names, sim/car_names.h).
+bool ValidName(const std::string& s) {
+  if (s.empty() || s.size() > 64) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+// Distance from p to the obstacle's outline (0 inside it).
+double Distance(Vec2 p, const SceneObstacle& o) {
+  if (o.shape == SceneObstacle::Shape::kCylinder) return std::max(0.0, Norm(p - o.center) - o.radius);
+  const double dx = std::max(0.0, std::fabs(p.x - o.center.x) - o.half.x);
+  const double dy = std::max(0.0, std::fabs(p.y - o.center.y) - o.half.y);
+  return std::hypot(dx, dy);
+}
+
+// For a `keys:` name the generator writes itself: how a spec sets it ("" for a key the generator does
+// not write).
+std::string HowTheSpecSets(const std::string& key) {
+  const std::string urdf = "it is the car's, from its URDF (swarmnav scene --car), not a spec field";
+  static const std::map<std::string, std::string> kExact = {
+      {"layout", "layout"},
+      {"map_size", "map"},
+      {"seed", "seed"},
+      {"control_rate", "control_rate"},
+      {"time_limit", "time_limit"},
+      {"goal_radius", "every scene has R_goal = 0.2 m (Table I), not a spec field"},
+      {"planner", "planner"},
+      {"policy", "policy"},
+      {"agents", "cars"},
+      {"static_obstacles", "obstacles"},
+      {"pedestrians", "pedestrians"},
+      {"lidar/rays", "lidar.rays"},
+      {"lidar/range", "lidar.range"},
+      {"lidar/noise", "lidar.noise"},
+      {"lidar/height", ""},
+      {"localization/position_sigma", "noise.position"},
+      {"localization/heading_sigma", "noise.heading"},
+      {"start/position_sigma", "noise.start_position"},
+      {"start/heading_sigma", "noise.start_heading"}};
+  auto field = [](const std::string& f) { return "set it with the spec field " + f; };
+  if (auto it = kExact.find(key); it != kExact.end()) {
+    if (it->second.empty()) return urdf;
+    return it->second.find(' ') == std::string::npos ? field(it->second) : it->second;
+  }
+  auto starts = [&](const char* prefix) { return key.rfind(prefix, 0) == 0; };
+  if (starts("goal/")) return field("cars[].goal");
+  if (starts("car/")) return urdf;
+  if (starts("ped/")) {
+    const std::string last = key.substr(key.rfind('/') + 1);
+    if (last == "speed_spread") return field("noise.pedestrian_speed_spread");
+    if (last == "speed") return field("pedestrians[].speed");
+    if (last == "mode") return field("pedestrians[].mode");
+    if (last == "waypoints") return field("pedestrians[].waypoints");
+    return "the generator sets it for each of the spec's pedestrians";
+  }
+  return "";
+}
+
+class SpecReader {
+ public:
+  SpecReader(std::string source, const CarSpec& car) : src_(std::move(source)) { out_.car = car; }
+
+  SceneSpecFile Read(const YAML::Node& root) {
+    if (!root.IsMap()) Fail(src_, "(top level)", "expected a YAML mapping (map:, cars:, ...)");
+    std::map<std::string, YAML::Node> top = Fields(
+        root, "", {"map", "layout", "seed", "control_rate", "time_limit", "planner", "policy", "lidar", "noise",
+                   "pedestrian_radius", "cars", "obstacles", "pedestrians", "keys"});
+    SceneSpec& s = out_.settings;
+    s.layout = "custom";
+    if (!top.count("map")) Fail(src_, "map", "required: the arena side L [m]");
+    s.map_size = Number(top["map"], "map");
+    if (!(s.map_size > 0.0 && s.map_size <= 1e4)) Fail(src_, "map", "must be a finite size in (0, 10000] m");
+    half_ = s.map_size / 2;
+    if (top.count("layout")) {
+      s.layout = Text(top["layout"], "layout");
+      if (s.layout != "circle" && s.layout != "random" && s.layout != "corridor" && s.layout != "custom")
+        Fail(src_, "layout", "must be circle, random, corridor or custom, not '" + s.layout + "'");
+    }
+    if (top.count("seed")) s.seed = Seed(top["seed"], "seed");
+    if (top.count("control_rate")) s.control_rate = InRange(top["control_rate"], "control_rate", 0, 1000, "Hz", true);
+    if (top.count("time_limit")) s.time_limit = InRange(top["time_limit"], "time_limit", 0, 1e6, "s", true);
+    if (top.count("planner")) {
+      s.planner = Text(top["planner"], "planner");
+      static const std::set<std::string> kPlanners = {"swarmnav", "rl-rvo", "orca", "rvo", "pca"};
+      if (!kPlanners.count(s.planner))
+        Fail(src_, "planner", "must be swarmnav, rl-rvo, orca, rvo or pca, not '" + s.planner + "'");
+    }
+    if (top.count("policy")) {
+      s.policy = Text(top["policy"], "policy");
+      if (s.policy.empty()) Fail(src_, "policy", "must name a policy file");
+    }
+    if (top.count("pedestrian_radius"))
+      s.pedestrian_radius = InRange(top["pedestrian_radius"], "pedestrian_radius", 0, 0.85, "m", true, false);
+    if (top.count("lidar")) ReadLidar(top["lidar"]);
+    if (top.count("noise")) ReadNoise(top["noise"]);
+    if (!top.count("cars")) Fail(src_, "cars", "required: a list of cars ({start: [x, y], goal: [x, y]})");
+    const YAML::Node& cars = top["cars"];
+    ListOf(cars, "cars", 1);
+    for (size_t i = 0; i < cars.size(); ++i) ReadCar(cars[i], Indexed("cars", i));
+    if (top.count("obstacles")) {
+      const YAML::Node& obs = top["obstacles"];
+      ListOf(obs, "obstacles", 0);
+      for (size_t i = 0; i < obs.size(); ++i) ReadObstacle(obs[i], Indexed("obstacles", i));
+    }
+    if (top.count("pedestrians")) {
+      const YAML::Node& peds = top["pedestrians"];
+      ListOf(peds, "pedestrians", 0);
+      for (size_t i = 0; i < peds.size(); ++i) ReadPedestrian(peds[i], Indexed("pedestrians", i));
+    }
+    CheckPlacement();
+    if (top.count("keys")) ReadKeys(top["keys"]);
+    return out_;
+  }
+
+ private:
+  // The entries of mapping `node` (named `field`), each key once and from `known`.
+  std::map<std::string, YAML::Node> Fields(const YAML::Node& node, const std::string& field,
+                                           const std::vector<std::string>& known) {
+    if (!node.IsMap()) Fail(src_, field.empty() ? "(top level)" : field, "expected a mapping");
+    std::map<std::string, YAML::Node> out;
+    for (const auto& kv : node) {
+      const std::string key = yaml_fields::KeyOf(kv.first, src_, field);
+      if (std::find(known.begin(), known.end(), key) == known.end()) {
+        std::string list;
+        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+        Fail(src_, Join(field, key), "unknown field (known" + (field.empty() ? std::string() : " in " + field) +
+                                         ": " + list + ")");
+      }
+      if (!out.emplace(key, kv.second).second) Fail(src_, Join(field, key), "given twice");
+    }
+    return out;
+  }
+
+  double Number(const YAML::Node& n, const std::string& field) {
+    if (!n.IsScalar()) Fail(src_, field, "expected a number");
+    return yaml_fields::As<double>(n, src_, field);
+  }
+
+  double InRange(const YAML::Node& n, const std::string& field, double lo, double hi, const std::string& unit,
+                 bool lo_open, bool hi_closed = true) {
+    const double v = Number(n, field);
+    const bool ok = (lo_open ? v > lo : v >= lo) && (hi_closed ? v <= hi : v < hi);
+    if (!ok)
+      Fail(src_, field, "must be in " + std::string(lo_open ? "(" : "[") + Num(lo) + ", " + Num(hi) +
+                            (hi_closed ? "]" : ")") + (unit.empty() ? "" : " " + unit) + " (got " + Num(v) + ")");
+    return v;
+  }
+
+  std::string Text(const YAML::Node& n, const std::string& field) {
+    if (!n.IsScalar()) Fail(src_, field, "expected text");
+    return n.Scalar();
+  }
+
+  uint64_t Seed(const YAML::Node& n, const std::string& field) {
+    const std::string t = n.IsScalar() ? n.Scalar() : "";
+    errno = 0;
+    const unsigned long long v = t.empty() ? 0 : std::strtoull(t.c_str(), nullptr, 10);
+    if (t.empty() || t.size() > 20 || t.find_first_not_of("0123456789") != std::string::npos || errno == ERANGE)
+      Fail(src_, field, "must be a non-negative integer (decimal digits)");
+    return v;
+  }
+
+  int Integer(const YAML::Node& n, const std::string& field, int lo, int hi) {
+    if (!n.IsScalar()) Fail(src_, field, "expected an integer");
+    const int v = yaml_fields::As<int>(n, src_, field);
+    if (v < lo || v > hi) Fail(src_, field, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+  }
+
+  Vec2 Point(const YAML::Node& n, const std::string& field) {
+    auto bad = [&]() { Fail(src_, field, "must be a list of 2 finite numbers"); };
+    if (!n.IsSequence() || n.size() != 2) bad();
+    double v[2];
+    for (size_t i = 0; i < 2; ++i) {
+      if (!n[i].IsScalar()) bad();
+      try {
+        v[i] = n[i].as<double>();
+      } catch (const YAML::Exception&) {
+        bad();
+      }
+      if (!std::isfinite(v[i])) bad();
+    }
+    return {v[0], v[1]};
+  }
+
+  // Inside the arena shrunk by `margin` on each side.
+  void InArena(Vec2 p, const std::string& field, double margin = 0.0, const std::string& why = "") {
+    const double lim = half_ - margin;
+    if (!(std::fabs(p.x) <= lim && std::fabs(p.y) <= lim))
+      Fail(src_, field, "(" + Nums({p.x, p.y}) + ") lies outside the " + Num(2 * half_) + " x " + Num(2 * half_) +
+                            " m arena: |x| and |y| must be <= " + Num(lim) + " m" + why);
+  }
+
+  void ListOf(const YAML::Node& n, const std::string& field, size_t min) {
+    if (!n.IsSequence() || n.size() < min || n.size() > static_cast<size_t>(kMaxItems))
+      Fail(src_, field, "must be a list of " + std::to_string(min) + " to " + std::to_string(kMaxItems) + " entries");
+  }
+
+  std::string Name(const YAML::Node& n, const std::string& field) {
+    const std::string name = Text(n, field);
+    if (!ValidName(name)) Fail(src_, field, "'" + name + "' is not a valid name (1 to 64 letters, digits or _)");
+    if (auto it = names_.find(name); it != names_.end())
+      Fail(src_, field, "'" + name + "' is already the name of " + it->second);
+    return name;
+  }
+
+  void ReadLidar(const YAML::Node& n) {
+    auto f = Fields(n, "lidar", {"rays", "range", "noise"});
+    CarSpec& c = out_.car;
+    if (f.count("rays")) c.lidar_rays = Integer(f["rays"], "lidar.rays", 1, 1000);
+    if (f.count("range")) c.lidar_range = InRange(f["range"], "lidar.range", 0, 100, "m", true);
+    if (f.count("noise")) c.lidar_noise = InRange(f["noise"], "lidar.noise", 0, 1, "m", false);
+  }
+
+  void ReadNoise(const YAML::Node& n) {
+    auto f = Fields(n, "noise", {"position", "heading", "start_position", "start_heading", "pedestrian_speed_spread"});
+    SceneSpec& s = out_.settings;
+    const std::pair<const char*, std::tuple<double*, double, const char*>> kNoise[] = {
+        {"position", {&s.localization_position_sigma, 0.5, "m"}},
+        {"heading", {&s.localization_heading_sigma, 0.5, "rad"}},
+        {"start_position", {&s.start_position_sigma, 0.2, "m"}},
+        {"start_heading", {&s.start_heading_sigma, 0.3, "rad"}},
+        {"pedestrian_speed_spread", {&s.pedestrian_speed_spread, 0.5, ""}}};
+    for (const auto& [key, target] : kNoise) {
+      const auto& [dst, hi, unit] = target;
+      if (f.count(key)) *dst = InRange(f[key], std::string("noise.") + key, 0, hi, unit, false);
+    }
+  }
+
+  void ReadCar(const YAML::Node& n, const std::string& field) {
+    auto f = Fields(n, field, {"name", "start", "goal", "heading"});
+    SceneCar c;
+    c.name = f.count("name") ? Name(f["name"], field + ".name") : "car" + std::to_string(out_.layout.cars.size());
+    if (!f.count("name") && names_.count(c.name))
+      Fail(src_, field, "its default name '" + c.name + "' is already the name of " + names_[c.name] + " (give it a name:)");
+    names_[c.name] = field;
+    if (!f.count("start")) Fail(src_, field + ".start", "required: [x, y] [m]");
+    if (!f.count("goal")) Fail(src_, field + ".goal", "required: [x, y] [m]");
+    c.start = Point(f["start"], field + ".start");
+    c.goal = Point(f["goal"], field + ".goal");
+    InArena(c.start, field + ".start");
+    InArena(c.goal, field + ".goal");
+    if (Norm(c.goal - c.start) < kSceneGoalRadius)
+      Fail(src_, field + ".goal", "lies within the goal radius (" + Num(kSceneGoalRadius) + " m) of the start");
+    c.yaw = f.count("heading") ? InRange(f["heading"], field + ".heading", -2 * M_PI, 2 * M_PI, "rad", false)
+                               : Angle(c.goal - c.start);
+    out_.layout.cars.push_back(c);
+  }
+
+  void ReadObstacle(const YAML::Node& n, const std::string& field) {
+    const std::string usage = "must be {box: {pos: [x, y], size: [half_x, half_y]}} or {cylinder: {pos: [x, y], radius: r}}";
+    if (!n.IsMap() || n.size() != 1) Fail(src_, field, usage);
+    auto f = Fields(n, field, {"box", "cylinder"});
+    SceneObstacle o;
+    if (f.count("box")) {
+      const std::string at = field + ".box";
+      auto b = Fields(f["box"], at, {"pos", "size"});
+      if (!b.count("pos") || !b.count("size")) Fail(src_, at, usage);
+      o.shape = SceneObstacle::Shape::kBox;
+      o.center = Point(b["pos"], at + ".pos");
+      o.half = Point(b["size"], at + ".size");
+      if (!(o.half.x > 0.0 && o.half.y > 0.0)) Fail(src_, at + ".size", "half extents must be > 0");
+      if (!(std::fabs(o.center.x) + o.half.x <= half_ && std::fabs(o.center.y) + o.half.y <= half_))
+        Fail(src_, at, "reaches outside the " + Num(2 * half_) + " x " + Num(2 * half_) +
+                           " m arena: |pos| + size must be <= " + Num(half_) + " m on both axes");
+    } else {
+      const std::string at = field + ".cylinder";
+      auto c = Fields(f["cylinder"], at, {"pos", "radius"});
+      if (!c.count("pos") || !c.count("radius")) Fail(src_, at, usage);
+      o.shape = SceneObstacle::Shape::kCylinder;
+      o.center = Point(c["pos"], at + ".pos");
+      o.radius = InRange(c["radius"], at + ".radius", 0, half_, "m", true);
+      if (!(std::fabs(o.center.x) + o.radius <= half_ && std::fabs(o.center.y) + o.radius <= half_))
+        Fail(src_, at, "reaches outside the " + Num(2 * half_) + " x " + Num(2 * half_) +
+                           " m arena: |pos| + radius must be <= " + Num(half_) + " m on both axes");
+    }
+    out_.layout.obstacles.push_back(o);
+  }
+
+  void ReadPedestrian(const YAML::Node& n, const std::string& field) {
+    auto f = Fields(n, field, {"name", "start", "mode", "waypoints", "speed"});
+    ScenePedestrian p;
+    p.name = f.count("name") ? Name(f["name"], field + ".name") : "ped" + std::to_string(out_.layout.pedestrians.size());
+    if (!f.count("name") && names_.count(p.name))
+      Fail(src_, field, "its default name '" + p.name + "' is already the name of " + names_[p.name] + " (give it a name:)");
+    names_[p.name] = field;
+    const double r = out_.settings.pedestrian_radius;
+    const std::string why = " (the arena less the pedestrian radius, " + Num(r) + " m)";
+    if (!f.count("start")) Fail(src_, field + ".start", "required: [x, y] [m]");
+    p.start = Point(f["start"], field + ".start");
+    InArena(p.start, field + ".start", r, why);
+    p.mode = f.count("mode") ? Text(f["mode"], field + ".mode") : SceneSpec{}.walk;
+    if (p.mode != "random" && p.mode != "waypoints")
+      Fail(src_, field + ".mode", "must be random or waypoints, not '" + p.mode + "'");
+    if (f.count("waypoints")) {
+      const std::string at = field + ".waypoints";
+      if (p.mode != "waypoints") Fail(src_, at, "given, but mode is " + p.mode + " (set mode: waypoints)");
+      ListOf(f["waypoints"], at, 1);
+      for (size_t i = 0; i < f["waypoints"].size(); ++i) {
+        p.waypoints.push_back(Point(f["waypoints"][i], Indexed(at, i)));
+        InArena(p.waypoints.back(), Indexed(at, i), r, why);
+      }
+    } else if (p.mode == "waypoints") {
+      Fail(src_, field + ".waypoints", "required in mode waypoints: a list of [x, y] points [m]");
+    } else {
+      p.waypoints = {p.start};  // written in both modes (the driver reads them); unused by a random walk
+    }
+    if (f.count("speed")) p.speed = InRange(f["speed"], field + ".speed", 0, 1.5, "m/s", true);
+    else p.speed = SceneSpec{}.pedestrian_speed;
+    out_.layout.pedestrians.push_back(p);
+  }
+
+  // Cars apart from each other, nothing starting inside an obstacle, goals outside obstacles.
+  void CheckPlacement() {
+    const SceneLayout& l = out_.layout;
+    const double footprint = CarFootprint(out_.car), r_ped = out_.settings.pedestrian_radius;
+    for (size_t i = 0; i < l.cars.size(); ++i) {
+      const std::string at = Indexed("cars", i);
+      for (size_t j = 0; j < i; ++j) {
+        const double apart = Norm(l.cars[i].start - l.cars[j].start);
+        if (apart < footprint)
+          Fail(src_, at + ".start", "overlaps " + Indexed("cars", j) + ": the starts are " + Num(apart) +
+                                        " m apart, a car needs " + Num(footprint) + " m (its footprint)");
+      }
+      for (size_t k = 0; k < l.obstacles.size(); ++k) {
+        if (Distance(l.cars[i].start, l.obstacles[k]) < footprint / 2)
+          Fail(src_, at + ".start", "the car (a circle of radius " + Num(footprint / 2) + " m) overlaps " +
+                                        Indexed("obstacles", k));
+        if (Distance(l.cars[i].goal, l.obstacles[k]) <= 0.0)
+          Fail(src_, at + ".goal", "lies inside " + Indexed("obstacles", k));
+      }
+    }
+    for (size_t i = 0; i < l.pedestrians.size(); ++i) {
+      const std::string at = Indexed("pedestrians", i) + ".start";
+      const Vec2 p = l.pedestrians[i].start;
+      for (size_t k = 0; k < l.obstacles.size(); ++k)
+        if (Distance(p, l.obstacles[k]) < r_ped) Fail(src_, at, "overlaps " + Indexed("obstacles", k));
+      for (size_t j = 0; j < l.cars.size(); ++j)
+        if (Norm(p - l.cars[j].start) < r_ped + footprint / 2) Fail(src_, at, "overlaps " + Indexed("cars", j) + "'s start");
+      for (size_t j = 0; j < i; ++j)
+        if (Norm(p - l.pedestrians[j].start) < 2 * r_ped) Fail(src_, at, "overlaps " + Indexed("pedestrians", j));
+    }
+  }
+
+  void ReadKeys(const YAML::Node& n) {
+    if (!n.IsMap() || n.size() > static_cast<size_t>(kMaxItems))
+      Fail(src_, "keys", "must be a mapping of up to " + std::to_string(kMaxItems) + " plugin keys (safety/range: 1.0)");
+    std::set<std::string> seen;
+    for (const auto& kv : n) {
+      const std::string name = yaml_fields::KeyOf(kv.first, src_, "keys");
+      const std::string at = "keys." + name;
+      if (!seen.insert(name).second) Fail(src_, at, "given twice");
+      if (name.rfind("swarmnav/", 0) == 0) Fail(src_, at, "write the key without the swarmnav/ prefix");
+      bool ok = !name.empty() && name.front() != '/' && name.back() != '/' && name.find("//") == std::string::npos;
+      for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/');
+      if (!ok) Fail(src_, at, "not a plugin key name (letters, digits, _ and /, e.g. safety/range)");
+      const std::string how = HowTheSpecSets(name);
+      if (!how.empty()) Fail(src_, at, "the generator writes swarmnav/" + name + "; " + how);
+      out_.settings.keys.push_back(KeyValue(name, kv.second, at));
+    }
+  }
+
+  // A scalar number or a list of numbers is a <numeric> key; other text (and a quoted scalar) a <text> key.
+  SceneKey KeyValue(const std::string& name, const YAML::Node& v, const std::string& at) {
+    const std::string usage = "must be a number, a list of numbers or text";
+    SceneKey k;
+    k.name = name;
+    if (v.IsScalar()) {
+      double x = 0.0;
+      if (v.Tag() != "!" && YAML::convert<double>::decode(v, x)) {
+        if (!std::isfinite(x)) Fail(src_, at, "must be a finite number");
+        k.numbers = {x};
+      } else {
+        k.is_text = true;
+        k.text = v.Scalar();
+        if (k.text.empty()) Fail(src_, at, usage);
+        for (char c : k.text)
+          if (static_cast<unsigned char>(c) < 0x20) Fail(src_, at, "text must be one line without control characters");
+      }
+      return k;
+    }
+    if (!v.IsSequence() || v.size() == 0 || v.size() > 10000) Fail(src_, at, usage);
+    for (size_t i = 0; i < v.size(); ++i) {
+      double x = 0.0;
+      if (!v[i].IsScalar() || v[i].Tag() == "!" || !YAML::convert<double>::decode(v[i], x) || !std::isfinite(x))
+        Fail(src_, Indexed(at, i), "must be a finite number");
+      k.numbers.push_back(x);
+    }
+    return k;
+  }
+
+  std::string src_;
+  SceneSpecFile out_;
+  double half_ = 0.0;
+  std::map<std::string, std::string> names_;  // car and pedestrian name -> the entry that has it
+};
+
+}  // namespace
+
+SceneSpecFile ParseSceneSpec(const std::string& yaml, const std::string& source, const CarSpec& car) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  try {
+    return SpecReader(source, car).Read(root);
+  } catch (const YAML::Exception& e) {  // a structure the field readers did not foresee
+    throw InputError(source + ": " + e.what());
+  }
+}
+
+SceneSpecFile ReadSceneSpecFile(const std::string& path, const CarSpec& car) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": " + (std::filesystem::exists(path, ec) ? "not a file" : "scene spec file not found"));
+  std::ifstream in(path, std::ios::binary);
+  if (!in.is_open()) throw InputError(path + ": cannot open the scene spec file");
+  std::ostringstream text;
+  if (in.peek() != std::ifstream::traits_type::eof()) text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read the scene spec file");
+  return ParseSceneSpec(text.str(), path, car);
+}
+
+}  // namespace swarmnav
