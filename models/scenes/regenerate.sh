@@ -8,10 +8,11 @@ SWARMNAV=${1:-build/bin/swarmnav}
 "$SWARMNAV" scene --pedestrian-model -o models/obstacles/pedestrian.xml
 # The paper's real-world scenarios (Fig. 5 a-d): 4 cars in a 5 x 5 m arena.
 "$SWARMNAV" scene --layout random --cars 4 --static-obstacles 4 --map 5 --seed 1 -o models/scenes/real_random.xml
-# The corridor runs the stage-6 policy, swarmnav_stage6.pt (stage6.pt of the curriculum; chosen on seeds
-# 101-220: plugin/README.md, "Which policy each scene runs").
-"$SWARMNAV" scene --layout corridor --cars 4 --static-obstacles 4 --map 5 --seed 1 \
-  --policy models/policies/swarmnav_stage6.pt -o models/scenes/real_corridor.xml
+# The corridor, from its YAML spec (the same scene as `--layout corridor --cars 4 --static-obstacles 4
+# --map 5 --seed 1 --policy models/policies/swarmnav_stage6.pt` but for the header comment). It runs the
+# stage-6 policy, swarmnav_stage6.pt (stage6.pt of the curriculum; chosen on seeds 101-220:
+# plugin/README.md, "Which policy each scene runs").
+"$SWARMNAV" scene --spec models/scenes/real_corridor.yaml -o models/scenes/real_corridor.xml
 "$SWARMNAV" scene --layout circle --cars 4 --static-obstacles 4 --map 5 --seed 1 -o models/scenes/real_circle_static.xml
 "$SWARMNAV" scene --layout circle --cars 4 --pedestrians 2 --walk waypoints --map 5 --seed 1 \
   -o models/scenes/real_circle_pedestrians.xml
@@ -33,3 +34,5 @@ done <<'ROWS'
 20 20 20
 20 30 10
 ROWS
+# A user-style example spec (models/scenes/README.md, "Writing a scene").
+"$SWARMNAV" scene --spec models/scenes/examples/warehouse.yaml -o models/scenes/examples/warehouse.xml
