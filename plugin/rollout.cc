@@ -1,5 +1,7 @@
 #include "plugin/rollout.h"
 
+#include "eval/output_schema.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -246,7 +248,8 @@ void WriteRollout(const RolloutResult& r, const std::string& dir) {
 
   std::ostringstream traj;
   traj << std::setprecision(6) << std::fixed;
-  traj << "time,agent,x,y,heading,cmd_vx,cmd_vy,vx,vy,speed,steering,kind,safety\n";
+  traj << CsvSchemaLine("swarmnav.rollout.trajectories.csv")
+       << "time,agent,x,y,heading,cmd_vx,cmd_vy,vx,vy,speed,steering,kind,safety\n";
   for (const auto& row : r.trajectory)
     traj << row.time << "," << (row.pedestrian ? r.pedestrians[row.agent] : r.agents[row.agent].name) << ","
          << row.x << "," << row.y << "," << row.heading << "," << row.cmd_vx << "," << row.cmd_vy << "," << row.vx
@@ -254,10 +257,12 @@ void WriteRollout(const RolloutResult& r, const std::string& dir) {
          << "," << (row.pedestrian ? "" : SafetyActionName(row.safety)) << "\n";
 
   std::ostringstream ev;
-  ev << std::setprecision(4) << std::fixed << "time,agent,event,other\n";
+  ev << std::setprecision(4) << std::fixed << CsvSchemaLine("swarmnav.rollout.events.csv") << "time,agent,event,other\n";
   for (const RolloutEvent& e : r.events) ev << e.time << "," << e.agent << "," << e.type << "," << e.other << "\n";
 
   nlohmann::json j;
+  j["schema"] = "swarmnav.rollout.metrics";
+  j["schema_version"] = FindOutputSchema("swarmnav.rollout.metrics").version;
   j["scene"] = r.scene;
   j["planner"] = r.planner;
   j["seed"] = r.seed;

@@ -1,7 +1,7 @@
 // swarmnav keys [NAME...]: the scene-key table (keys/scene_keys.h) as Markdown — every swarmnav/ key a
 // scene's <custom>, `--set` or the C ABI's options may hold, with type, unit, default, allowed values,
 // when it is required and what it means. plugin/README.md's key reference is this output
-// (scripts/key_reference.sh writes it; the ctest cli.keys_reference keeps them equal).
+// (scripts/reference_docs.sh writes it; the ctest cli.reference_docs keeps them equal).
 #include <iostream>
 #include <memory>
 #include <sstream>

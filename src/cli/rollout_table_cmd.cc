@@ -10,6 +10,7 @@
 #include "cli/command.h"
 #include "cli/planner_choice.h"
 #include "cli/progress.h"
+#include "eval/output_schema.h"
 #include "eval/report.h"
 #include "cli/plugin_brain.h"
 #include "planners/factory.h"
@@ -77,7 +78,8 @@ int RunTable(const TableArgs& a) {
   md << "| Scene | Success (all cars at goal, 0 collisions) | Runs with a collision | Collision events | "
         "All arrived | Mean arrival time of the last car [s] | Min car–car centre distance [m] | Brain ms/step |\n"
      << "|---|---|---|---|---|---|---|---|\n";
-  csv << "scene,seed,success,collisions,arrived,agents,last_arrival_s,min_separation_m,compute_ms_mean\n";
+  csv << swarmnav::CsvSchemaLine("swarmnav.rollout_table.csv")
+      << "scene,seed,success,collisions,arrived,agents,last_arrival_s,min_separation_m,compute_ms_mean\n";
   for (size_t s = 0; s < scenes.size(); ++s) {
     int ok = 0, with_collision = 0, events = 0, all_arrived = 0, n = 0;
     double last_sum = 0.0, min_sep = kInfinity, ms = 0.0;

@@ -8,6 +8,7 @@
 #include "cli/command.h"
 #include "cli/planner_choice.h"
 #include "cli/progress.h"
+#include "eval/output_schema.h"
 #include "eval/report.h"
 
 namespace swarmnav::cli {
@@ -46,7 +47,7 @@ int RunTable2(const Table2Args& a) {
     }
   }
   std::map<TableRowKey, std::map<std::string, EvalResult>> results;
-  std::string json = "[\n";
+  std::vector<std::string> json;  // one swarmnav.eval result per row and method
   int row_no = 0;
   for (const TableRowKey& key : rows) {
     ++row_no;
@@ -65,11 +66,10 @@ int RunTable2(const Table2Args& a) {
       });
       std::fprintf(stderr, "[table2] %gx%g %d/%d %s: success %.2f\n", key.map, key.map, key.robots, key.obstacles,
                    m.c_str(), r.success_rate);
-      json += (json.size() > 2 ? ",\n" : "") + EvalResultJson(r, config);
+      json.push_back(EvalResultJson(r, config));
       results[key][m] = std::move(r);
     }
   }
-  json += "\n]\n";
   std::ostringstream md;
   md << "# Table II — measured beside the paper\n\n"
      << "Each cell is **ours (paper)**. Circle scenarios, " << a.trials << " trials per cell, base seed " << a.seed
@@ -83,7 +83,7 @@ int RunTable2(const Table2Args& a) {
   if (!notes.empty()) md << "\n" << notes;
   WriteFilesAtomic({{a.out + "/table2.md", md.str()},
                     {a.out + "/table2.csv", Table2Csv(paper, results, methods)},
-                    {a.out + "/table2.json", json}});
+                    {a.out + "/table2.json", ResultsJson("swarmnav.table2", json)}});
   std::printf("%s", Table2Markdown(paper, results, methods).c_str());
   std::printf("\nwrote %s/table2.md, table2.csv, table2.json\n", a.out.c_str());
   return 0;

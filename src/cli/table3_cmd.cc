@@ -9,6 +9,7 @@
 #include "cli/command.h"
 #include "cli/planner_choice.h"
 #include "cli/progress.h"
+#include "eval/output_schema.h"
 #include "eval/report.h"
 
 namespace swarmnav::cli {
@@ -90,7 +91,8 @@ int RunTable3(const Table3Args& a) {
     }
     if (counts.back() < 1) throw InputError("--robots: counts must be >= 1");
   }
-  std::ostringstream md, json;
+  std::ostringstream md;
+  std::vector<std::string> json;  // one swarmnav.eval result per cell
   md << "# Table III — large-scale circle scenarios, measured beside the paper\n\n"
      << "Each cell is **ours (paper)**. Circle, map side " << a.maps << " m (the paper gives none), " << a.obstacles
      << " dynamic obstacles, start jitter " << a.start_jitter << " m";
@@ -105,8 +107,6 @@ int RunTable3(const Table3Args& a) {
         "robot-robot collision / a robot-obstacle collision / a timeout.\n\n"
      << "| Map (m) | Robots | Method | Success Rate | Average Speed (m/s) | Robot collisions | Failures r / o / t |\n"
      << "| --- | --- | --- | --- | --- | --- | --- |\n";
-  json << "[\n";
-  bool first = true;
   for (double map : maps)
   for (int n : counts) {
     const auto pit = paper.find(n);
@@ -128,12 +128,10 @@ int RunTable3(const Table3Args& a) {
       md << "| " << map << " | " << n << " | " << PaperMethodName(methods[mi]) << " | "
          << Cell(r.success_rate, p, methods[mi], false) << " | " << Cell(r.avg_speed, p, methods[mi], true) << extra
          << "\n";
-      json << (first ? "" : ",\n") << EvalResultJson(r, config);
-      first = false;
+      json.push_back(EvalResultJson(r, config));
     }
   }
-  json << "\n]\n";
-  WriteFilesAtomic({{a.out + "/" + a.name + ".md", md.str()}, {a.out + "/" + a.name + ".json", json.str()}});
+  WriteFilesAtomic({{a.out + "/" + a.name + ".md", md.str()}, {a.out + "/" + a.name + ".json", ResultsJson("swarmnav.table3", json)}});
   std::printf("%s\nwrote %s/%s.md, %s.json\n", md.str().c_str(), a.out.c_str(), a.name.c_str(), a.name.c_str());
   return 0;
 }

@@ -1,5 +1,7 @@
 #include "eval/evaluation.h"
 
+#include "eval/output_schema.h"
+
 #include "core/parallel.h"
 #include "dist/bytes.h"
 #include "dist/job.h"
@@ -247,6 +249,8 @@ nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 
 std::string EvalResultJson(const EvalResult& r, const Config& c) {
   nlohmann::json j;
+  j["schema"] = "swarmnav.eval";
+  j["schema_version"] = FindOutputSchema("swarmnav.eval").version;
   j["method"] = r.method;
   j["layout"] = r.spec.scenario.layout;
   j["map"] = r.spec.scenario.map_size;

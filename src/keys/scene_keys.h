@@ -2,7 +2,7 @@
 // options may hold, declared once with its type, unit, default, allowed range or choices, when it is
 // required and a one-line doc. MuJoCo-free. Everything that reads a key goes through `KeyReader`
 // (keys/custom_keys.h), which checks the key against this table; `swarmnav keys` prints it and the key
-// reference in plugin/README.md is generated from it (scripts/key_reference.sh; a test keeps them equal).
+// reference in plugin/README.md is generated from it (scripts/reference_docs.sh; a test keeps them equal).
 #pragma once
 
 #include <limits>

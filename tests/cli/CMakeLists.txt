@@ -103,8 +103,9 @@ endif()
 # SIGKILLs at random instants of table2 never leave a mixed table (WriteFilesAtomic + RecoverCommit).
 add_test(NAME cli.kill_table2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_table2.sh ${SN})
 set_tests_properties(cli.kill_table2 PROPERTIES TIMEOUT 180)
-# The key reference in plugin/README.md is `swarmnav keys` (scripts/key_reference.sh writes it).
-add_test(NAME cli.keys_reference COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/key_reference.sh --check ${SN})
+# The key reference in plugin/README.md is `swarmnav keys`, README.md "Output files" `swarmnav schemas`
+# (scripts/reference_docs.sh writes both).
+add_test(NAME cli.reference_docs COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/reference_docs.sh --check ${SN})
 swarmnav_cli_test(keys_unknown 2 "keys: unknown key 'safety/rang'" keys safety/rang)
 if(SWARMNAV_WITH_MUJOCO)
   # `--planner` lists every planner, the learned ones included (issue #18).
@@ -112,3 +113,6 @@ if(SWARMNAV_WITH_MUJOCO)
                     rollout models/scenes/real_random.xml --planner foo --seconds 1 --out /tmp/sn_cli_rollout_pf)
 endif()
 add_test(NAME cli.one_custom_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_custom_reader.sh ${PROJECT_SOURCE_DIR})
+# Every output file carries its schema and exactly the declared fields (README.md "Output files").
+add_test(NAME cli.output_schemas COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_schemas.sh ${SN} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.output_schemas PROPERTIES TIMEOUT 300 ENVIRONMENT "OPENBLAS_NUM_THREADS=1")

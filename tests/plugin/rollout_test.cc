@@ -133,11 +133,11 @@ TEST(SceneRollout, WritesTrajectoriesEventsAndMetrics) {
   EXPECT_TRUE(j["agents"][0]["arrival_time"].is_null());
   for (const char* key : {"adjusted", "braking", "recovering"})
     EXPECT_TRUE(j["agents"][0]["safety_steps"].contains(key)) << key;
-  // 2 s at 10 Hz: control steps at t = 0, 0.1, …, 1.9 → 20 per car, 80 rows + header.
+  // 2 s at 10 Hz: control steps at t = 0, 0.1, …, 1.9 → 20 per car, 80 rows + schema line + header.
   std::ifstream t(dir + "/trajectories.csv");
   int lines = 0;
   for (std::string line; std::getline(t, line);) ++lines;
-  EXPECT_EQ(lines, 1 + 80);  // real_random has no pedestrians
+  EXPECT_EQ(lines, 2 + 80);  // schema line and header; real_random has no pedestrians
   EXPECT_TRUE(std::filesystem::exists(dir + "/events.csv"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/metrics.json.tmp"));
 }
@@ -166,7 +166,9 @@ TEST(SceneRollout, WritesPedestrianRows) {
   std::filesystem::remove_all(dir);
   WriteRollout(r, dir);
   std::ifstream t(dir + "/trajectories.csv");
-  std::string header;
+  std::string schema, header;
+  std::getline(t, schema);
+  EXPECT_EQ(schema, "# schema swarmnav.rollout.trajectories.csv 1");
   std::getline(t, header);
   EXPECT_EQ(header, "time,agent,x,y,heading,cmd_vx,cmd_vy,vx,vy,speed,steering,kind,safety");
   int cars = 0, pedestrians = 0;
