@@ -41,6 +41,7 @@ case_ layout_unknown 's|"swarmnav/layout" data="random"|"swarmnav/layout" data="
 # unknown keys at the top level and in a group, a planner that does not exist.
 for opt in "safety/range=nan|option \"safety/range\" (--set or the host's options) must be a number, got 'nan'" \
            "safety/sample_time=1e-12|option \"safety/sample_time\" (--set or the host's options) must be in [0.001, 1] s, got 1e-12" \
+           "lidar/noise=abc|option \"lidar/noise\" (--set or the host's options) must be a number, got 'abc'" \
            "seed=abc|option \"seed\" (--set or the host's options) must be a number, got 'abc'" \
            "plannr=orca|option \"plannr\" (--set or the host's options): unknown key (known: agents," \
            "lidar/nois=0.1|option \"lidar/nois\" (--set or the host's options): unknown key (known under swarmnav/lidar/: rays, range, noise, height)" \
