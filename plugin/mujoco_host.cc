@@ -119,6 +119,7 @@ void MujocoHost::Reset(uint64_t seed) {
   next_control_ = d_->time;
   control_steps_ = 0;
   controlled_ = false;
+  profile_ = {};
 }
 
 void MujocoHost::JitterStarts(uint64_t seed) {
@@ -147,22 +148,38 @@ void MujocoHost::JitterStarts(uint64_t seed) {
 }
 
 void MujocoHost::Step() {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
   const double period = 1.0 / config().control_rate;
   controlled_ = d_->time >= next_control_ - 1e-9;
   const int saved_flags = m_->opt.disableflags;
-  if (controlled_)
-    m_->opt.disableflags &= ~mjDSBL_SENSOR;
-  else
-    m_->opt.disableflags |= mjDSBL_SENSOR;
+  // The physics runs with sensors off; at the control rate the position and velocity sensors (the
+  // LiDAR's rangefinders among them) are computed after mj_step1 on the same state mj_step1 would have
+  // computed them on (nothing between its mj_sensorPos / mj_sensorVel and its end changes positions or
+  // velocities; the scenes have no acceleration-stage sensors), so their values are unchanged and their
+  // cost is measured on its own.
+  m_->opt.disableflags |= mjDSBL_SENSOR;
   try {
+    const auto t0 = Clock::now();
     mj_step1(m_, d_);
+    const auto t1 = Clock::now();
+    profile_.physics += seconds(t0, t1);
     if (controlled_) {
+      m_->opt.disableflags = saved_flags & ~mjDSBL_SENSOR;
+      mj_sensorPos(m_, d_);
+      mj_sensorVel(m_, d_);
+      m_->opt.disableflags |= mjDSBL_SENSOR;
+      profile_.sensors += seconds(t1, Clock::now());
       Control();
       // The next instant on the schedule that lies ahead (robust to a host that skipped steps).
       while (next_control_ <= d_->time + 1e-9) next_control_ += period;
     }
+    const auto t2 = Clock::now();
     for (PedestrianDriver& p : b_->pedestrians) p.Compute(m_, d_);
+    const auto t3 = Clock::now();
     mj_step2(m_, d_);
+    profile_.pedestrians += seconds(t2, t3);
+    profile_.physics += seconds(t3, Clock::now());
   } catch (...) {
     m_->opt.disableflags = saved_flags;
     throw;
@@ -171,6 +188,7 @@ void MujocoHost::Step() {
 }
 
 void MujocoHost::Control() {
+  const auto measure_start = std::chrono::steady_clock::now();
   const double t = d_->time;
   for (size_t i = 0; i < b_->cars.size(); ++i) {
     const Bindings::Car& c = b_->cars[i];
@@ -184,8 +202,10 @@ void MujocoHost::Control() {
     c.lidar->Compute(d_, cm.scan.ranges);
   }
   const auto start = std::chrono::steady_clock::now();
+  profile_.measure += std::chrono::duration<double>(start - measure_start).count();
   brain_->Step(measurements_, commands_);
   last_control_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  profile_.brain += last_control_seconds_;
   for (size_t i = 0; i < b_->cars.size(); ++i) {
     const Bindings::Car& c = b_->cars[i];
     const WheelTargets& w = commands_[i].wheels;

@@ -31,6 +31,15 @@ struct ContactRecord {
   std::string other;  // another agent's name, a pedestrian's name or the static geom's name
 };
 
+// Wall seconds spent in each part of MujocoHost::Step since Reset (the brain's own split: brain().profile()).
+struct HostProfile {
+  double physics = 0.0;      // mj_step1 + mj_step2 with sensors off: collisions, constraint solver, integration
+  double sensors = 0.0;      // mj_sensorPos + mj_sensorVel at the control rate: the rangefinders and pose sensors
+  double measure = 0.0;      // reading the sensors into measurements, LiDAR noise (LidarRing::Compute)
+  double brain = 0.0;        // SwarmBrain::Step
+  double pedestrians = 0.0;  // the pedestrian drivers
+};
+
 class MujocoHost {
  public:
   // Reads the configuration from m's <custom> keys plus options.options, builds the brain from
@@ -56,6 +65,7 @@ class MujocoHost {
   double time() const { return d_->time; }  // the simulation time of the host's mjData [s]
   int control_steps() const { return control_steps_; }
   double last_control_seconds() const { return last_control_seconds_; }  // wall time of the last brain step
+  const HostProfile& profile() const { return profile_; }
   const std::vector<AckermannCommand>& commands() const { return commands_; }
   const std::vector<CarMeasurement>& measurements() const { return measurements_; }
 
@@ -85,6 +95,7 @@ class MujocoHost {
   bool controlled_ = false;
   int control_steps_ = 0;
   double last_control_seconds_ = 0.0;
+  HostProfile profile_;
 };
 
 }  // namespace swarmnav

@@ -67,13 +67,29 @@ RolloutResult RunRollout(const RolloutOptions& o) {
   for (int k = 0; k < host->pedestrians(); ++k) r.pedestrians.push_back(host->PedestrianName(k));
   std::vector<Vec2> last_pedestrian(host->pedestrians());
   std::vector<double> last_heading(host->pedestrians(), 0.0);
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  double video = 0.0, bookkeeping = 0.0;
   if (o.on_step) {
+    const auto v0 = Clock::now();
     mj_forward(model.get(), data.get());  // body poses of the initial state for the first frame
     o.on_step(model.get(), data.get());
+    video += seconds(v0, Clock::now());
   }
   while (data->time - t0 < r.time_limit - 1e-9) {
     host->Step();
-    if (o.on_step) o.on_step(model.get(), data.get());
+    auto after_video = Clock::now();
+    if (o.on_step) {
+      const auto after_step = after_video;
+      o.on_step(model.get(), data.get());
+      after_video = Clock::now();
+      video += seconds(after_step, after_video);
+    }
+    struct Bookkeeping {  // the rest of the iteration: health check, trajectory rows, goals, contacts
+      double& sum;
+      Clock::time_point start;
+      ~Bookkeeping() { sum += std::chrono::duration<double>(Clock::now() - start).count(); }
+    } bookkeeping_timer{bookkeeping, after_video};
     const std::string problem = monitor.Check(model.get(), data.get());
     if (!problem.empty() && r.health.empty()) r.health = problem;
     const double t = data->time;
@@ -147,6 +163,10 @@ RolloutResult RunRollout(const RolloutOptions& o) {
     if (o.stop_when_done && reached == n) break;
   }
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const HostProfile& hp = host->profile();
+  const BrainProfile& bp = host->brain().profile();
+  r.profile = {r.wall_time, hp.physics, hp.sensors, hp.measure, bp.perception, bp.planner, bp.control,
+               hp.pedestrians, bookkeeping, video};
   r.sim_time = data->time - t0;
   r.real_time_factor = r.wall_time > 0.0 ? r.sim_time / r.wall_time : 0.0;
   r.compute_ms_mean = r.control_steps > 0 ? 1e3 * compute_sum / r.control_steps : 0.0;
@@ -163,7 +183,7 @@ namespace {
 void PutRollout(dist::ByteWriter& w, const RolloutResult& r) {
   w.Put(r.scene).Put(r.planner).Put(r.policy).Put(r.seed).Put(r.time_limit).Put(r.sim_time).Put(r.wall_time)
       .Put(r.real_time_factor).Put(r.success).Put(r.collisions).Put(r.min_separation).Put(r.min_pedestrian_separation)
-      .Put(r.compute_ms_mean).Put(r.compute_ms_max).Put(r.control_steps).Put(r.health);
+      .Put(r.compute_ms_mean).Put(r.compute_ms_max).Put(r.control_steps).Put(r.health).Put(r.profile);
   w.Put(static_cast<unsigned long long>(r.agents.size()));
   for (const AgentResult& a : r.agents)
     w.Put(a.name).Put(a.reached).Put(a.arrival_time).Put(a.path_length).Put(a.average_speed).Put(a.collisions)
@@ -194,6 +214,7 @@ RolloutResult GetRollout(dist::ByteReader& in) {
   r.compute_ms_max = in.Get<double>();
   r.control_steps = in.Get<int>();
   r.health = in.GetString();
+  r.profile = in.Get<RolloutProfile>();
   r.agents.resize(in.Get<unsigned long long>());
   for (AgentResult& a : r.agents) {
     a.name = in.GetString();
@@ -277,6 +298,11 @@ void WriteRollout(const RolloutResult& r, const std::string& dir) {
   j["compute_time_per_control_step_ms"] = {{"mean", r.compute_ms_mean}, {"max", r.compute_ms_max}};
   j["control_steps"] = r.control_steps;
   j["health"] = r.health.empty() ? "ok" : r.health;
+  const RolloutProfile& p = r.profile;
+  j["profile"] = {{"wall_s", p.wall}, {"physics_s", p.physics}, {"sensors_s", p.sensors}, {"measure_s", p.measure},
+                  {"perception_s", p.perception}, {"planner_s", p.planner}, {"control_s", p.control},
+                  {"pedestrians_s", p.pedestrians}, {"bookkeeping_s", p.bookkeeping}, {"video_s", p.video},
+                  {"unaccounted_s", p.unaccounted()}};
   j["agents"] = nlohmann::json::array();
   for (const AgentResult& a : r.agents)
     j["agents"].push_back({{"name", a.name},

@@ -50,6 +50,25 @@ struct AgentResult {
   int safety_adjusted = 0, safety_braking = 0, safety_recovering = 0;
 };
 
+// Where a rollout's wall time went [s]: the parts of each physics step and control step, measured on
+// their own (steady clock), and what is left (setup, the timers themselves) as unaccounted().
+struct RolloutProfile {
+  double wall = 0.0;         // RolloutResult::wall_time: the stepping loop, attach excluded
+  double physics = 0.0;      // mj_step1 + mj_step2, sensors off (collision detection, solver, integration)
+  double sensors = 0.0;      // rangefinders and pose sensors, at the control rate
+  double measure = 0.0;      // sensor readout into measurements, LiDAR noise
+  double perception = 0.0;   // localisation, LiDAR perception, goal modifiers, the planner's view
+  double planner = 0.0;      // the planner or policy
+  double control = 0.0;      // goal approach, Ackermann controller, safety filter
+  double pedestrians = 0.0;  // pedestrian drivers
+  double bookkeeping = 0.0;  // health checks, trajectory rows, arrivals, contacts and collision events
+  double video = 0.0;        // RolloutOptions::on_step: rendering and encoding when recording
+  double accounted() const {
+    return physics + sensors + measure + perception + planner + control + pedestrians + bookkeeping + video;
+  }
+  double unaccounted() const { return wall - accounted(); }
+};
+
 struct RolloutResult {
   std::string scene, planner;
   std::string policy;              // the checkpoint a learned planner loaded, as named (swarmnav/policy,
@@ -66,6 +85,7 @@ struct RolloutResult {
   double compute_ms_mean = 0.0, compute_ms_max = 0.0;  // brain (perception+planner+controller) per control step
   int control_steps = 0;
   std::string health;              // first StepMonitor problem ("" when healthy)
+  RolloutProfile profile;
   std::vector<AgentResult> agents;
   std::vector<RolloutEvent> events;
   // Trajectory rows at every control step: time, agent, x, y, heading, commanded (planner) vx vy,

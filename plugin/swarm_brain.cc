@@ -1,5 +1,7 @@
 #include "plugin/swarm_brain.h"
 
+#include <chrono>
+
 namespace swarmnav {
 
 SwarmBrain::SwarmBrain(const PluginConfig& config, std::unique_ptr<Planner> planner)
@@ -15,17 +17,27 @@ void SwarmBrain::Reset(uint64_t seed) {
   planner_->Reset(seed);
   for (OnboardPipeline& a : agents_) a.Reset(seed);
   for (Vec2& v : velocities_) v = {};
+  profile_ = {};
 }
 
 void SwarmBrain::Step(std::span<const CarMeasurement> measurements, std::vector<AckermannCommand>& commands) {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  const auto t0 = Clock::now();
   for (size_t i = 0; i < agents_.size(); ++i) agents_[i].Perceive(measurements[i], views_[i]);
+  const auto t1 = Clock::now();
   planner_->Plan(views_, velocities_);
+  const auto t2 = Clock::now();
   commands.resize(agents_.size());
   const double dt = 1.0 / config_.control_rate;
   for (size_t i = 0; i < agents_.size(); ++i) {
     commands[i] = agents_[i].Act(velocities_[i], dt);
     velocities_[i] = agents_[i].last_command();  // what the controller got (parked, a manoeuvre, ...)
   }
+  const auto t3 = Clock::now();
+  profile_.perception += seconds(t0, t1);
+  profile_.planner += seconds(t1, t2);
+  profile_.control += seconds(t2, t3);
 }
 
 }  // namespace swarmnav

@@ -10,6 +10,13 @@
 
 namespace swarmnav {
 
+// Wall seconds spent in each stage of SwarmBrain::Step since Reset, all cars together.
+struct BrainProfile {
+  double perception = 0.0;  // OnboardPipeline::Perceive: localisation, LiDAR perception, goal modifiers, view
+  double planner = 0.0;     // Planner::Plan (the batched policy forward pass, or ORCA, ...)
+  double control = 0.0;     // OnboardPipeline::Act: goal approach, Ackermann controller, safety filter
+};
+
 class SwarmBrain {
  public:
   // Throws InputError for a bad config; `planner` must not be null.
@@ -26,6 +33,7 @@ class SwarmBrain {
   const LocalView& view(int i) const { return views_[i]; }
   Vec2 velocity_command(int i) const { return velocities_[i]; }
   const Planner& planner() const { return *planner_; }
+  const BrainProfile& profile() const { return profile_; }
 
  private:
   PluginConfig config_;
@@ -33,6 +41,7 @@ class SwarmBrain {
   std::vector<OnboardPipeline> agents_;
   std::vector<LocalView> views_;
   std::vector<Vec2> velocities_;
+  BrainProfile profile_;
 };
 
 }  // namespace swarmnav

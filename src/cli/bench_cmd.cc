@@ -61,6 +61,8 @@ struct RolloutBench {
   bool video = false;
   double sim_time = std::nan(""), wall_time = std::nan("");
   int frames = 0;
+  RolloutProfile profile;  // where the run's wall time went (RunRollout's own timers)
+  double setup = std::nan("");  // loading the model and attaching the plugin [s]
 };
 
 std::string ThirtyCarScene() {
@@ -103,12 +105,18 @@ void RolloutCase(benchmark::State& state, RolloutBench& b) {
       };
     const auto t0 = std::chrono::steady_clock::now();
     const RolloutResult r = RunRollout(o);
+    const auto t1 = std::chrono::steady_clock::now();
     if (rec) {
       rec->Finish();
       b.frames = rec->frames();
     }
-    b.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto t2 = std::chrono::steady_clock::now();
+    b.wall_time = std::chrono::duration<double>(t2 - t0).count();
     b.sim_time = r.sim_time;
+    b.profile = r.profile;
+    b.profile.video += std::chrono::duration<double>(t2 - t1).count();  // the recorder's final flush
+    b.setup = std::chrono::duration<double>(t1 - t0).count() - r.wall_time;
+    b.profile.wall = b.wall_time;
   }
   std::error_code ec;
   std::filesystem::remove(mp4, ec);
@@ -343,6 +351,13 @@ int RunBench(const BenchArgs& a) {
       std::printf("  %-58s %6.2f s wall  %6.2fx real time", name, b->wall_time, b->sim_time / b->wall_time);
       if (b->video) std::printf("  %5.1f frames per wall second", b->frames / b->wall_time);
       std::printf("\n");
+      const RolloutProfile& p = b->profile;
+      const double w = p.wall / 100.0;
+      std::printf("    profile (%% of wall): physics %.1f, rangefinders+pose sensors %.1f, readout %.1f, perception %.1f, "
+                  "planner %.1f, control+safety %.1f, pedestrians %.1f, bookkeeping %.1f, video %.1f, setup (load, "
+                  "attach) %.1f; accounted %.1f\n",
+                  p.physics / w, p.sensors / w, p.measure / w, p.perception / w, p.planner / w, p.control / w,
+                  p.pedestrians / w, p.bookkeeping / w, p.video / w, b->setup / w, (p.accounted() + b->setup) / w);
     }
     if (!std::isnan(four.wall_time) && !std::isnan(four_video.wall_time))
       std::printf("  video / no video wall time: %.2fx\n", four_video.wall_time / four.wall_time);

@@ -142,6 +142,23 @@ TEST(SceneRollout, WritesTrajectoriesEventsAndMetrics) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/metrics.json.tmp"));
 }
 
+// The profile splits the stepping loop's wall time into its parts, each measured on its own: they add
+// up to it (up to the timers' own cost), physics and the sensors at the control rate are there, and
+// a run without a recorder spends nothing on video.
+TEST(SceneRollout, ProfileAddsUpToTheWallTime) {
+  const RolloutResult r = RunScene(testing::kRoot + "/models/scenes/real_circle_pedestrians.xml", 1, 2.0);
+  const RolloutProfile& p = r.profile;
+  EXPECT_EQ(p.wall, r.wall_time);
+  for (double part : {p.physics, p.sensors, p.measure, p.perception, p.planner, p.control, p.pedestrians, p.bookkeeping})
+    EXPECT_GE(part, 0.0);
+  EXPECT_GT(p.physics, 0.0);
+  EXPECT_GT(p.sensors, 0.0);
+  EXPECT_GT(p.pedestrians, 0.0);
+  EXPECT_EQ(p.video, 0.0);
+  EXPECT_LE(p.accounted(), p.wall);
+  EXPECT_GE(p.accounted(), 0.9 * p.wall);
+}
+
 // Without --seconds a run lasts the scene's swarmnav/time_limit (here set to 1.5 s through the host
 // options, as a scene's <custom> key would): 1.5 s at 10 Hz is 15 control steps per car.
 TEST(SceneRollout, DefaultTimeLimitIsTheScenes) {
