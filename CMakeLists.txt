@@ -76,6 +76,7 @@ add_subdirectory(src)
 if(SWARMNAV_WITH_MUJOCO)
   add_subdirectory(plugin)
   add_subdirectory(src/regress)  # above the plugin: swarmnav regress
+  add_subdirectory(src/gap)  # above the plugin: swarmnav gap
 endif()
 add_subdirectory(src/cli)  # last: it links every layer, the plugin included
 include(cmake/Install.cmake)

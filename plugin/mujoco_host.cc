@@ -44,6 +44,9 @@ struct MujocoHost::Bindings {
   std::vector<double> ring_angles;
   std::vector<int> agent_of_root;  // body id (a root) → agent index, or −1
   std::vector<int> pedestrian_of_root;
+  std::vector<int> static_geoms;   // swarmnav/static_obstacles (for perception/source = truth)
+  std::vector<Vec2> pedestrian_last;  // positions at the previous control step (their true velocity)
+  std::vector<double> pedestrian_radius;  // their largest geom's radius [m]
 };
 
 MujocoHost::~MujocoHost() = default;
@@ -92,6 +95,9 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
       config.perception.sensor_offset = {m->site_pos[3 * site], m->site_pos[3 * site + 1]};
   }
   b.ring_angles = RingAngles(config.lidar_rays);
+  if (config.truth_neighbors)
+    for (const std::string& g : reader.Names("static_obstacles"))
+      b.static_geoms.push_back(Require(m, mjOBJ_GEOM, g, "static obstacle geom", src));
   if (options.drive_pedestrians && !config.pedestrians.empty()) b.pedestrians = PedestrianDriversFromModel(m, reader);
   b.agent_of_root.assign(m->nbody, -1);
   b.pedestrian_of_root.assign(m->nbody, -1);
@@ -100,6 +106,10 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
     const int body = Require(m, mjOBJ_BODY, p, "pedestrian body", src);
     b.pedestrian_of_root[m->body_rootid[body]] = static_cast<int>(b.pedestrian_bodies.size());
     b.pedestrian_bodies.push_back(body);
+    double radius = 0.0;
+    for (int g = m->body_geomadr[body]; g >= 0 && g < m->body_geomadr[body] + m->body_geomnum[body]; ++g)
+      radius = std::max(radius, m->geom_size[3 * g]);
+    b.pedestrian_radius.push_back(radius);
     b.pedestrian_names.push_back(p);
   }
 
@@ -201,6 +211,7 @@ void MujocoHost::Control() {
     cm.yaw_rate = s[c.gyro + 2];
     c.lidar->Compute(d_, cm.scan.ranges);
   }
+  if (config().truth_neighbors) TruthNeighbors();
   const auto start = std::chrono::steady_clock::now();
   profile_.measure += std::chrono::duration<double>(start - measure_start).count();
   brain_->Step(measurements_, commands_);
@@ -215,6 +226,53 @@ void MujocoHost::Control() {
     d_->ctrl[c.drive_rr] = w.right_wheel;
   }
   ++control_steps_;
+}
+
+void MujocoHost::TruthNeighbors() {
+  // What a perfect perception would report, in the perception's terms: cars as robots only under
+  // perception/classification = by_radius (else as the non-reciprocal movers the LiDAR tracker reports),
+  // a car slower than perception/static_speed as static, pedestrians as dynamic obstacles, static
+  // geoms as discs (boxes: their closest point, radius 0, as the 2-D world does); all within the LiDAR range.
+  const PluginConfig& c = config();
+  const double period = 1.0 / c.control_rate;
+  const bool robots = c.perception.classification == NeighborClassification::kByRadius;
+  const double car_radius = std::hypot(c.safety.half_length, c.safety.half_width);
+  std::vector<Vec2> ped(pedestrians()), ped_velocity(pedestrians());
+  b_->pedestrian_last.resize(pedestrians());
+  for (int k = 0; k < pedestrians(); ++k) {
+    ped[k] = PedestrianPosition(k);
+    ped_velocity[k] = control_steps_ > 0 ? (ped[k] - b_->pedestrian_last[k]) / period : Vec2{};
+    b_->pedestrian_last[k] = ped[k];
+  }
+  for (size_t i = 0; i < b_->cars.size(); ++i) {
+    const Vec2 p = TruePose(static_cast<int>(i)).position;
+    std::vector<Neighbor>& out = measurements_[i].truth;
+    out.clear();
+    auto near = [&](Vec2 q) { return Norm(q - p) <= c.lidar_range; };
+    for (size_t j = 0; j < b_->cars.size(); ++j) {
+      if (j == i) continue;
+      const Vec2 q = TruePose(static_cast<int>(j)).position;
+      if (!near(q)) continue;
+      const Vec2 v = TrueVelocity(static_cast<int>(j));
+      const bool still = Norm(v) < c.perception.static_speed;
+      out.push_back({q, still ? Vec2{} : v, car_radius,
+                     still ? Neighbor::Kind::kStaticObstacle
+                           : robots ? Neighbor::Kind::kRobot : Neighbor::Kind::kDynamicObstacle});
+    }
+    for (int k = 0; k < pedestrians(); ++k)
+      if (near(ped[k])) out.push_back({ped[k], ped_velocity[k], b_->pedestrian_radius[k], Neighbor::Kind::kDynamicObstacle});
+    for (int g : b_->static_geoms) {
+      const Vec2 center{d_->geom_xpos[3 * g], d_->geom_xpos[3 * g + 1]};
+      if (m_->geom_type[g] == mjGEOM_BOX) {
+        const Vec2 half{m_->geom_size[3 * g], m_->geom_size[3 * g + 1]};
+        const Vec2 closest{std::clamp(p.x, center.x - half.x, center.x + half.x),
+                           std::clamp(p.y, center.y - half.y, center.y + half.y)};
+        if (near(closest)) out.push_back({closest, {}, 0.0, Neighbor::Kind::kStaticObstacle});
+      } else if (Norm(center - p) - m_->geom_size[3 * g] <= c.lidar_range) {
+        out.push_back({center, {}, m_->geom_size[3 * g], Neighbor::Kind::kStaticObstacle});
+      }
+    }
+  }
 }
 
 Pose2 MujocoHost::TruePose(int agent) const {

@@ -84,6 +84,7 @@ class MujocoHost {
   MujocoHost() = default;
   struct Bindings;
   void Control();
+  void TruthNeighbors();  // measurements_[i].truth, for perception/source = truth
   void JitterStarts(uint64_t seed);
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;

@@ -173,6 +173,7 @@ PluginConfig PluginConfigFromKeys(const CustomKeys& keys) {
   c.stages.keep_right = r.Integer("keep_right/enabled") != 0;
   c.stages.goal_approach = r.Integer("approach/enabled") != 0;
   c.stages.safety_filter = r.Integer("safety/enabled") != 0;
+  c.truth_neighbors = r.Text("perception/source") == "truth";
   return c;
 }
 
@@ -193,6 +194,7 @@ OnboardConfig PluginConfig::Onboard(int i) const {
   o.rear_axle_x = rear_axle_x;
   o.safety = safety;
   o.stages = stages;
+  o.truth_neighbors = truth_neighbors;
   return o;
 }
 

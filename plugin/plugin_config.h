@@ -76,6 +76,9 @@ struct PluginConfig {
   double orca_time_horizon_obstacle = 0.0;
   // swarmnav/{escape,keep_right,approach,safety}/enabled: the hand-written stages around the planner.
   OnboardStages stages;
+  // swarmnav/perception/source = truth: the planner side gets the true objects around each car (other
+  // cars, pedestrians, static obstacles within the LiDAR range) instead of the LiDAR perception's.
+  bool truth_neighbors = false;
 
   // Car i's onboard pipeline configuration (its goal, every stage's params and the switches).
   OnboardConfig Onboard(int i) const;

@@ -95,6 +95,7 @@ RolloutResult RunRollout(const RolloutOptions& o) {
     const double t = data->time;
     if (host->controlled_last_step()) {
       if (o.on_control) o.on_control(data->time - t0);
+      if (o.observe) o.observe(*host);
       compute_sum += host->last_control_seconds();
       r.compute_ms_max = std::max(r.compute_ms_max, 1e3 * host->last_control_seconds());
       ++r.control_steps;

@@ -12,6 +12,10 @@
 #include "plugin/planner_factory.h"
 
 namespace swarmnav {
+class MujocoHost;
+}
+
+namespace swarmnav {
 
 inline constexpr double kDefaultRolloutSeconds = 30.0;
 
@@ -30,6 +34,8 @@ struct RolloutOptions {
   std::function<void(const mjModel*, mjData*)> on_step;
   // Called after every control step with the simulated time since the start [s] (e.g. progress lines).
   std::function<void(double sim_time)> on_control;
+  // Called after every control step with the host (e.g. a gap study comparing perception with the truth).
+  std::function<void(const MujocoHost& host)> observe;
 };
 
 struct RolloutEvent {

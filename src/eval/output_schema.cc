@@ -84,6 +84,56 @@ std::vector<OutputField> TableFields() {
   return f;
 }
 
+std::vector<OutputField> GapFields() {
+  std::vector<OutputField> f = SchemaMembers();
+  const std::vector<OutputField> head = {
+      {"command", "", "the command that wrote the file"},
+      {"options.seeds", "", "seeds per scene"},
+      {"options.first_seed", "", "the first seed"},
+      {"options.planner", "", "planner for both worlds (\"\": each scene's)"},
+      {"options.policy", "", "policy file (\"\": each scene's)"},
+      {"options.extra", "", "plugin options of the MuJoCo runs (the hand-written layers' switches, ...)"},
+      {"options.truth_neighbors", "", "MuJoCo planner given the true objects instead of LiDAR tracks"},
+      {"options.holonomic", "", "2-D robots holonomic instead of the car's kinematic bicycle"},
+      {"options.seconds", "s", "run length (0: each scene's time limit)"},
+      {"runs[].scene", "", "scene file stem"},
+      {"runs[].seed", "", "run seed (the same in both worlds)"}};
+  f.insert(f.end(), head.begin(), head.end());
+  auto world = [&](const std::string& prefix, bool per_run) {
+    if (per_run) {
+      f.push_back({prefix + "success", "", "every car arrived, none collided"});
+      f.push_back({prefix + "cars", "", "cars"});
+      f.push_back({prefix + "arrived", "", "cars that arrived"});
+      f.push_back({prefix + "collided", "", "cars with a collision (2-D: it stops there)"});
+    } else {
+      f.push_back({prefix + "success_rate", "", "share of runs with every car arrived and none collided"});
+      f.push_back({prefix + "collided_cars", "", "cars with a collision per run"});
+    }
+    f.push_back({prefix + "arrival_time", "s", "mean arrival time of the cars that arrived (null: none)"});
+    f.push_back({prefix + "path_length", "m", "their mean path length (null: none)"});
+    f.push_back({prefix + "avg_speed", "m/s", "their mean path length / arrival time (null: none)"});
+    f.push_back({prefix + "min_separation", "m", "smallest car-car centre distance (null: one car)"});
+  };
+  auto mujoco_only = [&](const std::string& prefix) {
+    f.push_back({prefix + "velocity_tracking_error", "m/s", "MuJoCo: mean |commanded - achieved velocity| of driving cars"});
+    f.push_back({prefix + "perception_position_error", "m",
+                 "MuJoCo: mean distance of a car's nearest track to a true mover within 3 m, matched within 0.3 m"});
+    f.push_back({prefix + "perception_velocity_error", "m/s", "MuJoCo: mean |track velocity - true velocity| of those"});
+    f.push_back({prefix + "perception_miss_rate", "", "MuJoCo: share of true movers within 3 m with no track within 0.3 m"});
+  };
+  world("runs[].two_d.", true);
+  world("runs[].mujoco.", true);
+  mujoco_only("runs[].");
+  f.push_back({"runs[].localization_latency", "s", "swarmnav/localization/latency"});
+  f.push_back({"runs[].control_period", "s", "1 / swarmnav/control_rate"});
+  f.push_back({"scenes[].scene", "", "scene file stem"});
+  f.push_back({"scenes[].runs", "", "runs (seeds)"});
+  world("scenes[].two_d.", false);
+  world("scenes[].mujoco.", false);
+  mujoco_only("scenes[].");
+  return f;
+}
+
 std::vector<OutputSchema> MakeSchemas() {
   return {
       {"swarmnav.eval", 1, "json", "`swarmnav eval --json FILE`", EvalFields()},
@@ -163,6 +213,8 @@ std::vector<OutputSchema> MakeSchemas() {
          f.insert(f.end(), rest.begin(), rest.end());
          return f;
        }()},
+      {"swarmnav.gap", 1, "json", "`gap.json` of `swarmnav gap` (the same episodes in the 2-D world and in MuJoCo)",
+       GapFields()},
       {"swarmnav.rollout.trajectories.csv", 1, "csv", "`trajectories.csv` of `swarmnav rollout` (one row per body and control step)",
        {{"time", "s", "simulated time"},
         {"agent", "", "car prefix or pedestrian name"},

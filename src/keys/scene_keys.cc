@@ -223,6 +223,9 @@ std::vector<SceneKey> MakeTable() {
       Integer("safety/previous_scan", sf.previous_scan, Closed(0, 1),
              "1: the previous scan's static returns, carried forward by the command since, are checked too; 0: off"),
       // Perception (perception/perception_params.h).
+      Choice("perception/source", {"lidar", "truth"}, "lidar",
+             "what the planner side sees: the LiDAR perception's tracks, or the true objects within the LiDAR range "
+             "(a gap-study ablation; the safety filter always checks the scan)"),
       Number("perception/range_min", "m", pp.range_min, AtLeast(0), "returns closer than this are ignored (the car's own body)"),
       Number("perception/break_distance", "m", pp.break_distance, Above(0), "a cluster breaks where returns are further apart"),
       Number("perception/break_factor", "", pp.break_factor, AtLeast(0), "... or further than this x range x ray spacing"),

@@ -42,6 +42,9 @@ struct OnboardConfig {
   double rear_axle_x = 0.0;      // [m], chassis frame
   SafetyFilterParams safety;
   OnboardStages stages;
+  // swarmnav/perception/source = truth: the planner side gets CarMeasurement::truth instead of the
+  // LiDAR perception's tracks.
+  bool truth_neighbors = false;
 };
 
 }  // namespace swarmnav

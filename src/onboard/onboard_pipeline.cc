@@ -22,12 +22,14 @@ OnboardPipeline::OnboardPipeline(const OnboardConfig& config, int index)
       safety_(SafetyFilter::Create(config.safety, config.car, config.rear_axle_x)),
       sensor_offset_(config.perception.sensor_offset),
       range_min_(std::max(config.perception.range_min, 0.0)),
-      self_velocity_command_(config.self_velocity_command) {}
+      self_velocity_command_(config.self_velocity_command),
+      truth_neighbors_(config.truth_neighbors) {}
 
 void OnboardPipeline::Reset(uint64_t seed) {
   localizer_.Reset(seed * 7919u + static_cast<uint64_t>(index_) * 104729u + 1u);
   rng_.seed(seed * 6151u + static_cast<uint64_t>(index_) * 3571u + 2u);
   perception_.Reset();
+  truth_.clear();
   controller_.Reset();
   approach_.Reset();
   escape_.Reset();
@@ -48,6 +50,7 @@ void OnboardPipeline::Perceive(const CarMeasurement& m, LocalView& view) {
   localizer_.Observe(m.time, m.pose, m.velocity, m.yaw_rate);
   estimate_ = localizer_.Estimate(m.time);
   perception_.Update(m.scan, estimate_.pose, m.time);
+  if (truth_neighbors_) truth_ = m.truth;
   // The scan's returns for the SafetyFilter, in the chassis frame; a return within kMoverSlack of a
   // moving object's disc (another car, a pedestrian) goes to moving_points_ too.
   constexpr double kMoverSlack = 0.05;  // [m]
@@ -88,9 +91,9 @@ void OnboardPipeline::Perceive(const CarMeasurement& m, LocalView& view) {
                   ? goal_
                   : escape_.Goal(m.time, self.position, goal_, fixed_points_, self.heading);
   if (!at_goal_ && stages_.keep_right)
-    self.goal = KeepRightGoal(keep_right_, self.position, self.goal, perception_.neighbors());
+    self.goal = KeepRightGoal(keep_right_, self.position, self.goal, PlannerNeighbors());
   self.at_goal = at_goal_;
-  MakeLocalView(self, perception_.neighbors(), sensing_, view);
+  MakeLocalView(self, PlannerNeighbors(), sensing_, view);
   if (perturbation_ > 0.0 && !at_goal_) {
     // A point uniform in the disc of radius perturbation_ (radius √u scaling).
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -107,7 +110,7 @@ AckermannCommand OnboardPipeline::Act(Vec2 velocity_command, double dt) {
     velocity_command = {};
   } else if (stages_.goal_approach) {
     if (auto manoeuvre = approach_.Compute(estimate_.pose.position, estimate_.pose.heading, goal_, goal_radius_,
-                                           perception_.neighbors()))
+                                           PlannerNeighbors()))
       velocity_command = *manoeuvre;
   }
   last_command_ = ClampNorm(velocity_command, sensing_.max_speed);

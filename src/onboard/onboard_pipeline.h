@@ -33,6 +33,10 @@ struct CarMeasurement {
   Vec2 velocity;          // chassis centre velocity, world frame [m/s]
   double yaw_rate = 0.0;  // [rad/s]
   LidarScan scan;         // the ring, angles in the car frame (LiDAR at the chassis centre)
+  // With OnboardConfig::truth_neighbors: the true objects around the car (world frame), which the
+  // planner, KeepRight and GoalApproach then get instead of the LiDAR perception's tracks (the safety
+  // filter still checks the scan). A gap-study ablation: what perception costs.
+  std::vector<Neighbor> truth;
 };
 
 class OnboardPipeline {
@@ -60,6 +64,8 @@ class OnboardPipeline {
   const Perception& perception() const { return perception_; }
   bool at_goal() const { return at_goal_; }
   const SafetyFilter& safety() const { return safety_; }
+  // What the planner, KeepRight and GoalApproach see: the perception's tracks, or the truth.
+  const std::vector<Neighbor>& PlannerNeighbors() const { return truth_neighbors_ ? truth_ : perception_.neighbors(); }
 
  private:
   std::string name_;
@@ -91,6 +97,8 @@ class OnboardPipeline {
   PoseEstimate estimate_;
   bool at_goal_ = false;
   bool self_velocity_command_ = false;
+  bool truth_neighbors_ = false;
+  std::vector<Neighbor> truth_;  // the last measurement's truth (truth_neighbors_)
   Vec2 last_command_;
 };
 

@@ -27,6 +27,9 @@ struct DynamicObstacle {
   double radius = 0.1;
   double speed = 0.3;
   double next_turn = 0.0;  // world time of the next heading re-draw
+  // Non-empty: a recorded walk instead (e.g. a MuJoCo pedestrian's, for a gap study): its position at
+  // step k is track[k] (the last entry once the track ends), its velocity the step's displacement / dt.
+  std::vector<Vec2> track;
 };
 
 struct StaticObstacle {

@@ -174,6 +174,12 @@ void World::MoveObstacles(double dt) {
   std::exponential_distribution<double> turn(1.0 / config_.world.obstacle_turn_mean);
   const double half = s_.map_size / 2.0;
   for (DynamicObstacle& o : s_.dynamic_obstacles) {
+    if (!o.track.empty()) {  // a recorded walk: no draws, so the other obstacles' walks are unchanged
+      const Vec2 next = o.track[std::min(o.track.size() - 1, static_cast<size_t>(steps_) + 1)];
+      o.velocity = (next - o.position) / dt;
+      o.position = next;
+      continue;
+    }
     if (time_ >= o.next_turn) {
       o.velocity = FromPolar(o.speed, angle(rng_));
       o.next_turn = time_ + turn(rng_);

@@ -116,3 +116,8 @@ add_test(NAME cli.one_custom_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one
 # Every output file carries its schema and exactly the declared fields (README.md "Output files").
 add_test(NAME cli.output_schemas COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_schemas.sh ${SN} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.output_schemas PROPERTIES TIMEOUT 300 ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+if(SWARMNAV_WITH_MUJOCO)
+  swarmnav_cli_test(gap_seeds_zero 2 "--seeds: must be in [1, 10000]" gap --seeds 0 --out /tmp/sn_cli_gap0)
+  swarmnav_cli_test(gap_bad_set 2 "option \"safety/rnage\" (--set or the host's options): unknown key"
+                    gap --seeds 1 --seconds 1 --set "safety/rnage=1" --out /tmp/sn_cli_gap1)
+endif()

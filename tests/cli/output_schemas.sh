@@ -20,7 +20,9 @@ if [ -e "$root/models/scenes/real_circle_pedestrians.xml" ] && "$sn" rollout --h
     || fail "rollout"
   "$sn" rollout-table --scenes "$root/models/scenes/real_random.xml" --planner orca --seconds 2 --seeds 1 --out rt \
     >/dev/null 2>&1 || fail "rollout-table"
-  files+=(ro/metrics.json ro/trajectories.csv ro/events.csv rt/realworld.csv)
+  "$sn" gap --scenes "$root/models/scenes/real_circle_pedestrians.xml" --planner orca --seeds 1 --seconds 2 --out gap \
+    >/dev/null 2>&1 || fail "gap"
+  files+=(ro/metrics.json ro/trajectories.csv ro/events.csv rt/realworld.csv gap/gap.json)
 fi
 out=$("$sn" schemas --check "${files[@]}" 2>&1) || fail "schemas --check: $out"
 [ "$(grep -c ': ok$' <<<"$out")" -eq ${#files[@]} ] || fail "not every file checked: $out"

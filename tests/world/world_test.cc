@@ -48,6 +48,27 @@ TEST(World, IntegratesAndArrives) {
   EXPECT_EQ(w.status(), TrialStatus::kRunning);
 }
 
+// A dynamic obstacle with a recorded track moves along it, one entry per step, its velocity the
+// step's displacement / dt (0.1 s), and stays at the last entry once the track ends.
+TEST(World, RecordedObstacleTrackIsFollowed) {
+  Scenario s = TwoRobots({0, 0}, {3, 0}, {0, 3}, {3, 3});
+  DynamicObstacle o;
+  o.position = {1, 1};
+  o.track = {{1, 1}, {1.1, 1}, {1.1, 1.2}};
+  s.dynamic_obstacles.push_back(o);
+  World w(s, Config{}, 1);
+  const std::vector<Vec2> cmd = {{0.0, 0.0}, {0.0, 0.0}};
+  w.Step(cmd);
+  EXPECT_NEAR(w.dynamic_obstacles()[0].position.x, 1.1, kEps);
+  EXPECT_NEAR(w.dynamic_obstacles()[0].velocity.x, 1.0, kEps);  // 0.1 m in 0.1 s
+  w.Step(cmd);
+  EXPECT_NEAR(w.dynamic_obstacles()[0].position.y, 1.2, kEps);
+  EXPECT_NEAR(w.dynamic_obstacles()[0].velocity.y, 2.0, kEps);
+  w.Step(cmd);
+  EXPECT_NEAR(w.dynamic_obstacles()[0].position.y, 1.2, kEps);  // the track has ended
+  EXPECT_NEAR(w.dynamic_obstacles()[0].velocity.y, 0.0, kEps);
+}
+
 Config CarConfig() {
   Config c;
   c.world.dynamics = "ackermann";  // car limits: 0.6 m/s, 0.5 m/s², wheelbase 0.2 m, steer 0.4173 rad at 3 rad/s
