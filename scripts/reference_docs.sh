@@ -19,6 +19,7 @@ section() {  # section FILE NAME COMMAND...
   local table tmp
   table=$("$sn" "$@")
   tmp=$(mktemp "$file.XXXXXX")
+  trap 'rm -f "$tmp"' EXIT
   awk -v begin="$begin" -v end="$end" -v table="$table" '
     $0 == begin { print; print table; skip = 1; next }
     $0 == end { skip = 0 }
@@ -28,13 +29,14 @@ section() {  # section FILE NAME COMMAND...
       echo "ok: ${file#$root/} $name section equals swarmnav $*"
     else
       echo "${file#$root/}: the $name section differs from \`swarmnav $*\`; run scripts/reference_docs.sh" >&2
-      diff "$file" "$tmp" | head -20 >&2
+      diff "$file" "$tmp" | head -20 >&2 || true
       status=1
     fi
     rm -f "$tmp"
   else
     chmod --reference="$file" "$tmp"
     mv "$tmp" "$file"
+    trap - EXIT
     echo "wrote the $name section of ${file#$root/}"
   fi
 }
