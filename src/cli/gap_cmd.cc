@@ -1,7 +1,9 @@
 // swarmnav gap [--scenes A.xml,B.xml] --seeds N --first-seed S --out DIR: the dynamics-gap study
 // (gap/gap_study.h) — the same episodes in the 2-D world and in MuJoCo, side by side, with ablations
 // as flags. Writes DIR/gap.json, DIR/gap.md and DIR/<scene>_overlay.png; a summary on stdout.
+#include <chrono>
 #include <cstdio>
+#include <mutex>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -9,6 +11,7 @@
 #include "cli/command.h"
 #include "cli/planner_choice.h"
 #include "cli/plugin_brain.h"
+#include "cli/progress.h"
 #include "core/config.h"
 #include "core/data_path.h"
 #include "gap/gap_study.h"
@@ -65,9 +68,22 @@ int Run(const GapArgs& a) {
   const int total = static_cast<int>(o.scenes.size()) * o.seeds;
   int done = 0;
   std::fprintf(stderr, "[gap] %zu scene(s) x %d seed(s), each in MuJoCo and in 2-D\n", o.scenes.size(), o.seeds);
-  const GapStudy study = RunGapStudy(o, [&](const std::string& what) {
-    std::fprintf(stderr, "[gap] %d/%d %s\n", ++done, total, what.c_str());
-  });
+  std::mutex m;
+  std::string current = "starting";
+  const auto started = std::chrono::steady_clock::now();
+  GapStudy study;
+  {
+    const Heartbeat heartbeat([&] {
+      std::lock_guard<std::mutex> lock(m);
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      return "[gap] running " + current + ", " + std::to_string(static_cast<int>(s)) + " s";
+    });
+    study = RunGapStudy(o, [&](const std::string& what) {
+      std::lock_guard<std::mutex> lock(m);
+      current = what;
+      std::fprintf(stderr, "[gap] %d/%d %s\n", ++done, total, what.c_str());
+    });
+  }
   WriteGapStudy(study, a.out, Command(a));
   for (const GapRun& r : study.runs)
     std::printf("%-26s seed %-4llu 2-D %s (%d/%d arrived, %d collided)  MuJoCo %s (%d/%d arrived, %d collided)\n",

@@ -2,6 +2,8 @@
 // table of success (every car at its goal, zero collisions), collisions and arrival times. This is the
 // measurement behind the real-world scenes' results in media/.
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -70,9 +72,24 @@ int RunTable(const TableArgs& a) {
     o.planner_factory = MakePluginBrain;
     runs.push_back(std::move(o));
   }
-  const std::vector<RolloutResult> results = RunRollouts(runs, a.threads, [&](int done, int total) {
-    ReportProgress("[rollout-table " + (a.planner.empty() ? std::string("scene planners") : a.planner) + "] rollout", done, total);
-  });
+  const std::string label = "[rollout-table " + (a.planner.empty() ? std::string("scene planners") : a.planner) + "]";
+  if (dist::IsRoot())
+    std::fprintf(stderr, "%s %zu rollouts (%zu scenes x %d seeds) on %d thread(s)\n", label.c_str(), runs.size(),
+                 scenes.size(), a.seeds, a.threads);
+  std::atomic<int> finished{0};
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<RolloutResult> results;
+  {
+    const Heartbeat heartbeat([&] {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      return label + " " + std::to_string(finished.load()) + "/" + std::to_string(runs.size()) + " rollouts done, " +
+             std::to_string(static_cast<int>(s)) + " s";
+    });
+    results = RunRollouts(runs, a.threads, [&](int done, int total) {
+      finished = done;
+      ReportProgress(label + " rollout", done, total);
+    });
+  }
 
   std::ostringstream md, csv;
   md << "| Scene | Success (all cars at goal, 0 collisions) | Runs with a collision | Collision events | "
