@@ -70,11 +70,14 @@ TEST(SceneKeys, TableIsConsistent) {
   for (const SceneKey& k : SceneKeyTable()) {
     EXPECT_TRUE(names.insert(k.name).second) << k.name;
     EXPECT_FALSE(k.doc.empty()) << k.name;
-    if (k.default_number) EXPECT_TRUE(k.range.Contains(*k.default_number)) << k.name;
+    if (k.default_number) {
+      EXPECT_TRUE(k.range.Contains(*k.default_number)) << k.name;
+    }
     if (k.type == KeyType::kChoice) {
       EXPECT_FALSE(k.choices.empty()) << k.name;
-      if (!k.default_text.empty() && k.default_text.find(' ') == std::string::npos)
+      if (!k.default_text.empty() && k.default_text.find(' ') == std::string::npos) {
         EXPECT_NE(std::find(k.choices.begin(), k.choices.end(), k.default_text), k.choices.end()) << k.name;
+      }
     }
     EXPECT_FALSE(k.default_number && !k.required.empty()) << k.name << ": a required key has no default";
   }
