@@ -3,7 +3,7 @@
 // as flags. Writes DIR/gap.json, DIR/gap.md and DIR/<scene>_overlay.png; a summary on stdout.
 #include <chrono>
 #include <cstdio>
-#include <mutex>
+#include <atomic>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -32,6 +32,7 @@ struct GapArgs {
   std::string out, planner, policy, set;
   bool truth = false, holonomic = false, layers_off = false;
   double seconds = 0.0;
+  int threads = 2;
 };
 
 std::string Command(const GapArgs& a) {
@@ -64,24 +65,25 @@ int Run(const GapArgs& a) {
   o.truth_neighbors = a.truth;
   o.holonomic = a.holonomic;
   o.seconds = a.seconds;
+  o.threads = a.threads;
   o.planner_factory = MakePluginBrain;
   const int total = static_cast<int>(o.scenes.size()) * o.seeds;
-  int done = 0;
-  std::fprintf(stderr, "[gap] %zu scene(s) x %d seed(s), each in MuJoCo and in 2-D\n", o.scenes.size(), o.seeds);
-  std::mutex m;
-  std::string current = "starting";
+  std::fprintf(stderr, "[gap] %zu scene(s) x %d seed(s), each in MuJoCo and in 2-D, on %d thread(s)\n", o.scenes.size(),
+               o.seeds, o.threads);
+  std::atomic<int> finished{0};
   const auto started = std::chrono::steady_clock::now();
   GapStudy study;
   {
     const Heartbeat heartbeat([&] {
-      std::lock_guard<std::mutex> lock(m);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      return "[gap] running " + current + ", " + std::to_string(static_cast<int>(s)) + " s";
+      return "[gap] " + std::to_string(finished.load()) + "/" + std::to_string(total) + " runs done, " +
+             std::to_string(static_cast<int>(s)) + " s";
     });
-    study = RunGapStudy(o, [&](const std::string& what) {
-      std::lock_guard<std::mutex> lock(m);
-      current = what;
-      std::fprintf(stderr, "[gap] %d/%d %s\n", ++done, total, what.c_str());
+    study = RunGapStudy(o, [&](const GapRun& r, int done, int all) {
+      finished = done;
+      std::fprintf(stderr, "[gap] %d/%d %s seed %llu: 2-D %s, MuJoCo %s\n", done, all, r.scene.c_str(),
+                   static_cast<unsigned long long>(r.seed), r.two_d.success ? "success" : "failed",
+                   r.mujoco.success ? "success" : "failed");
     });
   }
   WriteGapStudy(study, a.out, Command(a));
@@ -109,6 +111,8 @@ SWARMNAV_COMMAND("gap", "Dynamics-gap study: the same episodes in the 2-D world 
                    sub.add_flag("--layers-off", a->layers_off,
                                 "MuJoCo: stuck escape, keep-right, goal approach and safety filter off");
                    sub.add_option("--seconds", a->seconds, "run length [s] (0: each scene's time limit)")
+                       ->capture_default_str();
+                   sub.add_option("--threads", a->threads, "runs in parallel (results do not depend on it)")
                        ->capture_default_str();
                    return [a] { return Run(*a); };
                  });

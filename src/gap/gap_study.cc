@@ -4,11 +4,13 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <mutex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "core/config.h"
+#include "core/parallel.h"
 #include "eval/evaluation.h"
 #include "eval/output_schema.h"
 #include "eval/report.h"
@@ -281,72 +283,87 @@ std::string Fmt(double v, int digits) {
   return buf;
 }
 
+// One scene and seed in both worlds.
+GapRun RunOne(const GapOptions& o, const std::string& extra, const std::string& scene, uint64_t seed) {
+  // The plugin's configuration exactly as the MuJoCo run reads it (the scene's keys and the options).
+  MjModelPtr model = LoadModel(scene);
+  CustomKeys keys = ReadCustomKeys(model.get(), scene);
+  std::string options = "seed=" + std::to_string(seed);
+  if (!o.planner.empty()) options += ";planner=" + o.planner;
+  if (!o.policy.empty()) options += ";policy=" + o.policy;
+  if (!extra.empty()) options += ";" + extra;
+  ApplyOptions(options, keys);
+  const PluginConfig pc = PluginConfigFromKeys(keys);
+
+  RolloutOptions ro;
+  ro.scene = scene;
+  ro.planner = o.planner;
+  ro.policy = o.policy;
+  ro.extra_options = extra;
+  ro.seconds = o.seconds;
+  ro.seed = seed;
+  ro.planner_factory = o.planner_factory;
+  PerceptionError pe;
+  ro.observe = [&pe](const MujocoHost& host) { pe.Observe(host); };
+  const RolloutResult r = RunRollout(ro);
+
+  GapRun run;
+  run.scene = Stem(scene);
+  run.scene_path = scene;
+  for (const AgentConfig& a : pc.agents) run.goals.push_back(a.goal);
+  run.seed = seed;
+  run.mujoco = FromRollout(r);
+  run.two_d = RunTwoD(r, pc, scene, o.holonomic, o.planner_factory, seed);
+  double tracking = 0.0;
+  int samples = 0;
+  for (const RolloutResult::Row& row : r.trajectory) {
+    if (row.pedestrian) {
+      if (run.pedestrian_paths.size() <= static_cast<size_t>(row.agent)) run.pedestrian_paths.resize(row.agent + 1);
+      run.pedestrian_paths[row.agent].push_back({row.x, row.y});
+      continue;
+    }
+    const AgentResult& a = r.agents[row.agent];
+    if (a.reached && row.time >= a.arrival_time) continue;  // parked
+    tracking += Norm(Vec2{row.cmd_vx, row.cmd_vy} - Vec2{row.vx, row.vy});
+    ++samples;
+  }
+  run.velocity_tracking_error = Mean(tracking, samples);
+  run.perception_position_error = Mean(pe.position, pe.matched);
+  run.perception_velocity_error = Mean(pe.velocity, pe.matched);
+  run.perception_miss_rate = pe.matched + pe.missed > 0 ? static_cast<double>(pe.missed) / (pe.matched + pe.missed) : kNaN;
+  run.localization_latency = pc.localization.latency;
+  run.control_period = 1.0 / pc.control_rate;
+  run.brain_ms = r.compute_ms_mean;
+  return run;
+}
+
 }  // namespace
 
-GapStudy RunGapStudy(const GapOptions& o, const std::function<void(const std::string&)>& progress) {
+GapStudy RunGapStudy(const GapOptions& o, const std::function<void(const GapRun&, int, int)>& progress) {
   if (o.scenes.empty()) throw InputError("--scenes: no scene given");
   if (o.seeds < 1 || o.seeds > 10000) throw InputError("--seeds: must be in [1, 10000]");
   if (!(o.seconds >= 0.0) || !std::isfinite(o.seconds)) throw InputError("--seconds: must be a finite number >= 0");
+  if (o.threads < 1 || o.threads > 256) throw InputError("--threads: must be in [1, 256]");
   std::string extra = o.extra;
   if (o.truth_neighbors) extra += std::string(extra.empty() ? "" : ";") + "perception/source=truth";
+  for (const std::string& scene : o.scenes) ReadGeometry(scene);  // a bad scene fails before any run
   GapStudy study;
   study.options = o;
-  for (const std::string& scene : o.scenes) {
-    for (int k = 0; k < o.seeds; ++k) {
-      const uint64_t seed = o.first_seed + static_cast<uint64_t>(k);
-      if (progress) progress(Stem(scene) + " seed " + std::to_string(seed));
-      // The plugin's configuration exactly as the MuJoCo run reads it (the scene's keys and the options).
-      MjModelPtr model = LoadModel(scene);
-      CustomKeys keys = ReadCustomKeys(model.get(), scene);
-      std::string options = "seed=" + std::to_string(seed);
-      if (!o.planner.empty()) options += ";planner=" + o.planner;
-      if (!o.policy.empty()) options += ";policy=" + o.policy;
-      if (!extra.empty()) options += ";" + extra;
-      ApplyOptions(options, keys);
-      const PluginConfig pc = PluginConfigFromKeys(keys);
-
-      RolloutOptions ro;
-      ro.scene = scene;
-      ro.planner = o.planner;
-      ro.policy = o.policy;
-      ro.extra_options = extra;
-      ro.seconds = o.seconds;
-      ro.seed = seed;
-      ro.planner_factory = o.planner_factory;
-      PerceptionError pe;
-      ro.observe = [&pe](const MujocoHost& host) { pe.Observe(host); };
-      const RolloutResult r = RunRollout(ro);
-
-      GapRun run;
-      run.scene = Stem(scene);
-      run.scene_path = scene;
-      for (const AgentConfig& a : pc.agents) run.goals.push_back(a.goal);
-      run.seed = seed;
-      run.mujoco = FromRollout(r);
-      run.two_d = RunTwoD(r, pc, scene, o.holonomic, o.planner_factory, seed);
-      double tracking = 0.0;
-      int samples = 0;
-      for (const RolloutResult::Row& row : r.trajectory) {
-        if (row.pedestrian) {
-          if (run.pedestrian_paths.size() <= static_cast<size_t>(row.agent)) run.pedestrian_paths.resize(row.agent + 1);
-          run.pedestrian_paths[row.agent].push_back({row.x, row.y});
-          continue;
-        }
-        const AgentResult& a = r.agents[row.agent];
-        if (a.reached && row.time >= a.arrival_time) continue;  // parked
-        tracking += Norm(Vec2{row.cmd_vx, row.cmd_vy} - Vec2{row.vx, row.vy});
-        ++samples;
-      }
-      run.velocity_tracking_error = Mean(tracking, samples);
-      run.perception_position_error = Mean(pe.position, pe.matched);
-      run.perception_velocity_error = Mean(pe.velocity, pe.matched);
-      run.perception_miss_rate = pe.matched + pe.missed > 0 ? static_cast<double>(pe.missed) / (pe.matched + pe.missed) : kNaN;
-      run.localization_latency = pc.localization.latency;
-      run.control_period = 1.0 / pc.control_rate;
-      run.brain_ms = r.compute_ms_mean;
-      study.runs.push_back(std::move(run));
-    }
-  }
+  // Run i is scene i / seeds with seed first_seed + i % seeds; each writes only its own slot.
+  study.runs.resize(o.scenes.size() * static_cast<size_t>(o.seeds));
+  std::vector<size_t> items(study.runs.size());
+  for (size_t i = 0; i < items.size(); ++i) items[i] = i;
+  std::mutex mu;
+  int done = 0;
+  ParallelFor(items, o.threads, [&] {
+    return [&](size_t i) {
+      GapRun run = RunOne(o, extra, o.scenes[i / o.seeds], o.first_seed + static_cast<uint64_t>(i % o.seeds));
+      std::lock_guard<std::mutex> lock(mu);
+      study.runs[i] = std::move(run);
+      ++done;
+      if (progress) progress(study.runs[i], done, static_cast<int>(items.size()));
+    };
+  });
   return study;
 }
 

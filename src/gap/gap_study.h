@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@ struct GapOptions {
   bool truth_neighbors = false;  // MuJoCo: the planner sees the true objects instead of LiDAR tracks
   bool holonomic = false;        // 2-D: holonomic robots instead of the car's kinematic bicycle
   double seconds = 0.0;          // 0: each scene's time limit
+  int threads = 2;               // runs in parallel, each with its own model, data and planners; same results for any count
   PluginPlannerFactory planner_factory = MakeDefaultPlanner;  // builds both worlds' planner
 };
 
@@ -78,8 +80,10 @@ struct TwoDEpisode {
 TwoDEpisode MakeTwoDEpisode(const RolloutResult& run, const PluginConfig& config, const std::string& scene,
                             bool holonomic);
 
-// Runs every scene × seed in both worlds. Throws InputError for a bad scene or option.
-GapStudy RunGapStudy(const GapOptions& options, const std::function<void(const std::string&)>& progress = {});
+// Runs every scene × seed in both worlds, `threads` runs at a time. `progress(run, done, total)` is called
+// (serialised) as each run ends. Throws InputError for a bad scene or option.
+GapStudy RunGapStudy(const GapOptions& options,
+                     const std::function<void(const GapRun& run, int done, int total)>& progress = {});
 
 // gap.json (schema swarmnav.gap; no timings: the same seed gives the same file), gap.md (per scene, the
 // metrics averaged over seeds side by side, and the command) and <scene>_overlay.png (2-D and MuJoCo

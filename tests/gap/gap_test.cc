@@ -88,7 +88,8 @@ std::string Slurp(const std::string& path) {
   return ss.str();
 }
 
-// The same seed gives the same gap.json; another seed another one (the scenes carry noise and jitter).
+// The same seeds give the same gap.json whatever the thread count; other seeds another one (the scenes
+// carry noise and jitter).
 TEST(GapStudy, JsonIsDeterministicInTheSeed) {
   GapOptions o;
   o.scenes = {testing::kRoot + "/models/scenes/real_random.xml"};
@@ -97,7 +98,10 @@ TEST(GapStudy, JsonIsDeterministicInTheSeed) {
   o.seconds = 3.0;
   const std::string dir = testing::ScratchDir() + "/gap_det";
   std::filesystem::remove_all(dir);
+  o.seeds = 2;
+  o.threads = 2;
   WriteGapStudy(RunGapStudy(o), dir + "/a", "test a");
+  o.threads = 1;  // the runs in another order: the same file
   WriteGapStudy(RunGapStudy(o), dir + "/b", "test a");
   o.first_seed = 2;
   WriteGapStudy(RunGapStudy(o), dir + "/c", "test a");
@@ -114,6 +118,9 @@ TEST(GapStudy, RefusesBadOptions) {
   EXPECT_THROW(RunGapStudy(o), InputError);  // no scene
   o.scenes = {testing::kRoot + "/models/scenes/real_random.xml"};
   o.seeds = 0;
+  EXPECT_THROW(RunGapStudy(o), InputError);
+  o.seeds = 1;
+  o.threads = 0;
   EXPECT_THROW(RunGapStudy(o), InputError);
 }
 
