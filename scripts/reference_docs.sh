@@ -19,7 +19,6 @@ section() {  # section FILE NAME COMMAND...
   local table tmp
   table=$("$sn" "$@")
   tmp=$(mktemp "$file.XXXXXX")
-  trap 'rm -f "$tmp"' EXIT
   awk -v begin="$begin" -v end="$end" -v table="$table" '
     $0 == begin { print; print table; skip = 1; next }
     $0 == end { skip = 0 }
@@ -36,7 +35,6 @@ section() {  # section FILE NAME COMMAND...
   else
     chmod --reference="$file" "$tmp"
     mv "$tmp" "$file"
-    trap - EXIT
     echo "wrote the $name section of ${file#$root/}"
   fi
 }
