@@ -12,6 +12,7 @@
 #include "sim/lidar.h"
 #include "sim/mj_model.h"
 #include "sim/pedestrian_driver.h"
+#include "sim/scene_config.h"
 
 namespace swarmnav {
 
@@ -44,7 +45,7 @@ struct MujocoHost::Bindings {
   std::vector<double> ring_angles;
   std::vector<int> agent_of_root;  // body id (a root) → agent index, or −1
   std::vector<int> pedestrian_of_root;
-  std::vector<int> static_geoms;   // swarmnav/static_obstacles (for perception/source = truth)
+  std::vector<StaticObstacle> statics;  // swarmnav/static_obstacles (for perception/source = truth)
   std::vector<Vec2> pedestrian_last;  // positions at the previous control step (their true velocity)
   std::vector<double> pedestrian_radius;  // their largest geom's radius [m]
 };
@@ -95,9 +96,7 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
       config.perception.sensor_offset = {m->site_pos[3 * site], m->site_pos[3 * site + 1]};
   }
   b.ring_angles = RingAngles(config.lidar_rays);
-  if (config.truth_neighbors)
-    for (const std::string& g : reader.Names("static_obstacles"))
-      b.static_geoms.push_back(Require(m, mjOBJ_GEOM, g, "static obstacle geom", src));
+  if (config.truth_neighbors) b.statics = StaticObstaclesOfScene(m, reader.Names("static_obstacles"), src);
   if (options.drive_pedestrians && !config.pedestrians.empty()) b.pedestrians = PedestrianDriversFromModel(m, reader);
   b.agent_of_root.assign(m->nbody, -1);
   b.pedestrian_of_root.assign(m->nbody, -1);
@@ -106,10 +105,7 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
     const int body = Require(m, mjOBJ_BODY, p, "pedestrian body", src);
     b.pedestrian_of_root[m->body_rootid[body]] = static_cast<int>(b.pedestrian_bodies.size());
     b.pedestrian_bodies.push_back(body);
-    double radius = 0.0;
-    for (int g = m->body_geomadr[body]; g >= 0 && g < m->body_geomadr[body] + m->body_geomnum[body]; ++g)
-      radius = std::max(radius, m->geom_size[3 * g]);
-    b.pedestrian_radius.push_back(radius);
+    b.pedestrian_radius.push_back(BodyRadius(m, body));
     b.pedestrian_names.push_back(p);
   }
 
@@ -261,15 +257,12 @@ void MujocoHost::TruthNeighbors() {
     }
     for (int k = 0; k < pedestrians(); ++k)
       if (near(ped[k])) out.push_back({ped[k], ped_velocity[k], b_->pedestrian_radius[k], Neighbor::Kind::kDynamicObstacle});
-    for (int g : b_->static_geoms) {
-      const Vec2 center{d_->geom_xpos[3 * g], d_->geom_xpos[3 * g + 1]};
-      if (m_->geom_type[g] == mjGEOM_BOX) {
-        const Vec2 half{m_->geom_size[3 * g], m_->geom_size[3 * g + 1]};
-        const Vec2 closest{std::clamp(p.x, center.x - half.x, center.x + half.x),
-                           std::clamp(p.y, center.y - half.y, center.y + half.y)};
+    for (const StaticObstacle& o : b_->statics) {
+      if (o.shape == StaticObstacle::Shape::kBox) {
+        const Vec2 closest = o.ClosestPoint(p);
         if (near(closest)) out.push_back({closest, {}, 0.0, Neighbor::Kind::kStaticObstacle});
-      } else if (Norm(center - p) - m_->geom_size[3 * g] <= c.lidar_range) {
-        out.push_back({center, {}, m_->geom_size[3 * g], Neighbor::Kind::kStaticObstacle});
+      } else if (Norm(o.center - p) - o.radius <= c.lidar_range) {
+        out.push_back({o.center, {}, o.radius, Neighbor::Kind::kStaticObstacle});
       }
     }
   }

@@ -85,11 +85,6 @@ RolloutResult RunRollout(const RolloutOptions& o) {
       after_video = Clock::now();
       video += seconds(after_step, after_video);
     }
-    struct Bookkeeping {  // the rest of the iteration: health check, trajectory rows, goals, contacts
-      double& sum;
-      Clock::time_point start;
-      ~Bookkeeping() { sum += std::chrono::duration<double>(Clock::now() - start).count(); }
-    } bookkeeping_timer{bookkeeping, after_video};
     const std::string problem = monitor.Check(model.get(), data.get());
     if (!problem.empty() && r.health.empty()) r.health = problem;
     const double t = data->time;
@@ -161,6 +156,7 @@ RolloutResult RunRollout(const RolloutOptions& o) {
       if (agent_index.count(c.other)) ++r.agents[agent_index.at(c.other)].collisions;
       ++r.collisions;
     }
+    bookkeeping += seconds(after_video, Clock::now());  // health check, trajectory rows, goals, contacts
     if (o.stop_when_done && reached == n) break;
   }
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -56,6 +56,7 @@ class CollectingReporter : public benchmark::ConsoleReporter {
 // pedestrians (72-ray LiDAR) for 30 s, the same with a 640x480, 30 fps H.264 recording, and a generated
 // 30-car circle with 4 pedestrians for 20 s. Each reports simulated / wall seconds (real-time factor).
 struct RolloutBench {
+  RolloutBench(std::string scene_, double seconds_, bool video_) : scene(std::move(scene_)), seconds(seconds_), video(video_) {}
   std::string scene;     // "" for the generated 30-car scene
   double seconds = 30.0;
   bool video = false;

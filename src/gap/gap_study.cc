@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -32,8 +33,8 @@ constexpr double kMatch = 0.3;      // a track this close to it is its track [m]
 
 std::string Stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
-// What both worlds share of a scene: the arena, the goals and the static obstacles (from the model's
-// geoms, as plots draw them), the pedestrians' radii.
+// What every run of a scene shares, read once: the arena, the static obstacles (as plots draw them) and
+// the pedestrians' radii.
 struct SceneGeometry {
   double map_size = 0.0;
   std::vector<StaticObstacle> statics;
@@ -43,30 +44,11 @@ struct SceneGeometry {
 SceneGeometry ReadGeometry(const std::string& scene) {
   MjModelPtr m = LoadModel(scene);
   const SceneConfig sc = SceneConfig::FromModel(m.get(), scene);
-  MjDataPtr d = MakeData(m.get());
-  mj_forward(m.get(), d.get());
   SceneGeometry g;
   g.map_size = sc.map_size;
-  for (const std::string& name : sc.static_obstacles) {
-    const int id = mj_name2id(m.get(), mjOBJ_GEOM, name.c_str());
-    if (id < 0) throw InputError(scene + ": swarmnav/static_obstacles: no geom named '" + name + "'");
-    StaticObstacle o;
-    o.center = {d->geom_xpos[3 * id], d->geom_xpos[3 * id + 1]};
-    if (m->geom_type[id] == mjGEOM_BOX) {
-      o.shape = StaticObstacle::Shape::kBox;
-      o.half_extents = {m->geom_size[3 * id], m->geom_size[3 * id + 1]};
-    } else {
-      o.radius = m->geom_size[3 * id];
-    }
-    g.statics.push_back(o);
-  }
-  for (const std::string& p : sc.pedestrians) {
-    const int body = mj_name2id(m.get(), mjOBJ_BODY, p.c_str());
-    double radius = 0.0;
-    for (int k = m->body_geomadr[body]; body >= 0 && k >= 0 && k < m->body_geomadr[body] + m->body_geomnum[body]; ++k)
-      radius = std::max(radius, m->geom_size[3 * k]);
-    g.pedestrian_radius.push_back(radius);
-  }
+  g.statics = StaticObstaclesOfScene(m.get(), sc.static_obstacles, scene);
+  for (const std::string& p : sc.pedestrians)
+    g.pedestrian_radius.push_back(BodyRadius(m.get(), mj_name2id(m.get(), mjOBJ_BODY, p.c_str())));
   return g;
 }
 
@@ -109,10 +91,7 @@ GapRunMetrics FromRollout(const RolloutResult& r) {
   return m;
 }
 
-}  // namespace
-
-TwoDEpisode MakeTwoDEpisode(const RolloutResult& r, const PluginConfig& pc, const std::string& scene, bool holonomic) {
-  const SceneGeometry g = ReadGeometry(scene);
+TwoDEpisode TwoDEpisodeOf(const RolloutResult& r, const PluginConfig& pc, const SceneGeometry& g, bool holonomic) {
   const int n = static_cast<int>(pc.agents.size());
   TwoDEpisode e;
   Scenario& s = e.scenario;
@@ -162,14 +141,20 @@ TwoDEpisode MakeTwoDEpisode(const RolloutResult& r, const PluginConfig& pc, cons
   return e;
 }
 
+}  // namespace
+
+TwoDEpisode MakeTwoDEpisode(const RolloutResult& r, const PluginConfig& pc, const std::string& scene, bool holonomic) {
+  return TwoDEpisodeOf(r, pc, ReadGeometry(scene), holonomic);
+}
+
 namespace {
 
 // The episode in the 2-D world. Robots that collide stop there (the 2-D world's rule), the others go
 // on until all have arrived or stopped or the time is up.
-GapRunMetrics RunTwoD(const RolloutResult& r, const PluginConfig& pc, const std::string& scene, bool holonomic,
+GapRunMetrics RunTwoD(const RolloutResult& r, const PluginConfig& pc, const SceneGeometry& g, bool holonomic,
                       const PluginPlannerFactory& factory, uint64_t seed) {
   const int n = static_cast<int>(pc.agents.size());
-  const TwoDEpisode e = MakeTwoDEpisode(r, pc, scene, holonomic);
+  const TwoDEpisode e = TwoDEpisodeOf(r, pc, g, holonomic);
   const Scenario& s = e.scenario;
   const Config& cfg = e.config;
   World w(s, cfg, seed);
@@ -284,17 +269,8 @@ std::string Fmt(double v, int digits) {
 }
 
 // One scene and seed in both worlds.
-GapRun RunOne(const GapOptions& o, const std::string& extra, const std::string& scene, uint64_t seed) {
-  // The plugin's configuration exactly as the MuJoCo run reads it (the scene's keys and the options).
-  MjModelPtr model = LoadModel(scene);
-  CustomKeys keys = ReadCustomKeys(model.get(), scene);
-  std::string options = "seed=" + std::to_string(seed);
-  if (!o.planner.empty()) options += ";planner=" + o.planner;
-  if (!o.policy.empty()) options += ";policy=" + o.policy;
-  if (!extra.empty()) options += ";" + extra;
-  ApplyOptions(options, keys);
-  const PluginConfig pc = PluginConfigFromKeys(keys);
-
+GapRun RunOne(const GapOptions& o, const std::string& extra, const std::string& scene, const SceneGeometry& geometry,
+              uint64_t seed) {
   RolloutOptions ro;
   ro.scene = scene;
   ro.planner = o.planner;
@@ -304,8 +280,14 @@ GapRun RunOne(const GapOptions& o, const std::string& extra, const std::string& 
   ro.seed = seed;
   ro.planner_factory = o.planner_factory;
   PerceptionError pe;
-  ro.observe = [&pe](const MujocoHost& host) { pe.Observe(host); };
+  std::optional<PluginConfig> config;  // the plugin's configuration, exactly as the MuJoCo run read it
+  ro.observe = [&](const MujocoHost& host) {
+    if (!config) config = host.config();
+    pe.Observe(host);
+  };
   const RolloutResult r = RunRollout(ro);
+  if (!config) throw InputError(scene + ": the rollout ran no control step");
+  const PluginConfig& pc = *config;
 
   GapRun run;
   run.scene = Stem(scene);
@@ -313,7 +295,7 @@ GapRun RunOne(const GapOptions& o, const std::string& extra, const std::string& 
   for (const AgentConfig& a : pc.agents) run.goals.push_back(a.goal);
   run.seed = seed;
   run.mujoco = FromRollout(r);
-  run.two_d = RunTwoD(r, pc, scene, o.holonomic, o.planner_factory, seed);
+  run.two_d = RunTwoD(r, pc, geometry, o.holonomic, o.planner_factory, seed);
   double tracking = 0.0;
   int samples = 0;
   for (const RolloutResult::Row& row : r.trajectory) {
@@ -346,7 +328,8 @@ GapStudy RunGapStudy(const GapOptions& o, const std::function<void(const GapRun&
   if (o.threads < 1 || o.threads > 256) throw InputError("--threads: must be in [1, 256]");
   std::string extra = o.extra;
   if (o.truth_neighbors) extra += std::string(extra.empty() ? "" : ";") + "perception/source=truth";
-  for (const std::string& scene : o.scenes) ReadGeometry(scene);  // a bad scene fails before any run
+  std::vector<SceneGeometry> geometry;  // one per scene; a bad scene fails before any run
+  for (const std::string& scene : o.scenes) geometry.push_back(ReadGeometry(scene));
   GapStudy study;
   study.options = o;
   // Run i is scene i / seeds with seed first_seed + i % seeds; each writes only its own slot.
@@ -357,7 +340,8 @@ GapStudy RunGapStudy(const GapOptions& o, const std::function<void(const GapRun&
   int done = 0;
   ParallelFor(items, o.threads, [&] {
     return [&](size_t i) {
-      GapRun run = RunOne(o, extra, o.scenes[i / o.seeds], o.first_seed + static_cast<uint64_t>(i % o.seeds));
+      GapRun run = RunOne(o, extra, o.scenes[i / o.seeds], geometry[i / o.seeds],
+                          o.first_seed + static_cast<uint64_t>(i % o.seeds));
       std::lock_guard<std::mutex> lock(mu);
       study.runs[i] = std::move(run);
       ++done;

@@ -15,15 +15,6 @@ namespace {
 
 constexpr const char* kPrefix = "swarmnav/";
 
-bool IsNumeric(KeyType t) {
-  return t == KeyType::kNumber || t == KeyType::kInteger || t == KeyType::kNumbers || t == KeyType::kPoints;
-}
-
-std::string Shown(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
 
 // "a, b or c"
 std::string OrList(const std::vector<std::string>& words) {
@@ -75,7 +66,7 @@ void CheckOne(const CustomKeys& keys, const std::string& key, const std::vector<
   if (k->name.find("<ped>") != std::string::npos &&
       std::find(pedestrians.begin(), pedestrians.end(), stood) == pedestrians.end())
     throw InputError(where + ": unknown key ('" + stood + "' is not in swarmnav/pedestrians)");
-  if (IsNumeric(k->type)) {
+  if (k->numeric()) {
     if (!numbers) throw InputError(where + " must be a number, got '" + *text + "'");
     const std::vector<double>& v = *numbers;
     const int want = k->type == KeyType::kNumbers ? k->size : k->type == KeyType::kPoints ? -1 : 1;
@@ -87,12 +78,8 @@ void CheckOne(const CustomKeys& keys, const std::string& key, const std::vector<
     for (double x : v) {
       if (!std::isfinite(x)) throw InputError(where + " must be finite");
       if (k->type == KeyType::kInteger && x != std::floor(x))
-        throw InputError(where + " must be an integer, got " + Shown(x));
-      if (!k->range.Contains(x)) {
-        const std::string r = k->range.Text();
-        throw InputError(where + " must be " + (r[0] == '(' || r[0] == '[' ? "in " : "") + r +
-                         (k->unit.empty() ? "" : " " + k->unit) + ", got " + Shown(x));
-      }
+        throw InputError(where + " must be an integer, got " + KeyNumberText(x));
+      if (!k->range.Contains(x)) throw InputError(where + " must be " + k->range.Requirement(k->unit) + ", got " + KeyNumberText(x));
     }
     return;
   }
@@ -152,7 +139,7 @@ void ApplyOptions(const std::string& options, CustomKeys& keys) {
     std::vector<double> v;
     double x;
     while (nums >> x) v.push_back(x);
-    const bool numeric = (!k || IsNumeric(k->type)) && !v.empty() && nums.eof();
+    const bool numeric = (!k || k->numeric()) && !v.empty() && nums.eof();
     keys.from_options.insert(key);
     if (numeric) {
       keys.text.erase(key);
@@ -186,7 +173,7 @@ std::optional<double> KeyReader::FindNumber(const std::string& name) const {
 }
 
 std::optional<std::vector<double>> KeyReader::FindNumbers(const std::string& name) const {
-  if (!IsNumeric(DeclaredKey(name).type)) throw std::logic_error("scene key '" + name + "' is not numeric");
+  if (!DeclaredKey(name).numeric()) throw std::logic_error("scene key '" + name + "' is not numeric");
   auto it = k_.numeric.find(Full(name));
   if (it == k_.numeric.end()) {
     // ValidateKeys refuses these; a reader of unvalidated keys refuses them too.
@@ -203,7 +190,7 @@ std::string KeyReader::Text(const std::string& name) const {
 }
 
 std::optional<std::string> KeyReader::FindText(const std::string& name) const {
-  if (IsNumeric(DeclaredKey(name).type)) throw std::logic_error("scene key '" + name + "' is numeric");
+  if (DeclaredKey(name).numeric()) throw std::logic_error("scene key '" + name + "' is numeric");
   auto it = k_.text.find(Full(name));
   if (it == k_.text.end()) {
     if (k_.numeric.count(Full(name))) throw InputError(Where(name) + " must be text (a <text> element), not numbers");

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -286,8 +287,9 @@ std::vector<std::string> Segments(const std::string& s) {
   }
 }
 
-// Up to 9 significant digits; 1e6 and beyond as "1e6".
-std::string Shortest(double v) {
+}  // namespace
+
+std::string KeyNumberText(double v) {
   char buf[32];
   if (std::fabs(v) >= 1e6) {
     for (int digits = 0; digits < 9; ++digits) {
@@ -304,6 +306,8 @@ std::string Shortest(double v) {
   return buf;
 }
 
+namespace {
+
 }  // namespace
 
 bool KeyRange::Contains(double v) const {
@@ -319,11 +323,20 @@ std::string KeyRange::Text() const {
     if (std::fabs(v - M_PI) < 1e-12) return std::string("pi");
     if (std::fabs(v - M_PI / 2) < 1e-12) return std::string("pi/2");
     if (v == 9007199254740992.0) return std::string("2^53");
-    return Shortest(v);
+    return KeyNumberText(v);
   };
   if (!has_hi) return std::string(lo_open ? "> " : ">= ") + show(lo);
   if (!has_lo) return std::string(hi_open ? "< " : "<= ") + show(hi);
   return std::string(lo_open ? "(" : "[") + show(lo) + ", " + show(hi) + (hi_open ? ")" : "]");
+}
+
+std::string KeyRange::Requirement(const std::string& unit) const {
+  const std::string r = Text();
+  return (r[0] == '(' || r[0] == '[' ? "in " : "") + r + (unit.empty() ? "" : " " + unit);
+}
+
+bool SceneKey::numeric() const {
+  return type == KeyType::kNumber || type == KeyType::kInteger || type == KeyType::kNumbers || type == KeyType::kPoints;
 }
 
 std::string SceneKey::Group() const {
@@ -333,7 +346,7 @@ std::string SceneKey::Group() const {
 }
 
 std::string SceneKey::DefaultText() const {
-  if (default_number) return Shortest(*default_number);
+  if (default_number) return KeyNumberText(*default_number);
   if (type == KeyType::kChoice || type == KeyType::kText)
     return default_text.empty() ? "" : (choices.empty() || default_text.find(' ') != std::string::npos
                                             ? default_text
@@ -360,6 +373,17 @@ const std::vector<SceneKey>& SceneKeyTable() {
 }
 
 const SceneKey* FindSceneKey(const std::string& name, std::string* placeholder) {
+  // Names without a placeholder are looked up directly; only the <car>/<ped> patterns are matched.
+  static const std::map<std::string, const SceneKey*> exact = [] {
+    std::map<std::string, const SceneKey*> m;
+    for (const SceneKey& k : SceneKeyTable())
+      if (k.name.find('<') == std::string::npos) m[k.name] = &k;
+    return m;
+  }();
+  if (auto it = exact.find(name); it != exact.end()) {
+    if (placeholder) placeholder->clear();
+    return it->second;
+  }
   const std::vector<std::string> want = Segments(name);
   for (const SceneKey& k : SceneKeyTable()) {
     const std::vector<std::string> have = Segments(k.name);
@@ -392,9 +416,7 @@ void CheckKeyValue(const std::string& name, double v, const std::string& where) 
   const SceneKey& k = DeclaredKey(name);
   if (!std::isfinite(v)) throw InputError(where + " must be finite");
   if (k.type == KeyType::kInteger && v != std::floor(v)) throw InputError(where + " must be an integer");
-  if (!k.range.Contains(v))
-    throw InputError(where + " must be " + (k.range.Text().front() == '(' || k.range.Text().front() == '[' ? "in " : "") +
-                     k.range.Text() + (k.unit.empty() ? "" : " " + k.unit) + " (got " + Shortest(v) + ")");
+  if (!k.range.Contains(v)) throw InputError(where + " must be " + k.range.Requirement(k.unit) + " (got " + KeyNumberText(v) + ")");
 }
 
 std::string SceneKeysMarkdown() {

@@ -31,7 +31,12 @@ struct KeyRange {
   bool Contains(double v) const;
   // "(0, 10000]", ">= 0", "> 0", "any" (when unbounded).
   std::string Text() const;
+  // What a value must be, for messages: "in (0, 10000] m", ">= 0 m/s".
+  std::string Requirement(const std::string& unit) const;
 };
+
+// A number as the table and its messages show it: up to 9 significant digits, 1e6 and beyond as "1e6".
+std::string KeyNumberText(double v);
 
 struct SceneKey {
   // After the "swarmnav/" prefix. A segment in angle brackets stands for a name the scene lists:
@@ -53,6 +58,8 @@ struct SceneKey {
   std::string DefaultText() const;
   // "number", "integer", "2 numbers", "x y pairs", "text", "choice", "names".
   std::string TypeText() const;
+  // A <numeric> key (kNumber, kInteger, kNumbers, kPoints), as opposed to a <text> one.
+  bool numeric() const;
 };
 
 // Every key, grouped: top-level keys first, then each group in a fixed order.

@@ -18,16 +18,11 @@ void AddSceneToPlot(const mjModel* m, const std::string& source, plot::Trajector
         r.has_goal = true;
         r.goal = sc.goals[i];
       }
-  MjDataPtr d = MakeData(m);
-  mj_forward(m, d.get());
-  for (const std::string& name : sc.static_obstacles) {
-    const int g = mj_name2id(m, mjOBJ_GEOM, name.c_str());
-    if (g < 0) throw InputError(source + ": swarmnav/static_obstacles: no geom named '" + name + "'");
-    const Vec2 c{d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1]};
-    if (m->geom_type[g] == mjGEOM_BOX)
-      data->boxes.push_back({c, {m->geom_size[3 * g], m->geom_size[3 * g + 1]}});
+  for (const StaticObstacle& o : StaticObstaclesOfScene(m, sc.static_obstacles, source)) {
+    if (o.shape == StaticObstacle::Shape::kBox)
+      data->boxes.push_back({o.center, o.half_extents});
     else
-      data->discs.push_back({c, m->geom_size[3 * g]});
+      data->discs.push_back({o.center, o.radius});
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include "core/config.h"
 #include "sim/custom_keys.h"
+#include "sim/scene_config.h"
 
 namespace swarmnav {
 namespace {
@@ -52,10 +53,7 @@ PedestrianDriver::Config PedestrianDriver::Config::FromModel(const mjModel* m, c
   Vec2 origin;
   for (int b = body; b > 0; b = m->body_parentid[b]) origin += Vec2{m->body_pos[3 * b], m->body_pos[3 * b + 1]};
   c.origin = origin;
-  double radius = 0.0;
-  for (int g = m->body_geomadr[body]; g >= 0 && g < m->body_geomadr[body] + m->body_geomnum[body]; ++g)
-    radius = std::max(radius, m->geom_size[3 * g]);
-  c.radius = radius;
+  c.radius = BodyRadius(m, body);
   return c;
 }
 

@@ -9,6 +9,7 @@
 #include <mujoco/mujoco.h>
 
 #include "core/vec2.h"
+#include "world/entities.h"
 
 namespace swarmnav {
 
@@ -30,5 +31,14 @@ struct SceneConfig {
   // InputError naming `source` and the key.
   static SceneConfig FromModel(const mjModel* m, const std::string& source);
 };
+
+// The scene's static obstacles (swarmnav/static_obstacles) as the 2-D world's shapes, at their poses in
+// the model's initial state: boxes (axis-aligned half extents) and discs (any other geom, its radius).
+// Throws InputError naming `source` for a name without a geom.
+std::vector<StaticObstacle> StaticObstaclesOfScene(const mjModel* m, const std::vector<std::string>& names,
+                                                   const std::string& source);
+
+// The largest radius (geom_size[0]) of a body's geoms: a pedestrian's capsule radius.
+double BodyRadius(const mjModel* m, int body);
 
 }  // namespace swarmnav

@@ -392,8 +392,7 @@ class SpecReader {
       const swarmnav::SceneKey* declared = FindSceneKey(name);
       if (!declared) Fail(src_, at, "unknown plugin key (`swarmnav keys` lists them)");
       ExtraKey k = KeyValue(name, kv.second, at);
-      const bool numeric = declared->type != KeyType::kText && declared->type != KeyType::kChoice &&
-                           declared->type != KeyType::kNames;
+      const bool numeric = declared->numeric();
       const std::string kind = declared->type == KeyType::kNumber    ? "a number"
                                : declared->type == KeyType::kInteger ? "an integer"
                                : numeric                             ? declared->TypeText()
