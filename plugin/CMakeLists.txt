@@ -15,7 +15,7 @@ target_include_directories(swarmnav_mujoco PUBLIC $<BUILD_INTERFACE:${PROJECT_SO
 # The learned policy in the plugin (with libtorch): swarmnav_plugin_policy holds the factory that loads
 # the scene's checkpoint; libswarmnav_mujoco.so and the CLI use it.
 if(TARGET swarmnav_policy)
-  add_library(swarmnav_plugin_policy STATIC policy_factory.cc)
+  add_library(swarmnav_plugin_policy STATIC policy_factory.cc mujoco_vec_env.cc)
   target_link_libraries(swarmnav_plugin_policy PUBLIC swarmnav_plugin swarmnav_policy)
   target_link_libraries(swarmnav_mujoco PRIVATE swarmnav_plugin_policy)
   target_compile_definitions(swarmnav_mujoco PRIVATE SWARMNAV_WITH_TORCH=1)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <stdexcept>
 
 #include "sim/car_names.h"
 #include "sim/custom_keys.h"
@@ -125,6 +126,7 @@ void MujocoHost::Reset(uint64_t seed) {
   next_control_ = d_->time;
   control_steps_ = 0;
   controlled_ = false;
+  in_step_ = false;
   profile_ = {};
 }
 
@@ -153,48 +155,72 @@ void MujocoHost::JitterStarts(uint64_t seed) {
   mj_forward(m_, d_);
 }
 
+namespace {
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+}  // namespace
+
 void MujocoHost::Step() {
-  using Clock = std::chrono::steady_clock;
-  const auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
-  const double period = 1.0 / config().control_rate;
+  BeginStep();
+  EndStep();
+}
+
+bool MujocoHost::BeginStep() {
+  if (in_step_) throw std::logic_error("MujocoHost::BeginStep: the previous step was not ended (EndStep)");
   controlled_ = d_->time >= next_control_ - 1e-9;
-  const int saved_flags = m_->opt.disableflags;
+  saved_flags_ = m_->opt.disableflags;
   // The physics runs with sensors off; at the control rate the position and velocity sensors (the
   // LiDAR's rangefinders among them) are computed after mj_step1 on the same state mj_step1 would have
   // computed them on (nothing between its mj_sensorPos / mj_sensorVel and its end changes positions or
   // velocities; the scenes have no acceleration-stage sensors), so their values are unchanged and their
-  // cost is measured on its own.
+  // cost is measured on its own. The flags are restored by EndStep (or here, on an error).
   m_->opt.disableflags |= mjDSBL_SENSOR;
   try {
     const auto t0 = Clock::now();
     mj_step1(m_, d_);
     const auto t1 = Clock::now();
-    profile_.physics += seconds(t0, t1);
+    profile_.physics += Seconds(t0, t1);
     if (controlled_) {
-      m_->opt.disableflags = saved_flags & ~mjDSBL_SENSOR;
+      m_->opt.disableflags = saved_flags_ & ~mjDSBL_SENSOR;
       mj_sensorPos(m_, d_);
       mj_sensorVel(m_, d_);
       m_->opt.disableflags |= mjDSBL_SENSOR;
-      profile_.sensors += seconds(t1, Clock::now());
-      Control();
+      profile_.sensors += Seconds(t1, Clock::now());
+      Measure();
+    }
+  } catch (...) {
+    m_->opt.disableflags = saved_flags_;
+    throw;
+  }
+  in_step_ = true;
+  return controlled_;
+}
+
+void MujocoHost::EndStep() {
+  if (!in_step_) throw std::logic_error("MujocoHost::EndStep without BeginStep");
+  in_step_ = false;
+  try {
+    if (controlled_) {
+      Command();
       // The next instant on the schedule that lies ahead (robust to a host that skipped steps).
+      const double period = 1.0 / config().control_rate;
       while (next_control_ <= d_->time + 1e-9) next_control_ += period;
     }
     const auto t2 = Clock::now();
     for (PedestrianDriver& p : b_->pedestrians) p.Compute(m_, d_);
     const auto t3 = Clock::now();
     mj_step2(m_, d_);
-    profile_.pedestrians += seconds(t2, t3);
-    profile_.physics += seconds(t3, Clock::now());
+    profile_.pedestrians += Seconds(t2, t3);
+    profile_.physics += Seconds(t3, Clock::now());
   } catch (...) {
-    m_->opt.disableflags = saved_flags;
+    m_->opt.disableflags = saved_flags_;
     throw;
   }
-  m_->opt.disableflags = saved_flags;
+  m_->opt.disableflags = saved_flags_;
 }
 
-void MujocoHost::Control() {
-  const auto measure_start = std::chrono::steady_clock::now();
+void MujocoHost::Measure() {
+  const auto measure_start = Clock::now();
   const double t = d_->time;
   for (size_t i = 0; i < b_->cars.size(); ++i) {
     const Bindings::Car& c = b_->cars[i];
@@ -208,10 +234,16 @@ void MujocoHost::Control() {
     c.lidar->Compute(d_, cm.scan.ranges);
   }
   if (config().truth_neighbors) TruthNeighbors();
-  const auto start = std::chrono::steady_clock::now();
-  profile_.measure += std::chrono::duration<double>(start - measure_start).count();
-  brain_->Step(measurements_, commands_);
-  last_control_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto start = Clock::now();
+  profile_.measure += Seconds(measure_start, start);
+  brain_->Perceive(measurements_);
+  last_control_seconds_ = Seconds(start, Clock::now());
+}
+
+void MujocoHost::Command() {
+  const auto start = Clock::now();
+  brain_->Decide(commands_);
+  last_control_seconds_ += Seconds(start, Clock::now());
   profile_.brain += last_control_seconds_;
   for (size_t i = 0; i < b_->cars.size(); ++i) {
     const Bindings::Car& c = b_->cars[i];

@@ -58,6 +58,13 @@ class MujocoHost {
   // 1/control_rate s from the attach time) read sensors, run the brain, write ctrl; drive the
   // pedestrians; mj_step2. Sensors are evaluated only on control steps.
   void Step();
+  // Step in two halves, for a caller that acts between the brain's perception and its planning (the
+  // MuJoCo training environment feeds the policy's sampled actions to its planner there). BeginStep:
+  // mj_step1 and, on a control step, the sensors, the measurements and SwarmBrain::Perceive; returns
+  // whether this is a control step (brain().view(i) is then fresh). EndStep: on a control step
+  // SwarmBrain::Decide and ctrl; the pedestrians; mj_step2. Step() = BeginStep(); EndStep().
+  bool BeginStep();
+  void EndStep();
 
   const PluginConfig& config() const { return brain_->config(); }
   const SwarmBrain& brain() const { return *brain_; }
@@ -83,7 +90,8 @@ class MujocoHost {
  private:
   MujocoHost() = default;
   struct Bindings;
-  void Control();
+  void Measure();  // sensors → measurements_, then the brain's perception
+  void Command();  // the brain's decision → d->ctrl
   void TruthNeighbors();  // measurements_[i].truth, for perception/source = truth
   void JitterStarts(uint64_t seed);
   mjModel* m_ = nullptr;
@@ -94,6 +102,8 @@ class MujocoHost {
   std::vector<AckermannCommand> commands_;
   double next_control_ = 0.0;
   bool controlled_ = false;
+  int saved_flags_ = 0;     // m_->opt.disableflags between BeginStep and EndStep
+  bool in_step_ = false;    // between BeginStep and EndStep
   int control_steps_ = 0;
   double last_control_seconds_ = 0.0;
   HostProfile profile_;

@@ -21,10 +21,22 @@ void SwarmBrain::Reset(uint64_t seed) {
 }
 
 void SwarmBrain::Step(std::span<const CarMeasurement> measurements, std::vector<AckermannCommand>& commands) {
-  using Clock = std::chrono::steady_clock;
-  const auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  Perceive(measurements);
+  Decide(commands);
+}
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+}  // namespace
+
+void SwarmBrain::Perceive(std::span<const CarMeasurement> measurements) {
   const auto t0 = Clock::now();
   for (size_t i = 0; i < agents_.size(); ++i) agents_[i].Perceive(measurements[i], views_[i]);
+  profile_.perception += Seconds(t0, Clock::now());
+}
+
+void SwarmBrain::Decide(std::vector<AckermannCommand>& commands) {
   const auto t1 = Clock::now();
   planner_->Plan(views_, velocities_);
   const auto t2 = Clock::now();
@@ -34,10 +46,8 @@ void SwarmBrain::Step(std::span<const CarMeasurement> measurements, std::vector<
     commands[i] = agents_[i].Act(velocities_[i], dt);
     velocities_[i] = agents_[i].last_command();  // what the controller got (parked, a manoeuvre, ...)
   }
-  const auto t3 = Clock::now();
-  profile_.perception += seconds(t0, t1);
-  profile_.planner += seconds(t1, t2);
-  profile_.control += seconds(t2, t3);
+  profile_.planner += Seconds(t1, t2);
+  profile_.control += Seconds(t2, Clock::now());
 }
 
 }  // namespace swarmnav

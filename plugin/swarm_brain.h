@@ -25,7 +25,11 @@ class SwarmBrain {
   void Reset(uint64_t seed);
 
   // One control step: measurement[i] of agent i in, command[i] out (planner velocity → Ackermann).
+  // Step = Perceive, then Decide; a caller that chooses the planner's input between the two (the MuJoCo
+  // training environment, plugin/mujoco_vec_env.h) calls them itself.
   void Step(std::span<const CarMeasurement> measurements, std::vector<AckermannCommand>& commands);
+  void Perceive(std::span<const CarMeasurement> measurements);  // fills view(i)
+  void Decide(std::vector<AckermannCommand>& commands);          // Plan on the views, then each car's Act
 
   const PluginConfig& config() const { return config_; }
   int size() const { return static_cast<int>(agents_.size()); }

@@ -3,7 +3,7 @@
      sim/pedestrian_driver.h. Names: models/scenes/README.md. -->
 <mujoco model="swarmnav_pedestrian">
   <compiler angle="radian"/>
-  <option timestep="0.002"/>
+  <option timestep="0.004" jacobian="sparse"/>
   <asset>
     <texture name="swarmnav_grid" type="2d" builtin="checker" rgb1="0.32 0.34 0.36" rgb2="0.26 0.28 0.30" width="300" height="300" mark="edge" markrgb="0.5 0.5 0.5"/>
     <material name="swarmnav_floor" texture="swarmnav_grid" texrepeat="1 1" texuniform="true" reflectance="0.1"/>
@@ -29,7 +29,7 @@
   </custom>
   <worldbody>
     <light name="swarmnav_sun" pos="0 0 15" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="6 6 0.05" material="swarmnav_floor" contype="1" conaffinity="1"/>
+    <geom name="floor" type="plane" size="6 6 0.05" material="swarmnav_floor" contype="1" conaffinity="5"/>
     <body name="ped0" pos="0 0 0" childclass="swarmnav_pedestrian">
       <joint name="ped0_x" axis="1 0 0"/>
       <joint name="ped0_y" axis="0 1 0"/>

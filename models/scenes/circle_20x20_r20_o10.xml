@@ -2,7 +2,7 @@
      Layout circle, 20 cars, 10 pedestrians, 0 static obstacles, 20 x 20 m arena, seed 1. Keys and names: models/scenes/README.md. -->
 <mujoco model="swarmnav_circle">
   <compiler angle="radian"/>
-  <option timestep="0.002"/>
+  <option timestep="0.004" jacobian="sparse"/>
   <size nconmax="352" njmax="1480"/>
   <statistic center="0 0 0.3" extent="20"/>
   <asset>
@@ -19,7 +19,10 @@
         <geom type="box" contype="0" conaffinity="0" rgba="0.95 0.95 0.95 1"/>
       </default>
       <default class="swarmnav_car_wheel">
-        <geom type="cylinder" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
+        <geom type="cylinder" contype="2" conaffinity="2" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
+      </default>
+      <default class="swarmnav_car_tyre">
+        <geom type="sphere" contype="4" conaffinity="0" group="3" friction="1 0.005 0.0001"/>
       </default>
       <default class="swarmnav_car_steer">
         <joint type="hinge" axis="0 0 1" limited="true" range="-0.5 0.5" damping="0.2" armature="0.001"/>
@@ -143,7 +146,7 @@
   </custom>
   <worldbody>
     <light name="swarmnav_sun" pos="0 0 25" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="11 11 0.05" material="swarmnav_floor" contype="1" conaffinity="1"/>
+    <geom name="floor" type="plane" size="11 11 0.05" material="swarmnav_floor" contype="1" conaffinity="5"/>
     <geom name="arena_border0" type="box" pos="0 10 0.001" size="10.01 0.01 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
     <geom name="arena_border1" type="box" pos="0 -10 0.001" size="10.01 0.01 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
     <geom name="arena_border2" type="box" pos="10 0 0.001" size="0.01 10.01 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
@@ -254,6 +257,7 @@
           <joint name="car0_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car0_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car0_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car0_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -263,17 +267,20 @@
           <joint name="car0_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car0_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car0_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car0_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car0_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car0_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car0_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car0_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car0_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car0_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car0_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car1_chassis" pos="9.51056516 3.09016994 0" euler="0 0 -2.82743339" childclass="swarmnav_car">
@@ -362,6 +369,7 @@
           <joint name="car1_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car1_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car1_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car1_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -371,17 +379,20 @@
           <joint name="car1_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car1_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car1_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car1_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car1_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car1_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car1_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car1_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car1_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car1_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car1_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car2_chassis" pos="8.09016994 5.87785252 0" euler="0 0 -2.51327412" childclass="swarmnav_car">
@@ -470,6 +481,7 @@
           <joint name="car2_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car2_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car2_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car2_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -479,17 +491,20 @@
           <joint name="car2_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car2_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car2_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car2_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car2_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car2_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car2_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car2_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car2_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car2_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car2_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car3_chassis" pos="5.87785252 8.09016994 0" euler="0 0 -2.19911486" childclass="swarmnav_car">
@@ -578,6 +593,7 @@
           <joint name="car3_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car3_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car3_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car3_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -587,17 +603,20 @@
           <joint name="car3_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car3_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car3_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car3_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car3_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car3_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car3_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car3_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car3_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car3_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car3_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car4_chassis" pos="3.09016994 9.51056516 0" euler="0 0 -1.88495559" childclass="swarmnav_car">
@@ -686,6 +705,7 @@
           <joint name="car4_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car4_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car4_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car4_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -695,17 +715,20 @@
           <joint name="car4_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car4_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car4_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car4_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car4_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car4_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car4_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car4_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car4_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car4_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car4_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car5_chassis" pos="0 10 0" euler="0 0 -1.57079633" childclass="swarmnav_car">
@@ -794,6 +817,7 @@
           <joint name="car5_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car5_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car5_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car5_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -803,17 +827,20 @@
           <joint name="car5_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car5_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car5_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car5_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car5_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car5_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car5_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car5_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car5_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car5_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car5_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car6_chassis" pos="-3.09016994 9.51056516 0" euler="0 0 -1.25663706" childclass="swarmnav_car">
@@ -902,6 +929,7 @@
           <joint name="car6_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car6_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car6_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car6_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -911,17 +939,20 @@
           <joint name="car6_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car6_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car6_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car6_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car6_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car6_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car6_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car6_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car6_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car6_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car6_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car7_chassis" pos="-5.87785252 8.09016994 0" euler="0 0 -0.942477796" childclass="swarmnav_car">
@@ -1010,6 +1041,7 @@
           <joint name="car7_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car7_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car7_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car7_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -1019,17 +1051,20 @@
           <joint name="car7_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car7_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car7_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car7_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car7_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car7_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car7_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car7_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car7_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car7_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car7_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car8_chassis" pos="-8.09016994 5.87785252 0" euler="0 0 -0.628318531" childclass="swarmnav_car">
@@ -1118,6 +1153,7 @@
           <joint name="car8_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car8_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car8_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car8_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -1127,17 +1163,20 @@
           <joint name="car8_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car8_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car8_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car8_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car8_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car8_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car8_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car8_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car8_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car8_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car8_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car9_chassis" pos="-9.51056516 3.09016994 0" euler="0 0 -0.314159265" childclass="swarmnav_car">
@@ -1226,6 +1265,7 @@
           <joint name="car9_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car9_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car9_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car9_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -1235,17 +1275,20 @@
           <joint name="car9_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car9_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car9_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car9_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car9_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car9_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car9_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car9_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car9_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car9_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car9_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car10_chassis" pos="-10 0 0" euler="0 0 0" childclass="swarmnav_car">
@@ -1334,6 +1377,7 @@
           <joint name="car10_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car10_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car10_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car10_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -1343,17 +1387,20 @@
           <joint name="car10_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car10_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car10_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car10_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car10_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car10_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car10_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car10_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car10_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car10_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car10_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car11_chassis" pos="-9.51056516 -3.09016994 0" euler="0 0 0.314159265" childclass="swarmnav_car">
@@ -1442,6 +1489,7 @@
           <joint name="car11_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car11_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car11_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car11_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -1451,17 +1499,20 @@
           <joint name="car11_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car11_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car11_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car11_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car11_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car11_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car11_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car11_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car11_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car11_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car11_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car12_chassis" pos="-8.09016994 -5.87785252 0" euler="0 0 0.628318531" childclass="swarmnav_car">
@@ -1550,6 +1601,7 @@
           <joint name="car12_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car12_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car12_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car12_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -1559,17 +1611,20 @@
           <joint name="car12_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car12_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car12_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car12_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car12_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car12_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car12_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car12_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car12_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car12_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car12_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car13_chassis" pos="-5.87785252 -8.09016994 0" euler="0 0 0.942477796" childclass="swarmnav_car">
@@ -1658,6 +1713,7 @@
           <joint name="car13_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car13_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car13_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car13_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -1667,17 +1723,20 @@
           <joint name="car13_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car13_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car13_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car13_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car13_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car13_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car13_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car13_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car13_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car13_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car13_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car14_chassis" pos="-3.09016994 -9.51056516 0" euler="0 0 1.25663706" childclass="swarmnav_car">
@@ -1766,6 +1825,7 @@
           <joint name="car14_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car14_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car14_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car14_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -1775,17 +1835,20 @@
           <joint name="car14_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car14_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car14_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car14_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car14_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car14_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car14_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car14_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car14_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car14_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car14_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car15_chassis" pos="0 -10 0" euler="0 0 1.57079633" childclass="swarmnav_car">
@@ -1874,6 +1937,7 @@
           <joint name="car15_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car15_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car15_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car15_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -1883,17 +1947,20 @@
           <joint name="car15_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car15_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car15_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car15_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car15_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car15_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car15_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car15_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car15_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car15_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car15_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car16_chassis" pos="3.09016994 -9.51056516 0" euler="0 0 1.88495559" childclass="swarmnav_car">
@@ -1982,6 +2049,7 @@
           <joint name="car16_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car16_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car16_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car16_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -1991,17 +2059,20 @@
           <joint name="car16_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car16_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car16_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car16_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car16_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car16_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car16_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car16_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car16_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car16_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car16_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car17_chassis" pos="5.87785252 -8.09016994 0" euler="0 0 2.19911486" childclass="swarmnav_car">
@@ -2090,6 +2161,7 @@
           <joint name="car17_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car17_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car17_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car17_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -2099,17 +2171,20 @@
           <joint name="car17_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car17_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car17_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car17_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car17_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car17_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car17_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car17_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car17_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car17_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car17_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car18_chassis" pos="8.09016994 -5.87785252 0" euler="0 0 2.51327412" childclass="swarmnav_car">
@@ -2198,6 +2273,7 @@
           <joint name="car18_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car18_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car18_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car18_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -2207,17 +2283,20 @@
           <joint name="car18_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car18_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car18_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car18_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car18_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car18_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car18_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car18_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car18_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car18_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car18_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car19_chassis" pos="9.51056516 -3.09016994 0" euler="0 0 2.82743339" childclass="swarmnav_car">
@@ -2306,6 +2385,7 @@
           <joint name="car19_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car19_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car19_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car19_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -2315,17 +2395,20 @@
           <joint name="car19_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car19_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car19_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car19_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car19_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car19_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car19_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car19_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car19_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car19_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car19_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="ped0" pos="1.43719567 1.65952638 0" childclass="swarmnav_pedestrian">

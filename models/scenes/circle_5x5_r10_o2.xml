@@ -2,7 +2,7 @@
      Layout circle, 10 cars, 2 pedestrians, 0 static obstacles, 5 x 5 m arena, seed 1. Keys and names: models/scenes/README.md. -->
 <mujoco model="swarmnav_circle">
   <compiler angle="radian"/>
-  <option timestep="0.002"/>
+  <option timestep="0.004" jacobian="sparse"/>
   <size nconmax="168" njmax="724"/>
   <statistic center="0 0 0.3" extent="5"/>
   <asset>
@@ -19,7 +19,10 @@
         <geom type="box" contype="0" conaffinity="0" rgba="0.95 0.95 0.95 1"/>
       </default>
       <default class="swarmnav_car_wheel">
-        <geom type="cylinder" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
+        <geom type="cylinder" contype="2" conaffinity="2" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
+      </default>
+      <default class="swarmnav_car_tyre">
+        <geom type="sphere" contype="4" conaffinity="0" group="3" friction="1 0.005 0.0001"/>
       </default>
       <default class="swarmnav_car_steer">
         <joint type="hinge" axis="0 0 1" limited="true" range="-0.5 0.5" damping="0.2" armature="0.001"/>
@@ -93,7 +96,7 @@
   </custom>
   <worldbody>
     <light name="swarmnav_sun" pos="0 0 10" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="3.5 3.5 0.05" material="swarmnav_floor" contype="1" conaffinity="1"/>
+    <geom name="floor" type="plane" size="3.5 3.5 0.05" material="swarmnav_floor" contype="1" conaffinity="5"/>
     <geom name="arena_border0" type="box" pos="0 2.5 0.001" size="2.51 0.01 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
     <geom name="arena_border1" type="box" pos="0 -2.5 0.001" size="2.51 0.01 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
     <geom name="arena_border2" type="box" pos="2.5 0 0.001" size="0.01 2.51 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
@@ -194,6 +197,7 @@
           <joint name="car0_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car0_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car0_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car0_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -203,17 +207,20 @@
           <joint name="car0_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car0_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car0_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car0_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car0_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car0_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car0_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car0_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car0_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car0_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car0_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car1_chassis" pos="2.02254249 1.46946313 0" euler="0 0 -2.51327412" childclass="swarmnav_car">
@@ -302,6 +309,7 @@
           <joint name="car1_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car1_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car1_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car1_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -311,17 +319,20 @@
           <joint name="car1_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car1_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car1_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car1_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car1_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car1_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car1_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car1_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car1_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car1_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car1_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car2_chassis" pos="0.772542486 2.37764129 0" euler="0 0 -1.88495559" childclass="swarmnav_car">
@@ -410,6 +421,7 @@
           <joint name="car2_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car2_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car2_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car2_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -419,17 +431,20 @@
           <joint name="car2_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car2_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car2_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car2_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car2_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car2_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car2_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car2_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car2_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car2_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car2_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car3_chassis" pos="-0.772542486 2.37764129 0" euler="0 0 -1.25663706" childclass="swarmnav_car">
@@ -518,6 +533,7 @@
           <joint name="car3_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car3_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car3_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car3_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -527,17 +543,20 @@
           <joint name="car3_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car3_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car3_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car3_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car3_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car3_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car3_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car3_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car3_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car3_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car3_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car4_chassis" pos="-2.02254249 1.46946313 0" euler="0 0 -0.628318531" childclass="swarmnav_car">
@@ -626,6 +645,7 @@
           <joint name="car4_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car4_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car4_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car4_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -635,17 +655,20 @@
           <joint name="car4_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car4_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car4_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car4_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car4_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car4_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car4_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car4_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car4_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car4_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car4_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car5_chassis" pos="-2.5 0 0" euler="0 0 0" childclass="swarmnav_car">
@@ -734,6 +757,7 @@
           <joint name="car5_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car5_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car5_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car5_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -743,17 +767,20 @@
           <joint name="car5_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car5_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car5_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car5_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car5_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car5_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car5_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car5_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car5_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car5_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car5_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car6_chassis" pos="-2.02254249 -1.46946313 0" euler="0 0 0.628318531" childclass="swarmnav_car">
@@ -842,6 +869,7 @@
           <joint name="car6_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car6_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car6_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car6_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -851,17 +879,20 @@
           <joint name="car6_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car6_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car6_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car6_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car6_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car6_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car6_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car6_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car6_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car6_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car6_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car7_chassis" pos="-0.772542486 -2.37764129 0" euler="0 0 1.25663706" childclass="swarmnav_car">
@@ -950,6 +981,7 @@
           <joint name="car7_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car7_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car7_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car7_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -959,17 +991,20 @@
           <joint name="car7_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car7_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car7_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car7_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car7_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car7_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car7_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car7_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car7_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car7_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car7_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car8_chassis" pos="0.772542486 -2.37764129 0" euler="0 0 1.88495559" childclass="swarmnav_car">
@@ -1058,6 +1093,7 @@
           <joint name="car8_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car8_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car8_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car8_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -1067,17 +1103,20 @@
           <joint name="car8_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car8_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car8_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car8_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car8_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car8_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car8_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car8_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car8_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car8_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car8_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car9_chassis" pos="2.02254249 -1.46946313 0" euler="0 0 2.51327412" childclass="swarmnav_car">
@@ -1166,6 +1205,7 @@
           <joint name="car9_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car9_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car9_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car9_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -1175,17 +1215,20 @@
           <joint name="car9_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car9_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car9_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car9_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car9_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car9_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car9_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car9_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car9_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car9_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car9_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="ped0" pos="0.359298916 0.414881595 0" childclass="swarmnav_pedestrian">

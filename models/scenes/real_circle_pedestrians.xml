@@ -2,7 +2,7 @@
      Layout circle, 4 cars, 2 pedestrians, 0 static obstacles, 5 x 5 m arena, seed 1. Keys and names: models/scenes/README.md. -->
 <mujoco model="swarmnav_circle">
   <compiler angle="radian"/>
-  <option timestep="0.002"/>
+  <option timestep="0.004" jacobian="sparse"/>
   <size nconmax="96" njmax="424"/>
   <statistic center="0 0 0.3" extent="5"/>
   <asset>
@@ -19,7 +19,10 @@
         <geom type="box" contype="0" conaffinity="0" rgba="0.95 0.95 0.95 1"/>
       </default>
       <default class="swarmnav_car_wheel">
-        <geom type="cylinder" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
+        <geom type="cylinder" contype="2" conaffinity="2" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
+      </default>
+      <default class="swarmnav_car_tyre">
+        <geom type="sphere" contype="4" conaffinity="0" group="3" friction="1 0.005 0.0001"/>
       </default>
       <default class="swarmnav_car_steer">
         <joint type="hinge" axis="0 0 1" limited="true" range="-0.5 0.5" damping="0.2" armature="0.001"/>
@@ -87,7 +90,7 @@
   </custom>
   <worldbody>
     <light name="swarmnav_sun" pos="0 0 10" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="3.5 3.5 0.05" material="swarmnav_floor" contype="1" conaffinity="1"/>
+    <geom name="floor" type="plane" size="3.5 3.5 0.05" material="swarmnav_floor" contype="1" conaffinity="5"/>
     <geom name="arena_border0" type="box" pos="0 2.5 0.001" size="2.51 0.01 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
     <geom name="arena_border1" type="box" pos="0 -2.5 0.001" size="2.51 0.01 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
     <geom name="arena_border2" type="box" pos="2.5 0 0.001" size="0.01 2.51 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
@@ -182,6 +185,7 @@
           <joint name="car0_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car0_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car0_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car0_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -191,17 +195,20 @@
           <joint name="car0_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car0_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car0_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car0_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car0_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car0_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car0_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car0_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car0_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car0_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car0_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car1_chassis" pos="0 2.5 0" euler="0 0 -1.57079633" childclass="swarmnav_car">
@@ -290,6 +297,7 @@
           <joint name="car1_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car1_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car1_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car1_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -299,17 +307,20 @@
           <joint name="car1_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car1_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car1_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car1_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car1_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car1_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car1_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car1_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car1_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car1_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car1_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car2_chassis" pos="-2.5 0 0" euler="0 0 0" childclass="swarmnav_car">
@@ -398,6 +409,7 @@
           <joint name="car2_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car2_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car2_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car2_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -407,17 +419,20 @@
           <joint name="car2_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car2_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car2_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car2_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car2_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car2_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car2_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car2_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car2_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car2_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car2_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car3_chassis" pos="0 -2.5 0" euler="0 0 1.57079633" childclass="swarmnav_car">
@@ -506,6 +521,7 @@
           <joint name="car3_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car3_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car3_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car3_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -515,17 +531,20 @@
           <joint name="car3_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car3_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car3_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car3_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car3_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car3_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car3_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car3_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car3_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car3_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car3_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="ped0" pos="0.359298916 0.414881595 0" childclass="swarmnav_pedestrian">

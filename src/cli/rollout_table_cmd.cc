@@ -93,13 +93,16 @@ int RunTable(const TableArgs& a) {
 
   std::ostringstream md, csv;
   md << "| Scene | Success (all cars at goal, 0 collisions) | Runs with a collision | Collision events | "
-        "All arrived | Mean arrival time of the last car [s] | Min car–car centre distance [m] | Brain ms/step |\n"
-     << "|---|---|---|---|---|---|---|---|\n";
+        "All arrived | Mean arrival time of the last car [s] | Min car–car centre distance [m] | "
+        "Safety-filter interventions per run | Brain ms/step |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
   csv << swarmnav::CsvSchemaLine("swarmnav.rollout_table.csv")
-      << "scene,seed,success,collisions,arrived,agents,last_arrival_s,min_separation_m,compute_ms_mean\n";
+      << "scene,seed,success,collisions,arrived,agents,last_arrival_s,min_separation_m,compute_ms_mean,"
+         "safety_interventions\n";
   for (size_t s = 0; s < scenes.size(); ++s) {
     int ok = 0, with_collision = 0, events = 0, all_arrived = 0, n = 0;
     double last_sum = 0.0, min_sep = kInfinity, ms = 0.0;
+    long long interventions = 0;
     for (size_t j = 0; j < jobs.size(); ++j) {
       if (jobs[j].scene != s) continue;
       const RolloutResult& r = results[j];
@@ -107,12 +110,14 @@ int RunTable(const TableArgs& a) {
       ok += r.success;
       with_collision += r.collisions > 0;
       events += r.collisions;
-      int arrived = 0;
+      int arrived = 0, safety = 0;
       double last = 0.0;
       for (const AgentResult& ag : r.agents) {
         arrived += ag.reached;
         last = std::max(last, ag.arrival_time);
+        safety += ag.safety_adjusted + ag.safety_braking + ag.safety_recovering;
       }
+      interventions += safety;
       const bool all = arrived == static_cast<int>(r.agents.size());
       all_arrived += all;
       if (all) last_sum += last;
@@ -120,14 +125,14 @@ int RunTable(const TableArgs& a) {
       ms += r.compute_ms_mean;
       csv << Stem(scenes[s]) << "," << r.seed << "," << (r.success ? 1 : 0) << "," << r.collisions << "," << arrived
           << "," << r.agents.size() << "," << (all ? last : -1.0) << "," << r.min_separation << ","
-          << r.compute_ms_mean << "\n";
+          << r.compute_ms_mean << "," << safety << "\n";
     }
     char arrival[32] = "-";
     if (all_arrived) std::snprintf(arrival, sizeof arrival, "%.2f", last_sum / all_arrived);
     char row[512];
-    std::snprintf(row, sizeof row, "| %s | %d/%d (%.2f) | %d | %d | %d/%d | %s | %.3f | %.3f |\n",
+    std::snprintf(row, sizeof row, "| %s | %d/%d (%.2f) | %d | %d | %d/%d | %s | %.3f | %.1f | %.3f |\n",
                   Stem(scenes[s]).c_str(), ok, n, static_cast<double>(ok) / n, with_collision, events, all_arrived,
-                  n, arrival, min_sep, ms / n);
+                  n, arrival, min_sep, static_cast<double>(interventions) / n, ms / n);
     md << row;
   }
   std::ostringstream doc;

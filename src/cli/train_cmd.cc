@@ -7,6 +7,9 @@
 #include "cli/planner_choice.h"
 #include "core/config.h"
 #include "policy/trainer.h"
+#if defined(SWARMNAV_ROLLOUT_LAYER)
+#include "plugin/mujoco_vec_env.h"  // stages with backend: mujoco
+#endif
 
 namespace swarmnav::cli {
 namespace {
@@ -46,6 +49,9 @@ SWARMNAV_COMMAND("train", "Train the SwarmNav (or RL-RVO) policy with PPO and th
     opt.config_path = ResolveDataPath(opt.config_path);
     if (!opt.init_checkpoint.empty()) opt.init_checkpoint = ResolveDataPath(opt.init_checkpoint);
     opt.commit = GitCommit();
+#if defined(SWARMNAV_ROLLOUT_LAYER)
+    opt.mujoco_env = MakeMujocoVecEnv;
+#endif
     const TrainResult r = RunTraining(opt);
     const EpochStats* last = r.epochs.empty() ? nullptr : &r.epochs.back();
     std::printf("checkpoint=%s epochs=%zu best_eval_success=%.3f", r.final_checkpoint.c_str(), r.epochs.size(),

@@ -160,7 +160,7 @@ std::vector<OutputSchema> MakeSchemas() {
         {"goal_x", "m", "goal (robots)"},
         {"goal_y", "m", ""},
         {"radius", "m", "(empty: the world's radius)"}}},
-      {"swarmnav.rollout_table.csv", 1, "csv", "`<name>.csv` of `swarmnav rollout-table` (one row per scene and seed)",
+      {"swarmnav.rollout_table.csv", 2, "csv", "`<name>.csv` of `swarmnav rollout-table` (one row per scene and seed)",
        {{"scene", "", "scene file stem"},
         {"seed", "", "run seed"},
         {"success", "", "1: every car at its goal with no collision"},
@@ -169,7 +169,8 @@ std::vector<OutputSchema> MakeSchemas() {
         {"agents", "", "cars"},
         {"last_arrival_s", "s", "arrival time of the last car (-1: not all arrived)"},
         {"min_separation_m", "m", "smallest car-car centre distance"},
-        {"compute_ms_mean", "ms", "brain time per control step"}}},
+        {"compute_ms_mean", "ms", "brain time per control step"},
+        {"safety_interventions", "", "control steps (all cars) in which a SafetyFilter adjusted, braked or recovered"}}},
       {"swarmnav.rollout.metrics", 1, "json", "`metrics.json` of `swarmnav rollout` (and of each rollout-table run)",
        [] {
          std::vector<OutputField> f = SchemaMembers();

@@ -59,6 +59,9 @@ std::string ConfigJson(const PolicyConfig& pc) {
                            {"collision_penalty", pc.stage_collision_penalty(s) > 0 ? pc.stage_collision_penalty(s) : t.g},
                            {"collision_margin", pc.stage_collision_margin(s)}});
     if (s.obstacle_margin >= 0) j["stages"].back()["obstacle_margin"] = s.obstacle_margin;
+    if (s.mujoco())  // recorded only for MuJoCo stages (2-D sidecars are unchanged)
+      j["stages"].back().update({{"backend", s.backend}, {"scenes", s.scenes}, {"scene_options", s.scene_options},
+                                 {"friction", {s.friction_min, s.friction_max}}, {"mass", {s.mass_min, s.mass_max}}});
   }
   return j.dump();
 }

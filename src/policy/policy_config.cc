@@ -212,7 +212,16 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
                {"eval_map", Into(file, s.eval_map)},
                {"eval_robots", [&](const YAML::Node& v, const std::string& f) { s.eval_robots = As<int>(v, file, f); have_eval_robots = true; }},
                {"eval_obstacles", [&](const YAML::Node& v, const std::string& f) { s.eval_obstacles = As<int>(v, file, f); have_eval_obstacles = true; }},
-               {"eval_static_obstacles", Into(file, s.eval_static_obstacles)}});
+               {"eval_static_obstacles", Into(file, s.eval_static_obstacles)},
+               {"backend", Into(file, s.backend)},
+               {"scenes", [&](const YAML::Node& v, const std::string& f) {
+                  if (!v.IsSequence() || v.size() == 0) Fail(file, f, "expected a non-empty list of MJCF files");
+                  s.scenes.clear();
+                  for (const auto& l : v) s.scenes.push_back(As<std::string>(l, file, f));
+                }},
+               {"scene_options", Into(file, s.scene_options)},
+               {"friction", [&](const YAML::Node& v, const std::string& f) { ReadRange(v, file, f, s.friction_min, s.friction_max); }},
+               {"mass", [&](const YAML::Node& v, const std::string& f) { ReadRange(v, file, f, s.mass_min, s.mass_max); }}});
       if (!have_eval_robots) s.eval_robots = s.robots_max;
       if (!have_eval_obstacles) s.eval_obstacles = s.obstacles_max;
       Check(s.epochs >= 1 && s.epochs <= 1000000, file, sec + ".epochs", "must be in [1, 1000000]");
@@ -242,6 +251,16 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
       Check(s.eval_map > 0 && s.eval_map <= 1000, file, sec + ".eval_map", "must be in (0, 1000] m");
       Check(s.eval_robots >= 1 && s.eval_robots <= 1000, file, sec + ".eval_robots", "must be in [1, 1000]");
       Check(s.eval_obstacles >= 0 && s.eval_obstacles <= 1000, file, sec + ".eval_obstacles", "must be in [0, 1000]");
+      Check(s.backend == "2d" || s.backend == "mujoco", file, sec + ".backend", "expected 2d or mujoco");
+      Check(!s.mujoco() || !s.scenes.empty(), file, sec + ".scenes", "a mujoco stage needs a list of MJCF scenes");
+      Check(s.mujoco() || (s.scenes.empty() && s.scene_options.empty()), file, sec + ".scenes",
+            "scenes and scene_options belong to a stage with backend: mujoco");
+      Check(s.friction_min >= 0.1 && s.friction_max <= 10, file, sec + ".friction", "must be in [0.1, 10] (a scale factor)");
+      Check(s.mass_min >= 0.1 && s.mass_max <= 10, file, sec + ".mass", "must be in [0.1, 10] (a scale factor)");
+      Check(s.mujoco() || (s.friction_min == 1 && s.friction_max == 1), file, sec + ".friction",
+            "domain randomisation belongs to a stage with backend: mujoco");
+      Check(s.mujoco() || (s.mass_min == 1 && s.mass_max == 1), file, sec + ".mass",
+            "domain randomisation belongs to a stage with backend: mujoco");
       if (t.method == "rl-rvo") Check(!s.use_ap, file, sec + ".use_ap", "RL-RVO has no goal-region amplification");
       if (t.rl_rvo_reward()) {
         Check(!s.use_ap, file, sec + ".use_ap", "RL-RVO's reward (training.reward: rl-rvo) has no r_ap");

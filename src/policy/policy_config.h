@@ -88,7 +88,19 @@ struct StageParams {
   double collision_penalty = -1.0;  // > 0: overrides training.collision_penalty in this stage
   double collision_margin = -1.0;   // >= 0: overrides training.collision_margin in this stage
   double obstacle_margin = -1.0;    // >= 0: the margin against obstacles in this stage (else collision_margin)
-  // The periodic evaluation of this stage (and the choice of the best checkpoint).
+  // Where the stage's episodes run: "2d" (VecEnv: the ranges above) or "mujoco" (MujocoVecEnv: the
+  // Ackermann cars, LiDAR perception and 10 Hz control of MuJoCo scenes through the plugin; the ranges
+  // above are unused, world e runs scenes[e % scenes.size()] with a new seed per episode).
+  std::string backend = "2d";
+  bool mujoco() const { return backend == "mujoco"; }
+  std::vector<std::string> scenes;  // mujoco: MJCF files (relative: core/data_path.h ResolveDataPath)
+  std::string scene_options;        // mujoco: host options "key=value;..." for every scene (swarmnav keys)
+  // mujoco, domain randomisation per episode: every geom's sliding friction and every car body's mass
+  // scaled by a factor drawn uniformly from these ranges ([1, 1]: none).
+  double friction_min = 1.0, friction_max = 1.0;
+  double mass_min = 1.0, mass_max = 1.0;
+  // The periodic evaluation of this stage (and the choice of the best checkpoint); a mujoco stage is
+  // evaluated on its own scenes (training.eval_trials episodes, fixed seeds, the actor's mean action).
   std::string eval_layout = "circle";
   double eval_map = 10.0;
   int eval_robots = 4, eval_obstacles = 0, eval_static_obstacles = 0;

@@ -168,6 +168,37 @@ EvalResult Evaluate(ActorCritic& net, const PolicyConfig& pc, const StageParams&
                        [&] { return std::make_unique<PolicyPlanner>(method, w, table, clip, observation); });
 }
 
+// A mujoco stage's evaluation: `trials` worlds of the stage, one episode each, the actor's mean action
+// (fixed seed, so evaluations compare), on `threads` threads. Success: every car of the episode arrived
+// with no collision.
+double EvaluateInEnv(ActorCritic& net, const RolloutEnvFactory& make, const PolicyConfig& pc, const StageParams& stage,
+                     int trials, int threads) {
+  torch::NoGradGuard no_grad;
+  std::unique_ptr<RolloutEnv> env = make(pc, stage, {trials, 0x5eed0000ULL, threads, 1});
+  const int A = env->slots(), D = env->obs_dim();
+  std::vector<float> actions(static_cast<size_t>(A) * 2), rewards;
+  std::vector<uint8_t> dones;
+  int episodes = 0, successes = 0;
+  while (episodes < trials) {
+    const torch::Tensor obs = torch::from_blob(const_cast<float*>(env->obs().data()), {A, D});
+    const torch::Tensor mean = net->Forward(obs).first.contiguous();
+    std::memcpy(actions.data(), mean.data_ptr<float>(), sizeof(float) * A * 2);
+    env->Step(actions, rewards, dones);
+    const EpisodeStats es = env->TakeStats();
+    episodes += es.episodes;
+    successes += es.successes;
+  }
+  return static_cast<double>(successes) / episodes;
+}
+
+// The stage's environment: the 2-D worlds, or the MuJoCo back-end the caller passed.
+std::unique_ptr<RolloutEnv> MakeEnv(const PolicyConfig& pc, const StageParams& stage, const TrainOptions& opt,
+                                    uint64_t seed) {
+  if (stage.mujoco()) return opt.mujoco_env(pc, stage, {pc.stage_envs(stage), seed, opt.threads, 0});
+  return std::make_unique<VecEnv>(pc.base, stage, pc.stage_envs(stage), seed,
+                                  VecEnvOptions::FromConfig(pc, stage, kCollectorThreads));
+}
+
 const char* kCsvHeader =
     "stage,stage_name,epoch,total_epochs,env_steps,wall_s,mean_reward,episode_return,episodes,train_success,"
     "arrive_frac,collide_frac,pg_loss,v_loss,entropy,approx_kl,clip_frac,explained_var,rollout_s,update_s,"
@@ -186,6 +217,14 @@ TrainResult RunTraining(const TrainOptions& opt) {
   const TrainingParams& hp = pc.training;
   const TableI& table = pc.base.table;
   if (opt.threads < 1) throw InputError("--threads: must be >= 1");
+  for (size_t k = 0; k < pc.stages.size(); ++k) {
+    if (!pc.stages[k].mujoco()) continue;
+    if (!opt.mujoco_env)
+      throw InputError(opt.config_path + ": stages[" + std::to_string(k) +
+                       "].backend: mujoco needs a build with the MuJoCo plugin (this trainer has none)");
+    const StageParams& st = pc.stages[k];
+    opt.mujoco_env(pc, st, {static_cast<int>(st.scenes.size()), 0, 1, 0});  // refuses a bad scene or key now
+  }
   LimitBlasThreads();
   torch::set_num_threads(opt.threads);
   torch::manual_seed(opt.seed);
@@ -270,7 +309,8 @@ TrainResult RunTraining(const TrainOptions& opt) {
   for (int si = start_stage; si < static_cast<int>(pc.stages.size()); ++si) {
     const StageParams& stage = pc.stages[si];
     const bool last_stage = si + 1 == static_cast<int>(pc.stages.size());
-    VecEnv env(pc.base, stage, pc.stage_envs(stage), rng(), VecEnvOptions::FromConfig(pc, stage, kCollectorThreads));
+    const std::unique_ptr<RolloutEnv> env_ptr = MakeEnv(pc, stage, opt, rng());
+    RolloutEnv& env = *env_ptr;
     const int A = env.slots();
     torch::Tensor obs_buf = torch::zeros({T, A, D});
     torch::Tensor act_buf = torch::zeros({T, A, 2});
@@ -447,10 +487,10 @@ TrainResult RunTraining(const TrainOptions& opt) {
         ++total_epochs;
         const bool stage_end = epoch + 1 == stage.epochs;
         if ((hp.eval_every > 0 && (epoch + 1) % hp.eval_every == 0) || stage_end) {  // sharded over the ranks
-          const EvalResult er = Evaluate(net, pc, stage, hp.eval_trials, opt.threads);
-          s.eval_success = er.success_rate;
-          if (er.success_rate >= best) {
-            best = er.success_rate;
+          s.eval_success = stage.mujoco() ? EvaluateInEnv(net, opt.mujoco_env, pc, stage, hp.eval_trials, opt.threads)
+                                          : Evaluate(net, pc, stage, hp.eval_trials, opt.threads).success_rate;
+          if (s.eval_success >= best) {
+            best = s.eval_success;
             if (root)
               SaveCheckpoint((fs::path(opt.out_dir) / ("best-" + stage.name + ".pt")).string(), net,
                            MakeMeta(pc, opt, si, epoch + 1, total_epochs, env_steps, best, rng));

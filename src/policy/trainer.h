@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "policy/rollout_env.h"
+
 namespace swarmnav {
 
 struct TrainOptions {
@@ -17,6 +19,11 @@ struct TrainOptions {
   int threads = 2;            // torch intra-op threads (and evaluation threads)
   bool quiet = false;         // no per-epoch progress on stderr
   std::string commit = "unknown";
+  // The MuJoCo back-end for stages with backend: mujoco (the CLI passes plugin/mujoco_vec_env.h's; the
+  // policy layer cannot build one itself). Empty: such a stage is refused before anything is written.
+  // RunTraining builds each such stage once with one world per scene before it writes anything, so a
+  // bad scene or key is refused first.
+  RolloutEnvFactory mujoco_env;
 };
 
 struct EpochStats {

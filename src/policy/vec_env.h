@@ -21,6 +21,7 @@
 #include "core/config.h"
 #include "core/observation.h"
 #include "policy/policy_config.h"
+#include "policy/rollout_env.h"
 #include "world/world.h"
 
 namespace swarmnav {
@@ -48,13 +49,6 @@ SelfState ScaledPolicyObservation(SelfState self, std::span<const Neighbor> cand
 // v^{t+1} = v^t + μ · clip(a, ±clip) (eq. 6); the world then clamps it to [v_min, v_max] and |v| ≤ v_max.
 Vec2 ApplyAction(Vec2 velocity, float ax, float ay, double mu, double clip);
 
-struct EpisodeStats {
-  int episodes = 0;      // finished episodes
-  int successes = 0;     // every robot arrived
-  int robots = 0, arrived = 0, collided = 0;
-  double return_sum = 0; // sum over finished robot-episodes of their undiscounted return
-};
-
 // How the worlds train: the action, the reward and what a collision does (from the policy config).
 struct VecEnvOptions {
   double action_clip = 1.5;
@@ -71,21 +65,18 @@ struct VecEnvOptions {
   static VecEnvOptions FromConfig(const PolicyConfig& pc, const StageParams& stage, int threads);
 };
 
-class VecEnv {
+class VecEnv final : public RolloutEnv {
  public:
   VecEnv(const Config& config, const StageParams& stage, int envs, uint64_t seed, const VecEnvOptions& options);
   ~VecEnv();
   VecEnv(const VecEnv&) = delete;  // the pool's threads hold `this`
   VecEnv& operator=(const VecEnv&) = delete;
-  int slots() const { return envs_ * slots_per_env_; }
-  int obs_dim() const { return obs_dim_; }
-  const std::vector<float>& obs() const { return obs_; }          // slots × obs_dim
-  const std::vector<uint8_t>& active() const { return active_; }  // slots
-  // actions: slots × 2. rewards/dones for slots active before the step (0 for others); done = the
-  // robot's episode ended at this step (arrived, collided or time limit).
-  void Step(std::span<const float> actions, std::vector<float>& rewards, std::vector<uint8_t>& dones);
-  // Statistics of the episodes finished since the last call.
-  EpisodeStats TakeStats();
+  int slots() const override { return envs_ * slots_per_env_; }
+  int obs_dim() const override { return obs_dim_; }
+  const std::vector<float>& obs() const override { return obs_; }
+  const std::vector<uint8_t>& active() const override { return active_; }
+  void Step(std::span<const float> actions, std::vector<float>& rewards, std::vector<uint8_t>& dones) override;
+  EpisodeStats TakeStats() override;
 
  private:
   // Per-thread buffers.

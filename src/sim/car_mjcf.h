@@ -11,11 +11,16 @@
 
 namespace swarmnav {
 
-// Simulation settings shared by every generated model.
-inline constexpr double kSimTimestep = 0.002;  // [s]
+// Simulation settings shared by every generated model: a 4 ms step and MuJoCo's sparse Jacobian (chosen
+// by measurement, issue #17: with the sphere tyres below 3.4x faster than 2 ms, dense and cylinder
+// tyres on the 4-car scene, while speed, turning radius and stopping distance stay within the tolerances
+// of tests/sim/car_dynamics_test.cc "StaysWithinToleranceOfThe2msCylinderModel").
+inline constexpr double kSimTimestep = 0.004;  // [s]
+// <option ...> with the settings above.
+void WriteOption(std::ostream& os);
 
 // Gains of the car's actuators and joint properties (not URDF fields; chosen so that the wheel speed
-// servo settles within ~0.03 s on the ground and the steering servo within ~0.05 s, stable at 2 ms).
+// servo settles within ~0.03 s on the ground and the steering servo within ~0.05 s, stable at 2 and 4 ms).
 struct CarGains {
   double steer_kp = 10.0;        // [N m / rad]
   double steer_damping = 0.2;    // [N m s / rad]

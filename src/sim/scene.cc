@@ -278,8 +278,8 @@ std::string SceneXml(const SceneSpec& spec, const SceneLayout& lay, const CarSpe
      << lay.obstacles.size() << " static obstacles, " << Num(spec.map_size) << " x " << Num(spec.map_size)
      << " m arena, seed " << spec.seed << ". Keys and names: models/scenes/README.md. -->\n"
      << "<mujoco model=\"swarmnav_" << spec.layout << "\">\n"
-     << "  <compiler angle=\"radian\"/>\n"
-     << "  <option timestep=\"" << Num(kSimTimestep) << "\"/>\n";
+     << "  <compiler angle=\"radian\"/>\n";
+  WriteOption(os);
   WriteSize(os, static_cast<int>(cars.size()), static_cast<int>(peds.size()));
   os << "  <statistic center=\"0 0 0.3\" extent=\"" << Num(spec.map_size) << "\"/>\n";
   WriteArenaAssets(os);
@@ -372,8 +372,8 @@ std::string PedestrianModelXml(double radius, double speed) {
         "     joints with velocity servos; walks 1 m back and forth along x at the speed below when driven by\n"
         "     sim/pedestrian_driver.h. Names: models/scenes/README.md. -->\n"
      << "<mujoco model=\"swarmnav_pedestrian\">\n"
-     << "  <compiler angle=\"radian\"/>\n"
-     << "  <option timestep=\"" << Num(kSimTimestep) << "\"/>\n";
+     << "  <compiler angle=\"radian\"/>\n";
+  WriteOption(os);
   WriteArenaAssets(os);
   os << "  <default>\n";
   WritePedestrianDefaults(os);

@@ -7,9 +7,10 @@ gtest_discover_tests(plugin_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugin)
 # The shipped policy in the loop and the C ABI (libswarmnav_mujoco.so links libtorch for the policy),
 # in their own binary so that plugin_test starts without libtorch.
 if(SWARMNAV_WITH_TORCH)
-  add_executable(plugin_policy_test policy_rollout_test.cc c_api_test.cc)
+  add_executable(plugin_policy_test policy_rollout_test.cc c_api_test.cc mujoco_vec_env_test.cc)
   target_link_libraries(plugin_policy_test PRIVATE swarmnav_plugin_policy swarmnav_mujoco ${TORCH_LIBRARIES}
                         nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_include_directories(plugin_policy_test PRIVATE ${TORCH_INCLUDE_DIRS})
   target_compile_definitions(plugin_policy_test PRIVATE SWARMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(plugin_policy_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugin ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 endif()

@@ -23,8 +23,9 @@ TEST(PluginCApi, AttachStepDetach) {
   ASSERT_NE(h, nullptr) << err;
   EXPECT_STREQ(err, "");
   EXPECT_EQ(swarmnav_agents(h), 4);
-  // 1 s = 500 steps of 2 ms.
-  for (int k = 0; k < 500; ++k) ASSERT_EQ(swarmnav_step(h), 0) << swarmnav_error(h);
+  // 1 s of the scene's physics steps (4 ms: 250).
+  const int second = static_cast<int>(std::lround(1.0 / m->opt.timestep));
+  for (int k = 0; k < second; ++k) ASSERT_EQ(swarmnav_step(h), 0) << swarmnav_error(h);
   EXPECT_NEAR(d->time, 1.0, 1e-9);
   EXPECT_EQ(swarmnav_at_goal(h, 0), 0);  // goals are metres away
   EXPECT_EQ(swarmnav_at_goal(h, 99), 0);
@@ -33,7 +34,7 @@ TEST(PluginCApi, AttachStepDetach) {
   std::vector<double> qpos(d->qpos, d->qpos + m->nq);
   mj_resetData(m.get(), d.get());
   swarmnav_reset(h, 1);
-  for (int k = 0; k < 500; ++k) ASSERT_EQ(swarmnav_step(h), 0);
+  for (int k = 0; k < second; ++k) ASSERT_EQ(swarmnav_step(h), 0);
   for (int i = 0; i < m->nq; ++i) EXPECT_EQ(d->qpos[i], qpos[i]) << i;
   swarmnav_detach(h);
 }
@@ -79,7 +80,7 @@ TEST(PluginCApi, AgentStateCollisionsAndMetrics) {
   EXPECT_EQ(swarmnav_agent_velocity(nullptr, 0, vel), -1);
   ASSERT_EQ(swarmnav_agent_pose(h, 0, pose), 0);
   const double x0 = pose[0], y0 = pose[1];
-  for (int k = 0; k < 1500; ++k) ASSERT_EQ(swarmnav_step(h), 0);  // 3 s
+  for (int k = 0; k < static_cast<int>(std::lround(3.0 / m->opt.timestep)); ++k) ASSERT_EQ(swarmnav_step(h), 0);  // 3 s
   ASSERT_EQ(swarmnav_agent_pose(h, 0, pose), 0);
   ASSERT_EQ(swarmnav_agent_velocity(h, 0, vel), 0);
   // Moving at up to the car's 0.6 m/s: it covered more than 0.3 m in 3 s (a 1 s ramp), less than 1.8 m.

@@ -87,7 +87,7 @@ TEST(PluginHost, CarTurnsToACommandedDirection) {
   EXPECT_LE(max_speed, 0.6 + 0.03);
 }
 
-// Sensors are evaluated on control steps only (every 0.1 s = 50 physics steps of 2 ms): between two
+// Sensors are evaluated on control steps only (every 0.1 s = 25 physics steps of 4 ms): between two
 // control steps the car moves but its framepos sensor keeps the value of the last control step; the
 // model's disableflags are restored after every Step.
 TEST(PluginHost, EvaluatesSensorsAtTheControlRateOnly) {

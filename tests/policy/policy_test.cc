@@ -183,6 +183,13 @@ TEST(PolicyConfig, RlRvoOptionsParseAndBadValuesNameTheField) {
       {"training:\n  reward: rl-rvo\n  collision_penalty: 20\n", "training.collision_penalty"},
       {"training:\n  reward: rl-rvo\nstages:\n  - epochs: 2\n    use_ap: true\n", "stages[0].use_ap"},
       {"reward:\n  g: 3\n", "reward"},  // no such section (it was accepted and ignored)
+      {"stages:\n  - epochs: 2\n    backend: gazebo\n", "stages[0].backend"},
+      {"stages:\n  - epochs: 2\n    backend: mujoco\n", "stages[0].scenes"},
+      {"stages:\n  - epochs: 2\n    scenes: [a.xml]\n", "stages[0].scenes"},  // scenes without backend: mujoco
+      {"stages:\n  - epochs: 2\n    backend: mujoco\n    scenes: []\n", "stages[0].scenes"},
+      {"stages:\n  - epochs: 2\n    backend: mujoco\n    scenes: [a.xml]\n    friction: [0, 2]\n", "stages[0].friction"},
+      {"stages:\n  - epochs: 2\n    backend: mujoco\n    scenes: [a.xml]\n    mass: .nan\n", "stages[0].mass"},
+      {"stages:\n  - epochs: 2\n    mass: [0.9, 1.1]\n", "stages[0].mass"},  // randomisation without MuJoCo
   };
   int k = 0;
   for (const auto& [text, field] : bad) {
@@ -648,6 +655,37 @@ TEST(Training, ResumeAtAStageBoundaryAfterAppendingAStageEqualsOneRun) {
 
 // The RL-RVO variant (authors' reward before the step, restart on collision, step limit, highest-risk
 // selection, tanh mean, μ = 0.5) trains, is deterministic and its planner carries the options.
+TEST(PolicyConfig, ShippedMujocoFineTuneConfig) {
+  const PolicyConfig pc = LoadPolicyConfig(std::string(SWARMNAV_SOURCE_DIR) + "/models/configs/swarmnav_mujoco.yaml");
+  ASSERT_EQ(pc.stages.size(), 1u);
+  const StageParams& s = pc.stages[0];
+  EXPECT_TRUE(s.mujoco());
+  EXPECT_EQ(s.scenes.size(), 5u);
+  EXPECT_EQ(s.scenes[0], "models/scenes/real_random.xml");
+  EXPECT_NE(s.scene_options.find("safety/enabled=0"), std::string::npos);
+  EXPECT_EQ(s.friction_min, 0.8);
+  EXPECT_EQ(s.friction_max, 1.2);
+  EXPECT_EQ(s.mass_min, 0.9);
+  EXPECT_EQ(s.mass_max, 1.1);
+}
+
+// The policy layer alone has no MuJoCo back-end: a mujoco stage is refused, naming the field, before any
+// file is written.
+TEST(Training, MujocoStageWithoutTheBackEndIsRefusedBeforeWriting) {
+  const std::string dir = TempDir("no_mujoco");
+  TrainOptions opt;
+  opt.config_path = WriteFile(dir, "m.yaml", "stages:\n  - epochs: 1\n    backend: mujoco\n    scenes: [a.xml]\n");
+  opt.out_dir = dir + "/run";
+  opt.quiet = true;
+  try {
+    RunTraining(opt);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("stages[0].backend"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir + "/run"));
+}
+
 TEST(Training, TinyRlRvoRunTrainsWithItsOwnOptions) {
   const std::string dir = TempDir("train_rlrvo");
   std::string text = std::string(kTinyConfig) +

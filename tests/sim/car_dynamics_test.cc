@@ -135,6 +135,51 @@ void ExpectTurnRadius(double R) {
 TEST(CarDynamics, LeftTurnRadiusOneMetre) { ExpectTurnRadius(1.0); }
 TEST(CarDynamics, RightTurnRadiusSixtyCentimetres) { ExpectTurnRadius(-0.6); }
 
+// The simulation settings (sim/car_mjcf.h: 4 ms step, sparse Jacobian, sphere tyres) were chosen for
+// speed (issue #17); the car must still drive as it did with the earlier 2 ms step and cylinder tyres.
+// Reference numbers, measured on that model with this test's commands (git 46a45ad, models/cars/
+// ackermann_car.xml): speed after the 0.5 m/s ramp 0.49701 m/s; chassis-origin circle diameter / 2 for
+// R = 1 m 1.04597 m and for R = -0.6 m 0.63082 m (the cylinders' two scrubbing contacts per tyre made it
+// 4% wider than the kinematic 1.005 / 0.608 m); stopping distance from 0.6 m/s with a 0.5 m/s^2 ramp
+// down 0.37791 m. Tolerances: speed 1%, radius 5%, stopping distance 2%.
+TEST(CarDynamics, StaysWithinToleranceOfThe2msCylinderModel) {
+  {
+    Car car;
+    car.Run(4.0, [&](double t) { car.Command(Ramp(t, 0.5), 0.0); });
+    const double* vel = car.Sensor(car.n.Vel());
+    EXPECT_NEAR(std::hypot(vel[0], vel[1]), 0.49701, 0.01 * 0.49701);
+  }
+  for (const auto& [R, reference] : {std::pair{1.0, 1.04597}, std::pair{-0.6, 0.63082}}) {
+    Car car;
+    double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+    const int body = mj_name2id(car.m.get(), mjOBJ_BODY, car.n.Chassis().c_str());
+    car.Run(30.0, [&](double t) {
+      car.Command(Ramp(t, 0.3), R);
+      if (t <= 6.0) return;
+      for (int k = 0; k < 2; ++k) {
+        lo[k] = std::min(lo[k], car.d->xpos[3 * body + k]);
+        hi[k] = std::max(hi[k], car.d->xpos[3 * body + k]);
+      }
+    });
+    const double radius = 0.25 * ((hi[0] - lo[0]) + (hi[1] - lo[1]));
+    EXPECT_NEAR(radius, reference, 0.05 * reference) << "R = " << R;
+    EXPECT_NEAR(radius, std::hypot(R, car.x_rear), 0.01 * std::abs(R)) << "R = " << R << ": kinematic radius";
+  }
+  {
+    Car car;
+    const int body = mj_name2id(car.m.get(), mjOBJ_BODY, car.n.Chassis().c_str());
+    double x0 = 0.0, stopped_at = -1.0;
+    car.Run(8.0, [&](double t) {
+      const double v = t < 3.0 ? Ramp(t, 0.6) : std::max(0.0, 0.6 - 0.5 * (t - 3.0));
+      car.Command(v, 0.0);
+      if (t < 3.0) x0 = car.d->xpos[3 * body];
+      if (t >= 3.0 && stopped_at < 0.0 && std::hypot(car.d->qvel[0], car.d->qvel[1]) < 0.005)
+        stopped_at = car.d->xpos[3 * body] - x0;
+    });
+    EXPECT_NEAR(stopped_at, 0.37791, 0.02 * 0.37791);
+  }
+}
+
 TEST(CarDynamics, SteeringLimitHolds) {
   Car car;
   const double limit = KeyReader(car.keys).RequireNumber("car/steer_limit");  // 0.5 rad

@@ -185,7 +185,7 @@ TEST_P(Scene, Steps10sWithoutWarnings) {
   opt.seconds = 10.0;
   opt.drive_speed = 0.3;  // 5 x 5 circles: the cars meet in the centre after ~8 s and push
   const CheckReport r = CheckModel(m.get(), opt, Path());
-  EXPECT_EQ(r.steps, 5000);  // 10 s / 2 ms
+  EXPECT_EQ(r.steps, 2500);  // 10 s / 4 ms (sim/car_mjcf.h kSimTimestep)
   EXPECT_NEAR(r.sim_time, 10.0, 1e-6);
   EXPECT_TRUE(r.ok()) << (r.problems.empty() ? "" : r.problems[0]);
   EXPECT_LT(r.max_ncon, r.nconmax);
@@ -229,7 +229,7 @@ TEST(SceneSpecFile, WarehouseExample) {
   opt.drive_speed = 0.3;
   const CheckReport r = CheckModel(m.get(), opt, path);
   EXPECT_TRUE(r.ok()) << (r.problems.empty() ? "" : r.problems[0]);
-  EXPECT_EQ(r.steps, 5000);
+  EXPECT_EQ(r.steps, 2500);  // 10 s / 4 ms
 }
 
 TEST(SceneGenerator, SameSeedSameSceneOtherSeedOtherScene) {

@@ -2,7 +2,7 @@
      Layout custom, 4 cars, 2 pedestrians, 3 static obstacles, 6 x 6 m arena, seed 7. Keys and names: models/scenes/README.md. -->
 <mujoco model="swarmnav_custom">
   <compiler angle="radian"/>
-  <option timestep="0.002"/>
+  <option timestep="0.004" jacobian="sparse"/>
   <size nconmax="96" njmax="424"/>
   <statistic center="0 0 0.3" extent="6"/>
   <asset>
@@ -19,7 +19,10 @@
         <geom type="box" contype="0" conaffinity="0" rgba="0.95 0.95 0.95 1"/>
       </default>
       <default class="swarmnav_car_wheel">
-        <geom type="cylinder" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
+        <geom type="cylinder" contype="2" conaffinity="2" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
+      </default>
+      <default class="swarmnav_car_tyre">
+        <geom type="sphere" contype="4" conaffinity="0" group="3" friction="1 0.005 0.0001"/>
       </default>
       <default class="swarmnav_car_steer">
         <joint type="hinge" axis="0 0 1" limited="true" range="-0.5 0.5" damping="0.2" armature="0.001"/>
@@ -89,7 +92,7 @@
   </custom>
   <worldbody>
     <light name="swarmnav_sun" pos="0 0 11" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="4 4 0.05" material="swarmnav_floor" contype="1" conaffinity="1"/>
+    <geom name="floor" type="plane" size="4 4 0.05" material="swarmnav_floor" contype="1" conaffinity="5"/>
     <geom name="arena_border0" type="box" pos="0 3 0.001" size="3.01 0.01 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
     <geom name="arena_border1" type="box" pos="0 -3 0.001" size="3.01 0.01 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
     <geom name="arena_border2" type="box" pos="3 0 0.001" size="0.01 3.01 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
@@ -187,6 +190,7 @@
           <joint name="picker_a_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="picker_a_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="picker_a_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="picker_a_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -196,17 +200,20 @@
           <joint name="picker_a_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="picker_a_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="picker_a_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="picker_a_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="picker_a_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="picker_a_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="picker_a_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="picker_a_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="picker_a_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="picker_a_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="picker_a_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="picker_b_chassis" pos="2.5 -0.8 0" euler="0 0 2.83188971" childclass="swarmnav_car">
@@ -295,6 +302,7 @@
           <joint name="picker_b_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="picker_b_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="picker_b_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="picker_b_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -304,17 +312,20 @@
           <joint name="picker_b_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="picker_b_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="picker_b_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="picker_b_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="picker_b_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="picker_b_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="picker_b_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="picker_b_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="picker_b_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="picker_b_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="picker_b_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car2_chassis" pos="-2.5 0.8 0" euler="0 0 -0.309702945" childclass="swarmnav_car">
@@ -403,6 +414,7 @@
           <joint name="car2_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car2_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car2_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car2_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -412,17 +424,20 @@
           <joint name="car2_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car2_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car2_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car2_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car2_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car2_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car2_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car2_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car2_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car2_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car2_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car3_chassis" pos="2.5 0.8 0" euler="0 0 3.14159265" childclass="swarmnav_car">
@@ -511,6 +526,7 @@
           <joint name="car3_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car3_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car3_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car3_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -520,17 +536,20 @@
           <joint name="car3_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car3_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car3_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car3_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car3_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car3_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car3_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car3_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car3_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car3_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car3_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="worker" pos="-1.5 1.3 0" childclass="swarmnav_pedestrian">
