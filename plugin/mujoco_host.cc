@@ -49,6 +49,11 @@ struct MujocoHost::Bindings {
   std::vector<StaticObstacle> statics;  // swarmnav/static_obstacles (for perception/source = truth)
   std::vector<Vec2> pedestrian_last;  // positions at the previous control step (their true velocity)
   std::vector<double> pedestrian_radius;  // their largest geom's radius [m]
+  // The model's values at attach, for ScaleDynamics: every geom's sliding friction; the cars' bodies
+  // (every body whose root is a car's chassis) and their masses and inertias.
+  std::vector<double> friction0;
+  std::vector<int> car_bodies;
+  std::vector<double> mass0, inertia0;
 };
 
 MujocoHost::~MujocoHost() = default;
@@ -109,6 +114,13 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
     b.pedestrian_radius.push_back(BodyRadius(m, body));
     b.pedestrian_names.push_back(p);
   }
+  for (int g = 0; g < m->ngeom; ++g) b.friction0.push_back(m->geom_friction[3 * g]);
+  for (int body = 1; body < m->nbody; ++body)
+    if (b.agent_of_root[m->body_rootid[body]] >= 0) {
+      b.car_bodies.push_back(body);
+      b.mass0.push_back(m->body_mass[body]);
+      for (int k = 0; k < 3; ++k) b.inertia0.push_back(m->body_inertia[3 * body + k]);
+    }
 
   h->brain_ = std::make_unique<SwarmBrain>(config, options.planner_factory(config));
   h->measurements_.resize(config.agents.size());
@@ -129,6 +141,22 @@ void MujocoHost::Reset(uint64_t seed) {
   in_step_ = false;
   profile_ = {};
 }
+
+void MujocoHost::Restart(uint64_t seed) {
+  mj_resetData(m_, d_);
+  Reset(seed);
+}
+
+void MujocoHost::ScaleDynamics(double friction, double mass) {
+  for (int g = 0; g < m_->ngeom; ++g) m_->geom_friction[3 * g] = b_->friction0[g] * friction;
+  for (size_t k = 0; k < b_->car_bodies.size(); ++k) {
+    const int body = b_->car_bodies[k];
+    m_->body_mass[body] = b_->mass0[k] * mass;
+    for (int j = 0; j < 3; ++j) m_->body_inertia[3 * body + j] = b_->inertia0[3 * k + j] * mass;
+  }
+}
+
+double MujocoHost::PedestrianRadius(int k) const { return b_->pedestrian_radius[k]; }
 
 void MujocoHost::JitterStarts(uint64_t seed) {
   const PluginConfig& c = config();

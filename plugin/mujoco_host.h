@@ -53,6 +53,11 @@ class MujocoHost {
   // (swarmnav/start/*), every car is put at its start pose (the model's qpos0) moved by this seed's
   // jitter, at rest, and mj_forward runs.
   void Reset(uint64_t seed);
+  // A new episode: mj_resetData, then Reset(seed).
+  void Restart(uint64_t seed);
+  // Domain randomisation: every geom's sliding friction and every car body's mass and inertia become the
+  // model's values at attach × these factors (1, 1: the model as loaded). Takes effect from the next step.
+  void ScaleDynamics(double friction, double mass);
 
   // One physics step with the plugin in the loop: mj_step1; if a control step is due (every
   // 1/control_rate s from the attach time) read sensors, run the brain, write ctrl; drive the
@@ -82,6 +87,7 @@ class MujocoHost {
   int pedestrians() const;
   Vec2 PedestrianPosition(int k) const;
   const std::string& PedestrianName(int k) const;
+  double PedestrianRadius(int k) const;  // its largest geom's radius [m]
   // Current contacts of cars with anything but the ground (and their own parts).
   void Contacts(std::vector<ContactRecord>& out) const;
 

@@ -11,9 +11,7 @@
 #include "plugin/mujoco_host.h"
 #include "plugin/rollout.h"
 #include "policy/vec_env.h"
-#include "sim/car_names.h"
 #include "sim/mj_model.h"
-#include "sim/scene_config.h"
 #include "sim/step_check.h"
 
 namespace swarmnav {
@@ -54,8 +52,6 @@ struct MujocoVecEnv::World {
   std::unique_ptr<MujocoHost> host;
   ActionPlanner* planner = nullptr;  // owned by the host's brain
   std::mt19937_64 rng;
-  std::vector<double> friction0, mass0, inertia0;  // the model's own values (domain randomisation)
-  std::vector<int> car_bodies;                     // bodies whose root is a car's chassis
   std::map<std::string, int> agent_index;
   StepMonitor monitor;
   double t0 = 0.0, time_limit = 0.0;
@@ -103,21 +99,7 @@ MujocoVecEnv::MujocoVecEnv(const PolicyConfig& pc, const StageParams& stage, con
     cars_per_world_ = std::max(cars_per_world_, n);
     w.time_limit = cfg.time_limit > 0.0 ? cfg.time_limit : kDefaultTimeLimit;
     for (int i = 0; i < n; ++i) w.agent_index[cfg.agents[i].name] = i;
-    const mjModel* m = w.model.get();
-    for (int g = 0; g < m->ngeom; ++g) w.friction0.push_back(m->geom_friction[3 * g]);
-    for (int i = 0; i < n; ++i) {
-      const int chassis = mj_name2id(m, mjOBJ_BODY, CarNames{cfg.agents[i].name}.Chassis().c_str());
-      for (int b = 1; b < m->nbody; ++b)
-        if (chassis >= 0 && m->body_rootid[b] == chassis) w.car_bodies.push_back(b);
-    }
-    for (int b : w.car_bodies) {
-      w.mass0.push_back(m->body_mass[b]);
-      for (int k = 0; k < 3; ++k) w.inertia0.push_back(m->body_inertia[3 * b + k]);
-    }
-    for (int k = 0; k < w.host->pedestrians(); ++k) {
-      const int body = mj_name2id(m, mjOBJ_BODY, w.host->PedestrianName(k).c_str());
-      w.pedestrian_radii.push_back(body >= 0 ? BodyRadius(m, body) : 0.25);
-    }
+    for (int k = 0; k < w.host->pedestrians(); ++k) w.pedestrian_radii.push_back(w.host->PedestrianRadius(k));
     w.rng.seed(seeds());
   }
   obs_.assign(static_cast<size_t>(slots()) * obs_dim_, 0.0f);
@@ -137,17 +119,10 @@ void MujocoVecEnv::StartEpisode(int e) {
   }
   ++w.episodes;
   const uint64_t seed = w.seed = w.rng();
-  mjModel* m = w.model.get();
   const double friction = std::uniform_real_distribution<double>(stage_.friction_min, stage_.friction_max)(w.rng);
   const double mass = std::uniform_real_distribution<double>(stage_.mass_min, stage_.mass_max)(w.rng);
-  for (int g = 0; g < m->ngeom; ++g) m->geom_friction[3 * g] = w.friction0[g] * friction;
-  for (size_t k = 0; k < w.car_bodies.size(); ++k) {
-    const int b = w.car_bodies[k];
-    m->body_mass[b] = w.mass0[k] * mass;
-    for (int j = 0; j < 3; ++j) m->body_inertia[3 * b + j] = w.inertia0[3 * k + j] * mass;
-  }
-  mj_resetData(m, w.data.get());
-  w.host->Reset(seed);
+  w.host->ScaleDynamics(friction, mass);
+  w.host->Restart(seed);
   w.monitor.Reset(w.data.get());
   w.t0 = w.data->time;
   w.arrived.assign(n, 0);

@@ -22,7 +22,7 @@
         <geom type="cylinder" contype="2" conaffinity="2" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
       </default>
       <default class="swarmnav_car_tyre">
-        <geom type="sphere" contype="4" conaffinity="0" group="3" friction="1 0.005 0.0001"/>
+        <geom type="sphere" contype="4" conaffinity="0" group="3" rgba="0 0 0 0" friction="1 0.005 0.0001"/>
       </default>
       <default class="swarmnav_car_steer">
         <joint type="hinge" axis="0 0 1" limited="true" range="-0.5 0.5" damping="0.2" armature="0.001"/>

@@ -117,11 +117,20 @@ SafetyFilter::Footprint SafetyFilter::FootprintFor(double steering) const {
   f.wheel[1] = {x, -0.5 * car_.front_track};
   f.angle[0] = w.left_steer;
   f.angle[1] = w.right_steer;
+  for (int k = 0; k < 2; ++k) {
+    f.cos_back[k] = std::cos(-f.angle[k]);
+    f.sin_back[k] = std::sin(-f.angle[k]);
+  }
   return f;
 }
 
-double SafetyFilter::Clearance(Vec2 p, Vec2 centre, double theta, const Footprint& f) const {
-  const Vec2 local = Rotated(p - centre, -theta);
+namespace {
+// Rotated(a, φ) with cos φ and sin φ given.
+Vec2 RotatedBy(Vec2 a, double c, double s) { return {c * a.x - s * a.y, s * a.x + c * a.y}; }
+}  // namespace
+
+double SafetyFilter::Clearance(Vec2 p, const Pose& pose, const Footprint& f) const {
+  const Vec2 local = RotatedBy(p - pose.centre, pose.cos_back, pose.sin_back);
   double c = BoxClearance(local, params_.half_length, params_.half_width);
   // A wheel box reaches at most its half-diagonal from its knuckle: skip it when the point is further.
   if (params_.wheel_half_width > 0.0)
@@ -129,7 +138,8 @@ double SafetyFilter::Clearance(Vec2 p, Vec2 centre, double theta, const Footprin
       const Vec2 rel = local - f.wheel[k];
       const double bound = c + wheel_reach_;  // the wheel's clearance is at least |rel| − reach
       if (bound <= 0.0 || NormSq(rel) >= bound * bound) continue;
-      c = std::min(c, BoxClearance(Rotated(rel, -f.angle[k]), car_.wheel_radius, params_.wheel_half_width));
+      c = std::min(c, BoxClearance(RotatedBy(rel, f.cos_back[k], f.sin_back[k]), car_.wheel_radius,
+                                   params_.wheel_half_width));
     }
   return c;
 }
@@ -141,7 +151,7 @@ SafetyFilter::Bounds SafetyFilter::BoundsFor(const std::vector<Vec2>& points, co
   b.floor.resize(points.size());
   b.end.resize(points.size());
   for (size_t i = 0; i < points.size(); ++i) {
-    const double s = Clearance(points[i], {0.0, 0.0}, 0.0, f);
+    const double s = Clearance(points[i], Pose({0.0, 0.0}, 0.0), f);
     const bool inside = s < params_.margin;
     b.floor[i] = inside ? InsideFloor(s, params_.margin) : params_.margin - kTolerance;
     b.end[i] = inside ? s - kTolerance : -std::numeric_limits<double>::infinity();
@@ -163,8 +173,10 @@ bool SafetyFilter::SafeFrom(const Bounds& bounds, const Bounds& bounds_moving, d
   const Footprint footprint = FootprintFor(steering);
   // Whether any return comes closer than `limit` (its floor on the way, its end bound at the end).
   auto closer = [&](const std::vector<Vec2>& pts, const std::vector<double>& limit, Vec2 centre, double theta) {
+    if (pts.empty()) return false;
+    const Pose pose(centre, theta);
     for (size_t i = 0; i < pts.size(); ++i)
-      if (Clearance(pts[i], centre, theta, footprint) < limit[i]) return true;
+      if (Clearance(pts[i], pose, footprint) < limit[i]) return true;
     return false;
   };
 

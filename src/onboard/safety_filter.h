@@ -146,11 +146,18 @@ class SafetyFilter {
   struct Footprint {
     Vec2 wheel[2];
     double angle[2] = {0.0, 0.0};
+    double cos_back[2] = {1.0, 1.0}, sin_back[2] = {0.0, 0.0};  // cos, sin of −angle[k]
   };
   Footprint FootprintFor(double steering) const;
-  // Smallest signed distance from `p` to the car (rectangle and front wheels) at chassis pose
-  // (centre, θ), negative inside.
-  double Clearance(Vec2 p, Vec2 centre, double theta, const Footprint& f) const;
+  // A chassis pose (centre, θ) with cos(−θ) and sin(−θ) computed once for all the returns it is
+  // checked against (the same values Rotated(·, −θ) computes, so the results are unchanged).
+  struct Pose {
+    Vec2 centre;
+    double cos_back = 1.0, sin_back = 0.0;
+    Pose(Vec2 c, double theta) : centre(c), cos_back(std::cos(-theta)), sin_back(std::sin(-theta)) {}
+  };
+  // Smallest signed distance from `p` to the car (rectangle and front wheels) at `pose`, negative inside.
+  double Clearance(Vec2 p, const Pose& pose, const Footprint& f) const;
   // Per return, the lowest clearance a checked path may reach on the way (`floor`) and at its end
   // (`end`: its start clearance for a return inside the margin, else −∞), from the car at the origin.
   struct Bounds {

@@ -37,7 +37,9 @@ void WriteCarDefaults(std::ostream& os, const CarSpec& s, const CarGains& g) {
   // The tyres touch the floor as spheres of the wheel radius (contype 4, which only the floor's
   // conaffinity 5 accepts): one contact per wheel, where a cylinder on a plane makes two that scrub in
   // turns (the turning radius was 4% above the kinematic one, now 0.5%); the wheel cylinders (contype /
-  // conaffinity 2) still touch other cars, obstacles and pedestrians, not the floor. Group 3: hidden.
+  // conaffinity 2) still touch other cars, obstacles and pedestrians, not the floor. Group 3 and alpha 0:
+  // hidden, and skipped by MuJoCo's rays (mj_ray ignores geoms of alpha 0), so the rangefinders, whose
+  // plane lies above them anyway, do not test them (-15 to -20 % ray time with 30 cars).
   os << "    <default class=\"swarmnav_car\">\n"
      << "      <geom contype=\"1\" conaffinity=\"3\" condim=\"3\" friction=\"" << Num(g.shell_friction)
      << " 0.005 0.0001\"/>\n"
@@ -52,7 +54,8 @@ void WriteCarDefaults(std::ostream& os, const CarSpec& s, const CarGains& g) {
      << " 0.005 0.0001\" rgba=\"0.1 0.1 0.1 1\"/>\n"
      << "      </default>\n"
      << "      <default class=\"swarmnav_car_tyre\">\n"
-     << "        <geom type=\"sphere\" contype=\"4\" conaffinity=\"0\" group=\"3\" friction=\"" << Num(g.wheel_friction)
+     << "        <geom type=\"sphere\" contype=\"4\" conaffinity=\"0\" group=\"3\" rgba=\"0 0 0 0\" friction=\""
+     << Num(g.wheel_friction)
      << " 0.005 0.0001\"/>\n"
      << "      </default>\n"
      << "      <default class=\"swarmnav_car_steer\">\n"
@@ -187,7 +190,7 @@ void WriteFloor(std::ostream& os, double size) {
 void WriteSize(std::ostream& os, int cars, int pedestrians) {
   // Contacts: a resting car makes 4 (one per tyre; 8 with the cylinder tyres before); 12 per car leaves room for car-car and
   // car-obstacle contacts in a pile-up, plus 8 per pedestrian and a fixed margin of 32 (20 cars driven
-  // into one another at 0.5 m/s peaked at 174 contacts; see models/scenes/README.md). Each condim-3
+  // into one another at 0.5 m/s peaked at 108 contacts, 174 with the cylinder tyres; see models/scenes/README.md). Each condim-3
   // contact adds at most 4 pyramidal constraint rows; each car has 2 steering-limit rows.
   const int ncon = 12 * cars + 8 * pedestrians + 32;
   const int njmax = 4 * ncon + 2 * cars + 32;

@@ -70,8 +70,7 @@ TEST(MujocoVecEnv, MeanActionsReplayThePolicyPlannersEpisode) {
   const Config base = pc.base;
   ho.planner_factory = [&](const PluginConfig&) { return LoadPolicyPlanner(testing::kRoot + "/" + kPolicy, base); };
   auto host = MujocoHost::Attach(m.get(), d.get(), ho);
-  mj_resetData(m.get(), d.get());
-  host->Reset(env.episode_seed(0));  // as the back-end starts its episode
+  host->Restart(env.episode_seed(0));  // as the back-end starts its episode
   const int cars = static_cast<int>(host->config().agents.size());
   std::vector<Vec2> planned;
   for (int t = 0; t < steps; ++t) {
