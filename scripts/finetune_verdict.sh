@@ -36,7 +36,8 @@ done
   echo "(never used to choose a policy or a setting), each scene's time limit, LiDAR perception with the scenes'"
   echo "noise and start jitter. \"Layers off\": \`--set \"$off\"\`."
   echo "Per-run tables: \`${out}/<policy>_layers_{on,off}.md\`; the gap studies (2-D vs MuJoCo, layers off, seeds"
-  echo "$first–$((first + 9))): \`${out}/gap_<policy>_layers_off/gap.md\`."
+  echo "$first–$((first + 9))): \`${out}/gap_<policy>_layers_off/gap.md\`. What the numbers say: plugin/README.md,"
+  echo "\"Fine-tuned in MuJoCo: how much of the gap it closes\"; how the policy was trained: src/policy/README.md."
   echo
   echo "| Scene | Policy | Success, layers on | Runs with a collision, on | Safety-filter interventions per run, on | Success, layers off | Runs with a collision, off |"
   echo "|---|---|---|---|---|---|---|"

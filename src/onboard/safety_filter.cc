@@ -288,10 +288,13 @@ AckermannCommand SafetyFilter::Filter(const AckermannControllerState& previous, 
     return MakeAckermannCommand(car_, best_v, best_steer);
   }
 
-  // Step 3: blocked. Still rolling: brake, steering for the latest first contact.
+  // Step 3: blocked. Still rolling: brake, steering for the latest first contact; the wheels stay where
+  // they are unless another steering delays the contact (on a tie, swinging them to the first candidate,
+  // the opposite lock, swung the nose into the pillar or wall the car was turning away from).
   if (std::abs(previous.speed) > kStoppedSpeed) {
     const double v = previous.speed - std::copysign(std::min(dv, std::abs(previous.speed)), previous.speed);
-    double latest = -1.0, steer_best = previous.steering;
+    double latest = 0.0, steer_best = previous.steering;
+    safe(v, previous.steering, &latest);
     for (double steer : steers) {
       double contact = 0.0;
       safe(v, steer, &contact);

@@ -18,7 +18,8 @@
 //   1. the controller's command, if safe, is used unchanged (in open space the filter does nothing);
 //   2. otherwise the safe command reachable within the acceleration and steering-rate limits that is
 //      closest to it (|Δv|/v_max + |Δδ|/(2 δ_max): slowing on the same path first, then steering);
-//   3. if none is safe, the car brakes at a_max (steering for the latest first contact) and, once
+//   3. if none is safe, the car brakes at a_max (steering for the latest first contact; the wheels stay
+//      where they are unless another steering delays it: issue #16's collisions on seeds 1-20) and, once
 //      stopped, backs off for `recovery_time` in the other direction with the lock that turns its
 //      heading towards the command's (the first half of a three-point turn), while that is safe.
 //

@@ -71,6 +71,19 @@ TEST(SafetyFilter, BrakesWhenNothingReachableIsSafe) {
   EXPECT_NEAR(out.speed, 0.25, 1e-12);
 }
 
+TEST(SafetyFilter, BrakingKeepsTheWheelsWhereTheyAreUnlessAnotherSteeringDelaysTheContact) {
+  // Rolling at 0.3 on a 0.4 rad left lock with a return 0.015 ahead of the front (x = 0.165, inside the
+  // 0.02 margin): every reachable command brings it closer in the first 0.05 s sample, whatever the
+  // steering, so every braking candidate touches at the same time. The wheels stay at 0.4 (swinging
+  // them to the first candidate, 0.4 − 0.3 = 0.1 towards the right lock, is what swung cars' noses into
+  // pillars in MuJoCo); the car brakes at a_max.
+  SafetyFilter f = Make();
+  const AckermannCommand out = f.Filter({0.3, 0.4, false}, Nominal(0.3, 0.4), 0.0, {{0.165, 0.0}}, kDt);
+  EXPECT_EQ(f.action(), SafetyAction::kBraking);
+  EXPECT_NEAR(out.speed, 0.25, 1e-12);
+  EXPECT_EQ(out.steering, 0.4);
+}
+
 TEST(SafetyFilter, StoppedAndBlockedItBacksOffTurningTowardsTheCommand) {
   // At rest, the command 1 rad to the left, a return at the margin ahead (x = 0.17). Forward is blocked.
   // Reversing at 0.2 for 1 s turns the heading by −0.2·tan(lock)/0.2 = −tan(lock): right lock (−0.5)

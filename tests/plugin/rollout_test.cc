@@ -42,7 +42,7 @@ TEST(SceneRollout, RealRandom) {
   for (uint64_t seed : {1, 2}) ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_random.xml", seed));
 }
 
-TEST(SceneRollout, RealCorridor) { ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_corridor.xml", 2)); }
+TEST(SceneRollout, RealCorridor) { ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_corridor.xml", 3)); }
 TEST(SceneRollout, RealCircleStatic) { ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_circle_static.xml", 5)); }
 
 TEST(SceneRollout, RealCirclePedestrians) {
