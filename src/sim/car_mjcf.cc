@@ -39,7 +39,7 @@ void WriteCarDefaults(std::ostream& os, const CarSpec& s, const CarGains& g) {
   // turns (the turning radius was 4% above the kinematic one, now 0.5%); the wheel cylinders (contype /
   // conaffinity 2) still touch other cars, obstacles and pedestrians, not the floor. Group 3 and alpha 0:
   // hidden, and skipped by MuJoCo's rays (mj_ray ignores geoms of alpha 0), so the rangefinders, whose
-  // plane lies above them anyway, do not test them (-15 to -20 % ray time with 30 cars).
+  // plane lies above them anyway, do not test them (-10 to -20 % ray time with 30 cars).
   os << "    <default class=\"swarmnav_car\">\n"
      << "      <geom contype=\"1\" conaffinity=\"3\" condim=\"3\" friction=\"" << Num(g.shell_friction)
      << " 0.005 0.0001\"/>\n"
