@@ -3,9 +3,10 @@
 # perception, 10 Hz control, the scenes' own sensor noise and start jitter, friction and car masses
 # randomised per episode. The hand-written onboard layers (safety filter, keep-right, stuck escape, goal
 # approach) are off, so the policy alone is trained (and rewarded, eq. 15) for what the cars do. The
-# same Table I, network and PPO settings as swarmnav_statics.yaml; the result is
-# models/policies/swarmnav_mujoco.pt (its command and wall time: models/policies/README.md):
-#   swarmnav train --config models/configs/swarmnav_mujoco.yaml --init models/policies/swarmnav_statics.pt --out runs/mujoco --seed 1
+# same Table I, network and PPO update settings as swarmnav_statics.yaml, with 64 control periods per
+# world and epoch and the evaluation in MuJoCo; runs/mujoco/best-mujoco.pt is
+# models/policies/swarmnav_mujoco.pt (wall time and results: models/policies/README.md, src/policy/README.md):
+#   OPENBLAS_NUM_THREADS=1 swarmnav train --config models/configs/swarmnav_mujoco.yaml --init models/policies/swarmnav_statics.pt --out runs/mujoco --seed 1 --threads 2
 table_i:
   a_1: 0.3      # eq. (10) baseline reward outside the RVO
   b: 1.0        # eq. (10) weight of |v - v_des|
