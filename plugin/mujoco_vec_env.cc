@@ -10,15 +10,15 @@
 #include "core/reward.h"
 #include "plugin/mujoco_host.h"
 #include "plugin/rollout.h"
-#include "policy/vec_env.h"
+#include "policy/policy_planner.h"
 #include "sim/mj_model.h"
 #include "sim/step_check.h"
 
 namespace swarmnav {
 namespace {
 
-// The brain's planner during training: the velocity of eq. (6) from the action PPO sampled, in the
-// policy's speed frame (as PolicyPlanner applies its mean action); a parked car (episode over) gets 0.
+// The brain's planner during training: the velocity of eq. (6) from the action PPO sampled
+// (ViewVelocity, PolicyPlanner's own step); a parked car (episode over) gets 0.
 class ActionPlanner final : public Planner {
  public:
   ActionPlanner(const TableI& table, double clip) : table_(table), clip_(clip) {}
@@ -29,8 +29,7 @@ class ActionPlanner final : public Planner {
         velocities[i] = {};
         continue;
       }
-      const double k = SpeedFrameScale(table_, views[i].max_speed);
-      velocities[i] = ApplyAction(views[i].self.velocity * k, actions[2 * i], actions[2 * i + 1], table_.mu, clip_) / k;
+      velocities[i] = ViewVelocity(views[i], table_, actions[2 * i], actions[2 * i + 1], clip_);
     }
   }
   std::vector<float> actions;   // 2 per car
@@ -154,8 +153,7 @@ void MujocoVecEnv::Observe(int e, std::vector<float>* rewards, std::vector<uint8
     }
     const LocalView& v = w.host->brain().view(i);
     RewardInput in;
-    in.self = ScaledPolicyObservation(v.self, v.neighbors, SpeedFrameScale(t, v.max_speed), t, out, w.features,
-                                      w.scaled, pc_.observation);
+    in.self = ViewObservation(v, t, out, w.features, w.scaled, pc_.observation);
     if (!rewards) continue;
     in.features = w.features;
     in.dynamic_obstacles = w.pedestrians;

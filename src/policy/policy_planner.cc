@@ -13,24 +13,27 @@ PolicyPlanner::PolicyPlanner(std::string name, PolicyWeights weights, const Tabl
       action_clip_(action_clip),
       observation_(observation) {}
 
+SelfState ViewObservation(const LocalView& view, const TableI& table, std::span<float> out,
+                          std::vector<NeighborFeature>& features, std::vector<Neighbor>& scaled,
+                          const ObservationParams& observation) {
+  return ScaledPolicyObservation(view.self, view.neighbors, SpeedFrameScale(table, view.max_speed), table, out,
+                                 features, scaled, observation);
+}
+
+Vec2 ViewVelocity(const LocalView& view, const TableI& table, float ax, float ay, double action_clip) {
+  const double k = SpeedFrameScale(table, view.max_speed);
+  return ApplyAction(view.self.velocity * k, ax, ay, table.mu, action_clip) / k;
+}
+
 void PolicyPlanner::Plan(std::span<const LocalView> views, std::span<Vec2> velocities) {
   const int n = static_cast<int>(views.size());
   const int D = policy_.weights().obs_dim();
   obs_.resize(static_cast<size_t>(n) * D);
   mean_.resize(static_cast<size_t>(n) * 2);
-  // Each view in its speed frame (vec_env.h): k = training v_max / the view's max_speed.
-  scale_.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const LocalView& v = views[i];
-    scale_[i] = SpeedFrameScale(table_, v.max_speed);
-    ScaledPolicyObservation(v.self, v.neighbors, scale_[i], table_, std::span<float>(obs_.data() + i * D, D),
-                            features_, scaled_, observation_);
-  }
-  if (n > 0) policy_.Mean(obs_, n, mean_);
   for (int i = 0; i < n; ++i)
-    velocities[i] = ApplyAction(views[i].self.velocity * scale_[i], mean_[2 * i], mean_[2 * i + 1], table_.mu,
-                                action_clip_) /
-                    scale_[i];
+    ViewObservation(views[i], table_, std::span<float>(obs_.data() + i * D, D), features_, scaled_, observation_);
+  if (n > 0) policy_.Mean(obs_, n, mean_);
+  for (int i = 0; i < n; ++i) velocities[i] = ViewVelocity(views[i], table_, mean_[2 * i], mean_[2 * i + 1], action_clip_);
 }
 
 std::unique_ptr<Planner> LoadPolicyPlanner(const std::string& checkpoint_path, const Config& config) {

@@ -13,6 +13,17 @@
 
 namespace swarmnav {
 
+// The two halves of PolicyPlanner::Plan for one view, shared with the MuJoCo training back-end
+// (plugin/mujoco_vec_env.h), which puts PPO's sampled action between them. The view is seen in its speed
+// frame k = SpeedFrameScale(table, view.max_speed) (vec_env.h).
+// o^t of eq. (4) into `out`; returns `view.self` in the speed frame (what the reward sees).
+SelfState ViewObservation(const LocalView& view, const TableI& table, std::span<float> out,
+                          std::vector<NeighborFeature>& features, std::vector<Neighbor>& scaled,
+                          const ObservationParams& observation);
+// v^{t+1} of eq. (6) for action (ax, ay): the view's velocity in the speed frame plus μ·clip(a), back in
+// the view's frame.
+Vec2 ViewVelocity(const LocalView& view, const TableI& table, float ax, float ay, double action_clip);
+
 class PolicyPlanner : public Planner {
  public:
   // `table.mu` is the μ of eq. (6) the policy was trained with; `observation` its neighbour selection.
@@ -29,7 +40,6 @@ class PolicyPlanner : public Planner {
   ObservationParams observation_;
   std::vector<float> obs_, mean_;
   std::vector<NeighborFeature> features_;
-  std::vector<double> scale_;       // per view: training v_max / view max_speed
   std::vector<Neighbor> scaled_;    // neighbours in the policy's speed frame
 };
 
