@@ -80,8 +80,13 @@ training:
 # are 2-6x larger). Evaluated on Table II's 10 m, 20 robots, 5 obstacles row. Stages 10-11 (ours): two
 # more rounds of stage 9's scenarios, 300 epochs each, chosen on the selection seed over a round of
 # 40-60 robots and over a larger margin against obstacles (src/policy/README.md, runs j1-j5).
-# models/policies/swarmnav.pt is final.pt (the end of stage 11); models/policies/swarmnav_stage6.pt is
-# stage6.pt (the MuJoCo corridor's policy). src/policy/README.md has the runs and how each was chosen.
+# Stages 12-14 (ours): three more rounds of stage 9's scenarios with eq. (10)'s |v - v_des| weight b
+# halved in their training worlds (`reward: {b: 0.5}`; evaluation and every table keep Table I's b = 1),
+# chosen on the selection seed against the same rounds at b = 1 and against faster, more often turning
+# obstacles (src/policy/README.md, "Stages 12-14").
+# models/policies/swarmnav.pt is final.pt (the end of stage 14; the end of stage 11, stage11.pt, was
+# shipped before); models/policies/swarmnav_stage6.pt is stage6.pt (the MuJoCo corridor's policy and
+# the start of the MuJoCo fine-tunes). src/policy/README.md has the runs and how each was chosen.
 stages:
   - name: stage1
     epochs: 100
@@ -217,6 +222,54 @@ stages:
     collision_penalty: 100
     collision_margin: 0.05
     update_epochs: 4
+    eval_robots: 20
+    eval_map: 10
+    eval_obstacles: 5
+  - name: stage12
+    epochs: 300
+    robots: [15, 30]
+    obstacles: [3, 10]
+    map_size: [8, 12]
+    layouts: [circle, circle, random]
+    use_ap: true
+    lr_scale: 0.3
+    anneal_lr: true
+    collision_penalty: 100
+    collision_margin: 0.05
+    update_epochs: 4
+    reward: {b: 0.5}
+    eval_robots: 20
+    eval_map: 10
+    eval_obstacles: 5
+  - name: stage13
+    epochs: 300
+    robots: [15, 30]
+    obstacles: [3, 10]
+    map_size: [8, 12]
+    layouts: [circle, circle, random]
+    use_ap: true
+    lr_scale: 0.3
+    anneal_lr: true
+    collision_penalty: 100
+    collision_margin: 0.05
+    update_epochs: 4
+    reward: {b: 0.5}
+    eval_robots: 20
+    eval_map: 10
+    eval_obstacles: 5
+  - name: stage14
+    epochs: 300
+    robots: [15, 30]
+    obstacles: [3, 10]
+    map_size: [8, 12]
+    layouts: [circle, circle, random]
+    use_ap: true
+    lr_scale: 0.3
+    anneal_lr: true
+    collision_penalty: 100
+    collision_margin: 0.05
+    update_epochs: 4
+    reward: {b: 0.5}
     eval_robots: 20
     eval_map: 10
     eval_obstacles: 5

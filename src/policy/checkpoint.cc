@@ -59,6 +59,10 @@ std::string ConfigJson(const PolicyConfig& pc) {
                            {"collision_penalty", pc.stage_collision_penalty(s) > 0 ? pc.stage_collision_penalty(s) : t.g},
                            {"collision_margin", pc.stage_collision_margin(s)}});
     if (s.obstacle_margin >= 0) j["stages"].back()["obstacle_margin"] = s.obstacle_margin;
+    // Training-world overrides, recorded only where a stage has them (older sidecars are unchanged).
+    if (!s.reward.empty()) j["stages"].back()["reward"] = s.reward;
+    if (s.obstacle_speed_min) j["stages"].back()["obstacle_speed"] = {*s.obstacle_speed_min, *s.obstacle_speed_max};
+    if (s.obstacle_turn_mean) j["stages"].back()["obstacle_turn_mean"] = *s.obstacle_turn_mean;
     if (s.mujoco())  // recorded only for MuJoCo stages (2-D sidecars are unchanged)
       j["stages"].back().update({{"backend", s.backend}, {"scenes", s.scenes}, {"scene_options", s.scene_options},
                                  {"friction", {s.friction_min, s.friction_max}}, {"mass", {s.mass_min, s.mass_max}}});

@@ -38,6 +38,26 @@ void Check(bool ok, const std::string& file, const std::string& field, const std
 
 }  // namespace
 
+double& RewardWeight(TableI& t, const std::string& key) {
+  if (key == "a_1") return t.a_1;
+  if (key == "b") return t.b;
+  if (key == "a_2") return t.a_2;
+  if (key == "c_1") return t.c_1;
+  if (key == "c_2") return t.c_2;
+  if (key == "f") return t.f;
+  if (key == "h") return t.h;
+  throw InputError("RewardWeight: '" + key + "' is not one of a stage's reward keys");
+}
+
+Config PolicyConfig::stage_world(const StageParams& s) const {
+  Config c = base;
+  for (const auto& [key, value] : s.reward) RewardWeight(c.table, key) = value;
+  if (s.obstacle_speed_min) c.world.obstacle_speed_min = *s.obstacle_speed_min;
+  if (s.obstacle_speed_max) c.world.obstacle_speed_max = *s.obstacle_speed_max;
+  if (s.obstacle_turn_mean) c.world.obstacle_turn_mean = *s.obstacle_turn_mean;
+  return c;
+}
+
 std::vector<StageParams> DefaultStages(const TableI& t) {
   StageParams s1;
   s1.name = "stage1";
@@ -207,6 +227,34 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
                {"collision_penalty", Into(file, s.collision_penalty)},
                {"collision_margin", Into(file, s.collision_margin)},
                {"obstacle_margin", Into(file, s.obstacle_margin)},
+               {"reward", [&](const YAML::Node& v, const std::string& f) {
+                  Fields weights;
+                  for (const char* key : kStageRewardKeys)
+                    weights[key] = [&, key](const YAML::Node& w, const std::string& wf) {
+                      const double x = As<double>(w, file, wf);
+                      // f divides in eq. (10) (1/(ξ + f)); the others are weights.
+                      if (std::string(key) == "f")
+                        Check(std::isfinite(x) && x > 0 && x <= 100, file, wf, "must be in (0, 100]");
+                      else
+                        Check(std::isfinite(x) && std::abs(x) <= 1e6, file, wf, "must be a finite number with |value| <= 1e6");
+                      s.reward[key] = x;
+                    };
+                  if (!v.IsMap()) Fail(file, f, "expected a mapping of Table I reward constants (a_1, b, a_2, c_1, c_2, f, h)");
+                  ReadMap(v, file, f, weights);
+                }},
+               {"obstacle_speed", [&](const YAML::Node& v, const std::string& f) {
+                  double lo = 0, hi = 0;
+                  ReadRange(v, file, f, lo, hi);
+                  Check(std::isfinite(lo) && std::isfinite(hi) && lo >= 0 && hi > 0 && hi <= 100, file, f,
+                        "must be in [0, 100] m/s with a maximum > 0");
+                  s.obstacle_speed_min = lo;
+                  s.obstacle_speed_max = hi;
+                }},
+               {"obstacle_turn_mean", [&](const YAML::Node& v, const std::string& f) {
+                  const double x = As<double>(v, file, f);
+                  Check(std::isfinite(x) && x > 0 && x <= 1e4, file, f, "must be in (0, 1e4] s");
+                  s.obstacle_turn_mean = x;
+                }},
                {"anneal_lr", [&](const YAML::Node& v, const std::string& f) { s.anneal_lr = As<bool>(v, file, f); }},
                {"eval_layout", Into(file, s.eval_layout)},
                {"eval_map", Into(file, s.eval_map)},
@@ -261,6 +309,9 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
             "domain randomisation belongs to a stage with backend: mujoco");
       Check(s.mujoco() || (s.mass_min == 1 && s.mass_max == 1), file, sec + ".mass",
             "domain randomisation belongs to a stage with backend: mujoco");
+      Check(!s.mujoco() || (s.reward.empty() && !s.obstacle_speed_min && !s.obstacle_turn_mean), file,
+            sec + (s.reward.empty() ? ".obstacle_speed" : ".reward"),
+            "reward and obstacle overrides belong to a 2-D stage (a mujoco stage runs its scenes)");
       if (t.method == "rl-rvo") Check(!s.use_ap, file, sec + ".use_ap", "RL-RVO has no goal-region amplification");
       if (t.rl_rvo_reward()) {
         Check(!s.use_ap, file, sec + ".use_ap", "RL-RVO's reward (training.reward: rl-rvo) has no r_ap");

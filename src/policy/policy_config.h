@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -88,6 +90,11 @@ struct StageParams {
   double collision_penalty = -1.0;  // > 0: overrides training.collision_penalty in this stage
   double collision_margin = -1.0;   // >= 0: overrides training.collision_margin in this stage
   double obstacle_margin = -1.0;    // >= 0: the margin against obstacles in this stage (else collision_margin)
+  // The stage's training worlds only (its evaluation, and every table, keep the config's own table_i and
+  // world): eq. (10)/(12)'s weights by their Table I names (`reward: {b: 0.5}`, keys kStageRewardKeys)
+  // and the dynamic obstacles' speed range and mean time between turns.
+  std::map<std::string, double> reward;
+  std::optional<double> obstacle_speed_min, obstacle_speed_max, obstacle_turn_mean;
   // Where the stage's episodes run: "2d" (VecEnv: the ranges above) or "mujoco" (MujocoVecEnv: the
   // Ackermann cars, LiDAR perception and 10 Hz control of MuJoCo scenes through the plugin; the ranges
   // above are unused, world e runs scenes[e % scenes.size()] with a new seed per episode).
@@ -105,6 +112,11 @@ struct StageParams {
   double eval_map = 10.0;
   int eval_robots = 4, eval_obstacles = 0, eval_static_obstacles = 0;
 };
+
+// The Table I constants a stage's `reward:` may override: the weights of eq. (10) and eq. (12).
+inline constexpr std::array<const char*, 7> kStageRewardKeys = {"a_1", "b", "a_2", "c_1", "c_2", "f", "h"};
+// The field of `t` named `key` (one of kStageRewardKeys).
+double& RewardWeight(TableI& t, const std::string& key);
 
 struct PolicyConfig {
   Config base;  // table_i + world, from core's LoadConfig
@@ -126,6 +138,8 @@ struct PolicyConfig {
   double stage_collision_margin(const StageParams& s) const {
     return s.collision_margin >= 0 ? s.collision_margin : training.collision_margin;
   }
+  // The config a stage's training worlds run: `base` with the stage's reward and obstacle overrides.
+  Config stage_world(const StageParams& s) const;
 };
 
 // Reads `path` (core sections through LoadConfig, then network/training/stages). Unknown keys, wrong

@@ -195,7 +195,7 @@ double EvaluateInEnv(ActorCritic& net, const RolloutEnvFactory& make, const Poli
 std::unique_ptr<RolloutEnv> MakeEnv(const PolicyConfig& pc, const StageParams& stage, const TrainOptions& opt,
                                     uint64_t seed) {
   if (stage.mujoco()) return opt.mujoco_env(pc, stage, {pc.stage_envs(stage), seed, opt.threads, 0});
-  return std::make_unique<VecEnv>(pc.base, stage, pc.stage_envs(stage), seed,
+  return std::make_unique<VecEnv>(pc.stage_world(stage), stage, pc.stage_envs(stage), seed,
                                   VecEnvOptions::FromConfig(pc, stage, kCollectorThreads));
 }
 

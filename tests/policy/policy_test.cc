@@ -73,11 +73,12 @@ TEST(PolicyConfig, ShippedConfigHasTheTwoStagesOfSecIVF) {
   EXPECT_EQ(pc.stages[1].eval_obstacles, pc.base.table.n_3);
   for (size_t k = 2; k < pc.stages.size(); ++k) EXPECT_TRUE(pc.stages[k].use_ap);
   EXPECT_EQ(pc.training.method, "swarmnav");
-  // The density curriculum (stages 7-11): up to 40, then 60 robots with up to 10 obstacles in 10-20 m
-  // maps, then three rounds of 15-30 robots among 3-10 obstacles in 8-12 m maps (200, 300, 300 epochs);
-  // a 5 cm training collision margin, 4 update epochs; the first six stages train at contact.
-  ASSERT_EQ(pc.stages.size(), 11u);
-  for (size_t k = 8; k < 11; ++k) {
+  // The density curriculum (stages 7-14): up to 40, then 60 robots with up to 10 obstacles in 10-20 m
+  // maps, then six rounds of 15-30 robots among 3-10 obstacles in 8-12 m maps (200, then 300 epochs
+  // each), the last three with eq. (10)'s b halved in training; a 5 cm training collision margin, 4
+  // update epochs; the first six stages train at contact.
+  ASSERT_EQ(pc.stages.size(), 14u);
+  for (size_t k = 8; k < 14; ++k) {
     EXPECT_EQ(pc.stages[k].robots_min, 15);
     EXPECT_EQ(pc.stages[k].robots_max, 30);
     EXPECT_EQ(pc.stages[k].obstacles_min, 3);
@@ -85,8 +86,15 @@ TEST(PolicyConfig, ShippedConfigHasTheTwoStagesOfSecIVF) {
     EXPECT_EQ(pc.stage_collision_margin(pc.stages[k]), 0.05);
     EXPECT_EQ(pc.stages[k].obstacle_margin, -1.0);  // obstacles at the same 5 cm (run j5 tried 15 cm)
   }
-  EXPECT_EQ(pc.stages[9].epochs, 300);
-  EXPECT_EQ(pc.stages[10].epochs, 300);
+  for (size_t k = 9; k < 14; ++k) EXPECT_EQ(pc.stages[k].epochs, 300);
+  // Only stages 12-14 change the training reward, and only b; every table evaluates with Table I's.
+  for (size_t k = 0; k < 11; ++k) EXPECT_TRUE(pc.stages[k].reward.empty());
+  for (size_t k = 11; k < 14; ++k) {
+    ASSERT_EQ(pc.stages[k].reward.size(), 1u);
+    EXPECT_EQ(pc.stages[k].reward.at("b"), 0.5);
+    EXPECT_EQ(pc.stage_world(pc.stages[k]).table.b, 0.5);
+  }
+  EXPECT_EQ(pc.base.table.b, 1.0);
   for (size_t k = 0; k < 6; ++k) EXPECT_EQ(pc.stage_collision_margin(pc.stages[k]), 0.0);
   const StageParams& s7 = pc.stages[6];
   const StageParams& s8 = pc.stages[7];
@@ -275,6 +283,61 @@ TEST(PolicyConfig, StageOverridesParse) {
   }
   EXPECT_THROW(LoadPolicyConfig(WriteFile(dir, "c.yaml", "stages:\n  - epochs: 3\n    static_obstacles: [3, 1]\n")),
                InputError);
+}
+
+// A stage's `reward:` and obstacle-motion keys change its training worlds only: stage_world applies
+// them on top of the config's table_i / world, a stage without them runs the config's own, and bad
+// values are refused naming the stage's field.
+TEST(PolicyConfig, StageTrainingWorldOverrides) {
+  const std::string dir = TempDir("world_over");
+  const PolicyConfig pc = LoadPolicyConfig(WriteFile(
+      dir, "w.yaml",
+      "table_i:\n  b: 1.0\n  c_2: 3.0\nworld:\n  obstacle_speed_min: 0.1\n  obstacle_speed_max: 0.3\n"
+      "  obstacle_turn_mean: 2.0\nstages:\n  - epochs: 3\n  - epochs: 2\n    reward: {b: 0.5, c_2: 4}\n"
+      "    obstacle_speed: [0.2, 0.6]\n    obstacle_turn_mean: 1\n"));
+  const Config plain = pc.stage_world(pc.stages[0]);
+  EXPECT_EQ(plain.table.b, 1.0);
+  EXPECT_EQ(plain.world.obstacle_speed_max, 0.3);
+  const Config over = pc.stage_world(pc.stages[1]);
+  EXPECT_EQ(over.table.b, 0.5);
+  EXPECT_EQ(over.table.c_2, 4.0);
+  EXPECT_EQ(over.table.a_1, pc.base.table.a_1);  // keys not named stay the config's
+  EXPECT_EQ(over.world.obstacle_speed_min, 0.2);
+  EXPECT_EQ(over.world.obstacle_speed_max, 0.6);
+  EXPECT_EQ(over.world.obstacle_turn_mean, 1.0);
+  EXPECT_EQ(pc.base.table.b, 1.0);  // evaluation keeps the config's world
+  // One robot at rest with no neighbour, a zero action: eq. (10) outside every cone gives
+  // a_1 − b·|v − v_des| with |v − v_des| = v_max = 1.5, so b = 0.5 instead of 1 adds 0.75.
+  StageParams one;
+  one.robots_min = one.robots_max = 1;
+  one.map_min = one.map_max = 10.0;
+  std::vector<float> actions(2, 0.0f), r_plain, r_over;
+  std::vector<uint8_t> dones;
+  VecEnv(plain, one, 1, 3, VecEnvOptions{}).Step(actions, r_plain, dones);
+  VecEnv(over, one, 1, 3, VecEnvOptions{}).Step(actions, r_over, dones);
+  EXPECT_NEAR(r_over[0] - r_plain[0], 0.75, 1e-6);
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"stages:\n  - epochs: 2\n    reward: {g: 3}\n", "stages[0].reward.g"},  // g is eq. 14's, not a weight here
+      {"stages:\n  - epochs: 2\n    reward: {b: .nan}\n", "stages[0].reward.b"},
+      {"stages:\n  - epochs: 2\n    reward: {f: 0}\n", "stages[0].reward.f"},
+      {"stages:\n  - epochs: 2\n    reward: 0.5\n", "stages[0].reward"},
+      {"stages:\n  - epochs: 2\n    obstacle_speed: [0.5, 0.1]\n", "stages[0].obstacle_speed"},
+      {"stages:\n  - epochs: 2\n    obstacle_speed: [-1, 1]\n", "stages[0].obstacle_speed"},
+      {"stages:\n  - epochs: 2\n    obstacle_speed: .inf\n", "stages[0].obstacle_speed"},
+      {"stages:\n  - epochs: 2\n    obstacle_turn_mean: 0\n", "stages[0].obstacle_turn_mean"},
+      {"stages:\n  - epochs: 2\n    backend: mujoco\n    scenes: [a.xml]\n    reward: {b: 0.5}\n", "stages[0].reward"},
+  };
+  int k = 0;
+  for (const auto& [text, field] : bad) {
+    const std::string f = WriteFile(dir, "bad" + std::to_string(k++) + ".yaml", text);
+    try {
+      LoadPolicyConfig(f);
+      FAIL() << "expected InputError for " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Action, Eq6IncrementWithClip) {
