@@ -38,20 +38,10 @@ void Check(bool ok, const std::string& file, const std::string& field, const std
 
 }  // namespace
 
-double& RewardWeight(TableI& t, const std::string& key) {
-  if (key == "a_1") return t.a_1;
-  if (key == "b") return t.b;
-  if (key == "a_2") return t.a_2;
-  if (key == "c_1") return t.c_1;
-  if (key == "c_2") return t.c_2;
-  if (key == "f") return t.f;
-  if (key == "h") return t.h;
-  throw InputError("RewardWeight: '" + key + "' is not one of a stage's reward keys");
-}
-
 Config PolicyConfig::stage_world(const StageParams& s) const {
   Config c = base;
-  for (const auto& [key, value] : s.reward) RewardWeight(c.table, key) = value;
+  for (const StageRewardKey& k : kStageRewardKeys)
+    if (const auto it = s.reward.find(k.name); it != s.reward.end()) c.table.*k.field = it->second;
   if (s.obstacle_speed_min) c.world.obstacle_speed_min = *s.obstacle_speed_min;
   if (s.obstacle_speed_max) c.world.obstacle_speed_max = *s.obstacle_speed_max;
   if (s.obstacle_turn_mean) c.world.obstacle_turn_mean = *s.obstacle_turn_mean;
@@ -229,11 +219,11 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
                {"obstacle_margin", Into(file, s.obstacle_margin)},
                {"reward", [&](const YAML::Node& v, const std::string& f) {
                   Fields weights;
-                  for (const char* key : kStageRewardKeys)
-                    weights[key] = [&, key](const YAML::Node& w, const std::string& wf) {
+                  for (const StageRewardKey& k : kStageRewardKeys)
+                    weights[k.name] = [&, key = std::string(k.name)](const YAML::Node& w, const std::string& wf) {
                       const double x = As<double>(w, file, wf);
                       // f divides in eq. (10) (1/(ξ + f)); the others are weights.
-                      if (std::string(key) == "f")
+                      if (key == "f")
                         Check(std::isfinite(x) && x > 0 && x <= 100, file, wf, "must be in (0, 100]");
                       else
                         Check(std::isfinite(x) && std::abs(x) <= 1e6, file, wf, "must be a finite number with |value| <= 1e6");

@@ -91,7 +91,7 @@ struct StageParams {
   double collision_margin = -1.0;   // >= 0: overrides training.collision_margin in this stage
   double obstacle_margin = -1.0;    // >= 0: the margin against obstacles in this stage (else collision_margin)
   // The stage's training worlds only (its evaluation, and every table, keep the config's own table_i and
-  // world): eq. (10)/(12)'s weights by their Table I names (`reward: {b: 0.5}`, keys kStageRewardKeys)
+  // world): eq. (10)/(12)'s weights by their Table I names (`reward: {b: 0.5}`, kStageRewardKeys)
   // and the dynamic obstacles' speed range and mean time between turns.
   std::map<std::string, double> reward;
   std::optional<double> obstacle_speed_min, obstacle_speed_max, obstacle_turn_mean;
@@ -113,10 +113,16 @@ struct StageParams {
   int eval_robots = 4, eval_obstacles = 0, eval_static_obstacles = 0;
 };
 
-// The Table I constants a stage's `reward:` may override: the weights of eq. (10) and eq. (12).
-inline constexpr std::array<const char*, 7> kStageRewardKeys = {"a_1", "b", "a_2", "c_1", "c_2", "f", "h"};
-// The field of `t` named `key` (one of kStageRewardKeys).
-double& RewardWeight(TableI& t, const std::string& key);
+// The Table I constants a stage's `reward:` may override, by name: the weights of eq. (10) and eq. (12).
+// Declared once: the parser reads these keys and stage_world writes these fields.
+struct StageRewardKey {
+  const char* name;
+  double TableI::*field;
+};
+inline constexpr std::array<StageRewardKey, 7> kStageRewardKeys = {{{"a_1", &TableI::a_1}, {"b", &TableI::b},
+                                                                     {"a_2", &TableI::a_2}, {"c_1", &TableI::c_1},
+                                                                     {"c_2", &TableI::c_2}, {"f", &TableI::f},
+                                                                     {"h", &TableI::h}}};
 
 struct PolicyConfig {
   Config base;  // table_i + world, from core's LoadConfig

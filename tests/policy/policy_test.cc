@@ -33,6 +33,21 @@ std::string WriteFile(const std::string& dir, const std::string& name, const std
   return path;
 }
 
+// Each (config text, field) is refused by LoadPolicyConfig with an InputError naming the field and the file.
+void ExpectEachRefused(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& bad) {
+  int k = 0;
+  for (const auto& [text, field] : bad) {
+    const std::string f = WriteFile(dir, "bad" + std::to_string(k++) + ".yaml", text);
+    try {
+      LoadPolicyConfig(f);
+      FAIL() << "expected InputError for " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+    }
+  }
+}
+
 // 2 worlds × 2 robots on a 4 m circle, 16 steps per epoch, 3 epochs: a few seconds on one thread.
 const char* kTinyConfig = R"(
 training:
@@ -199,17 +214,7 @@ TEST(PolicyConfig, RlRvoOptionsParseAndBadValuesNameTheField) {
       {"stages:\n  - epochs: 2\n    backend: mujoco\n    scenes: [a.xml]\n    mass: .nan\n", "stages[0].mass"},
       {"stages:\n  - epochs: 2\n    mass: [0.9, 1.1]\n", "stages[0].mass"},  // randomisation without MuJoCo
   };
-  int k = 0;
-  for (const auto& [text, field] : bad) {
-    const std::string f = WriteFile(dir, "bad" + std::to_string(k++) + ".yaml", text);
-    try {
-      LoadPolicyConfig(f);
-      FAIL() << "expected InputError for " << text;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
-    }
-  }
+  ExpectEachRefused(dir, bad);
 }
 
 TEST(PolicyConfig, RangesParse) {
@@ -327,17 +332,7 @@ TEST(PolicyConfig, StageTrainingWorldOverrides) {
       {"stages:\n  - epochs: 2\n    obstacle_turn_mean: 0\n", "stages[0].obstacle_turn_mean"},
       {"stages:\n  - epochs: 2\n    backend: mujoco\n    scenes: [a.xml]\n    reward: {b: 0.5}\n", "stages[0].reward"},
   };
-  int k = 0;
-  for (const auto& [text, field] : bad) {
-    const std::string f = WriteFile(dir, "bad" + std::to_string(k++) + ".yaml", text);
-    try {
-      LoadPolicyConfig(f);
-      FAIL() << "expected InputError for " << text;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
-    }
-  }
+  ExpectEachRefused(dir, bad);
 }
 
 TEST(Action, Eq6IncrementWithClip) {
