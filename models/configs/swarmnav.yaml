@@ -83,10 +83,14 @@ training:
 # Stages 12-14 (ours): three more rounds of stage 9's scenarios with eq. (10)'s |v - v_des| weight b
 # halved in their training worlds (`reward: {b: 0.5}`; evaluation and every table keep Table I's b = 1),
 # chosen on the selection seed against the same rounds at b = 1 and against faster, more often turning
-# obstacles (src/policy/README.md, "Stages 12-14").
-# models/policies/swarmnav.pt is final.pt (the end of stage 14; the end of stage 11, stage11.pt, was
-# shipped before); models/policies/swarmnav_stage6.pt is stage6.pt (the MuJoCo corridor's policy and
-# the start of the MuJoCo fine-tunes). src/policy/README.md has the runs and how each was chosen.
+# obstacles (src/policy/README.md, "Stages 12-14"). Stages 15-16 (ours): a fourth round at b = 0.5, then
+# one with twice the worlds per batch (envs: 16, 150 epochs: the same robot-steps as a round), chosen on
+# the selection seed over a quarter b, a lower learning rate and a plain fifth round (src/policy/README.md,
+# "Stages 15-16").
+# models/policies/swarmnav.pt is final.pt (the end of stage 16; stage14.pt and stage11.pt were shipped
+# before and are kept as swarmnav_stage14.pt and swarmnav_stage11.pt); models/policies/swarmnav_stage6.pt
+# is stage6.pt (the MuJoCo corridor's policy and the start of the MuJoCo fine-tunes). src/policy/README.md
+# has the runs and how each was chosen.
 stages:
   - name: stage1
     epochs: 100
@@ -259,6 +263,39 @@ stages:
     eval_obstacles: 5
   - name: stage14
     epochs: 300
+    robots: [15, 30]
+    obstacles: [3, 10]
+    map_size: [8, 12]
+    layouts: [circle, circle, random]
+    use_ap: true
+    lr_scale: 0.3
+    anneal_lr: true
+    collision_penalty: 100
+    collision_margin: 0.05
+    update_epochs: 4
+    reward: {b: 0.5}
+    eval_robots: 20
+    eval_map: 10
+    eval_obstacles: 5
+  - name: stage15
+    epochs: 300
+    robots: [15, 30]
+    obstacles: [3, 10]
+    map_size: [8, 12]
+    layouts: [circle, circle, random]
+    use_ap: true
+    lr_scale: 0.3
+    anneal_lr: true
+    collision_penalty: 100
+    collision_margin: 0.05
+    update_epochs: 4
+    reward: {b: 0.5}
+    eval_robots: 20
+    eval_map: 10
+    eval_obstacles: 5
+  - name: stage16
+    epochs: 150
+    envs: 16
     robots: [15, 30]
     obstacles: [3, 10]
     map_size: [8, 12]

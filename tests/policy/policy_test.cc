@@ -88,12 +88,13 @@ TEST(PolicyConfig, ShippedConfigHasTheTwoStagesOfSecIVF) {
   EXPECT_EQ(pc.stages[1].eval_obstacles, pc.base.table.n_3);
   for (size_t k = 2; k < pc.stages.size(); ++k) EXPECT_TRUE(pc.stages[k].use_ap);
   EXPECT_EQ(pc.training.method, "swarmnav");
-  // The density curriculum (stages 7-14): up to 40, then 60 robots with up to 10 obstacles in 10-20 m
-  // maps, then six rounds of 15-30 robots among 3-10 obstacles in 8-12 m maps (200, then 300 epochs
-  // each), the last three with eq. (10)'s b halved in training; a 5 cm training collision margin, 4
-  // update epochs; the first six stages train at contact.
-  ASSERT_EQ(pc.stages.size(), 14u);
-  for (size_t k = 8; k < 14; ++k) {
+  // The density curriculum (stages 7-16): up to 40, then 60 robots with up to 10 obstacles in 10-20 m
+  // maps, then eight rounds of 15-30 robots among 3-10 obstacles in 8-12 m maps (200, then 300 epochs
+  // each; the last one 150 epochs of 16 worlds, the same robot-steps), the last five with eq. (10)'s b
+  // halved in training; a 5 cm training collision margin, 4 update epochs; the first six stages train at
+  // contact.
+  ASSERT_EQ(pc.stages.size(), 16u);
+  for (size_t k = 8; k < 16; ++k) {
     EXPECT_EQ(pc.stages[k].robots_min, 15);
     EXPECT_EQ(pc.stages[k].robots_max, 30);
     EXPECT_EQ(pc.stages[k].obstacles_min, 3);
@@ -101,10 +102,16 @@ TEST(PolicyConfig, ShippedConfigHasTheTwoStagesOfSecIVF) {
     EXPECT_EQ(pc.stage_collision_margin(pc.stages[k]), 0.05);
     EXPECT_EQ(pc.stages[k].obstacle_margin, -1.0);  // obstacles at the same 5 cm (run j5 tried 15 cm)
   }
-  for (size_t k = 9; k < 14; ++k) EXPECT_EQ(pc.stages[k].epochs, 300);
-  // Only stages 12-14 change the training reward, and only b; every table evaluates with Table I's.
+  for (size_t k = 9; k < 15; ++k) {
+    EXPECT_EQ(pc.stages[k].epochs, 300);
+    EXPECT_EQ(pc.stage_envs(pc.stages[k]), 8);
+  }
+  // Stage 16: half the epochs with twice the worlds, 150 x 16 = 300 x 8 world-rollouts.
+  EXPECT_EQ(pc.stages[15].epochs, 150);
+  EXPECT_EQ(pc.stage_envs(pc.stages[15]), 16);
+  // Only stages 12-16 change the training reward, and only b; every table evaluates with Table I's.
   for (size_t k = 0; k < 11; ++k) EXPECT_TRUE(pc.stages[k].reward.empty());
-  for (size_t k = 11; k < 14; ++k) {
+  for (size_t k = 11; k < 16; ++k) {
     ASSERT_EQ(pc.stages[k].reward.size(), 1u);
     EXPECT_EQ(pc.stages[k].reward.at("b"), 0.5);
     EXPECT_EQ(pc.stage_world(pc.stages[k]).table.b, 0.5);
