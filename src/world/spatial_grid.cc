@@ -50,6 +50,7 @@ void SpatialGrid::Build(std::span<const Vec2> points) {
   order_.resize(n);
   fill_.assign(start_.begin(), start_.end() - 1);
   for (int i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = i;  // index order within each cell
+  points_.assign(points.begin(), points.end());
   sorted_.resize(n);
   for (int k = 0; k < n; ++k) sorted_[k] = points[order_[k]];
 }
@@ -73,15 +74,30 @@ void SpatialGrid::Query(Vec2 p, double radius, std::vector<int>& out) const {
       });
 }
 
-void SpatialGrid::Nearest(Vec2 p, double radius, int k, int skip, std::vector<std::pair<double, int>>& out) const {
+void SpatialGrid::Nearest(Vec2 p, double radius, int k, int skip, std::vector<std::pair<double, int>>& out,
+                          std::span<const int> hint) const {
   out.clear();
   if (k <= 0 || nx_ == 0) return;
   using Item = std::pair<double, int>;
   const double r2 = radius * radius;
+  // The hint's bound: the largest distance² of its points in range, once k of them are (k points other
+  // than `skip` lie that near, so the k-th nearest does too). The same arithmetic as `offer` below, so
+  // the k-th nearest's own distance² is never above it.
+  double bound = r2;
+  int in_range = 0;
+  double farthest = 0.0;
+  for (int h : hint) {
+    if (h == skip || h < 0 || h >= static_cast<int>(points_.size())) continue;
+    const double d2 = NormSq(points_[h] - p);
+    if (!(d2 <= r2)) continue;
+    ++in_range;
+    farthest = std::max(farthest, d2);
+  }
+  if (in_range >= k) bound = farthest;
   // `out` stays sorted by (distance², index) and holds at most k entries; `worst` is the bound a point
-  // must not exceed to enter (the radius until k are held, then the k-th).
+  // must not exceed to enter (the radius or the hint's bound until k are held, then the k-th).
   out.reserve(static_cast<size_t>(std::min(k, 64)));
-  double worst = r2;
+  double worst = bound;
   auto offer = [&](int i, Vec2 q) {
     const double d2 = NormSq(q - p);
     if (d2 > worst || i == skip) return;
@@ -101,6 +117,17 @@ void SpatialGrid::Nearest(Vec2 p, double radius, int k, int skip, std::vector<st
     out[at] = item;
     if (static_cast<int>(n) == k) worst = out.back().first;
   };
+  if (in_range >= k) {
+    // Every cell that overlaps the square around the disc of squared radius `bound` (widened by far
+    // more than the rounding of distance², square root and floor(x / cell)), in any order: `offer`
+    // keeps the same k whatever the order.
+    const double reach = std::sqrt(bound) * (1.0 + 1e-9) + 1e-9 * (1.0 + std::abs(p.x) + std::abs(p.y));
+    const long long x0 = std::max(0LL, CellX(p.x - reach)), x1 = std::min(nx_ - 1, CellX(p.x + reach));
+    const long long y0 = std::max(0LL, CellY(p.y - reach)), y1 = std::min(ny_ - 1, CellY(p.y + reach));
+    for (long long cx = x0; cx <= x1; ++cx)
+      for (long long cy = y0; cy <= y1; ++cy) ForCell(cx, cy, offer);
+    return;
+  }
   const long long pcx = CellX(p.x), pcy = CellY(p.y);
   // Rings of cells around p's cell, nearest first, until the k-th nearest is closer than any cell not
   // yet visited or the radius lies within. Every point not yet visited lies at least

@@ -25,7 +25,13 @@ class SpatialGrid {
   // (distance², index) pairs in increasing order (ties by index): exactly the first k of every point in
   // range sorted that way. Searches ring by ring around p's cell and stops once no unvisited cell can
   // hold a nearer point. `out` is overwritten.
-  void Nearest(Vec2 p, double radius, int k, int skip, std::vector<std::pair<double, int>>& out) const;
+  //
+  // `hint`: distinct point indices that are likely near p (e.g. the answer for a point of the last Build
+  // that has moved since). When at least k of them other than `skip` lie within the radius, the farthest
+  // of those is an upper bound on the k-th distance², so only the cells overlapping the disc through it
+  // are searched (exact: the answer is the same with or without a hint, whatever it holds).
+  void Nearest(Vec2 p, double radius, int k, int skip, std::vector<std::pair<double, int>>& out,
+               std::span<const int> hint = {}) const;
   double cell_size() const { return cell_; }  // of the last Build
 
  private:
@@ -40,6 +46,7 @@ class SpatialGrid {
   long long nx_ = 0, ny_ = 0;  // cells along x and y
   std::vector<int> start_;     // cell c's points are order_[start_[c] .. start_[c + 1]), c = cx * ny_ + cy
   std::vector<int> order_;
+  std::vector<Vec2> points_;          // the points of the last Build, by index
   std::vector<Vec2> sorted_;          // points_[order_[k]]: each cell's points contiguous
   std::vector<int> cell_of_, fill_;  // Build's scratch
 };

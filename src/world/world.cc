@@ -97,8 +97,18 @@ void World::PerceiveNearest(int i, int k, std::vector<Neighbor>& out, double ran
   // Keys in Perceive's order: robot j -> j, dynamic obstacle d -> n + d, static obstacle s -> n + D + s.
   const int n = static_cast<int>(s_.robots.size());
   const int n_dyn = static_cast<int>(s_.dynamic_obstacles.size());
-  grid_.Nearest(p, range, k, i, nearest_);  // the k nearest robots, (distance², index) ascending
+  if (k != last_k_ || range != last_range_ || last_count_.size() != static_cast<size_t>(n)) {
+    last_k_ = k;
+    last_range_ = range;
+    last_count_.assign(n, 0);
+    last_nearest_.resize(static_cast<size_t>(n) * static_cast<size_t>(k));
+  }
+  int* last = last_nearest_.data() + static_cast<size_t>(i) * static_cast<size_t>(k);
+  // The k nearest robots, (distance², index) ascending; last time's as the hint.
+  grid_.Nearest(p, range, k, i, nearest_, std::span<const int>(last, static_cast<size_t>(last_count_[i])));
   const size_t robots_found = nearest_.size();
+  for (size_t j = 0; j < robots_found; ++j) last[j] = nearest_[j].second;
+  last_count_[i] = static_cast<int>(robots_found);
   for (int d = 0; d < n_dyn; ++d) {
     const double d2 = NormSq(s_.dynamic_obstacles[d].position - p);
     if (d2 <= r2) nearest_.emplace_back(d2, n + d);

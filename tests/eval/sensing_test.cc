@@ -91,6 +91,49 @@ TEST(Sensing, PerceiveNearestIsTheFirstKOfPerceiveStablySortedByDistance) {
   EXPECT_GT(with_ties, 1000);  // the lattice worlds exercise the tie order
 }
 
+// PerceiveNearest hints the grid with each robot's last answer: over steps of moving robots (on a lattice:
+// steps of whole lattice cells, so the ties stay exact), still the first k of Perceive stably sorted, also
+// when calls with another (k, range) come in between.
+TEST(Sensing, PerceiveNearestStaysExactAcrossStepsWithItsHints) {
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> v(-2, 2);
+  int compared = 0;
+  for (int world = 0; world < 12; ++world) {
+    Config config;
+    config.table.r_max = world % 3 == 0 ? 2.0 : 4.0;
+    config.table.v_max = 2.0;
+    config.table.v_min = -2.0;
+    config.world.dt = 0.25;
+    config.world.stop_on_collision = false;
+    const bool ties = world % 2 == 1;
+    World w(RandomWorld(rng, 40, ties), config, 1);
+    std::vector<Neighbor> all, nearest;
+    std::vector<Vec2> velocities(w.robots().size());
+    for (int step = 0; step < 30; ++step) {
+      for (int i = 0; i < static_cast<int>(w.robots().size()); ++i)
+        for (int pass = 0; pass < (step % 7 == 3 ? 2 : 1); ++pass) {
+          const int k = pass == 0 ? 5 : 3;  // the second pass: other parameters in between
+          const double range = pass == 0 ? -1.0 : 1.5;
+          w.Perceive(i, all, range);
+          const Vec2 p = w.robots()[i].position;
+          std::vector<Neighbor> want = all;
+          std::stable_sort(want.begin(), want.end(), [&](const Neighbor& a, const Neighbor& b) {
+            return NormSq(a.position - p) < NormSq(b.position - p);
+          });
+          if (static_cast<int>(want.size()) > k) want.resize(k);
+          w.PerceiveNearest(i, k, nearest, range);
+          ASSERT_EQ(nearest.size(), want.size()) << "world " << world << " step " << step << " robot " << i;
+          for (size_t j = 0; j < want.size(); ++j)
+            ASSERT_TRUE(Same(nearest[j], want[j])) << "world " << world << " step " << step << " robot " << i;
+          ++compared;
+        }
+      for (Vec2& u : velocities) u = ties ? Vec2{2.0 * static_cast<double>(rng() % 3) - 2.0, 0.0} : Vec2{v(rng), v(rng)};
+      w.Step(velocities);  // 0.5 m or none on the lattice (0.25 s at 2 m/s)
+    }
+  }
+  EXPECT_GT(compared, 10000);
+}
+
 TEST(Sensing, PlannerViewsAndPolicyObservationsAreTheSameFromEitherPath) {
   std::mt19937_64 rng(23);
   for (int world = 0; world < 20; ++world) {
