@@ -94,38 +94,51 @@ void SpatialGrid::Nearest(Vec2 p, double radius, int k, int skip, std::vector<st
     farthest = std::max(farthest, d2);
   }
   if (in_range >= k) bound = farthest;
-  // `out` stays sorted by (distance², index) and holds at most k entries; `worst` is the bound a point
-  // must not exceed to enter (the radius or the hint's bound until k are held, then the k-th).
-  out.reserve(static_cast<size_t>(std::min(k, 64)));
+  // out[0 .. held) stays sorted by (distance², index) and holds at most k entries; `worst` is the bound a
+  // point must not exceed to enter (the radius or the hint's bound until k are held, then the k-th).
+  const size_t cap = std::min(static_cast<size_t>(k), points_.size());
+  out.resize(cap);
+  Item* const best = out.data();
+  size_t held = 0;
   double worst = bound;
-  auto offer = [&](int i, Vec2 q) {
-    const double d2 = NormSq(q - p);
-    if (d2 > worst || i == skip) return;
-    const Item item{d2, i};
-    size_t n = out.size();
-    if (static_cast<int>(n) == k) {
-      if (!(item < out.back())) return;
-    } else {
-      out.emplace_back();
-      ++n;
+  // The points of cells (cx, cy0 .. cy1), one contiguous run of sorted_ (c = cx · ny_ + cy).
+  auto offer_run = [&](long long cx, long long cy0, long long cy1) {
+    if (cx < 0 || cx >= nx_) return;
+    cy0 = std::max(cy0, 0LL);
+    cy1 = std::min(cy1, ny_ - 1);
+    if (cy0 > cy1) return;
+    const int end = start_[static_cast<size_t>(cx * ny_ + cy1) + 1];
+    for (int t = start_[static_cast<size_t>(cx * ny_ + cy0)]; t < end; ++t) {
+      const double d2 = NormSq(sorted_[t] - p);
+      if (d2 > worst) continue;
+      const int i = order_[t];
+      if (i == skip) continue;
+      // (d2, i) < (a, b) as pairs compare, spelled out.
+      auto before = [&](const Item& o) { return d2 < o.first || (d2 == o.first && i < o.second); };
+      size_t at;
+      if (held == cap) {
+        if (!before(best[held - 1])) continue;
+        at = held - 1;
+      } else {
+        at = held++;
+      }
+      while (at > 0 && before(best[at - 1])) {  // insertion from the back: usually among the farthest
+        best[at] = best[at - 1];
+        --at;
+      }
+      best[at] = {d2, i};
+      if (held == cap && held == static_cast<size_t>(k)) worst = best[held - 1].first;
     }
-    size_t at = n - 1;  // insertion from the back: the new point is usually among the farthest
-    while (at > 0 && item < out[at - 1]) {
-      out[at] = out[at - 1];
-      --at;
-    }
-    out[at] = item;
-    if (static_cast<int>(n) == k) worst = out.back().first;
   };
   if (in_range >= k) {
     // Every cell that overlaps the square around the disc of squared radius `bound` (widened by far
-    // more than the rounding of distance², square root and floor(x / cell)), in any order: `offer`
-    // keeps the same k whatever the order.
+    // more than the rounding of distance², square root and floor(x / cell)), in any order: the same k
+    // are kept whatever the order.
     const double reach = std::sqrt(bound) * (1.0 + 1e-9) + 1e-9 * (1.0 + std::abs(p.x) + std::abs(p.y));
     const long long x0 = std::max(0LL, CellX(p.x - reach)), x1 = std::min(nx_ - 1, CellX(p.x + reach));
-    const long long y0 = std::max(0LL, CellY(p.y - reach)), y1 = std::min(ny_ - 1, CellY(p.y + reach));
-    for (long long cx = x0; cx <= x1; ++cx)
-      for (long long cy = y0; cy <= y1; ++cy) ForCell(cx, cy, offer);
+    const long long y0 = CellY(p.y - reach), y1 = CellY(p.y + reach);
+    for (long long cx = x0; cx <= x1; ++cx) offer_run(cx, y0, y1);
+    out.resize(held);
     return;
   }
   const long long pcx = CellX(p.x), pcy = CellY(p.y);
@@ -137,23 +150,21 @@ void SpatialGrid::Nearest(Vec2 p, double radius, int k, int skip, std::vector<st
   const double inner = std::max(0.0, std::min({fx, 1.0 - fx, fy, 1.0 - fy}) * cell_ - 1e-9 * (1.0 + cell_));
   const long long max_ring = std::max({pcx, nx_ - 1 - pcx, pcy, ny_ - 1 - pcy});  // beyond: outside the grid
   for (long long ring = 0; ring <= max_ring; ++ring) {
-    if (ring == 0) {
-      ForCell(pcx, pcy, offer);
-    } else {
-      for (long long cx = pcx - ring; cx <= pcx + ring; ++cx) {  // top and bottom rows of the ring
-        ForCell(cx, pcy - ring, offer);
-        ForCell(cx, pcy + ring, offer);
-      }
-      for (long long cy = pcy - ring + 1; cy <= pcy + ring - 1; ++cy) {  // its left and right columns
-        ForCell(pcx - ring, cy, offer);
-        ForCell(pcx + ring, cy, offer);
+    // The ring's left and right columns whole, the columns between: their top and bottom cells.
+    offer_run(pcx - ring, pcy - ring, pcy + ring);
+    if (ring > 0) {
+      offer_run(pcx + ring, pcy - ring, pcy + ring);
+      for (long long cx = pcx - ring + 1; cx <= pcx + ring - 1; ++cx) {
+        offer_run(cx, pcy - ring, pcy - ring);
+        offer_run(cx, pcy + ring, pcy + ring);
       }
     }
     const double reach = inner + static_cast<double>(ring) * cell_;
     const double reach2 = reach * reach;
-    if (reach2 > r2) return;                                                     // the radius lies within
-    if (static_cast<int>(out.size()) == k && out.back().first < reach2) return;  // none can be nearer
+    if (reach2 > r2) break;                                                          // the radius lies within
+    if (held == static_cast<size_t>(k) && best[held - 1].first < reach2) break;  // none can be nearer
   }
+  out.resize(held);
 }
 
 }  // namespace swarmnav

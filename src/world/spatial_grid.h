@@ -39,7 +39,7 @@ class SpatialGrid {
   long long CellY(double y) const;
   // Visits the points of dense cell (cx, cy) (relative to x0_, y0_), if it lies in the grid.
   template <typename Visit>
-  void ForCell(long long cx, long long cy, Visit&& visit) const;
+  void ForCell(long long cx, long long cy, Visit&& visit) const;  // Query's
 
   double base_cell_, cell_;
   long long x0_ = 0, y0_ = 0;  // the first cell's (ix, iy)
