@@ -6,6 +6,7 @@
 // that the dense storage would exceed 8 cells per point; query results never depend on it.
 #pragma once
 
+#include <algorithm>
 #include <span>
 #include <utility>
 #include <vector>
@@ -21,6 +22,10 @@ class SpatialGrid {
   // Appends to `out` the indices of points within `radius` of `p` (distance² <= radius²), cell by cell
   // (x, then y), each cell in index order.
   void Query(Vec2 p, double radius, std::vector<int>& out) const;
+  // Calls visit(index, point) for the points Query(p, radius, ·) lists, in the same order, without the
+  // list: each column's cells as one run of the cell-ordered points.
+  template <typename Visit>
+  void ForEachWithin(Vec2 p, double radius, Visit&& visit) const;
   // The (at most) k points nearest to `p` within `radius` (distance² <= radius²), other than `skip`, as
   // (distance², index) pairs in increasing order (ties by index): exactly the first k of every point in
   // range sorted that way. Searches ring by ring around p's cell and stops once no unvisited cell can
@@ -50,5 +55,19 @@ class SpatialGrid {
   std::vector<Vec2> sorted_;          // points_[order_[k]]: each cell's points contiguous
   std::vector<int> cell_of_, fill_;  // Build's scratch
 };
+
+template <typename Visit>
+void SpatialGrid::ForEachWithin(Vec2 p, double radius, Visit&& visit) const {
+  if (nx_ == 0) return;  // no points
+  const double r2 = radius * radius;
+  const long long x0 = std::max(0LL, CellX(p.x - radius)), x1 = std::min(nx_ - 1, CellX(p.x + radius));
+  const long long y0 = std::max(0LL, CellY(p.y - radius)), y1 = std::min(ny_ - 1, CellY(p.y + radius));
+  if (y0 > y1) return;
+  for (long long cx = x0; cx <= x1; ++cx) {
+    const int end = start_[static_cast<size_t>(cx * ny_ + y1) + 1];
+    for (int t = start_[static_cast<size_t>(cx * ny_ + y0)]; t < end; ++t)
+      if (NormSq(sorted_[t] - p) <= r2) visit(order_[t], sorted_[t]);
+  }
+}
 
 }  // namespace swarmnav

@@ -227,15 +227,13 @@ void World::DetectEvents(StepEvents& ev) {
   const double obstacle_margin = config_.world.ObstacleMargin();
   for (int i = 0; i < n; ++i) {
     const Robot& a = s_.robots[i];
-    query_.clear();
-    grid_.Query(a.position, a.radius + max_r + 1.0, query_);
-    for (int j : query_) {
-      if (j <= i) continue;
+    grid_.ForEachWithin(a.position, a.radius + max_r + 1.0, [&](int j, Vec2) {
+      if (j <= i) return;
       const Robot& b = s_.robots[j];
       // Only a gap below the smallest so far or the margin matters: skip the square root for pairs
       // clearly farther apart (the slack keeps the exact test below the one that decides).
       const double reach = std::max(min_separation_, margin) + a.radius + b.radius;
-      if (reach > 0.0 && NormSq(a.position - b.position) > reach * reach * (1.0 + 1e-9) + 1e-12) continue;
+      if (reach > 0.0 && NormSq(a.position - b.position) > reach * reach * (1.0 + 1e-9) + 1e-12) return;
       const double gap = Norm(a.position - b.position) - a.radius - b.radius;
       min_separation_ = std::min(min_separation_, gap);
       // A collision needs at least one robot that is still moving; frozen robots are already counted.
@@ -244,7 +242,7 @@ void World::DetectEvents(StepEvents& ev) {
         note(i, HitKind::kRobot, j, gap);
         note(j, HitKind::kRobot, i, gap);
       }
-    }
+    });
     for (size_t k = 0; k < s_.dynamic_obstacles.size(); ++k) {
       const DynamicObstacle& o = s_.dynamic_obstacles[k];
       const double gap = Norm(a.position - o.position) - a.radius - o.radius;
@@ -285,7 +283,11 @@ void World::DetectEvents(StepEvents& ev) {
       any_collision_ = true;
       r.velocity = {};
     }
-    if (r.active() && Norm(r.position - r.goal) <= config_.table.R_goal) {
+    // The square root only near the goal: farther (a radius whose square neither under- nor overflows),
+    // |p - goal| > R_goal whatever the rounding.
+    const double goal = config_.table.R_goal;
+    const bool far = goal > 1e-140 && goal < 1e140 && NormSq(r.position - r.goal) > goal * goal * (1.0 + 1e-9);
+    if (r.active() && !far && Norm(r.position - r.goal) <= goal) {
       r.arrived = true;
       r.arrival_time = time_;
       r.velocity = {};
