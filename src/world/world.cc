@@ -97,13 +97,16 @@ void World::PerceiveNearest(int i, int k, std::vector<Neighbor>& out, double ran
   // Keys in Perceive's order: robot j -> j, dynamic obstacle d -> n + d, static obstacle s -> n + D + s.
   const int n = static_cast<int>(s_.robots.size());
   const int n_dyn = static_cast<int>(s_.dynamic_obstacles.size());
+  // At most min(k, n) robots per answer (the stride, k in world.h's note): a k of "all of them" keeps n
+  // per robot, not k.
+  const size_t stride = static_cast<size_t>(std::min(k, n));
   if (k != last_k_ || range != last_range_ || last_count_.size() != static_cast<size_t>(n)) {
     last_k_ = k;
     last_range_ = range;
     last_count_.assign(n, 0);
-    last_nearest_.resize(static_cast<size_t>(n) * static_cast<size_t>(k));
+    last_nearest_.resize(static_cast<size_t>(n) * stride);
   }
-  int* last = last_nearest_.data() + static_cast<size_t>(i) * static_cast<size_t>(k);
+  int* last = last_nearest_.data() + static_cast<size_t>(i) * stride;
   // The k nearest robots, (distance², index) ascending; last time's as the hint.
   grid_.Nearest(p, range, k, i, nearest_, std::span<const int>(last, static_cast<size_t>(last_count_[i])));
   const size_t robots_found = nearest_.size();
