@@ -50,6 +50,7 @@ void SpatialGrid::Build(std::span<const Vec2> points) {
   order_.resize(n);
   fill_.assign(start_.begin(), start_.end() - 1);
   for (int i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = i;  // index order within each cell
+  points_.assign(points.begin(), points.end());
   sorted_.resize(n);
   for (int k = 0; k < n; ++k) sorted_[k] = points[order_[k]];
 }
@@ -73,34 +74,73 @@ void SpatialGrid::Query(Vec2 p, double radius, std::vector<int>& out) const {
       });
 }
 
-void SpatialGrid::Nearest(Vec2 p, double radius, int k, int skip, std::vector<std::pair<double, int>>& out) const {
+void SpatialGrid::Nearest(Vec2 p, double radius, int k, int skip, std::vector<std::pair<double, int>>& out,
+                          std::span<const int> hint) const {
   out.clear();
   if (k <= 0 || nx_ == 0) return;
   using Item = std::pair<double, int>;
   const double r2 = radius * radius;
-  // `out` stays sorted by (distance², index) and holds at most k entries; `worst` is the bound a point
-  // must not exceed to enter (the radius until k are held, then the k-th).
-  out.reserve(static_cast<size_t>(std::min(k, 64)));
-  double worst = r2;
-  auto offer = [&](int i, Vec2 q) {
-    const double d2 = NormSq(q - p);
-    if (d2 > worst || i == skip) return;
-    const Item item{d2, i};
-    size_t n = out.size();
-    if (static_cast<int>(n) == k) {
-      if (!(item < out.back())) return;
-    } else {
-      out.emplace_back();
-      ++n;
+  // The hint's bound: the largest distance² of its points in range, once k of them are (k points other
+  // than `skip` lie that near, so the k-th nearest does too). The same arithmetic as `offer` below, so
+  // the k-th nearest's own distance² is never above it.
+  double bound = r2;
+  int in_range = 0;
+  double farthest = 0.0;
+  for (int h : hint) {
+    if (h == skip || h < 0 || h >= static_cast<int>(points_.size())) continue;
+    const double d2 = NormSq(points_[h] - p);
+    if (!(d2 <= r2)) continue;
+    ++in_range;
+    farthest = std::max(farthest, d2);
+  }
+  if (in_range >= k) bound = farthest;
+  // out[0 .. held) stays sorted by (distance², index) and holds at most k entries; `worst` is the bound a
+  // point must not exceed to enter (the radius or the hint's bound until k are held, then the k-th).
+  const size_t cap = std::min(static_cast<size_t>(k), points_.size());
+  out.resize(cap);
+  Item* const best = out.data();
+  size_t held = 0;
+  double worst = bound;
+  // The points of cells (cx, cy0 .. cy1), one contiguous run of sorted_ (c = cx · ny_ + cy).
+  auto offer_run = [&](long long cx, long long cy0, long long cy1) {
+    if (cx < 0 || cx >= nx_) return;
+    cy0 = std::max(cy0, 0LL);
+    cy1 = std::min(cy1, ny_ - 1);
+    if (cy0 > cy1) return;
+    const int end = start_[static_cast<size_t>(cx * ny_ + cy1) + 1];
+    for (int t = start_[static_cast<size_t>(cx * ny_ + cy0)]; t < end; ++t) {
+      const double d2 = NormSq(sorted_[t] - p);
+      if (d2 > worst) continue;
+      const int i = order_[t];
+      if (i == skip) continue;
+      // (d2, i) < (a, b) as pairs compare, spelled out.
+      auto before = [&](const Item& o) { return d2 < o.first || (d2 == o.first && i < o.second); };
+      size_t at;
+      if (held == cap) {
+        if (!before(best[held - 1])) continue;
+        at = held - 1;
+      } else {
+        at = held++;
+      }
+      while (at > 0 && before(best[at - 1])) {  // insertion from the back: usually among the farthest
+        best[at] = best[at - 1];
+        --at;
+      }
+      best[at] = {d2, i};
+      if (held == cap && held == static_cast<size_t>(k)) worst = best[held - 1].first;
     }
-    size_t at = n - 1;  // insertion from the back: the new point is usually among the farthest
-    while (at > 0 && item < out[at - 1]) {
-      out[at] = out[at - 1];
-      --at;
-    }
-    out[at] = item;
-    if (static_cast<int>(n) == k) worst = out.back().first;
   };
+  if (in_range >= k) {
+    // Every cell that overlaps the square around the disc of squared radius `bound` (widened by far
+    // more than the rounding of distance², square root and floor(x / cell)), in any order: the same k
+    // are kept whatever the order.
+    const double reach = std::sqrt(bound) * (1.0 + 1e-9) + 1e-9 * (1.0 + std::abs(p.x) + std::abs(p.y));
+    const long long x0 = std::max(0LL, CellX(p.x - reach)), x1 = std::min(nx_ - 1, CellX(p.x + reach));
+    const long long y0 = CellY(p.y - reach), y1 = CellY(p.y + reach);
+    for (long long cx = x0; cx <= x1; ++cx) offer_run(cx, y0, y1);
+    out.resize(held);
+    return;
+  }
   const long long pcx = CellX(p.x), pcy = CellY(p.y);
   // Rings of cells around p's cell, nearest first, until the k-th nearest is closer than any cell not
   // yet visited or the radius lies within. Every point not yet visited lies at least
@@ -110,23 +150,21 @@ void SpatialGrid::Nearest(Vec2 p, double radius, int k, int skip, std::vector<st
   const double inner = std::max(0.0, std::min({fx, 1.0 - fx, fy, 1.0 - fy}) * cell_ - 1e-9 * (1.0 + cell_));
   const long long max_ring = std::max({pcx, nx_ - 1 - pcx, pcy, ny_ - 1 - pcy});  // beyond: outside the grid
   for (long long ring = 0; ring <= max_ring; ++ring) {
-    if (ring == 0) {
-      ForCell(pcx, pcy, offer);
-    } else {
-      for (long long cx = pcx - ring; cx <= pcx + ring; ++cx) {  // top and bottom rows of the ring
-        ForCell(cx, pcy - ring, offer);
-        ForCell(cx, pcy + ring, offer);
-      }
-      for (long long cy = pcy - ring + 1; cy <= pcy + ring - 1; ++cy) {  // its left and right columns
-        ForCell(pcx - ring, cy, offer);
-        ForCell(pcx + ring, cy, offer);
+    // The ring's left and right columns whole, the columns between: their top and bottom cells.
+    offer_run(pcx - ring, pcy - ring, pcy + ring);
+    if (ring > 0) {
+      offer_run(pcx + ring, pcy - ring, pcy + ring);
+      for (long long cx = pcx - ring + 1; cx <= pcx + ring - 1; ++cx) {
+        offer_run(cx, pcy - ring, pcy - ring);
+        offer_run(cx, pcy + ring, pcy + ring);
       }
     }
     const double reach = inner + static_cast<double>(ring) * cell_;
     const double reach2 = reach * reach;
-    if (reach2 > r2) return;                                                     // the radius lies within
-    if (static_cast<int>(out.size()) == k && out.back().first < reach2) return;  // none can be nearer
+    if (reach2 > r2) break;                                                          // the radius lies within
+    if (held == static_cast<size_t>(k) && best[held - 1].first < reach2) break;  // none can be nearer
   }
+  out.resize(held);
 }
 
 }  // namespace swarmnav
