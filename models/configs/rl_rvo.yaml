@@ -75,9 +75,9 @@ training:
   checkpoint_every: 25
 # Their curriculum: a fixed circle of radius 4 m (our circle layout on an 8 m map), 4 robots (250 epochs ×
 # 500 steps = 0.5 M robot-steps), then 10 robots (2000 × 500 steps = 10 M). Ours: 8 worlds × 128 steps
-# per epoch; stage 1 matches their 0.5 M robot-steps; stage 2 (about 10 k robot-steps per epoch: robots
-# that arrived stay in the episode) runs 3070 epochs, so that the whole run has 31.95 M robot-steps, at
-# least those of the shipped eleven-stage SwarmNav run (31.93 M), 3.0x the authors' 10.5 M.
+# per epoch; stage 1 matches their 0.5 M robot-steps; stage 2 (10 240 robot-steps per epoch: robots
+# that arrived stay in the episode) runs 4950 epochs, so that the whole run has 51.20 M robot-steps, at
+# least those of the shipped SwarmNav run (src/policy/README.md), 4.9x the authors' 10.5 M.
 stages:
   - name: stage1
     epochs: 125
@@ -89,7 +89,7 @@ stages:
     eval_map: 8
     eval_robots: 4
   - name: stage2
-    epochs: 3070
+    epochs: 4950
     robots: 10
     obstacles: 0
     map_size: 8
