@@ -97,8 +97,7 @@ void World::PerceiveNearest(int i, int k, std::vector<Neighbor>& out, double ran
   // Keys in Perceive's order: robot j -> j, dynamic obstacle d -> n + d, static obstacle s -> n + D + s.
   const int n = static_cast<int>(s_.robots.size());
   const int n_dyn = static_cast<int>(s_.dynamic_obstacles.size());
-  // At most min(k, n) robots per answer (the stride, k in world.h's note): a k of "all of them" keeps n
-  // per robot, not k.
+  // At most min(k, n) robots per answer (the stride): a k of "all of them" keeps n per robot, not k.
   const size_t stride = static_cast<size_t>(std::min(k, n));
   if (k != last_k_ || range != last_range_ || last_count_.size() != static_cast<size_t>(n)) {
     last_k_ = k;

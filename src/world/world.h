@@ -123,9 +123,10 @@ class World {
   std::vector<AckermannController> cars_;  // one per robot under world.dynamics = ackermann
   mutable std::vector<int> query_;
   mutable std::vector<std::pair<double, int>> nearest_;  // PerceiveNearest's scratch: (distance², key)
-  // Each robot's nearest robots at its last PerceiveNearest (robot i's at last_nearest_[i·k ..], count
-  // last_count_[i]), the next call's hint to SpatialGrid::Nearest: robots move little in a step. Kept for
-  // one (k, range) at a time: a call with others starts afresh. Speed only, never the answer.
+  // Each robot's nearest robots at its last PerceiveNearest (robot i's at last_nearest_[i·s ..] with the
+  // stride s = min(k, robots), count last_count_[i]), the next call's hint to SpatialGrid::Nearest: robots
+  // move little in a step. Kept for one (k, range) at a time: a call with others starts afresh. Speed
+  // only, never the answer.
   mutable std::vector<int> last_nearest_, last_count_;
   mutable int last_k_ = 0;
   mutable double last_range_ = 0.0;
