@@ -27,6 +27,10 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Position-independent code (above) would otherwise let GCC assume any exported function may be
+# interposed at load time and so never inline it, even within its own file (ORCA's OrcaHalfPlane, the
+# grid's helpers): nothing of ours is meant to be interposed. Floating-point results are unchanged.
+add_compile_options(-fno-semantic-interposition)
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)

@@ -1,7 +1,10 @@
 #include "cli/bench_cases.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
+#include <unordered_map>
 
 #include "planners/orca_planner.h"
 
@@ -17,6 +20,99 @@ void Rvo2PrefVelocity(const World& w, SwarmStepper& stepper, double speed) {
     view.pref_velocity = (NormSq(g) > 1.0 ? Normalized(g) : g) * speed;
   };
 }
+
+// kBefore17's sensing: World::Perceive, SpatialGrid and MakeLocalView as they were at eb8ffb2^ (the
+// commit before k-nearest sensing), so the ORCA circle's speed-up is measured against the code the issue
+// measured. The grid is rebuilt in Prepare (then part of World::Step); today's World::Step still builds
+// its own dense grid, which this row pays for as well (a few microseconds a step).
+class Before17Sensing final : public SwarmStepper::CustomSensing {
+ public:
+  void Prepare(const World& world) override {
+    cell_ = std::max(world.config().table.r_max, 1.0);  // World's grid then: cells of r_max
+    const std::vector<Robot>& robots = world.robots();
+    points_.resize(robots.size());
+    for (size_t i = 0; i < robots.size(); ++i) points_[i] = robots[i].position;
+    for (auto& kv : cells_) kv.second.clear();
+    for (int i = 0; i < static_cast<int>(points_.size()); ++i) {
+      const auto ix = static_cast<long long>(std::floor(points_[i].x / cell_));
+      const auto iy = static_cast<long long>(std::floor(points_[i].y / cell_));
+      cells_[Key(ix, iy)].push_back(i);
+    }
+  }
+
+  void View(const World& world, int i, const SensingParams& sensing, LocalView& view) override {
+    Perceive(world, i, candidates_);
+    MakeView(world.Self(i), candidates_, sensing, view);
+  }
+
+ private:
+  static long long Key(long long ix, long long iy) { return (ix << 32) ^ (iy & 0xffffffffLL); }
+
+  void Query(Vec2 p, double radius, std::vector<int>& out) const {
+    const double r2 = radius * radius;
+    const auto x0 = static_cast<long long>(std::floor((p.x - radius) / cell_));
+    const auto x1 = static_cast<long long>(std::floor((p.x + radius) / cell_));
+    const auto y0 = static_cast<long long>(std::floor((p.y - radius) / cell_));
+    const auto y1 = static_cast<long long>(std::floor((p.y + radius) / cell_));
+    for (long long ix = x0; ix <= x1; ++ix)
+      for (long long iy = y0; iy <= y1; ++iy) {
+        auto it = cells_.find(Key(ix, iy));
+        if (it == cells_.end()) continue;
+        for (int k : it->second)
+          if (NormSq(points_[k] - p) <= r2) out.push_back(k);
+      }
+  }
+
+  void Perceive(const World& world, int i, std::vector<Neighbor>& out) {
+    out.clear();
+    const double range = world.config().table.r_max;
+    const Vec2 p = world.robots()[i].position;
+    query_.clear();
+    Query(p, range, query_);
+    std::sort(query_.begin(), query_.end());  // deterministic order whatever the hash layout
+    for (int j : query_) {
+      if (j == i) continue;
+      const Robot& o = world.robots()[j];
+      out.push_back({o.position, o.velocity, o.radius,
+                     o.active() ? Neighbor::Kind::kRobot : Neighbor::Kind::kStaticObstacle});
+    }
+    const double r2 = range * range;
+    for (const DynamicObstacle& o : world.dynamic_obstacles())
+      if (NormSq(o.position - p) <= r2) out.push_back({o.position, o.velocity, o.radius, Neighbor::Kind::kDynamicObstacle});
+    for (const StaticObstacle& o : world.static_obstacles()) {
+      if (o.shape == StaticObstacle::Shape::kDisc) {
+        if (NormSq(o.center - p) <= r2) out.push_back({o.center, {}, o.radius, Neighbor::Kind::kStaticObstacle});
+      } else {
+        const Vec2 q = o.ClosestPoint(p);
+        if (NormSq(q - p) <= r2) out.push_back({q, {}, 0.0, Neighbor::Kind::kStaticObstacle});
+      }
+    }
+  }
+
+  static void MakeView(const SelfState& self, std::span<const Neighbor> candidates, const SensingParams& sensing,
+                       LocalView& view) {
+    view.self = self;
+    view.radius = sensing.radius;
+    view.max_speed = sensing.max_speed;
+    view.pref_velocity = DesiredVelocity(self.position, self.goal, sensing.max_speed, self.at_goal);
+    view.neighbors.clear();
+    const double r2 = sensing.range * sensing.range;
+    for (const Neighbor& n : candidates)
+      if (NormSq(n.position - self.position) <= r2) view.neighbors.push_back(n);
+    const size_t m = std::min<size_t>(view.neighbors.size(), static_cast<size_t>(sensing.max_neighbors));
+    auto closer = [&](const Neighbor& a, const Neighbor& b) {
+      return NormSq(a.position - self.position) < NormSq(b.position - self.position);
+    };
+    std::partial_sort(view.neighbors.begin(), view.neighbors.begin() + m, view.neighbors.end(), closer);
+    view.neighbors.resize(m);
+  }
+
+  double cell_ = 1.0;
+  std::vector<Vec2> points_;
+  std::unordered_map<long long, std::vector<int>> cells_;
+  std::vector<int> query_;
+  std::vector<Neighbor> candidates_;
+};
 
 }  // namespace
 
@@ -69,42 +165,76 @@ Config OrcaClassicCase::ClassicConfig() {
   return c;
 }
 
-OrcaClassicCase::Run OrcaClassicCase::RunOnce(int member, SwarmStepper::SensingPath path) {
-  const Config c = ClassicConfig();
-  OrcaParams params = OrcaParams::FromConfig(c);
-  params.time_horizon = 10.0;
-  params.time_horizon_obstacle = 10.0;
-  Scenario scenario = MakeScenario(ScenarioSpec{"circle", 400.0, 250, 0, 0}, c, 0);
-  const double angle = member * 1e-6;
-  for (Robot& r : scenario.robots) {
-    r.position = r.start = Rotated(r.start, angle);
-    r.goal = Rotated(r.goal, angle);
-    r.heading += angle;
+namespace {
+
+// One member's run with one sensing: its own world, planner and stepper.
+struct ClassicRun {
+  ClassicRun(int member, ClassicSensing sensing) {
+    const Config c = OrcaClassicCase::ClassicConfig();
+    OrcaParams params = OrcaParams::FromConfig(c);
+    params.time_horizon = 10.0;
+    params.time_horizon_obstacle = 10.0;
+    Scenario scenario = MakeScenario(ScenarioSpec{"circle", 400.0, 250, 0, 0}, c, 0);
+    const double angle = member * 1e-6;
+    for (Robot& r : scenario.robots) {
+      r.position = r.start = Rotated(r.start, angle);
+      r.goal = Rotated(r.goal, angle);
+      r.heading += angle;
+    }
+    world = std::make_unique<World>(std::move(scenario), c, 0);
+    planner = OrcaPlanner::Create(params);
+    if (sensing == ClassicSensing::kBefore17) stepper.custom_sensing = &before17;
+    stepper.sensing_path = sensing == ClassicSensing::kGatherAndSort ? SwarmStepper::SensingPath::kGatherAndSort
+                                                                    : SwarmStepper::SensingPath::kNearest;
+    stepper.measure_cpu = true;
+    Rvo2PrefVelocity(*world, stepper, 1.0);
   }
-  World w(std::move(scenario), c, 0);
-  auto planner = OrcaPlanner::Create(params);
+  OrcaClassicCase::Run Result() const {
+    OrcaClassicCase::Run r;
+    r.all_arrived = world->status() == TrialStatus::kSuccess;
+    r.steps = world->steps();
+    r.overlap_steps = world->overlap_steps();
+    r.min_separation = world->min_separation();
+    r.cpu = stepper.cpu;
+    return r;
+  }
+  std::unique_ptr<World> world;
+  std::unique_ptr<OrcaPlanner> planner;
+  Before17Sensing before17;
   SwarmStepper stepper;
-  stepper.sensing_path = path;
-  stepper.measure_cpu = true;
-  Rvo2PrefVelocity(w, stepper, 1.0);
-  while (!w.done()) stepper.Step(w, *planner);
-  Run r;
-  r.all_arrived = w.status() == TrialStatus::kSuccess;
-  r.steps = w.steps();
-  r.overlap_steps = w.overlap_steps();
-  r.min_separation = w.min_separation();
-  r.cpu = stepper.cpu;
-  return r;
+};
+
+constexpr ClassicSensing kAllSensing[] = {ClassicSensing::kBefore17, ClassicSensing::kGatherAndSort,
+                                          ClassicSensing::kNearest};
+
+}  // namespace
+
+OrcaClassicCase::Run OrcaClassicCase::RunOnce(int member, ClassicSensing sensing) {
+  ClassicRun run(member, sensing);
+  while (!run.world->done()) run.stepper.Step(*run.world, *run.planner);
+  return run.Result();
 }
 
-void OrcaClassicCase::RunEnsemble(benchmark::State& state, SwarmStepper::SensingPath path) {
-  std::vector<Run>& out = path == SwarmStepper::SensingPath::kNearest ? nearest_ : gather_;
+void OrcaClassicCase::RunEnsemble(benchmark::State& state) {
   for (auto _ : state) {
-    out.clear();
-    for (int k = 0; k < ensemble_; ++k) out.push_back(RunOnce(k, path));
+    for (auto& r : runs_) r.clear();
+    for (int k = 0; k < ensemble_; ++k) {
+      // The three runs of a member in lockstep, one step of each in turn.
+      std::vector<std::unique_ptr<ClassicRun>> runs;
+      for (ClassicSensing s : kAllSensing) runs.push_back(std::make_unique<ClassicRun>(k, s));
+      for (bool more = true; more;) {
+        more = false;
+        for (auto& run : runs) {
+          if (run->world->done()) continue;
+          run->stepper.Step(*run->world, *run->planner);
+          more = true;
+        }
+      }
+      for (size_t s = 0; s < runs.size(); ++s) runs_[static_cast<int>(kAllSensing[s])].push_back(runs[s]->Result());
+    }
   }
   long long steps = 0;
-  for (const Run& r : out) steps += r.steps;
+  for (const Run& r : runs_[static_cast<int>(ClassicSensing::kNearest)]) steps += r.steps;
   state.counters["steps"] = static_cast<double>(steps);
 }
 

@@ -34,7 +34,16 @@ class BenchCase {
 // preferred speed 1 (RVO2's example normalises the goal vector). Whole runs (every step until all
 // arrive) of an ensemble of starts: member k has the layout rotated by k·1e-6 rad (the scenario is
 // chaotic: its step count moves with the last bits of the starts). Each member runs on both sensing
-// paths (same neighbours, so the same run) with this thread's CPU time split into sense / plan / world.
+// sensing below (same neighbours, so the same run) with this thread's CPU time split into sense / plan /
+// world.
+//
+// The sensing compared: kBefore17, the code that sensed when issue #17 was filed (commit eb8ffb2^, kept
+// here verbatim as the baseline: a hash grid of r_max cells rebuilt every step, everything in range
+// listed, its indices sorted, the nearest m picked by partial_sort on recomputed distances);
+// kGatherAndSort, today's World::Perceive (everything in range, on the dense grid) and MakeLocalView;
+// kNearest, World::PerceiveNearest (the default). Plan and world step are today's code in all three.
+enum class ClassicSensing { kBefore17, kGatherAndSort, kNearest };
+
 class OrcaClassicCase {
  public:
   explicit OrcaClassicCase(int ensemble) : ensemble_(ensemble) {}
@@ -46,17 +55,16 @@ class OrcaClassicCase {
     SwarmStepper::PhaseTimes cpu;  // CPU seconds per phase over the whole run
     double cpu_total() const { return cpu.sense + cpu.plan + cpu.world; }
   };
-  static Run RunOnce(int member, SwarmStepper::SensingPath path);
-  // The benchmark body: the whole ensemble on `path` (Iterations(1)).
-  void RunEnsemble(benchmark::State& state, SwarmStepper::SensingPath path);
-  const std::vector<Run>& runs(SwarmStepper::SensingPath path) const {
-    return path == SwarmStepper::SensingPath::kNearest ? nearest_ : gather_;
-  }
+  static Run RunOnce(int member, ClassicSensing sensing);
+  // The benchmark body (Iterations(1)): each member's three runs (one per sensing) in lockstep, a step of
+  // each in turn, so that a slower or faster spell of the machine falls on all three alike.
+  void RunEnsemble(benchmark::State& state);
+  const std::vector<Run>& runs(ClassicSensing sensing) const { return runs_[static_cast<int>(sensing)]; }
   static Config ClassicConfig();
 
  private:
   int ensemble_;
-  std::vector<Run> nearest_, gather_;
+  std::vector<Run> runs_[3];
 };
 
 }  // namespace swarmnav::cli

@@ -185,27 +185,34 @@ std::string Spread(std::vector<double> values, const char* format) {
 }
 
 void PrintClassicSummary(const OrcaClassicCase& classic) {
-  using Path = SwarmStepper::SensingPath;
-  const auto& base = classic.runs(Path::kGatherAndSort);
-  const auto& knn = classic.runs(Path::kNearest);
-  if (base.empty() && knn.empty()) return;
+  using S = ClassicSensing;
+  const auto& knn = classic.runs(S::kNearest);
+  const std::pair<const char*, S> rows[] = {
+      {"before #17", S::kBefore17}, {"gather_and_sort", S::kGatherAndSort}, {"nearest (k-NN)", S::kNearest}};
+  size_t members = 0;
+  for (const auto& row : rows) members = std::max(members, classic.runs(row.second).size());
+  if (members == 0) return;
   std::printf("\nORCA classic circle (250 agents, radius 200, dt 0.25, neighbour dist 15, 10 neighbours, horizons "
               "10/10, radius 1.5, max speed 2, preferred speed 1), whole runs of %zu starts rotated by k*1e-6 rad; "
               "CPU time per step, median (range) over the ensemble:\n",
-              std::max(base.size(), knn.size()));
+              members);
   std::vector<double> steps, overlaps;
-  for (const auto& r : knn.empty() ? base : knn) {
-    steps.push_back(r.steps);
-    overlaps.push_back(static_cast<double>(r.overlap_steps));
+  for (const auto& row : rows) {
+    if (classic.runs(row.second).empty()) continue;
+    for (const auto& r : classic.runs(row.second)) {
+      steps.push_back(r.steps);
+      overlaps.push_back(static_cast<double>(r.overlap_steps));
+    }
+    break;
   }
   std::printf("  steps until all arrive %s, agent-steps overlapping %s\n", Spread(steps, "%.0f").c_str(),
               Spread(overlaps, "%.0f").c_str());
   std::printf("  %-16s %22s %22s %22s %22s\n", "sensing", "step us", "sense us", "plan us", "world us");
-  for (const auto& [name, runs] : {std::pair<const char*, const std::vector<OrcaClassicCase::Run>*>{"gather_and_sort", &base},
-                                   {"nearest (k-NN)", &knn}}) {
-    if (runs->empty()) continue;
+  for (const auto& [name, sensing] : rows) {
+    const auto& runs = classic.runs(sensing);
+    if (runs.empty()) continue;
     std::vector<double> total, sense, plan, world;
-    for (const auto& r : *runs) {
+    for (const auto& r : runs) {
       total.push_back(r.cpu_total() * 1e6 / r.steps);
       sense.push_back(r.cpu.sense * 1e6 / r.steps);
       plan.push_back(r.cpu.plan * 1e6 / r.steps);
@@ -214,7 +221,9 @@ void PrintClassicSummary(const OrcaClassicCase& classic) {
     std::printf("  %-16s %22s %22s %22s %22s\n", name, Spread(total, "%.1f").c_str(), Spread(sense, "%.1f").c_str(),
                 Spread(plan, "%.1f").c_str(), Spread(world, "%.1f").c_str());
   }
-  if (base.size() == knn.size()) {
+  for (const auto& [name, sensing] : rows) {
+    const auto& base = classic.runs(sensing);
+    if (sensing == S::kNearest || base.empty() || base.size() != knn.size()) continue;
     std::vector<double> step_ratio, sense_ratio;
     bool same = true;
     for (size_t k = 0; k < base.size(); ++k) {
@@ -223,9 +232,9 @@ void PrintClassicSummary(const OrcaClassicCase& classic) {
       same = same && base[k].steps == knn[k].steps && base[k].overlap_steps == knn[k].overlap_steps &&
              base[k].min_separation == knn[k].min_separation;
     }
-    std::printf("  gather_and_sort / nearest, per member: whole step %sx, sensing %sx; the runs are %s\n",
+    std::printf("  %s / nearest, per member: whole step %sx, sensing %sx; the runs are %s\n", name,
                 Spread(step_ratio, "%.2f").c_str(), Spread(sense_ratio, "%.2f").c_str(),
-                same ? "identical on both paths (steps, overlaps, min gap)" : "NOT IDENTICAL on the two paths");
+                same ? "identical (steps, overlaps, min gap)" : "NOT IDENTICAL");
   }
 }
 
@@ -269,13 +278,7 @@ int RunBench(const BenchArgs& a) {
     }
   }
   OrcaClassicCase classic(a.ensemble);
-  using Path = SwarmStepper::SensingPath;
-  benchmark::RegisterBenchmark("orca_classic_250/whole_runs/gather_and_sort",
-                               [&](benchmark::State& st) { classic.RunEnsemble(st, Path::kGatherAndSort); })
-      ->Iterations(1)
-      ->Unit(benchmark::kSecond);
-  benchmark::RegisterBenchmark("orca_classic_250/whole_runs/nearest",
-                               [&](benchmark::State& st) { classic.RunEnsemble(st, Path::kNearest); })
+  benchmark::RegisterBenchmark("orca_classic_250/whole_runs", [&classic](benchmark::State& st) { classic.RunEnsemble(st); })
       ->Iterations(1)
       ->Unit(benchmark::kSecond);
 

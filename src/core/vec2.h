@@ -43,6 +43,9 @@ inline Vec2 Rotated(Vec2 a, double angle) {
 }
 // Clamps the norm to at most `max_norm`.
 inline Vec2 ClampNorm(Vec2 a, double max_norm) {
+  // Well inside (|a|² below max_norm² by far more than the rounding of either, max_norm² neither
+  // under- nor overflowing): `a` itself, as below, without the square root.
+  if (max_norm > 1e-150 && max_norm < 1e150 && NormSq(a) < max_norm * max_norm * (1.0 - 1e-12)) return a;
   const double n = Norm(a);
   return n > max_norm && n > 0.0 ? a * (max_norm / n) : a;
 }

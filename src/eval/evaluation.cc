@@ -41,17 +41,25 @@ double SwarmStepper::Step(World& world, Planner& planner) {
   const int n = static_cast<int>(world.robots().size());
   SensingParams sensing = SensingParams::FromTable(world.config().table);
   sensing.max_speed = world.config().world.MaxSpeed(sensing.max_speed);
+  const double nearest_range = std::min(sensing.range, world.config().table.r_max);
   commands_.assign(n, Vec2{});
   index_.clear();
   size_t count = 0;
+  if (custom_sensing) custom_sensing->Prepare(world);
   for (int i = 0; i < n; ++i) {
     if (!world.robots()[i].active()) continue;
-    if (sensing_path == SensingPath::kNearest)
-      world.PerceiveNearest(i, sensing.max_neighbors, candidates_, std::min(sensing.range, world.config().table.r_max));
-    else
-      world.Perceive(i, candidates_);  // everything in range; MakeLocalView keeps the nearest
     if (views_.size() <= count) views_.emplace_back();  // views keep their neighbour buffers
-    MakeLocalView(world.Self(i), candidates_, sensing, views_[count]);
+    if (custom_sensing) {
+      custom_sensing->View(world, i, sensing, views_[count]);
+    } else if (sensing_path == SensingPath::kNearest) {
+      // The nearest max_neighbors within min(range, r_max), nearest first: MakeLocalView would keep
+      // them all, in that order, so they go straight into the view.
+      world.PerceiveNearest(i, sensing.max_neighbors, views_[count].neighbors, nearest_range);
+      MakeLocalViewSelf(world.Self(i), sensing, views_[count]);
+    } else {
+      world.Perceive(i, candidates_);  // everything in range; MakeLocalView keeps the nearest
+      MakeLocalView(world.Self(i), candidates_, sensing, views_[count]);
+    }
     if (adjust) adjust(i, views_[count]);
     index_.push_back(i);
     ++count;

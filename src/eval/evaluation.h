@@ -92,6 +92,14 @@ class SwarmStepper {
   PhaseTimes cpu;
   // Called on each robot's view before planning (e.g. a benchmark's own preferred-velocity rule).
   std::function<void(int robot, LocalView& view)> adjust;
+  // When set, replaces the sensing above (World::PerceiveNearest / Perceive, then MakeLocalView), e.g. a
+  // benchmark's baseline: Prepare once per step, then View for each active robot, in index order. Not owned.
+  struct CustomSensing {
+    virtual ~CustomSensing() = default;
+    virtual void Prepare(const World& world) = 0;
+    virtual void View(const World& world, int robot, const SensingParams& sensing, LocalView& view) = 0;
+  };
+  CustomSensing* custom_sensing = nullptr;
   // Returns the wall time spent inside Planner::Plan [s].
   double Step(World& world, Planner& planner);
 

@@ -5,12 +5,16 @@
 
 namespace swarmnav {
 
-void MakeLocalView(const SelfState& self, std::span<const Neighbor> candidates, const SensingParams& sensing,
-                   LocalView& view) {
+void MakeLocalViewSelf(const SelfState& self, const SensingParams& sensing, LocalView& view) {
   view.self = self;
   view.radius = sensing.radius;
   view.max_speed = sensing.max_speed;
   view.pref_velocity = DesiredVelocity(self.position, self.goal, sensing.max_speed, self.at_goal);
+}
+
+void MakeLocalView(const SelfState& self, std::span<const Neighbor> candidates, const SensingParams& sensing,
+                   LocalView& view) {
+  MakeLocalViewSelf(self, sensing, view);
   view.neighbors.clear();
   // The `max_neighbors` smallest (distance², position in `candidates`): nearest first, ties in the
   // candidates' order, so a list that is already the nearest few in that order (World::PerceiveNearest)

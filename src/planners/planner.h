@@ -45,5 +45,9 @@ struct SensingParams {
 // Keeps the `max_neighbors` nearest of `candidates` (by centre distance) and fills `view`.
 void MakeLocalView(const SelfState& self, std::span<const Neighbor> candidates, const SensingParams& sensing,
                    LocalView& view);
+// Fills every field of `view` but its neighbours (what MakeLocalView does besides choosing them), for a
+// caller whose neighbour list is already MakeLocalView's answer (World::PerceiveNearest's nearest
+// max_neighbors within at most sensing.range, nearest first).
+void MakeLocalViewSelf(const SelfState& self, const SensingParams& sensing, LocalView& view);
 
 }  // namespace swarmnav

@@ -14,9 +14,6 @@ constexpr long long kMinCells = 256;
 
 }  // namespace
 
-long long SpatialGrid::CellX(double x) const { return static_cast<long long>(std::floor(x / cell_)) - x0_; }
-long long SpatialGrid::CellY(double y) const { return static_cast<long long>(std::floor(y / cell_)) - y0_; }
-
 void SpatialGrid::Build(std::span<const Vec2> points) {
   const int n = static_cast<int>(points.size());
   nx_ = ny_ = 0;

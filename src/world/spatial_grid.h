@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <span>
 #include <utility>
 #include <vector>
@@ -40,8 +41,8 @@ class SpatialGrid {
   double cell_size() const { return cell_; }  // of the last Build
 
  private:
-  long long CellX(double x) const;
-  long long CellY(double y) const;
+  long long CellX(double x) const { return static_cast<long long>(std::floor(x / cell_)) - x0_; }
+  long long CellY(double y) const { return static_cast<long long>(std::floor(y / cell_)) - y0_; }
   // Visits the points of dense cell (cx, cy) (relative to x0_, y0_), if it lies in the grid.
   template <typename Visit>
   void ForCell(long long cx, long long cy, Visit&& visit) const;  // Query's

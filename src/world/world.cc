@@ -209,7 +209,8 @@ void World::MoveObstacles(double dt) {
 
 void World::DetectEvents(StepEvents& ev) {
   const int n = static_cast<int>(s_.robots.size());
-  std::vector<char> hit(n, 0);
+  std::vector<char>& hit = hit_;  // reused, as deepest_
+  hit.assign(n, 0);
   // The deepest overlap of each robot this step (what it hit), for its CollisionRecord.
   std::vector<CollisionRecord>& deepest = deepest_;  // reused: DetectEvents runs every step
   deepest.assign(n, CollisionRecord{});

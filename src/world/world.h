@@ -118,6 +118,7 @@ class World {
   long long overlap_steps_ = 0;
   std::vector<CollisionRecord> collisions_;
   std::vector<CollisionRecord> deepest_;  // DetectEvents' per-robot scratch
+  std::vector<char> hit_;                 // DetectEvents' per-robot hit flags
   SpatialGrid grid_;
   std::vector<Vec2> robot_pos_;
   std::vector<AckermannController> cars_;  // one per robot under world.dynamics = ackermann

@@ -186,5 +186,50 @@ TEST(Sensing, WholeTrialsAreBitIdenticalOnEitherPath) {
   }
 }
 
+// A CustomSensing replaces the stepper's own: Prepare once per step before any View, View for each
+// active robot in index order; here it senses as kGatherAndSort does, so the trial is the same run.
+TEST(Sensing, CustomSensingIsPreparedOncePerStepAndViewsEachActiveRobot) {
+  struct Recording final : SwarmStepper::CustomSensing {
+    void Prepare(const World& w) override {
+      if (prepared > 0) EXPECT_EQ(views_this_step, active);  // the last step viewed every active robot
+      ++prepared;
+      views_this_step = 0;
+      last_robot = -1;
+      active = 0;
+      for (const Robot& r : w.robots()) active += r.active();
+    }
+    void View(const World& w, int robot, const SensingParams& sensing, LocalView& view) override {
+      EXPECT_GT(robot, last_robot);  // index order
+      EXPECT_TRUE(w.robots()[robot].active());
+      last_robot = robot;
+      ++views_this_step;
+      EXPECT_LE(views_this_step, active);
+      w.Perceive(robot, candidates);
+      MakeLocalView(w.Self(robot), candidates, sensing, view);
+    }
+    int prepared = 0, views_this_step = 0, last_robot = -1, active = 0;
+    std::vector<Neighbor> candidates;
+  };
+  Config config;
+  const ScenarioSpec spec{"random", 10.0, 20, 3, 2};
+  std::vector<Vec2> end[2];
+  int steps[2] = {0, 0};
+  Recording custom;
+  for (int path = 0; path < 2; ++path) {
+    World w(MakeScenario(spec, config, 5), config, 5);
+    auto planner = MakeGeometricPlanner("orca", config);
+    planner->Reset(5);
+    SwarmStepper stepper;
+    stepper.sensing_path = SwarmStepper::SensingPath::kGatherAndSort;
+    if (path == 1) stepper.custom_sensing = &custom;
+    while (!w.done() && w.steps() < 200) stepper.Step(w, *planner);
+    steps[path] = w.steps();
+    for (const Robot& r : w.robots()) end[path].push_back(r.position);
+  }
+  EXPECT_EQ(custom.prepared, steps[1]);
+  EXPECT_EQ(steps[0], steps[1]);
+  EXPECT_EQ(end[0], end[1]);
+}
+
 }  // namespace
 }  // namespace swarmnav
