@@ -39,6 +39,9 @@ SWARMNAV_COMMAND("train", "Train the SwarmNav (or RL-RVO) policy with PPO and th
       ->excludes(resume);
   sub.add_option("--threads", o->threads, "torch and evaluation threads")->capture_default_str();
   sub.add_flag("--quiet", o->quiet, "no per-epoch progress on stderr");
+  sub.add_option("--stop-after", o->stop_after_epochs,
+                 "stop after this many epochs, last.pt written (--resume goes on exactly from there)")
+      ->check(CLI::Range(1, 100000000));
   sub.add_flag("--force", o->force, "start a new run in an --out that already holds one (its files are overwritten)")
       ->excludes(resume);
   return [o] {
@@ -54,8 +57,8 @@ SWARMNAV_COMMAND("train", "Train the SwarmNav (or RL-RVO) policy with PPO and th
 #endif
     const TrainResult r = RunTraining(opt);
     const EpochStats* last = r.epochs.empty() ? nullptr : &r.epochs.back();
-    std::printf("checkpoint=%s epochs=%zu best_eval_success=%.3f", r.final_checkpoint.c_str(), r.epochs.size(),
-                r.best_success);
+    std::printf("checkpoint=%s epochs=%zu best_eval_success=%.3f%s", r.final_checkpoint.c_str(), r.epochs.size(),
+                r.best_success, r.stopped_early ? " stopped_early=1" : "");
     if (last) std::printf(" wall_s=%.1f env_steps=%lld", last->wall_s, last->env_steps);
     std::printf("\n");
     return 0;

@@ -63,6 +63,8 @@ class AckermannController {
   AckermannCommand Compute(const AckermannState& car, Vec2 command, double dt);
 
   const AckermannControllerState& state() const { return state_; }
+  // Puts back a state read from state() (a world restored from a training checkpoint).
+  void Restore(const AckermannControllerState& state) { state_ = state; }
   const AckermannParams& params() const { return params_; }
 
  private:

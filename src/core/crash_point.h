@@ -5,7 +5,7 @@
 //
 // Unset (every normal run), CrashPoint is one comparison. Names in use: "commit.temporaries",
 // "commit.journal", "commit.rename" (WriteFilesAtomic, eval/report.cc); "checkpoint.prev_link", "checkpoint.prev",
-// "checkpoint.opt", "checkpoint.pt", "checkpoint.sidecar" (SaveCheckpoint, policy/network.cc).
+// "checkpoint.opt", "checkpoint.env", "checkpoint.pt", "checkpoint.sidecar" (SaveCheckpoint, policy/network.cc).
 #pragma once
 
 namespace swarmnav {

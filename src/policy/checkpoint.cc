@@ -93,6 +93,7 @@ void WriteSidecar(const std::string& checkpoint_path, const CheckpointMeta& m) {
   if (!m.weights_sha256.empty()) {
     j["files"] = {{"pt_sha256", m.weights_sha256}};
     if (!m.optimizer_sha256.empty()) j["files"]["opt_sha256"] = m.optimizer_sha256;
+    if (!m.env_sha256.empty()) j["files"]["env_sha256"] = m.env_sha256;
   }
   if (!m.tensor_shapes.empty()) {
     j["tensors"] = json::object();
@@ -186,7 +187,9 @@ CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
     if (j.contains("files")) {
       m.weights_sha256 = j["files"].at("pt_sha256").get<std::string>();
       m.optimizer_sha256 = j["files"].value("opt_sha256", std::string());
-      if (m.weights_sha256.size() != 64 || (!m.optimizer_sha256.empty() && m.optimizer_sha256.size() != 64))
+      m.env_sha256 = j["files"].value("env_sha256", std::string());
+      if (m.weights_sha256.size() != 64 || (!m.optimizer_sha256.empty() && m.optimizer_sha256.size() != 64) ||
+          (!m.env_sha256.empty() && m.env_sha256.size() != 64))
         throw InputError(path + ": files: expected SHA-256 digests of 64 hex digits");
     }
     field = "tensors";

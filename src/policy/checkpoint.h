@@ -39,8 +39,10 @@ struct CheckpointMeta {
   int world_size = 1;
   std::vector<std::string> rank_rng_states;
   // Integrity (sidecar "files" and "tensors"; absent in sidecars written before them): SHA-256 of the
-  // .pt and of the optimizer state (.pt.opt, "" when none), and each parameter's name and shape.
-  std::string weights_sha256, optimizer_sha256;
+  // .pt, of the optimizer state (.pt.opt, "" when none) and of the training environment's state
+  // (.pt.env, written mid-stage so that --resume goes on exactly; "" when none), and each parameter's
+  // name and shape.
+  std::string weights_sha256, optimizer_sha256, env_sha256;
   std::vector<std::pair<std::string, std::vector<int64_t>>> tensor_shapes;
 };
 

@@ -1,6 +1,9 @@
 #include "policy/network.h"
 
 #include "core/crash_point.h"
+
+#include <fstream>
+#include <iterator>
 #include "core/file_hash.h"
 
 #include <algorithm>
@@ -141,7 +144,7 @@ std::string ShapeText(const std::vector<int64_t>& shape) {
 }  // namespace
 
 void SaveCheckpoint(const std::string& path, ActorCritic& net, const CheckpointMeta& meta_in,
-                    torch::optim::Optimizer* optimizer) {
+                    torch::optim::Optimizer* optimizer, const std::string* env_state) {
   CheckpointMeta meta = meta_in;
   if (optimizer) KeepPrevious(path);  // a resumable checkpoint: the previous whole triple stays as <path>.prev
   CrashPoint("checkpoint.prev");
@@ -154,6 +157,20 @@ void SaveCheckpoint(const std::string& path, ActorCritic& net, const CheckpointM
     meta.optimizer_sha256 = Sha256File(path + ".opt.tmp");
     std::filesystem::rename(path + ".opt.tmp", path + ".opt");
     CrashPoint("checkpoint.opt");
+  }
+  if (env_state) {
+    {
+      std::ofstream f(path + ".env.tmp", std::ios::binary | std::ios::trunc);
+      f.write(env_state->data(), static_cast<std::streamsize>(env_state->size()));
+      if (!f) throw std::runtime_error(path + ".env.tmp: cannot write");
+    }
+    meta.env_sha256 = Sha256File(path + ".env.tmp");
+    std::filesystem::rename(path + ".env.tmp", path + ".env");
+    CrashPoint("checkpoint.env");
+  } else {
+    meta.env_sha256.clear();
+    std::error_code ec;
+    std::filesystem::remove(path + ".env", ec);  // the new sidecar names none; .prev keeps its own
   }
   std::filesystem::rename(tmp, path);
   CrashPoint("checkpoint.pt");
@@ -173,6 +190,8 @@ bool CheckpointIsConsistent(const std::string& path, bool with_optimizer) {
     const CheckpointMeta meta = ReadSidecar(path);
     if (meta.weights_sha256.empty()) return true;  // written before integrity hashes: trusted as before
     if (Sha256File(path) != meta.weights_sha256) return false;
+    if (!meta.env_sha256.empty() && (!fs::is_regular_file(path + ".env", ec) || Sha256File(path + ".env") != meta.env_sha256))
+      return false;
     return !with_optimizer || meta.optimizer_sha256.empty() || Sha256File(path + ".opt") == meta.optimizer_sha256;
   } catch (const InputError&) {
     return false;
@@ -184,7 +203,9 @@ void KeepPrevious(const std::string& path) {
   if (!CheckpointIsConsistent(path, fs::exists(path + ".opt"))) return;  // nothing whole to keep
   // Hard links of the current files, each renamed into place: until all three are linked the current
   // triple is untouched; afterwards <path>.prev is whole while the new files are renamed in.
-  for (const std::string& suffix : {std::string(".json"), std::string(".opt"), std::string("")}) {
+  std::error_code gone;
+  fs::remove(path + ".prev.env", gone);  // the old .prev's, if any; the current one is linked below when it has one
+  for (const std::string& suffix : {std::string(".json"), std::string(".opt"), std::string(".env"), std::string("")}) {
     const std::string from = (suffix == ".json" ? SidecarPath(path) : path + suffix);
     const std::string to = (suffix == ".json" ? SidecarPath(path + ".prev") : path + ".prev" + suffix);
     if (!fs::exists(from)) continue;
@@ -238,6 +259,18 @@ ActorCritic LoadCheckpoint(const std::string& path, CheckpointMeta* meta_out) {
     throw InputError(SidecarPath(path) + ": tensors: the recorded parameter shapes differ from " + path + "'s");
   if (meta_out) *meta_out = meta;
   return net;
+}
+
+std::string LoadEnvState(const std::string& path) {
+  const CheckpointMeta meta = ReadSidecar(path);
+  if (meta.env_sha256.empty()) return "";
+  const std::string env = path + ".env";
+  if (!std::filesystem::exists(env)) throw InputError(env + ": environment state not found (named by files.env_sha256 in " + SidecarPath(path) + ")");
+  if (Sha256File(env) != meta.env_sha256)
+    throw InputError(env + ": its content does not match files.env_sha256 in " + SidecarPath(path) +
+                     " (corrupted, or a checkpoint write was cut off)");
+  std::ifstream f(env, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
 }
 
 void LoadOptimizer(const std::string& path, torch::optim::Optimizer& optimizer) {

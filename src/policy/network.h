@@ -47,15 +47,20 @@ ActorCritic MakeNetwork(const CheckpointMeta& meta);
 // Whether the .pt (and, with_optimizer, its .opt) match the sidecar's hashes: a whole checkpoint.
 bool CheckpointIsConsistent(const std::string& path, bool with_optimizer);
 // Before a resumable checkpoint (one with optimizer state) is overwritten, its whole files are kept as
-// <path>.prev, <path>.prev.json, <path>.prev.opt (hard links, each renamed into place).
+// <path>.prev, <path>.prev.json, <path>.prev.opt, <path>.prev.env (hard links, each renamed into place).
 void KeepPrevious(const std::string& path);
 // The checkpoint --resume continues from: <last_path> when whole, else <last_path>.prev when whole (a
 // kill cut the last write off; said on stderr), else an InputError.
 std::string ResumeCheckpoint(const std::string& last_path);
 
-// `path` (parameters) and its sidecar, atomically; the optimizer state to `path`.opt when given.
+// `path` (parameters) and its sidecar, atomically; the optimizer state to `path`.opt when given, the
+// training environment's state (RolloutEnv::SaveState) to `path`.env when given (else no .env belongs
+// to the checkpoint: one left from an earlier write is removed).
 void SaveCheckpoint(const std::string& path, ActorCritic& net, const CheckpointMeta& meta,
-                    torch::optim::Optimizer* optimizer = nullptr);
+                    torch::optim::Optimizer* optimizer = nullptr, const std::string* env_state = nullptr);
+// The environment state of `path` (its .env, checked against the sidecar's files.env_sha256), or "" when
+// the checkpoint has none. InputError naming the file when it does not match.
+std::string LoadEnvState(const std::string& path);
 // Reads the sidecar, rebuilds the network from it and loads the parameters (and the optimizer state
 // from `path`.opt when `optimizer` is given and the file exists).
 ActorCritic LoadCheckpoint(const std::string& path, CheckpointMeta* meta = nullptr);

@@ -250,6 +250,7 @@ TrainResult RunTraining(const TrainOptions& opt) {
                        "'s network section");
   }
   std::string resume_path = last_path;
+  std::string resume_env_state;
   if (opt.resume) {
     resume_path = ResumeCheckpoint(last_path);
     CheckpointMeta meta;
@@ -267,6 +268,9 @@ TrainResult RunTraining(const TrainOptions& opt) {
     std::istringstream is(ranks > 1 && !meta.rank_rng_states.empty() ? meta.rank_rng_states[dist::Rank()] : meta.rng_state);
     is >> rng;
     if (!is) throw InputError(SidecarPath(last_path) + ": trainer.rng_state: unreadable");
+    // Mid-stage: the worlds as they were (one-process runs of the 2-D back-end save them), so the run goes
+    // on exactly; without them the stage's episodes start afresh from a new environment.
+    if (start_epoch > 0) resume_env_state = LoadEnvState(resume_path);
   }
   if (dist::Active()) {
     BroadcastParameters(net);
@@ -302,6 +306,7 @@ TrainResult RunTraining(const TrainOptions& opt) {
 
   TrainResult result;
   result.best_success = best;
+  int epochs_this_run = 0;
   const auto t0 = std::chrono::steady_clock::now();
   const int D = kSelfDim + table.m * kSurDim;
   const int T = hp.rollout_steps;
@@ -309,8 +314,18 @@ TrainResult RunTraining(const TrainOptions& opt) {
   for (int si = start_stage; si < static_cast<int>(pc.stages.size()); ++si) {
     const StageParams& stage = pc.stages[si];
     const bool last_stage = si + 1 == static_cast<int>(pc.stages.size());
-    const std::unique_ptr<RolloutEnv> env_ptr = MakeEnv(pc, stage, opt, rng());
+    // The environment's seed is drawn at the stage's start; a mid-stage resume with the saved worlds draws
+    // nothing (the trainer's RNG was saved after that draw) and puts the worlds back instead.
+    const bool restore_env = si == start_stage && start_epoch > 0 && !resume_env_state.empty();
+    const std::unique_ptr<RolloutEnv> env_ptr = MakeEnv(pc, stage, opt, restore_env ? 0 : rng());
     RolloutEnv& env = *env_ptr;
+    if (restore_env) {
+      try {
+        env.LoadState(resume_env_state);
+      } catch (const std::runtime_error& e) {
+        throw InputError(resume_path + ".env: " + e.what());
+      }
+    }
     const int A = env.slots();
     torch::Tensor obs_buf = torch::zeros({T, A, D});
     torch::Tensor act_buf = torch::zeros({T, A, 2});
@@ -499,11 +514,20 @@ TrainResult RunTraining(const TrainOptions& opt) {
         result.epochs.push_back(s);
         result.best_success = best;
         // last.pt's sidecar holds every rank's RNG state (a collective: every rank takes part).
-        const bool save_last = (epoch + 1) % hp.checkpoint_every == 0 || stage_end;
+        ++epochs_this_run;
+        const bool stop_here = opt.stop_after_epochs > 0 && epochs_this_run >= opt.stop_after_epochs;
+        const bool save_last = (epoch + 1) % hp.checkpoint_every == 0 || stage_end || stop_here;
         const std::vector<std::string> rank_rngs =
             save_last && dist::Active() ? dist::AllGather(RngState(rng)) : std::vector<std::string>{};
         if (save_last && dist::Active()) CheckRanksAgree(net, total_epochs);
-        if (!root) continue;
+        if (!root) {  // the other ranks stop with rank 0
+          if (stop_here && !(stage_end && last_stage)) {
+            result.final_checkpoint = last_path;
+            result.stopped_early = true;
+            return result;
+          }
+          continue;
+        }
         csv << si << ',' << stage.name << ',' << epoch << ',' << total_epochs << ',' << s.env_steps << ','
             << s.wall_s << ',' << s.mean_reward << ',' << s.episode_return << ',' << s.episodes << ','
             << s.train_success << ',' << s.arrive_frac << ',' << s.collide_frac << ',' << s.pg_loss << ','
@@ -531,12 +555,23 @@ TrainResult RunTraining(const TrainOptions& opt) {
         if (save_last) {
           CheckpointMeta meta = MakeMeta(pc, opt, next_stage, next_epoch, total_epochs, env_steps, best_to_save, rng);
           meta.rank_rng_states = rank_rngs;
-          SaveCheckpoint(last_path, net, meta, &optimizer);
+          // Mid-stage, the worlds go with it (one process only: under mpirun each rank has its own).
+          std::string env_state;
+          const bool with_env = !stage_end && !dist::Active() && env.SaveState(env_state);
+          SaveCheckpoint(last_path, net, meta, &optimizer, with_env ? &env_state : nullptr);
         }
         if (stage_end) {
           SaveCheckpoint((fs::path(opt.out_dir) / (stage.name + ".pt")).string(), net,
                          MakeMeta(pc, opt, next_stage, 0, total_epochs, env_steps, best, rng));
           if (!last_stage) best = -1.0;
+        }
+        if (stop_here && !(stage_end && last_stage)) {
+          if (!opt.quiet)
+            std::cerr << "[train] stopped after " << epochs_this_run << " epochs as asked; --resume goes on from "
+                      << last_path << std::endl;
+          result.final_checkpoint = last_path;
+          result.stopped_early = true;
+          return result;
         }
       }
     }

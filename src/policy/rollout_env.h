@@ -8,6 +8,8 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "policy/policy_config.h"
@@ -33,6 +35,13 @@ class RolloutEnv {
   virtual void Step(std::span<const float> actions, std::vector<float>& rewards, std::vector<uint8_t>& dones) = 0;
   // Statistics of the episodes finished since the last call.
   virtual EpisodeStats TakeStats() = 0;
+  // Everything the environment will go on from (worlds mid-episode, RNGs, per-slot bookkeeping), for a
+  // checkpoint between two epochs: an environment built for the same stage and given it by LoadState
+  // continues exactly as this one would. false: this environment cannot (its episodes restart on resume).
+  virtual bool SaveState(std::string& out) const { return false; }
+  // Throws std::runtime_error on a state it cannot take (another stage's, or damaged bytes); the
+  // environment is then not to be used.
+  virtual void LoadState(const std::string& state) { throw std::runtime_error("this environment keeps no state"); }
 };
 
 struct EnvRequest {

@@ -18,6 +18,9 @@ struct TrainOptions {
   std::string init_checkpoint;  // non-empty: start from these weights (fine-tuning); stage 1, fresh optimiser
   int threads = 2;            // torch intra-op threads (and evaluation threads)
   bool quiet = false;         // no per-epoch progress on stderr
+  // > 0: stop after this many epochs of this invocation, last.pt written at the last of them (a run in
+  // pieces: --resume goes on exactly where it stopped, mid-stage included).
+  int stop_after_epochs = 0;
   std::string commit = "unknown";
   // The MuJoCo back-end for stages with backend: mujoco (the CLI passes plugin/mujoco_vec_env.h's; the
   // policy layer cannot build one itself). Empty: such a stage is refused before anything is written.
@@ -41,8 +44,9 @@ struct EpochStats {
 
 struct TrainResult {
   std::vector<EpochStats> epochs;  // this run's epochs (not those before a resume)
-  std::string final_checkpoint;
+  std::string final_checkpoint;  // final.pt; last.pt when the run stopped early (stop_after_epochs)
   double best_success = -1;
+  bool stopped_early = false;
 };
 
 // Throws InputError for a bad config or a missing resume checkpoint.

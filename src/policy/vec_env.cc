@@ -1,5 +1,8 @@
 #include "policy/vec_env.h"
 
+#include <sstream>
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 #include <thread>
@@ -278,6 +281,72 @@ EpisodeStats VecEnv::TakeStats() {
   EpisodeStats s = stats_;
   stats_ = EpisodeStats{};
   return s;
+}
+
+namespace {
+constexpr unsigned long long kVecEnvStateVersion = 1;
+}  // namespace
+
+bool VecEnv::SaveState(std::string& out) const {
+  dist::ByteWriter w;
+  std::ostringstream rng;
+  rng << rng_;
+  w.Put(kVecEnvStateVersion).Put(envs_).Put(slots_per_env_).Put(obs_dim_).Put(rng.str());
+  for (const auto& world : worlds_) world->SaveState(w);
+  for (float x : obs_) w.Put(x);
+  for (uint8_t a : active_) w.Put(a);
+  for (double r : returns_) w.Put(r);
+  for (int k : episode_steps_) w.Put(k);
+  w.Put(stats_.episodes).Put(stats_.successes).Put(stats_.robots).Put(stats_.arrived).Put(stats_.collided)
+      .Put(stats_.return_sum);
+  out = w.bytes();
+  return true;
+}
+
+void VecEnv::LoadState(const std::string& state) {
+  dist::ByteReader in(state);
+  try {
+    if (in.Get<unsigned long long>() != kVecEnvStateVersion) throw std::runtime_error("unknown version");
+    const int envs = in.Get<int>(), per_env = in.Get<int>(), dim = in.Get<int>();
+    if (envs != envs_ || per_env != slots_per_env_ || dim != obs_dim_)
+      throw std::runtime_error("saved for " + std::to_string(envs) + " worlds of " + std::to_string(per_env) +
+                               " slots and observations of " + std::to_string(dim) + ", this stage has " +
+                               std::to_string(envs_) + ", " + std::to_string(slots_per_env_) + " and " +
+                               std::to_string(obs_dim_));
+    std::istringstream rng(in.GetString());
+    std::mt19937_64 engine;
+    rng >> engine;
+    if (!rng) throw std::runtime_error("unreadable RNG state");
+    for (auto& world : worlds_) world->LoadState(in);
+    std::vector<float> obs(obs_.size());
+    for (float& x : obs) x = in.Get<float>();
+    std::vector<uint8_t> active(active_.size());
+    for (uint8_t& a : active) a = in.Get<uint8_t>();
+    std::vector<double> returns(returns_.size());
+    for (double& r : returns) r = in.Get<double>();
+    std::vector<int> steps(episode_steps_.size());
+    for (int& k : steps) k = in.Get<int>();
+    EpisodeStats stats;
+    stats.episodes = in.Get<int>();
+    stats.successes = in.Get<int>();
+    stats.robots = in.Get<int>();
+    stats.arrived = in.Get<int>();
+    stats.collided = in.Get<int>();
+    stats.return_sum = in.Get<double>();
+    if (!in.done()) throw std::runtime_error("bytes left over");
+    for (int e = 0; e < envs_; ++e)  // a slot acts only for a robot its world has
+      for (int k = 0; k < slots_per_env_; ++k)
+        if (active[static_cast<size_t>(e) * slots_per_env_ + k] && k >= static_cast<int>(worlds_[e]->robots().size()))
+          throw std::runtime_error("an active slot without its robot");
+    rng_ = engine;
+    obs_ = std::move(obs);
+    active_ = std::move(active);
+    returns_ = std::move(returns);
+    episode_steps_ = std::move(steps);
+    stats_ = stats;
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("environment state: ") + e.what());
+  }
 }
 
 }  // namespace swarmnav

@@ -77,6 +77,8 @@ class VecEnv final : public RolloutEnv {
   const std::vector<uint8_t>& active() const override { return active_; }
   void Step(std::span<const float> actions, std::vector<float>& rewards, std::vector<uint8_t>& dones) override;
   EpisodeStats TakeStats() override;
+  bool SaveState(std::string& out) const override;
+  void LoadState(const std::string& state) override;
 
  private:
   // Per-thread buffers.

@@ -1,7 +1,12 @@
 #include "world/world.h"
 
+#include "world/scenario.h"
+
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace swarmnav {
 
@@ -30,22 +35,191 @@ World::World(Scenario scenario, Config config, uint64_t seed)
     // Cells of half the sensing range: a k-nearest query in a crowd stops within a few cells, a radius
     // query over r_max visits at most 5 x 5 (measured on the ORCA classic circle and 60-robot rows).
     : s_(std::move(scenario)), config_(std::move(config)), rng_(seed), grid_(std::max(config_.table.r_max / 2.0, 0.5)) {
-  if (config_.world.ackermann()) {
-    AckermannParams p;
-    p.max_speed = config_.world.car_max_speed;
-    p.max_yaw_rate = config_.world.car_max_yaw_rate;
-    p.max_accel = config_.world.car_max_accel;
-    p.wheelbase = config_.world.car_wheelbase;
-    p.max_steer = config_.world.car_max_steer;
-    p.max_steer_rate = config_.world.car_max_steer_rate;
-    const AckermannController car = AckermannController::Create(p);
-    cars_.assign(s_.robots.size(), car);
-  }
+  if (config_.world.ackermann()) cars_.assign(s_.robots.size(), MakeCar());
   robot_pos_.resize(s_.robots.size());
   for (size_t i = 0; i < s_.robots.size(); ++i) robot_pos_[i] = s_.robots[i].position;
   grid_.Build(robot_pos_);
   StepEvents ignored;
   DetectEvents(ignored);  // overlapping starts count as collisions at t = 0
+}
+
+AckermannController World::MakeCar() const {
+  AckermannParams p;
+  p.max_speed = config_.world.car_max_speed;
+  p.max_yaw_rate = config_.world.car_max_yaw_rate;
+  p.max_accel = config_.world.car_max_accel;
+  p.wheelbase = config_.world.car_wheelbase;
+  p.max_steer = config_.world.car_max_steer;
+  p.max_steer_rate = config_.world.car_max_steer_rate;
+  return AckermannController::Create(p);
+}
+
+namespace {
+
+// Field by field (never a struct's bytes: its padding would make equal states differ in the file).
+bool GetBool(dist::ByteReader& in) {
+  const auto b = in.Get<uint8_t>();  // Put(bool) wrote one byte, 0 or 1
+  if (b > 1) throw std::runtime_error("world state: a flag byte is " + std::to_string(b) + ", not 0 or 1");
+  return b == 1;
+}
+void PutRobot(dist::ByteWriter& out, const Robot& r) {
+  out.Put(r.position).Put(r.velocity).Put(r.heading).Put(r.start).Put(r.goal).Put(r.radius).Put(r.arrived)
+      .Put(r.collided).Put(r.arrival_time).Put(r.path_length);
+}
+Robot GetRobot(dist::ByteReader& in) {
+  Robot r;
+  r.position = in.Get<Vec2>();
+  r.velocity = in.Get<Vec2>();
+  r.heading = in.Get<double>();
+  r.start = in.Get<Vec2>();
+  r.goal = in.Get<Vec2>();
+  r.radius = in.Get<double>();
+  r.arrived = GetBool(in);
+  r.collided = GetBool(in);
+  r.arrival_time = in.Get<double>();
+  r.path_length = in.Get<double>();
+  return r;
+}
+void PutDynamic(dist::ByteWriter& out, const DynamicObstacle& o) {
+  out.Put(o.position).Put(o.velocity).Put(o.radius).Put(o.speed).Put(o.next_turn);
+  out.Put(static_cast<unsigned long long>(o.track.size()));
+  for (const Vec2& q : o.track) out.Put(q);
+}
+void PutStatic(dist::ByteWriter& out, const StaticObstacle& o) {
+  out.Put(static_cast<int>(o.shape)).Put(o.center).Put(o.radius).Put(o.half_extents);
+}
+StaticObstacle GetStatic(dist::ByteReader& in) {
+  StaticObstacle o;
+  const int shape = in.Get<int>();
+  if (shape != static_cast<int>(StaticObstacle::Shape::kDisc) && shape != static_cast<int>(StaticObstacle::Shape::kBox))
+    throw std::runtime_error("world state: unknown static obstacle shape " + std::to_string(shape));
+  o.shape = static_cast<StaticObstacle::Shape>(shape);
+  o.center = in.Get<Vec2>();
+  o.radius = in.Get<double>();
+  o.half_extents = in.Get<Vec2>();
+  return o;
+}
+void PutRecord(dist::ByteWriter& out, const CollisionRecord& c) {
+  out.Put(c.time).Put(c.robot).Put(static_cast<int>(c.other_kind)).Put(c.other).Put(c.position).Put(c.speed)
+      .Put(c.depth).Put(c.rank_before);
+}
+CollisionRecord GetRecord(dist::ByteReader& in) {
+  CollisionRecord c;
+  c.time = in.Get<double>();
+  c.robot = in.Get<int>();
+  const int kind = in.Get<int>();
+  if (kind < static_cast<int>(HitKind::kRobot) || kind > static_cast<int>(HitKind::kStaticObstacle))
+    throw std::runtime_error("world state: unknown collision kind " + std::to_string(kind));
+  c.other_kind = static_cast<HitKind>(kind);
+  c.other = in.Get<int>();
+  c.position = in.Get<Vec2>();
+  c.speed = in.Get<double>();
+  c.depth = in.Get<double>();
+  c.rank_before = in.Get<int>();
+  return c;
+}
+void PutCar(dist::ByteWriter& out, const AckermannControllerState& c) {
+  out.Put(c.speed).Put(c.steering).Put(c.reversing).Put(c.reversed).Put(c.turning_round);
+}
+AckermannControllerState GetCar(dist::ByteReader& in) {
+  AckermannControllerState c;
+  c.speed = in.Get<double>();
+  c.steering = in.Get<double>();
+  c.reversing = GetBool(in);
+  c.reversed = in.Get<double>();
+  c.turning_round = GetBool(in);
+  return c;
+}
+unsigned long long GetCount(dist::ByteReader& in, unsigned long long limit, const char* what) {
+  const auto n = in.Get<unsigned long long>();
+  if (n > limit)
+    throw std::runtime_error(std::string("world state: ") + what + " count " + std::to_string(n) + " exceeds " +
+                             std::to_string(limit));
+  return n;
+}
+
+}  // namespace
+
+void World::SaveState(dist::ByteWriter& out) const {
+  std::ostringstream rng;
+  rng << rng_;
+  out.Put(s_.layout).Put(s_.map_size).Put(s_.time_limit);
+  out.Put(static_cast<unsigned long long>(s_.robots.size()));
+  for (const Robot& r : s_.robots) PutRobot(out, r);
+  out.Put(static_cast<unsigned long long>(s_.dynamic_obstacles.size()));
+  for (const DynamicObstacle& o : s_.dynamic_obstacles) PutDynamic(out, o);
+  out.Put(static_cast<unsigned long long>(s_.static_obstacles.size()));
+  for (const StaticObstacle& o : s_.static_obstacles) PutStatic(out, o);
+  out.Put(rng.str()).Put(time_).Put(steps_).Put(any_collision_).Put(min_separation_).Put(overlap_steps_);
+  out.Put(static_cast<unsigned long long>(collisions_.size()));
+  for (const CollisionRecord& c : collisions_) PutRecord(out, c);
+  out.Put(static_cast<unsigned long long>(cars_.size()));
+  for (const AckermannController& c : cars_) PutCar(out, c.state());
+}
+
+void World::LoadState(dist::ByteReader& in) {
+  const auto limit = static_cast<unsigned long long>(kMaxScenarioRobots);
+  Scenario s;
+  s.layout = in.GetString();
+  s.map_size = in.Get<double>();
+  s.time_limit = in.Get<double>();
+  if (!(s.map_size > 0.0) || !(s.map_size <= kMaxScenarioMap))
+    throw std::runtime_error("world state: map size " + std::to_string(s.map_size) + " outside (0, " +
+                             std::to_string(kMaxScenarioMap) + "]");
+  s.robots.resize(GetCount(in, limit, "robot"));
+  for (Robot& r : s.robots) {
+    r = GetRobot(in);
+    if (!std::isfinite(r.position.x) || !std::isfinite(r.position.y))
+      throw std::runtime_error("world state: a robot position is not finite");
+  }
+  s.dynamic_obstacles.resize(GetCount(in, limit, "dynamic obstacle"));
+  for (DynamicObstacle& o : s.dynamic_obstacles) {
+    o.position = in.Get<Vec2>();
+    o.velocity = in.Get<Vec2>();
+    o.radius = in.Get<double>();
+    o.speed = in.Get<double>();
+    o.next_turn = in.Get<double>();
+    o.track.resize(GetCount(in, 1ULL << 24, "track point"));
+    for (Vec2& q : o.track) q = in.Get<Vec2>();
+  }
+  s.static_obstacles.resize(GetCount(in, limit, "static obstacle"));
+  for (StaticObstacle& o : s.static_obstacles) o = GetStatic(in);
+  std::istringstream rng(in.GetString());
+  std::mt19937_64 engine;
+  rng >> engine;
+  if (!rng) throw std::runtime_error("world state: unreadable RNG state");
+  const double time = in.Get<double>();
+  const int steps = in.Get<int>();
+  const bool any_collision = GetBool(in);
+  const double min_separation = in.Get<double>();
+  const long long overlap_steps = in.Get<long long>();
+  std::vector<CollisionRecord> collisions(GetCount(in, 1ULL << 24, "collision record"));
+  for (CollisionRecord& c : collisions) c = GetRecord(in);
+  std::vector<AckermannControllerState> cars(GetCount(in, limit, "car"));
+  for (AckermannControllerState& c : cars) c = GetCar(in);
+  if (!std::isfinite(time) || !(time >= 0.0) || steps < 0 || overlap_steps < 0)
+    throw std::runtime_error("world state: clock or counters out of range");
+  if (cars.size() != (config_.world.ackermann() ? s.robots.size() : 0))
+    throw std::runtime_error("world state: " + std::to_string(cars.size()) + " car controllers for " +
+                             std::to_string(s.robots.size()) + " robots under this config's dynamics");
+  // Everything read: now replace this world's state.
+  s_ = std::move(s);
+  rng_ = engine;
+  time_ = time;
+  steps_ = steps;
+  any_collision_ = any_collision;
+  min_separation_ = min_separation;
+  overlap_steps_ = overlap_steps;
+  collisions_ = std::move(collisions);
+  cars_.clear();
+  for (const AckermannControllerState& c : cars) {
+    cars_.push_back(MakeCar());
+    cars_.back().Restore(c);
+  }
+  robot_pos_.resize(s_.robots.size());
+  for (size_t i = 0; i < s_.robots.size(); ++i) robot_pos_[i] = s_.robots[i].position;
+  grid_.Build(robot_pos_);
+  last_count_.clear();  // PerceiveNearest's hints start afresh (speed only)
 }
 
 SelfState World::Self(int i) const {

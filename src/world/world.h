@@ -9,6 +9,7 @@
 #include "control/ackermann_controller.h"
 #include "core/config.h"
 #include "core/observation.h"
+#include "dist/bytes.h"
 #include "world/entities.h"
 #include "world/spatial_grid.h"
 
@@ -84,6 +85,13 @@ class World {
   // collided, training.on_collision = restart); the trial's collision, once recorded, stays recorded.
   void Respawn(int i);
 
+  // The whole evolving state (the scenario as it stands, the RNG, clock, counters, collision records and
+  // the cars' controllers) as bytes, and back into a World built with the same config: the restored
+  // world goes on exactly as this one would (training's mid-stage --resume). LoadState throws
+  // std::runtime_error on bytes it cannot read or counts beyond the scenario limits (callers name the file).
+  void SaveState(dist::ByteWriter& out) const;
+  void LoadState(dist::ByteReader& in);
+
   // Clamp of eq. (6): per component to [v_min, v_max], then in norm to v_max.
   static Vec2 ClampVelocity(Vec2 v, const TableI& t);
 
@@ -100,6 +108,7 @@ class World {
   const std::vector<CollisionRecord>& collisions() const { return collisions_; }
 
  private:
+  AckermannController MakeCar() const;  // world.dynamics = ackermann: one robot's controller, at rest
   void MoveObstacles(double dt);
   void DetectEvents(StepEvents& ev);
   int RankBefore(int robot, HitKind kind, int other) const;

@@ -60,6 +60,8 @@ if(TARGET swarmnav_policy)
   set_tests_properties(cli.train_out_holds_a_run PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 120)
   swarmnav_cli_test(train_bad_margin 2 "stages[0].collision_margin: must be in [0, 1] m"
                     train --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_margin.yaml --out /tmp/sn_cli_bad_margin)
+  swarmnav_cli_test(train_stop_after_zero 2 "--stop-after: Value 0 not in range 1 to 100000000"
+                    train --stop-after 0 --out /tmp/sn_cli_stop0)
 endif()
 # More of issue #19's list: options, outputs and scenes refused with exit 2 and the option or key named.
 swarmnav_cli_test(bench_bad_filter 2 "--filter: '([' is not a valid regular expression" bench --filter "([")

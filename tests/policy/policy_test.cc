@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "eval/evaluation.h"
@@ -690,14 +691,26 @@ TEST(VecEnv, ParallelCollectorGivesTheSameResultsForEveryThreadCount) {
   EXPECT_TRUE(one.first == three.first);
 }
 
+// kTinyConfig with a second stage of `epochs` epochs (2-3 robots, an obstacle, a 5 cm margin).
+std::string TwoStageConfig(int epochs) {
+  return std::string(kTinyConfig) + "  - name: second\n    epochs: " + std::to_string(epochs) +
+         "\n    robots: [2, 3]\n    obstacles: 1\n    map_size: 4\n    eval_map: 4\n    collision_margin: 0.05\n"
+         "    update_epochs: 1\n";
+}
+
+// Both checkpoints hold the same parameters, bit for bit.
+void ExpectSameParameters(const std::string& path_a, const std::string& path_b) {
+  ActorCritic a = LoadCheckpoint(path_a), b = LoadCheckpoint(path_b);
+  for (const auto& kv : a->named_parameters())
+    EXPECT_TRUE(torch::equal(kv.value(), b->named_parameters()[kv.key()])) << kv.key();
+}
+
 TEST(Training, ResumeAtAStageBoundaryAfterAppendingAStageEqualsOneRun) {
   // How a curriculum grows: train stage 1, append stage 2 to the config, --resume. The result must be
   // the parameters of one uninterrupted two-stage run (weights, optimiser, counters and RNG restored;
   // the new stage draws new worlds from the restored RNG).
   const std::string dir = TempDir("resume_stage");
-  const std::string two = std::string(kTinyConfig) +
-                          "  - name: second\n    epochs: 2\n    robots: [2, 3]\n    obstacles: 1\n"
-                          "    map_size: 4\n    eval_map: 4\n    collision_margin: 0.05\n    update_epochs: 1\n";
+  const std::string two = TwoStageConfig(2);
   TrainOptions opt;
   opt.seed = 3;
   opt.threads = 1;
@@ -713,9 +726,54 @@ TEST(Training, ResumeAtAStageBoundaryAfterAppendingAStageEqualsOneRun) {
   const TrainResult grown = RunTraining(opt);
   ASSERT_EQ(grown.epochs.size(), 2u);  // only stage 2 ran after the resume
   EXPECT_EQ(grown.epochs.back().env_steps, whole.epochs.back().env_steps);
-  ActorCritic a = LoadCheckpoint(whole.final_checkpoint), b = LoadCheckpoint(grown.final_checkpoint);
-  for (const auto& kv : a->named_parameters())
-    EXPECT_TRUE(torch::equal(kv.value(), b->named_parameters()[kv.key()])) << kv.key();
+  ExpectSameParameters(whole.final_checkpoint, grown.final_checkpoint);
+}
+
+// A run in pieces, stopped mid-stage and at a stage boundary (--stop-after) and resumed each time,
+// equals one uninterrupted run: the worlds (mid-episode), their RNGs and the slots' bookkeeping go
+// with last.pt mid-stage (.env), so nothing restarts. The log's rows equal too (wall times aside).
+TEST(Training, StoppedMidStageAndResumedEqualsOneRun) {
+  const std::string dir = TempDir("resume_mid");
+  const std::string two = TwoStageConfig(3);
+  TrainOptions opt;
+  opt.seed = 4;
+  opt.threads = 1;
+  opt.quiet = true;
+  opt.config_path = WriteFile(dir, "two.yaml", two);
+  opt.out_dir = dir + "/whole";
+  const TrainResult whole = RunTraining(opt);
+  opt.out_dir = dir + "/pieces";
+  int runs = 0;
+  for (int piece : {1, 2, 1, 2}) {  // tiny: 1 | 2 (its end) | second: 1 | 2 (the end)
+    opt.stop_after_epochs = piece;
+    opt.resume = runs++ > 0;
+    const TrainResult r = RunTraining(opt);
+    EXPECT_EQ(static_cast<int>(r.epochs.size()), piece);
+    if (runs == 1 || runs == 3) {  // stopped mid-stage: the worlds were saved with last.pt
+      EXPECT_TRUE(r.stopped_early);
+      EXPECT_TRUE(fs::exists(opt.out_dir + "/last.pt.env")) << "piece " << runs;
+    }
+    if (runs == 2) EXPECT_FALSE(fs::exists(opt.out_dir + "/last.pt.env"));  // a stage boundary: none
+    if (runs == 4) EXPECT_FALSE(r.stopped_early);
+  }
+  ExpectSameParameters(whole.final_checkpoint, opt.out_dir + "/final.pt");
+  auto rows = [](const std::string& path) {  // train.csv without its wall-time columns
+    std::ifstream f(path);
+    std::vector<std::string> out;
+    for (std::string line; std::getline(f, line);) {
+      std::vector<std::string> cells;
+      std::stringstream ss(line);
+      for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+      if (cells.size() > 19) cells[5] = cells[18] = cells[19] = "";  // wall_s, rollout_s, update_s
+      std::string joined;
+      for (const std::string& c : cells) joined += c + ",";
+      out.push_back(joined);
+    }
+    return out;
+  };
+  const auto ra = rows(dir + "/whole/train.csv"), rb = rows(opt.out_dir + "/train.csv");
+  EXPECT_EQ(ra.size(), 7u);  // header + 6 epochs
+  EXPECT_EQ(ra, rb);
 }
 
 // The RL-RVO variant (authors' reward before the step, restart on collision, step limit, highest-risk

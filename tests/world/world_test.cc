@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "world/scenario.h"
 
 namespace swarmnav {
 namespace {
@@ -310,6 +314,90 @@ TEST(World, DynamicObstaclesKeepSpeedStayInsideAndAreSeedDeterministic) {
   }
   EXPECT_EQ(d.dynamic_obstacles()[0].position, e.dynamic_obstacles()[0].position);
   EXPECT_NE(d.dynamic_obstacles()[0].position, f.dynamic_obstacles()[0].position);
+}
+
+// A world saved mid-run and loaded into another World of the same config (built from any scenario) goes
+// on exactly as the original: positions, velocities, collision records, status, and the obstacles' walks
+// (whose RNG is part of the state). Under both dynamics.
+TEST(World, SavedStateLoadedIntoAnotherWorldGoesOnExactly) {
+  for (const char* dynamics : {"holonomic", "ackermann"}) {
+    Config c;
+    c.world.dynamics = dynamics;
+    const Scenario start = MakeScenario(ScenarioSpec{"random", 6.0, 12, 4, 2}, c, 17);
+    World a(start, c, 99);
+    auto commands = [&](const World& w, int t) {
+      std::vector<Vec2> v;
+      for (size_t i = 0; i < w.robots().size(); ++i)
+        v.push_back(Rotated(Vec2{1.2, 0.0}, 0.37 * static_cast<double>(i) + 0.05 * t));
+      return v;
+    };
+    for (int t = 0; t < 25; ++t) a.Step(commands(a, t));
+    dist::ByteWriter saved;
+    a.SaveState(saved);
+    World b(MakeScenario(ScenarioSpec{"circle", 9.0, 3, 0, 0}, c, 1), c, 5);  // another scenario and seed
+    dist::ByteReader in(saved.bytes());
+    b.LoadState(in);
+    EXPECT_TRUE(in.done());
+    ASSERT_EQ(b.robots().size(), a.robots().size());
+    for (int t = 25; t < 60; ++t) {
+      a.Step(commands(a, t));
+      b.Step(commands(b, t));
+    }
+    EXPECT_EQ(a.steps(), b.steps()) << dynamics;
+    EXPECT_EQ(a.time(), b.time());
+    EXPECT_EQ(a.status(), b.status());
+    EXPECT_EQ(a.min_separation(), b.min_separation());
+    EXPECT_EQ(a.overlap_steps(), b.overlap_steps());
+    for (size_t i = 0; i < a.robots().size(); ++i) {
+      EXPECT_EQ(a.robots()[i].position, b.robots()[i].position) << dynamics << " robot " << i;
+      EXPECT_EQ(a.robots()[i].velocity, b.robots()[i].velocity);
+      EXPECT_EQ(a.robots()[i].heading, b.robots()[i].heading);
+    }
+    for (size_t k = 0; k < a.dynamic_obstacles().size(); ++k)
+      EXPECT_EQ(a.dynamic_obstacles()[k].position, b.dynamic_obstacles()[k].position) << "obstacle " << k;
+    ASSERT_EQ(a.collisions().size(), b.collisions().size());
+    EXPECT_GT(a.collisions().size(), 0u);  // the commands make robots collide: records are compared
+    for (size_t k = 0; k < a.collisions().size(); ++k) {
+      EXPECT_EQ(a.collisions()[k].robot, b.collisions()[k].robot);
+      EXPECT_EQ(a.collisions()[k].time, b.collisions()[k].time);
+      EXPECT_EQ(a.collisions()[k].depth, b.collisions()[k].depth);
+    }
+    // The same state saves to the same bytes (field by field: no padding in the file).
+    dist::ByteWriter again_a, again_b;
+    a.SaveState(again_a);
+    b.SaveState(again_b);
+    EXPECT_EQ(again_a.bytes(), again_b.bytes());
+  }
+}
+
+TEST(World, DamagedStateIsRefusedAndNamed) {
+  Config c;
+  World a(MakeScenario(ScenarioSpec{"circle", 6.0, 4, 1, 0}, c, 3), c, 3);
+  dist::ByteWriter saved;
+  a.SaveState(saved);
+  const std::string bytes = saved.bytes();
+  World b(MakeScenario(ScenarioSpec{"circle", 6.0, 4, 1, 0}, c, 3), c, 3);
+  const std::string truncated = bytes.substr(0, bytes.size() / 2);
+  dist::ByteReader cut(truncated);
+  EXPECT_THROW(b.LoadState(cut), std::runtime_error);
+  // A robot count far beyond the scenario limit (the count follows the layout string and two doubles).
+  std::string huge = bytes;
+  const size_t count_at = 8 + std::string("circle").size() + 16;
+  const unsigned long long n = 1ULL << 40;
+  std::memcpy(huge.data() + count_at, &n, sizeof n);
+  dist::ByteReader big(huge);
+  try {
+    b.LoadState(big);
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("robot count"), std::string::npos) << e.what();
+  }
+  // A world of Ackermann cars refuses a holonomic world's state (no controllers in it).
+  Config car = c;
+  car.world.dynamics = "ackermann";
+  World w(MakeScenario(ScenarioSpec{"circle", 6.0, 4, 1, 0}, car, 3), car, 3);
+  dist::ByteReader plain(bytes);
+  EXPECT_THROW(w.LoadState(plain), std::runtime_error);
 }
 
 }  // namespace
