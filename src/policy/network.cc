@@ -228,7 +228,7 @@ std::string ResumeCheckpoint(const std::string& last_path) {
   }
   if (!std::filesystem::exists(last_path))
     throw InputError(last_path + ": checkpoint file not found (needed by --resume)");
-  throw InputError(last_path + ": the checkpoint and its sidecar or optimizer state do not match, and no whole " +
+  throw InputError(last_path + ": the checkpoint and its sidecar, optimizer or environment state do not match, and no whole " +
                    prev + " is there to resume from");
 }
 

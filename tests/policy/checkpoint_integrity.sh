@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# checkpoint_integrity.sh SWARMNAV ROOT: a checkpoint's sidecar holds the SHA-256 of its .pt and .opt and
-# the parameter shapes. A flipped byte, a sidecar claiming another network size, a recorded shape that
+# checkpoint_integrity.sh SWARMNAV ROOT: a checkpoint's sidecar holds the SHA-256 of its .pt, .opt and
+# (mid-stage) .env and the parameter shapes. A flipped byte, a sidecar claiming another network size, a recorded shape that
 # differs, and a .pt beside the sidecar of an earlier write are each exit 2 naming the file; --resume
 # after a cut-off write continues from last.pt.prev.
 set -uo pipefail
@@ -22,6 +22,15 @@ grep -q '"pt_sha256"' run/last.pt.json && grep -q '"opt_sha256"' run/last.pt.jso
 grep -q '"gru.weight_ih_l0": \[' run/final.pt.json || fail "no tensor shapes in the sidecar"
 expect 0 "method=swarmnav" "${ev[@]}" --policy run/final.pt
 [ -e run/last.pt.prev ] && [ -e run/last.pt.prev.json ] && [ -e run/last.pt.prev.opt ] || fail "no previous checkpoint kept"
+
+# Mid-stage (--stop-after 1 of a 4-epoch stage) the environment goes with last.pt, hashed; a flipped
+# byte in it stops --resume (no whole last.pt.prev yet: the first checkpoint) with exit 2 naming it.
+"$sn" train --config "$root/tests/mpi/tiny_train.yaml" --out piece --seed 2 --threads 1 --stop-after 1 >/dev/null 2>&1 ||
+  fail "train --stop-after 1"
+[ -e piece/last.pt.env ] && grep -q '"env_sha256"' piece/last.pt.json || fail "no environment state mid-stage"
+printf '\x55\xaa' | dd of=piece/last.pt.env bs=1 seek=40 conv=notrunc 2>/dev/null
+expect 2 "piece/last.pt: the checkpoint and its sidecar, optimizer or environment state do not match" \
+  train --config "$root/tests/mpi/tiny_train.yaml" --out piece --seed 2 --threads 1 --resume
 
 cp run/final.pt flip.pt; cp run/final.pt.json flip.pt.json
 printf '\x55\xaa\x55\xaa' | dd of=flip.pt bs=1 seek=1500 conv=notrunc 2>/dev/null

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # kill_train.sh SWARMNAV ROOT: SIGKILL `swarmnav train` at random instants (checkpoint writes included,
 # one after every epoch), then --resume, until the run ends. After every kill a whole checkpoint is
-# there (last.pt, or last.pt.prev when the kill cut a write off) and loads; the finished run's
-# train.csv has one row per epoch, in order; final.pt loads.
+# there (last.pt, or last.pt.prev when the kill cut a write off) and loads; the finished run is the
+# uninterrupted one: the same train.csv rows (timings aside) and the same final weights (mid-stage
+# checkpoints carry the worlds, last.pt.env, so nothing restarts).
 set -uo pipefail
 sn=$1; root=$2
 cfg=$root/tests/policy/kill_train.yaml
@@ -14,6 +15,13 @@ loads() { "$sn" eval --method swarmnav --policy "$1" --robots 2 --map 4 --trials
 RANDOM=7
 kills=0
 args=(train --config "$cfg" --out "$d/run" --seed 3 --threads 1)
+"$sn" train --config "$cfg" --out "$d/clean" --seed 3 --threads 1 >/dev/null 2>&1 || fail "the uninterrupted run failed"
+untimed() { tail -n +2 "$1" | cut -d, -f1-5,7-18; }   # every epoch row without wall_s, rollout_s, update_s
+weights() { grep -o '"pt_sha256": *"[0-9a-f]*"' "$1.json"; }
+same_as_clean() {
+  [ "$(untimed "$d/run/train.csv")" = "$(untimed "$d/clean/train.csv")" ] || fail "$1: train.csv differs from the uninterrupted run's"
+  [ "$(weights "$d/run/final.pt")" = "$(weights "$d/clean/final.pt")" ] || fail "$1: final.pt differs from the uninterrupted run's"
+}
 for round in $(seq 12); do
   "$sn" "${args[@]}" $([ -e "$d/run/last.pt" ] && echo --resume) >/dev/null 2>"$d/err" &
   pid=$!
@@ -38,17 +46,16 @@ loads "$d/run/final.pt" || fail "final.pt does not load"
 rows=$(($(wc -l < "$d/run/train.csv") - 1))
 [ "$rows" -eq 120 ] || fail "train.csv has $rows epoch rows, expected 120"
 awk -F, 'NR > 1 && $4 != NR - 1 { bad = 1 } END { exit bad }' "$d/run/train.csv" || fail "train.csv epochs out of order"
+same_as_clean "after $kills random kills"
 # Then at every instant of a checkpoint write (core/crash_point.h), deterministically, each in a process
 # resumed from the run before: between the hard links that keep last.pt.prev, after them, after the
-# .opt and the .pt renames, after the sidecar. After each kill a whole checkpoint loads and --resume goes
-# on; the run that ends has every epoch once, and the epochs before the first kill are the uninterrupted
-# run's (a mid-stage resume restarts the episodes in flight, so later epochs differ: src/policy/README.md).
-"$sn" train --config "$cfg" --out "$d/clean" --seed 3 --threads 1 >/dev/null 2>&1 || fail "the uninterrupted run failed"
+# .opt, .env and .pt renames, after the sidecar. After each kill a whole checkpoint loads and --resume
+# goes on; the run that ends is the uninterrupted run again.
 rm -rf "$d/run"
 { SWARMNAV_CRASH_AT=checkpoint.sidecar:2 "$sn" "${args[@]}" >/dev/null 2>&1; } 2>/dev/null
 [ $? -eq 137 ] || fail "crash point checkpoint.sidecar:2 was not reached"
 for point in checkpoint.prev_link:1 checkpoint.prev_link:2 checkpoint.prev_link:3 checkpoint.prev \
-             checkpoint.opt checkpoint.pt checkpoint.sidecar; do
+             checkpoint.opt checkpoint.env checkpoint.pt checkpoint.sidecar; do
   { SWARMNAV_CRASH_AT=$point "$sn" "${args[@]}" --resume >/dev/null 2>"$d/err"; } 2>/dev/null
   rc=$?
   [ "$rc" -eq 137 ] || fail "crash point $point was not reached (exit $rc: $(tail -2 "$d/err"))"
@@ -59,7 +66,6 @@ done
 rows=$(($(wc -l < "$d/run/train.csv") - 1))
 [ "$rows" -eq 120 ] || fail "after the crash points train.csv has $rows epoch rows, expected 120"
 awk -F, 'NR > 1 && $4 != NR - 1 { bad = 1 } END { exit bad }' "$d/run/train.csv" || fail "train.csv epochs out of order after the crash points"
-untimed() { sed -n 2,3p "$1" | cut -d, -f1-5,7-18; }   # epochs 0-1 without wall_s, rollout_s, update_s
-[ "$(untimed "$d/run/train.csv")" = "$(untimed "$d/clean/train.csv")" ] || fail "the epochs before the first kill changed"
+same_as_clean "after the crash points"
 echo "ok: $kills kills"
 exit 0
