@@ -319,11 +319,17 @@ void VecEnv::LoadState(const std::string& state) {
     if (!rng) throw std::runtime_error("unreadable RNG state");
     for (auto& world : worlds_) world->LoadState(in);
     std::vector<float> obs(obs_.size());
-    for (float& x : obs) x = in.Get<float>();
+    for (float& x : obs) {
+      x = in.Get<float>();
+      if (!std::isfinite(x)) throw std::runtime_error("an observation is not finite");
+    }
     std::vector<uint8_t> active(active_.size());
     for (uint8_t& a : active) a = in.Get<uint8_t>();
     std::vector<double> returns(returns_.size());
-    for (double& r : returns) r = in.Get<double>();
+    for (double& r : returns) {
+      r = in.Get<double>();
+      if (!std::isfinite(r)) throw std::runtime_error("a slot's return is not finite");
+    }
     std::vector<int> steps(episode_steps_.size());
     for (int& k : steps) k = in.Get<int>();
     EpisodeStats stats;

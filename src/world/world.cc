@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -166,11 +167,16 @@ void World::LoadState(dist::ByteReader& in) {
   if (!(s.map_size > 0.0) || !(s.map_size <= kMaxScenarioMap))
     throw std::runtime_error("world state: map size " + std::to_string(s.map_size) + " outside (0, " +
                              std::to_string(kMaxScenarioMap) + "]");
+  auto finite = [](std::initializer_list<double> values, const char* what) {
+    for (double v : values)
+      if (!std::isfinite(v)) throw std::runtime_error(std::string("world state: ") + what + " is not finite");
+  };
   s.robots.resize(GetCount(in, limit, "robot"));
   for (Robot& r : s.robots) {
     r = GetRobot(in);
-    if (!std::isfinite(r.position.x) || !std::isfinite(r.position.y))
-      throw std::runtime_error("world state: a robot position is not finite");
+    finite({r.position.x, r.position.y, r.velocity.x, r.velocity.y, r.heading, r.start.x, r.start.y, r.goal.x,
+            r.goal.y, r.radius, r.arrival_time, r.path_length},
+           "a robot's state");
   }
   s.dynamic_obstacles.resize(GetCount(in, limit, "dynamic obstacle"));
   for (DynamicObstacle& o : s.dynamic_obstacles) {
@@ -180,10 +186,18 @@ void World::LoadState(dist::ByteReader& in) {
     o.speed = in.Get<double>();
     o.next_turn = in.Get<double>();
     o.track.resize(GetCount(in, 1ULL << 24, "track point"));
-    for (Vec2& q : o.track) q = in.Get<Vec2>();
+    for (Vec2& q : o.track) {
+      q = in.Get<Vec2>();
+      finite({q.x, q.y}, "a recorded track point");
+    }
+    finite({o.position.x, o.position.y, o.velocity.x, o.velocity.y, o.radius, o.speed, o.next_turn},
+           "a dynamic obstacle's state");
   }
   s.static_obstacles.resize(GetCount(in, limit, "static obstacle"));
-  for (StaticObstacle& o : s.static_obstacles) o = GetStatic(in);
+  for (StaticObstacle& o : s.static_obstacles) {
+    o = GetStatic(in);
+    finite({o.center.x, o.center.y, o.radius, o.half_extents.x, o.half_extents.y}, "a static obstacle");
+  }
   std::istringstream rng(in.GetString());
   std::mt19937_64 engine;
   rng >> engine;
@@ -197,8 +211,12 @@ void World::LoadState(dist::ByteReader& in) {
   for (CollisionRecord& c : collisions) c = GetRecord(in);
   std::vector<AckermannControllerState> cars(GetCount(in, limit, "car"));
   for (AckermannControllerState& c : cars) c = GetCar(in);
-  if (!std::isfinite(time) || !(time >= 0.0) || steps < 0 || overlap_steps < 0)
+  if (!std::isfinite(time) || !(time >= 0.0) || steps < 0 || overlap_steps < 0 || std::isnan(min_separation) ||
+      !std::isfinite(s.time_limit))
     throw std::runtime_error("world state: clock or counters out of range");
+  for (const CollisionRecord& c : collisions)
+    finite({c.time, c.position.x, c.position.y, c.speed, c.depth}, "a collision record");
+  for (const AckermannControllerState& c : cars) finite({c.speed, c.steering, c.reversed}, "a car controller's state");
   if (cars.size() != (config_.world.ackermann() ? s.robots.size() : 0))
     throw std::runtime_error("world state: " + std::to_string(cars.size()) + " car controllers for " +
                              std::to_string(s.robots.size()) + " robots under this config's dynamics");
