@@ -1,7 +1,8 @@
 #include "policy/vec_env.h"
 
-#include <sstream>
 #include <stdexcept>
+
+#include "dist/engine_bytes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -289,9 +290,8 @@ constexpr unsigned long long kVecEnvStateVersion = 1;
 
 bool VecEnv::SaveState(std::string& out) const {
   dist::ByteWriter w;
-  std::ostringstream rng;
-  rng << rng_;
-  w.Put(kVecEnvStateVersion).Put(envs_).Put(slots_per_env_).Put(obs_dim_).Put(rng.str());
+  w.Put(kVecEnvStateVersion).Put(envs_).Put(slots_per_env_).Put(obs_dim_);
+  dist::PutEngine(w, rng_);
   for (const auto& world : worlds_) world->SaveState(w);
   for (float x : obs_) w.Put(x);
   for (uint8_t a : active_) w.Put(a);
@@ -313,10 +313,7 @@ void VecEnv::LoadState(const std::string& state) {
                                " slots and observations of " + std::to_string(dim) + ", this stage has " +
                                std::to_string(envs_) + ", " + std::to_string(slots_per_env_) + " and " +
                                std::to_string(obs_dim_));
-    std::istringstream rng(in.GetString());
-    std::mt19937_64 engine;
-    rng >> engine;
-    if (!rng) throw std::runtime_error("unreadable RNG state");
+    const std::mt19937_64 engine = dist::GetEngine(in);
     for (auto& world : worlds_) world->LoadState(in);
     std::vector<float> obs(obs_.size());
     for (float& x : obs) {

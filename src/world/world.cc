@@ -1,11 +1,11 @@
 #include "world/world.h"
 
+#include "dist/engine_bytes.h"
 #include "world/scenario.h"
 
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -86,6 +86,18 @@ void PutDynamic(dist::ByteWriter& out, const DynamicObstacle& o) {
   out.Put(static_cast<unsigned long long>(o.track.size()));
   for (const Vec2& q : o.track) out.Put(q);
 }
+unsigned long long GetCount(dist::ByteReader& in, unsigned long long limit, const char* what);
+DynamicObstacle GetDynamic(dist::ByteReader& in) {
+  DynamicObstacle o;
+  o.position = in.Get<Vec2>();
+  o.velocity = in.Get<Vec2>();
+  o.radius = in.Get<double>();
+  o.speed = in.Get<double>();
+  o.next_turn = in.Get<double>();
+  o.track.resize(GetCount(in, 1ULL << 24, "track point"));
+  for (Vec2& q : o.track) q = in.Get<Vec2>();
+  return o;
+}
 void PutStatic(dist::ByteWriter& out, const StaticObstacle& o) {
   out.Put(static_cast<int>(o.shape)).Put(o.center).Put(o.radius).Put(o.half_extents);
 }
@@ -142,8 +154,6 @@ unsigned long long GetCount(dist::ByteReader& in, unsigned long long limit, cons
 }  // namespace
 
 void World::SaveState(dist::ByteWriter& out) const {
-  std::ostringstream rng;
-  rng << rng_;
   out.Put(s_.layout).Put(s_.map_size).Put(s_.time_limit);
   out.Put(static_cast<unsigned long long>(s_.robots.size()));
   for (const Robot& r : s_.robots) PutRobot(out, r);
@@ -151,7 +161,8 @@ void World::SaveState(dist::ByteWriter& out) const {
   for (const DynamicObstacle& o : s_.dynamic_obstacles) PutDynamic(out, o);
   out.Put(static_cast<unsigned long long>(s_.static_obstacles.size()));
   for (const StaticObstacle& o : s_.static_obstacles) PutStatic(out, o);
-  out.Put(rng.str()).Put(time_).Put(steps_).Put(any_collision_).Put(min_separation_).Put(overlap_steps_);
+  dist::PutEngine(out, rng_);
+  out.Put(time_).Put(steps_).Put(any_collision_).Put(min_separation_).Put(overlap_steps_);
   out.Put(static_cast<unsigned long long>(collisions_.size()));
   for (const CollisionRecord& c : collisions_) PutRecord(out, c);
   out.Put(static_cast<unsigned long long>(cars_.size()));
@@ -180,14 +191,8 @@ void World::LoadState(dist::ByteReader& in) {
   }
   s.dynamic_obstacles.resize(GetCount(in, limit, "dynamic obstacle"));
   for (DynamicObstacle& o : s.dynamic_obstacles) {
-    o.position = in.Get<Vec2>();
-    o.velocity = in.Get<Vec2>();
-    o.radius = in.Get<double>();
-    o.speed = in.Get<double>();
-    o.next_turn = in.Get<double>();
-    o.track.resize(GetCount(in, 1ULL << 24, "track point"));
-    for (Vec2& q : o.track) {
-      q = in.Get<Vec2>();
+    o = GetDynamic(in);
+    for (const Vec2& q : o.track) {
       finite({q.x, q.y}, "a recorded track point");
     }
     finite({o.position.x, o.position.y, o.velocity.x, o.velocity.y, o.radius, o.speed, o.next_turn},
@@ -198,10 +203,7 @@ void World::LoadState(dist::ByteReader& in) {
     o = GetStatic(in);
     finite({o.center.x, o.center.y, o.radius, o.half_extents.x, o.half_extents.y}, "a static obstacle");
   }
-  std::istringstream rng(in.GetString());
-  std::mt19937_64 engine;
-  rng >> engine;
-  if (!rng) throw std::runtime_error("world state: unreadable RNG state");
+  const std::mt19937_64 engine = dist::GetEngine(in);
   const double time = in.Get<double>();
   const int steps = in.Get<int>();
   const bool any_collision = GetBool(in);
