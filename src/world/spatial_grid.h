@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <span>
 #include <utility>
 #include <vector>
@@ -38,6 +39,12 @@ class SpatialGrid {
   // are searched (exact: the answer is the same with or without a hint, whatever it holds).
   void Nearest(Vec2 p, double radius, int k, int skip, std::vector<std::pair<double, int>>& out,
                std::span<const int> hint = {}) const;
+  // Calls visit(i, j, d2) once for every pair of points i < j whose distance² d2 = NormSq(points[j] −
+  // points[i]) is <= cutoff², in no particular order (the caller's result must not depend on it). Cell by
+  // cell against the cells ahead of it (half the stencil), so each pair is measured once and no query
+  // pays a division: cheapest when the cell is about the cutoff.
+  template <typename Visit>
+  void ForEachPair(double cutoff, Visit&& visit) const;
   double cell_size() const { return cell_; }  // of the last Build
 
  private:
@@ -68,6 +75,43 @@ void SpatialGrid::ForEachWithin(Vec2 p, double radius, Visit&& visit) const {
     const int end = start_[static_cast<size_t>(cx * ny_ + y1) + 1];
     for (int t = start_[static_cast<size_t>(cx * ny_ + y0)]; t < end; ++t)
       if (NormSq(sorted_[t] - p) <= r2) visit(order_[t], sorted_[t]);
+  }
+}
+
+template <typename Visit>
+void SpatialGrid::ForEachPair(double cutoff, Visit&& visit) const {
+  if (nx_ == 0 || !(cutoff >= 0.0)) return;
+  const double c2 = cutoff * cutoff;
+  // Cells a pair can lie apart: the cutoff over the cell, widened by far more than the rounding of
+  // floor(x / cell) at these coordinates.
+  const double extent = cell_ * static_cast<double>(std::max({std::abs(x0_), std::abs(x0_ + nx_), std::abs(y0_),
+                                                             std::abs(y0_ + ny_)}));
+  const long long s = static_cast<long long>(std::ceil((cutoff + 1e-9 * (1.0 + extent)) / cell_));
+  auto pair = [&](int t, int u) {
+    const double d2 = NormSq(sorted_[u] - sorted_[t]);  // the same bits as NormSq(sorted_[t] - sorted_[u])
+    if (!(d2 <= c2)) return;
+    const int a = order_[t], b = order_[u];
+    if (a < b) visit(a, b, d2);
+    else visit(b, a, d2);
+  };
+  for (long long cx = 0; cx < nx_; ++cx) {
+    for (long long cy = 0; cy < ny_; ++cy) {
+      const size_t c = static_cast<size_t>(cx * ny_ + cy);
+      const int begin = start_[c], end = start_[c + 1];
+      if (begin == end) continue;
+      // The cell's own pairs, then the cells above it in its column, then the next s columns' cells
+      // within s rows (each a contiguous run of sorted_).
+      const int above = start_[static_cast<size_t>(cx * ny_ + std::min(cy + s, ny_ - 1)) + 1];
+      for (int t = begin; t < end; ++t)
+        for (int u = t + 1; u < above; ++u) pair(t, u);
+      const long long y0 = std::max(0LL, cy - s), y1 = std::min(ny_ - 1, cy + s);
+      for (long long dx = 1; dx <= s && cx + dx < nx_; ++dx) {
+        const int from = start_[static_cast<size_t>((cx + dx) * ny_ + y0)];
+        const int to = start_[static_cast<size_t>((cx + dx) * ny_ + y1) + 1];
+        for (int t = begin; t < end; ++t)
+          for (int u = from; u < to; ++u) pair(t, u);
+      }
+    }
   }
 }
 

@@ -422,24 +422,37 @@ void World::DetectEvents(StepEvents& ev) {
   const double max_r = config_.world.robot_radius;
   const double margin = config_.world.collision_margin;
   const double obstacle_margin = config_.world.ObstacleMargin();
+  // Robot pairs: robot i < j counts when j lies within i.radius + max_r + 1 of i. Every pair that can is
+  // visited once, from a grid of cells as wide as the largest such reach; nothing below depends on the
+  // order (the minimum, the flags, and `note`'s total order).
+  double max_radius = 0.0;
+  for (const Robot& r : s_.robots) max_radius = std::max(max_radius, r.radius);
+  const double cutoff = max_radius + max_r + 1.0;
+  if (cutoff != contact_cutoff_) {
+    contact_cutoff_ = cutoff;
+    contact_grid_ = SpatialGrid(std::max(cutoff, 0.5) * (1.0 + 1e-6));  // a pair at most one cell apart
+  }
+  contact_grid_.Build(robot_pos_);
+  contact_grid_.ForEachPair(cutoff, [&](int i, int j, double d2) {
+    const Robot& a = s_.robots[i];
+    const Robot& b = s_.robots[j];
+    const double radius = a.radius + max_r + 1.0;
+    if (!(d2 <= radius * radius)) return;
+    // Only a gap below the smallest so far or the margin matters: skip the square root for pairs
+    // clearly farther apart (the slack keeps the exact test below the one that decides).
+    const double reach = std::max(min_separation_, margin) + a.radius + b.radius;
+    if (reach > 0.0 && d2 > reach * reach * (1.0 + 1e-9) + 1e-12) return;
+    const double gap = Norm(a.position - b.position) - a.radius - b.radius;
+    min_separation_ = std::min(min_separation_, gap);
+    // A collision needs at least one robot that is still moving; frozen robots are already counted.
+    if (gap < margin && (a.active() || b.active())) {
+      hit[i] = hit[j] = 1;
+      note(i, HitKind::kRobot, j, gap);
+      note(j, HitKind::kRobot, i, gap);
+    }
+  });
   for (int i = 0; i < n; ++i) {
     const Robot& a = s_.robots[i];
-    grid_.ForEachWithin(a.position, a.radius + max_r + 1.0, [&](int j, Vec2) {
-      if (j <= i) return;
-      const Robot& b = s_.robots[j];
-      // Only a gap below the smallest so far or the margin matters: skip the square root for pairs
-      // clearly farther apart (the slack keeps the exact test below the one that decides).
-      const double reach = std::max(min_separation_, margin) + a.radius + b.radius;
-      if (reach > 0.0 && NormSq(a.position - b.position) > reach * reach * (1.0 + 1e-9) + 1e-12) return;
-      const double gap = Norm(a.position - b.position) - a.radius - b.radius;
-      min_separation_ = std::min(min_separation_, gap);
-      // A collision needs at least one robot that is still moving; frozen robots are already counted.
-      if (gap < margin && (a.active() || b.active())) {
-        hit[i] = hit[j] = 1;
-        note(i, HitKind::kRobot, j, gap);
-        note(j, HitKind::kRobot, i, gap);
-      }
-    });
     for (size_t k = 0; k < s_.dynamic_obstacles.size(); ++k) {
       const DynamicObstacle& o = s_.dynamic_obstacles[k];
       const double gap = Norm(a.position - o.position) - a.radius - o.radius;

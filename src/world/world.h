@@ -129,6 +129,8 @@ class World {
   std::vector<CollisionRecord> deepest_;  // DetectEvents' per-robot scratch
   std::vector<char> hit_;                 // DetectEvents' per-robot hit flags
   SpatialGrid grid_;
+  SpatialGrid contact_grid_;       // DetectEvents': cells as wide as the robot-pair reach,
+  double contact_cutoff_ = -1.0;  // which is this (set on first use)
   std::vector<Vec2> robot_pos_;
   std::vector<AckermannController> cars_;  // one per robot under world.dynamics = ackermann
   mutable std::vector<int> query_;

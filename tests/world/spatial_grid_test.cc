@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <random>
+#include <tuple>
 
 namespace swarmnav {
 namespace {
@@ -157,6 +158,49 @@ TEST(SpatialGrid, NearestHintBoundKeepsTiesAtTheBound) {
   // Hint {4, 0, 2} with radius 5, k 3: bound 9 (point 4), the three nearest are 0, 1, 2.
   g.Nearest({0, 0}, 5.0, 3, -1, got, std::vector<int>{4, 0, 2});
   EXPECT_EQ(got, (std::vector<std::pair<double, int>>{{0.25, 0}, {1.0, 1}, {1.0, 2}}));
+}
+
+// Every pair i < j with NormSq(pts[j] - pts[i]) <= cutoff², as (i, j, d2), sorted.
+std::vector<std::tuple<int, int, double>> PairsByBruteForce(const std::vector<Vec2>& pts, double cutoff) {
+  std::vector<std::tuple<int, int, double>> all;
+  for (int i = 0; i < static_cast<int>(pts.size()); ++i)
+    for (int j = i + 1; j < static_cast<int>(pts.size()); ++j)
+      if (NormSq(pts[j] - pts[i]) <= cutoff * cutoff) all.emplace_back(i, j, NormSq(pts[j] - pts[i]));
+  return all;
+}
+
+TEST(SpatialGrid, ForEachPairVisitsEveryPairWithinTheCutoffOnce) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-20, 20);
+  // Random points and a lattice whose spacing is the cutoff (pairs exactly at it count), each with cells
+  // as wide as the cutoff, narrower (a wider stencil) and wider; then a sparse swarm whose grid coarsens.
+  for (int world = 0; world < 12; ++world) {
+    std::vector<Vec2> pts;
+    if (world % 2 == 0) {
+      for (int i = 0; i < 500; ++i) pts.push_back({u(rng), u(rng)});
+    } else {
+      for (int x = -8; x <= 8; ++x)
+        for (int y = -8; y <= 8; ++y) pts.push_back({x * 2.0, y * 2.0});
+      pts.push_back({0.0, 0.0});  // a doubled point: distance 0
+    }
+    const double cutoff = 2.0;
+    for (double cell : {2.0, 0.7, 5.0}) {
+      SpatialGrid g(cell);
+      g.Build(pts);
+      std::vector<std::tuple<int, int, double>> got;
+      g.ForEachPair(cutoff, [&](int i, int j, double d2) { got.emplace_back(i, j, d2); });
+      std::sort(got.begin(), got.end());
+      EXPECT_EQ(got, PairsByBruteForce(pts, cutoff)) << "world " << world << " cell " << cell;
+    }
+  }
+  const std::vector<Vec2> sparse = {{-5000, -5000}, {5000, 5000}, {4999, 5000}, {5000, 4998.5}};
+  SpatialGrid g(1.0);
+  g.Build(sparse);
+  std::vector<std::tuple<int, int, double>> got;
+  g.ForEachPair(1.5, [&](int i, int j, double d2) { got.emplace_back(i, j, d2); });
+  std::sort(got.begin(), got.end());
+  // Hand-computed: (1, 2) at 1 m, (1, 3) at 1.5 m, (2, 3) at sqrt(1 + 2.25) > 1.5 m.
+  EXPECT_EQ(got, (std::vector<std::tuple<int, int, double>>{{1, 2, 1.0}, {1, 3, 2.25}}));
 }
 
 TEST(SpatialGrid, SparsePointsOverAHugeMapFallBackToAScan) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <random>
+#include <limits>
 
 #include "world/scenario.h"
 
@@ -231,6 +233,64 @@ TEST(World, ObstacleMarginAppliesToObstaclesOnly) {
   EXPECT_EQ(hits[0].other_kind, HitKind::kDynamicObstacle);
   c.world.obstacle_margin = -1.0;  // falls back to collision_margin: nothing collides
   EXPECT_TRUE(World(s, c, 1).collisions().empty());
+}
+
+// Robot-robot contacts against a brute force over every pair, in crowded random worlds with mixed radii
+// and a margin: which robots collide, what each record names (the deepest overlap, ties to the lower
+// index) and the smallest gap (over the pairs within r_i + robot_radius + 1 of the lower index i).
+TEST(World, RobotContactsMatchABruteForceOverEveryPair) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(-4.0, 4.0);
+  const double radii[] = {0.2, 0.15, 0.35};
+  for (int trial = 0; trial < 20; ++trial) {
+    Scenario s;
+    s.map_size = 10.0;
+    s.time_limit = 10.0;
+    const int n = 40 + trial * 5;
+    for (int i = 0; i < n; ++i) {
+      Robot r;
+      r.position = r.start = {u(rng), u(rng)};
+      r.goal = {u(rng), u(rng)};
+      r.radius = radii[i % 3];
+      s.robots.push_back(r);
+    }
+    Config c;
+    c.world.collision_margin = 0.05 * (trial % 3);
+    const World w(s, c, 1);
+    // The brute force: every pair i < j.
+    std::vector<CollisionRecord> deepest(n);
+    double min_gap = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) {
+        const Robot& a = s.robots[i];
+        const Robot& b = s.robots[j];
+        const double reach = a.radius + c.world.robot_radius + 1.0;
+        if (NormSq(b.position - a.position) > reach * reach) continue;
+        const double gap = Norm(a.position - b.position) - a.radius - b.radius;
+        min_gap = std::min(min_gap, gap);
+        if (!(gap < c.world.collision_margin)) continue;
+        for (auto [me, other] : {std::pair{i, j}, std::pair{j, i}})
+          if (deepest[me].other < 0 || -gap > deepest[me].depth || (-gap == deepest[me].depth && other < deepest[me].other)) {
+            deepest[me].other = other;
+            deepest[me].depth = -gap;
+          }
+      }
+    EXPECT_EQ(w.min_separation(), min_gap) << "trial " << trial;
+    std::vector<CollisionRecord> want;
+    for (int i = 0; i < n; ++i)
+      if (deepest[i].other >= 0) {
+        want.push_back(deepest[i]);
+        want.back().robot = i;
+      }
+    ASSERT_EQ(w.collisions().size(), want.size()) << "trial " << trial;
+    ASSERT_GT(want.size(), 0u);
+    for (size_t k = 0; k < want.size(); ++k) {
+      EXPECT_EQ(w.collisions()[k].robot, want[k].robot) << "trial " << trial << " record " << k;
+      EXPECT_EQ(w.collisions()[k].other_kind, HitKind::kRobot);
+      EXPECT_EQ(w.collisions()[k].other, want[k].other) << "trial " << trial << " record " << k;
+      EXPECT_EQ(w.collisions()[k].depth, want[k].depth) << "trial " << trial << " record " << k;
+    }
+  }
 }
 
 TEST(World, CollisionRecordNamesTheDeepestOverlap) {
