@@ -1,4 +1,4 @@
-# `cmake --install build --prefix P`: P/bin/swarmnav, P/lib/libswarmnav_mujoco.so,
+# `cmake --install build --prefix P`: P/bin/swarmnav, P/lib/libswarmnav_mujoco.so, P/lib/libswarmnav_train.so,
 # P/include/swarmnav/swarmnav_mujoco.h, P/share/swarmnav/{models,media/paper} (found at run time by
 # core/data_path.cc from the binary's location), P/lib/cmake/SwarmNav (find_package(SwarmNav)) and
 # P/lib/pkgconfig/swarmnav_mujoco.pc.
@@ -12,6 +12,9 @@ add_executable(SwarmNav::swarmnav ALIAS swarmnav)
 install(TARGETS swarmnav EXPORT SwarmNavTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET swarmnav_dist_mpi)  # the MPI module swarmnav loads under mpirun (src/dist/job.cc)
   install(TARGETS swarmnav_dist_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
+if(TARGET swarmnav_train_module)  # PPO with libtorch, loaded by `swarmnav train` (src/policy/training_module.h)
+  install(TARGETS swarmnav_train_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
 if(TARGET swarmnav_mujoco)
   set_target_properties(swarmnav_mujoco PROPERTIES EXPORT_NAME mujoco_plugin)

@@ -12,7 +12,8 @@ target_link_libraries(swarmnav_mujoco PRIVATE swarmnav_plugin nlohmann_json::nlo
 target_include_directories(swarmnav_mujoco PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
-# The learned policy in the plugin (with libtorch): swarmnav_plugin_policy holds the factory that loads
+# The learned policy in the plugin (torch-free: src/policy reads checkpoints without libtorch, only its
+# training module links it): swarmnav_plugin_policy holds the factory that loads
 # the scene's checkpoint; libswarmnav_mujoco.so and the CLI use it.
 if(TARGET swarmnav_policy)
   add_library(swarmnav_plugin_policy STATIC policy_factory.cc mujoco_vec_env.cc)

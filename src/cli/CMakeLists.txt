@@ -19,6 +19,12 @@ endif()
 add_executable(swarmnav ${SWARMNAV_CLI_SOURCES})
 target_link_libraries(swarmnav PRIVATE ${SWARMNAV_CLI_LIBS})
 target_compile_definitions(swarmnav PRIVATE ${SWARMNAV_CLI_DEFINES})
+if(TARGET swarmnav_train_module)
+  # libswarmnav_train.so (PPO, libtorch) is loaded by `swarmnav train` and resolves the rest of SwarmNav
+  # against this binary, which therefore exports its symbols.
+  set_target_properties(swarmnav PROPERTIES ENABLE_EXPORTS ON)
+  add_dependencies(swarmnav swarmnav_train_module)
+endif()
 if(TARGET swarmnav_dist_mpi)
   add_dependencies(swarmnav swarmnav_dist_mpi)  # loaded at run time under mpirun (src/dist)
 endif()

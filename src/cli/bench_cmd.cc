@@ -32,7 +32,16 @@
 #include <filesystem>
 #include <fstream>
 
-#include "policy/trainer.h"
+#include "policy/training_module.h"
+
+#include <fcntl.h>
+#include <link.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cstring>
+
+extern char** environ;
 #endif
 
 namespace swarmnav::cli {
@@ -155,7 +164,7 @@ void TrainBench(benchmark::State& state, int threads, TrainThroughput& out) {
     o.seed = 1;
     o.threads = threads;
     o.quiet = true;
-    const TrainResult r = RunTraining(o);
+    const TrainResult r = RunTrainingModule(o);
     double rollout_s = 0, update_s = 0;
     for (const EpochStats& e : r.epochs) {
       rollout_s += e.rollout_s;
@@ -169,6 +178,72 @@ void TrainBench(benchmark::State& state, int threads, TrainThroughput& out) {
   }
   std::error_code ec;
   fs::remove_all(dir, ec);
+}
+#endif
+
+#ifdef SWARMNAV_WITH_TORCH
+// Start-up: wall seconds from spawn to exit of `swarmnav --help` (this binary), median of `runs`, and the
+// same with the training module's libtorch preloaded (LD_PRELOAD of its libtorch.so, which brings
+// libtorch_cpu, libc10 and the rest): what every process paid while swarmnav linked libtorch. The two
+// alternate, so a slower spell of the machine falls on both.
+struct StartupBench {
+  double plain = std::nan(""), with_torch = std::nan("");
+  std::string preload;  // the libtorch.so preloaded
+};
+
+double SpawnSeconds(const std::string& preload) {
+  std::vector<std::string> env_text;
+  for (char** e = environ; *e; ++e)
+    if (std::strncmp(*e, "LD_PRELOAD=", 11) != 0) env_text.emplace_back(*e);
+  if (!preload.empty()) env_text.push_back("LD_PRELOAD=" + preload);
+  std::vector<char*> env;
+  for (std::string& s : env_text) env.push_back(s.data());
+  env.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  char arg0[] = "swarmnav", arg1[] = "--help";
+  char* argv[] = {arg0, arg1, nullptr};
+  const auto t0 = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  const int err = posix_spawn(&pid, "/proc/self/exe", &fa, nullptr, argv, env.data());
+  posix_spawn_file_actions_destroy(&fa);
+  if (err != 0) throw std::runtime_error(std::string("start-up bench: cannot start swarmnav: ") + std::strerror(err));
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("start-up bench: swarmnav --help failed");
+  return s;
+}
+
+void StartupCase(benchmark::State& state, StartupBench& out) {
+  for (auto _ : state) {
+    LoadTrainingModule();
+    out.preload.clear();
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, size_t, void* data) {
+          const std::string name = info->dlpi_name ? info->dlpi_name : "";
+          const size_t slash = name.rfind('/');
+          if (name.compare(slash == std::string::npos ? 0 : slash + 1, 12, "libtorch.so.") == 0 ||
+              name.substr(slash == std::string::npos ? 0 : slash + 1) == "libtorch.so")
+            *static_cast<std::string*>(data) = name;
+          return 0;
+        },
+        &out.preload);
+    if (out.preload.empty()) throw std::runtime_error("start-up bench: the training module loaded no libtorch.so");
+    std::vector<double> plain, torch;
+    for (int k = 0; k < 9; ++k) {
+      plain.push_back(SpawnSeconds(""));
+      torch.push_back(SpawnSeconds(out.preload));
+    }
+    std::sort(plain.begin(), plain.end());
+    std::sort(torch.begin(), torch.end());
+    out.plain = plain[plain.size() / 2];
+    out.with_torch = torch[torch.size() / 2];
+    state.counters["startup_s"] = out.plain;
+    state.counters["startup_with_torch_s"] = out.with_torch;
+  }
 }
 #endif
 
@@ -297,6 +372,10 @@ int RunBench(const BenchArgs& a) {
 #endif
 #ifdef SWARMNAV_WITH_TORCH
   TrainThroughput train1, train2;
+  StartupBench startup;
+  benchmark::RegisterBenchmark("startup/help", [&](benchmark::State& st) { StartupCase(st, startup); })
+      ->Iterations(1)
+      ->Unit(benchmark::kSecond);
   benchmark::RegisterBenchmark("train/dense/threads:1", [&](benchmark::State& st) { TrainBench(st, 1, train1); })
       ->Iterations(1)
       ->Unit(benchmark::kSecond);
@@ -343,6 +422,12 @@ int RunBench(const BenchArgs& a) {
     if (!std::isnan(train1.collect) && !std::isnan(train2.collect))
       std::printf("2 threads vs 1: collection %.2fx, update %.2fx\n", train2.collect / train1.collect,
                   train2.update / train1.update);
+  }
+  if (!std::isnan(startup.plain)) {
+    std::printf("\nStart-up (`swarmnav --help`, spawn to exit, median of 9; libtorch is loaded only by training):\n");
+    std::printf("  swarmnav                                   %7.3f s\n", startup.plain);
+    std::printf("  with libtorch preloaded (as when linked)   %7.3f s   %.1fx the start-up of swarmnav\n",
+                startup.with_torch, startup.with_torch / startup.plain);
   }
 #endif
 #ifdef SWARMNAV_BENCH_VIDEO

@@ -1,4 +1,5 @@
-// swarmnav train: PPO over the staged curriculum of Sec. IV-F (torch stays inside swarmnav_policy).
+// swarmnav train: PPO over the staged curriculum of Sec. IV-F (PPO and libtorch are in the module
+// libswarmnav_train.so, loaded here: policy/training_module.h).
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -6,7 +7,7 @@
 #include "cli/command.h"
 #include "cli/planner_choice.h"
 #include "core/config.h"
-#include "policy/trainer.h"
+#include "policy/training_module.h"
 #if defined(SWARMNAV_ROLLOUT_LAYER)
 #include "plugin/mujoco_vec_env.h"  // stages with backend: mujoco
 #endif
@@ -55,7 +56,7 @@ SWARMNAV_COMMAND("train", "Train the SwarmNav (or RL-RVO) policy with PPO and th
 #if defined(SWARMNAV_ROLLOUT_LAYER)
     opt.mujoco_env = MakeMujocoVecEnv;
 #endif
-    const TrainResult r = RunTraining(opt);
+    const TrainResult r = RunTrainingModule(opt);
     const EpochStats* last = r.epochs.empty() ? nullptr : &r.epochs.back();
     std::printf("checkpoint=%s epochs=%zu best_eval_success=%.3f%s", r.final_checkpoint.c_str(), r.epochs.size(),
                 r.best_success, r.stopped_early ? " stopped_early=1" : "");

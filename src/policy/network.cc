@@ -283,9 +283,4 @@ void LoadOptimizer(const std::string& path, torch::optim::Optimizer& optimizer) 
   torch::load(optimizer, opt);
 }
 
-PolicyWeights LoadPolicyWeights(const std::string& checkpoint_path, CheckpointMeta* meta) {
-  ActorCritic net = LoadCheckpoint(checkpoint_path, meta);
-  return ExportWeights(net);
-}
-
 }  // namespace swarmnav

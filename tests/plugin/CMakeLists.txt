@@ -4,11 +4,11 @@ add_executable(plugin_test plugin_config_test.cc brain_test.cc host_test.cc roll
 target_link_libraries(plugin_test PRIVATE swarmnav_plugin GTest::gtest_main)
 target_compile_definitions(plugin_test PRIVATE SWARMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(plugin_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugin)
-# The shipped policy in the loop and the C ABI (libswarmnav_mujoco.so links libtorch for the policy),
-# in their own binary so that plugin_test starts without libtorch.
+# The shipped policy in the loop, the C ABI and the MuJoCo back-end of the trainer (the test of
+# MujocoVecEnv trains, so this binary links swarmnav_train and libtorch; plugin_test starts without it).
 if(SWARMNAV_WITH_TORCH)
   add_executable(plugin_policy_test policy_rollout_test.cc c_api_test.cc mujoco_vec_env_test.cc)
-  target_link_libraries(plugin_policy_test PRIVATE swarmnav_plugin_policy swarmnav_mujoco ${TORCH_LIBRARIES}
+  target_link_libraries(plugin_policy_test PRIVATE swarmnav_plugin_policy swarmnav_train swarmnav_mujoco
                         nlohmann_json::nlohmann_json GTest::gtest_main)
   target_include_directories(plugin_policy_test PRIVATE ${TORCH_INCLUDE_DIRS})
   target_compile_definitions(plugin_policy_test PRIVATE SWARMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -935,3 +935,103 @@ TEST(Training, TinyRunMovesTheLossAndIsDeterministic) {
 
 }  // namespace
 }  // namespace swarmnav
+
+namespace swarmnav {
+namespace {
+
+void ExpectSameWeights(const PolicyWeights& a, const PolicyWeights& b, const std::string& what) {
+  EXPECT_EQ(a.self_dim, b.self_dim) << what;
+  EXPECT_EQ(a.sur_dim, b.sur_dim) << what;
+  EXPECT_EQ(a.m, b.m) << what;
+  EXPECT_EQ(a.gru_hidden, b.gru_hidden) << what;
+  EXPECT_EQ(a.actor_hidden, b.actor_hidden) << what;
+  EXPECT_EQ(a.tanh_mean, b.tanh_mean) << what;
+  auto same = [&](const auto& x, const auto& y, const char* name) {
+    ASSERT_EQ(x.rows(), y.rows()) << what << " " << name;
+    ASSERT_EQ(x.cols(), y.cols()) << what << " " << name;
+    EXPECT_TRUE((x.array() == y.array()).all()) << what << " " << name;  // bit for bit (no NaN in weights)
+  };
+  for (const auto* g : {&a.forward, &a.backward}) {
+    const GruWeights& h = g == &a.forward ? b.forward : b.backward;
+    same(g->w_ih, h.w_ih, "w_ih");
+    same(g->w_hh, h.w_hh, "w_hh");
+    same(g->b_ih, h.b_ih, "b_ih");
+    same(g->b_hh, h.b_hh, "b_hh");
+  }
+  same(a.ln_weight, b.ln_weight, "ln_weight");
+  same(a.ln_bias, b.ln_bias, "ln_bias");
+  same(a.w1, b.w1, "w1");
+  same(a.b1, b.b1, "b1");
+  same(a.w2, b.w2, "w2");
+  same(a.b2, b.b2, "b2");
+  same(a.w3, b.w3, "w3");
+  same(a.b3, b.b3, "b3");
+  same(a.log_std, b.log_std, "log_std");
+}
+
+// LoadPolicyWeights reads a torch::save archive without libtorch (policy/torch_archive.h): every
+// shipped checkpoint gives bit for bit the weights torch::load gives.
+TEST(TorchArchive, EveryShippedCheckpointReadsAsTorchLoadsIt) {
+  int checked = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SWARMNAV_SOURCE_DIR) + "/models/policies")) {
+    if (e.path().extension() != ".pt") continue;
+    const std::string path = e.path().string();
+    ActorCritic net = LoadCheckpoint(path);
+    ExpectSameWeights(LoadPolicyWeights(path), ExportWeights(net), path);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 7);  // swarmnav, its stages 6, 11 and 14, statics, mujoco, rl_rvo
+}
+
+// A fresh network saved by SaveCheckpoint with odd sizes (GRU 5, actor 7, critic 3, tanh mean) reads
+// back the same, and damaged archives are refused by name.
+TEST(TorchArchive, ReadsWhatSaveCheckpointWritesAndRefusesDamagedArchives) {
+  const std::string dir = ::testing::TempDir() + "/torch_archive";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  NetworkParams p;
+  p.gru_hidden = 5;
+  p.actor_hidden = 7;
+  p.critic_hidden = 3;
+  p.mean_activation = "tanh";
+  CheckpointMeta meta;
+  meta.self_dim = kSelfDim;
+  meta.sur_dim = kSurDim;
+  meta.m = 5;
+  meta.network = p;
+  ActorCritic net(p, kSelfDim, kSurDim, 5);
+  {
+    torch::NoGradGuard ng;
+    for (auto& q : net->parameters()) q.add_(torch::randn_like(q) * 0.1);
+  }
+  const std::string path = dir + "/odd.pt";
+  SaveCheckpoint(path, net, meta);
+  ExpectSameWeights(LoadPolicyWeights(path), ExportWeights(net), path);
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto refused = [&](const std::string& content, const std::string& message) {
+    const std::string bad = dir + "/bad.pt";
+    std::ofstream(bad, std::ios::binary) << content;
+    CheckpointMeta m = ReadSidecar(path);
+    m.weights_sha256.clear();  // so that the reader itself meets the damage
+    WriteSidecar(bad, m);
+    try {
+      LoadPolicyWeights(bad);
+      ADD_FAILURE() << "accepted: " << message;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("bad.pt: cannot load the parameters"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  };
+  refused("not a zip", "not a zip archive");
+  refused(bytes.substr(0, bytes.size() / 2), "not a zip archive (no end-of-central-directory record)");
+  std::string other_op = bytes;
+  // The pickle's first opcode after PROTO (GLOBAL 'c') replaced by an opcode the reader does not run.
+  const size_t data_at = bytes.find("\x80\x02" "c__torch__");
+  ASSERT_NE(data_at, std::string::npos);
+  other_op[data_at + 2] = 'I';  // INT (text), never written by torch::save
+  refused(other_op, "pickle: unsupported opcode 0x49");
+}
+
+}  // namespace
+}  // namespace swarmnav

@@ -42,4 +42,11 @@ grep -q '"arrived":4' <<<"$out" || fail "not every car arrived: $out"
 echo '<!-- edited -->' >> "$p/prefix/share/swarmnav/models/scenes/real_random.xml"
 out=$(cd "$root/plugin/examples/scene_regression" && "$p/prefix/bin/swarmnav" regress check two_cars.golden.json 2>&1); rc=$?
 [ "$rc" -eq 2 ] && grep -qF "changed since recording" <<<"$out" || fail "installed data not used (rc $rc): $out"
+# The installed swarmnav trains with the installed training module (P/lib/libswarmnav_train.so).
+if [ -e "$build/lib/libswarmnav_train.so" ]; then
+  [ -e "$p/prefix/lib/libswarmnav_train.so" ] || fail "not installed: lib/libswarmnav_train.so"
+  out=$(cd "$p" && "$p/prefix/bin/swarmnav" train --config "$root/tests/mpi/tiny_train.yaml" --out run --seed 2 --threads 1 --quiet 2>&1) ||
+    fail "installed train: $out"
+  [ -e "$p/run/final.pt" ] || fail "installed train wrote no final.pt"
+fi
 exit 0

@@ -1,0 +1,391 @@
+#include "policy/torch_archive.h"
+
+#include <bit>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <stdexcept>
+
+namespace swarmnav {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "the storages are little-endian floats");
+
+using Error = std::runtime_error;
+
+uint32_t U32(const std::string& b, size_t at) {
+  if (at + 4 > b.size()) throw Error("zip: a record reaches past the end of the file");
+  uint32_t v;
+  std::memcpy(&v, b.data() + at, 4);
+  return v;
+}
+uint16_t U16(const std::string& b, size_t at) {
+  if (at + 2 > b.size()) throw Error("zip: a record reaches past the end of the file");
+  uint16_t v;
+  std::memcpy(&v, b.data() + at, 2);
+  return v;
+}
+
+struct ZipEntry {
+  size_t data = 0, size = 0;
+  bool stored = true;  // not compressed (torch::save stores the pickle and the storages; its code is deflated)
+};
+
+// The entries of a zip archive by name.
+std::map<std::string, ZipEntry> ZipEntries(const std::string& b) {
+  // The end-of-central-directory record: 22 bytes plus a comment of at most 65535.
+  if (b.size() < 22) throw Error("not a zip archive (shorter than its end record)");
+  size_t eocd = std::string::npos;
+  const size_t lowest = b.size() > 22 + 65535 ? b.size() - 22 - 65535 : 0;
+  for (size_t i = b.size() - 21; i-- > lowest;)
+    if (U32(b, i) == 0x06054b50) {
+      eocd = i;
+      break;
+    }
+  if (eocd == std::string::npos) throw Error("not a zip archive (no end-of-central-directory record)");
+  const uint16_t count = U16(b, eocd + 10);
+  const uint32_t cd_size = U32(b, eocd + 12), cd_offset = U32(b, eocd + 16);
+  if (count == 0xFFFF || cd_size == 0xFFFFFFFF || cd_offset == 0xFFFFFFFF)
+    throw Error("zip: a zip64 archive (over 4 GiB or 65535 entries) is not supported");
+  std::map<std::string, ZipEntry> out;
+  size_t at = cd_offset;
+  for (int k = 0; k < count; ++k) {
+    if (U32(b, at) != 0x02014b50) throw Error("zip: damaged central directory");
+    const uint16_t method = U16(b, at + 10);
+    const uint32_t packed = U32(b, at + 20), size = U32(b, at + 24);
+    const uint16_t name_len = U16(b, at + 28), extra_len = U16(b, at + 30), comment_len = U16(b, at + 32);
+    const uint32_t local = U32(b, at + 42);
+    if (at + 46 + name_len > b.size()) throw Error("zip: damaged central directory");
+    const std::string name = b.substr(at + 46, name_len);
+    if (packed == 0xFFFFFFFF || size == 0xFFFFFFFF || local == 0xFFFFFFFF)
+      throw Error("zip: entry " + name + " needs zip64, not supported");
+    if (U32(b, local) != 0x04034b50) throw Error("zip: damaged local header of " + name);
+    const size_t data = static_cast<size_t>(local) + 30 + U16(b, local + 26) + U16(b, local + 28);
+    if (data + packed > b.size()) throw Error("zip: entry " + name + " reaches past the end of the file");
+    out[name] = {data, size, method == 0 && packed == size};
+    at += 46 + name_len + extra_len + comment_len;
+  }
+  return out;
+}
+
+// A value of the pickle machine.
+struct Py;
+using PyPtr = std::shared_ptr<Py>;
+struct Py {
+  enum class Kind { kNone, kBool, kInt, kFloat, kStr, kTuple, kList, kDict, kGlobal, kObject, kStorage, kTensor };
+  Kind kind = Kind::kNone;
+  int64_t i = 0;
+  double f = 0.0;
+  std::string s;                                 // str; global "module.name"; object class; storage key
+  std::string type;                              // storage: its class ("torch.FloatStorage")
+  std::vector<PyPtr> items;                      // tuple, list
+  std::vector<std::pair<PyPtr, PyPtr>> entries;  // dict; object state
+  PyPtr storage;                                 // tensor
+  std::vector<int64_t> shape, stride;            // tensor
+};
+
+PyPtr Make(Py::Kind kind) {
+  auto p = std::make_shared<Py>();
+  p->kind = kind;
+  return p;
+}
+
+std::vector<int64_t> Ints(const PyPtr& t, const char* what) {
+  if (!t || t->kind != Py::Kind::kTuple) throw Error(std::string("pickle: a tensor's ") + what + " is not a tuple");
+  std::vector<int64_t> out;
+  for (const PyPtr& v : t->items) {
+    if (v->kind != Py::Kind::kInt) throw Error(std::string("pickle: a tensor's ") + what + " holds a non-integer");
+    out.push_back(v->i);
+  }
+  return out;
+}
+
+// Runs the pickle in `b` (protocol 2, the opcodes torch::save writes) and returns its result.
+PyPtr Unpickle(const std::string& b) {
+  std::vector<PyPtr> stack;
+  std::vector<size_t> marks;
+  std::map<uint32_t, PyPtr> memo;
+  size_t at = 0;
+  auto need = [&](size_t n) {
+    if (at + n > b.size()) throw Error("pickle: truncated");
+  };
+  auto byte = [&] {
+    need(1);
+    return static_cast<uint8_t>(b[at++]);
+  };
+  auto pop = [&] {
+    if (stack.empty() || (!marks.empty() && stack.size() == marks.back())) throw Error("pickle: stack underflow");
+    PyPtr v = stack.back();
+    stack.pop_back();
+    return v;
+  };
+  auto pop_mark = [&] {
+    if (marks.empty()) throw Error("pickle: no mark");
+    std::vector<PyPtr> items(stack.begin() + static_cast<std::ptrdiff_t>(marks.back()), stack.end());
+    stack.resize(marks.back());
+    marks.pop_back();
+    return items;
+  };
+  auto line = [&] {
+    const size_t end = b.find('\n', at);
+    if (end == std::string::npos) throw Error("pickle: truncated");
+    std::string s = b.substr(at, end - at);
+    at = end + 1;
+    return s;
+  };
+  auto uint = [&](int n) {
+    need(static_cast<size_t>(n));
+    uint32_t v = 0;
+    std::memcpy(&v, b.data() + at, static_cast<size_t>(n));
+    at += static_cast<size_t>(n);
+    return v;
+  };
+  auto tuple = [&](std::vector<PyPtr> items) {
+    PyPtr t = Make(Py::Kind::kTuple);
+    t->items = std::move(items);
+    stack.push_back(t);
+  };
+  auto set_items = [&](const PyPtr& dict, const std::vector<PyPtr>& kv) {
+    if (!dict || (dict->kind != Py::Kind::kDict)) throw Error("pickle: SETITEMS on a non-dict");
+    for (size_t k = 0; k + 1 < kv.size(); k += 2) dict->entries.emplace_back(kv[k], kv[k + 1]);
+  };
+  while (true) {
+    const uint8_t op = byte();
+    switch (op) {
+      case 0x80: byte(); break;  // PROTO
+      case '.': return pop();    // STOP
+      case '(': marks.push_back(stack.size()); break;  // MARK
+      case 'N': stack.push_back(Make(Py::Kind::kNone)); break;
+      case 0x88: case 0x89: {  // NEWTRUE, NEWFALSE
+        PyPtr v = Make(Py::Kind::kBool);
+        v->i = op == 0x88;
+        stack.push_back(v);
+        break;
+      }
+      case 'K': case 'M': case 'J': {  // BININT1, BININT2, BININT
+        PyPtr v = Make(Py::Kind::kInt);
+        const uint32_t u = uint(op == 'K' ? 1 : op == 'M' ? 2 : 4);
+        v->i = op == 'J' ? static_cast<int64_t>(static_cast<int32_t>(u)) : static_cast<int64_t>(u);
+        stack.push_back(v);
+        break;
+      }
+      case 0x8a: {  // LONG1: a little-endian two's-complement integer of n bytes
+        const uint8_t n = byte();
+        if (n > 8) throw Error("pickle: an integer wider than 64 bits");
+        need(n);
+        uint64_t u = 0;
+        for (int k = 0; k < n; ++k) u |= static_cast<uint64_t>(static_cast<uint8_t>(b[at + k])) << (8 * k);
+        if (n > 0 && n < 8 && (u >> (8 * n - 1)) & 1) u |= ~0ULL << (8 * n);
+        at += n;
+        PyPtr v = Make(Py::Kind::kInt);
+        v->i = static_cast<int64_t>(u);
+        stack.push_back(v);
+        break;
+      }
+      case 'G': {  // BINFLOAT, big-endian
+        need(8);
+        uint64_t u = 0;
+        for (int k = 0; k < 8; ++k) u = (u << 8) | static_cast<uint8_t>(b[at + k]);
+        at += 8;
+        PyPtr v = Make(Py::Kind::kFloat);
+        v->f = std::bit_cast<double>(u);
+        stack.push_back(v);
+        break;
+      }
+      case 'X': {  // BINUNICODE
+        const uint32_t n = uint(4);
+        need(n);
+        PyPtr v = Make(Py::Kind::kStr);
+        v->s = b.substr(at, n);
+        at += n;
+        stack.push_back(v);
+        break;
+      }
+      case 'c': {  // GLOBAL
+        PyPtr v = Make(Py::Kind::kGlobal);
+        const std::string module = line();
+        v->s = module + "." + line();
+        stack.push_back(v);
+        break;
+      }
+      case 'q': case 'r': {  // BINPUT, LONG_BINPUT
+        const uint32_t k = uint(op == 'q' ? 1 : 4);
+        if (stack.empty()) throw Error("pickle: stack underflow");
+        memo[k] = stack.back();
+        break;
+      }
+      case 'h': case 'j': {  // BINGET, LONG_BINGET
+        const auto it = memo.find(uint(op == 'h' ? 1 : 4));
+        if (it == memo.end()) throw Error("pickle: a memo entry is read before it is written");
+        stack.push_back(it->second);
+        break;
+      }
+      case ')': tuple({}); break;                    // EMPTY_TUPLE
+      case 't': tuple(pop_mark()); break;            // TUPLE
+      case 0x85: case 0x86: case 0x87: {             // TUPLE1..3
+        std::vector<PyPtr> items(op - 0x84);
+        for (size_t k = items.size(); k-- > 0;) items[k] = pop();
+        tuple(std::move(items));
+        break;
+      }
+      case ']': stack.push_back(Make(Py::Kind::kList)); break;  // EMPTY_LIST
+      case '}': stack.push_back(Make(Py::Kind::kDict)); break;  // EMPTY_DICT
+      case 'a': {  // APPEND
+        PyPtr v = pop();
+        if (stack.empty() || stack.back()->kind != Py::Kind::kList) throw Error("pickle: APPEND on a non-list");
+        stack.back()->items.push_back(v);
+        break;
+      }
+      case 'e': {  // APPENDS
+        std::vector<PyPtr> items = pop_mark();
+        if (stack.empty() || stack.back()->kind != Py::Kind::kList) throw Error("pickle: APPENDS on a non-list");
+        for (PyPtr& v : items) stack.back()->items.push_back(v);
+        break;
+      }
+      case 's': {  // SETITEM
+        PyPtr v = pop(), k = pop();
+        if (stack.empty()) throw Error("pickle: stack underflow");
+        set_items(stack.back(), {k, v});
+        break;
+      }
+      case 'u': {  // SETITEMS
+        std::vector<PyPtr> kv = pop_mark();
+        if (stack.empty()) throw Error("pickle: stack underflow");
+        set_items(stack.back(), kv);
+        break;
+      }
+      case 0x81: {  // NEWOBJ: cls(*args), here a module object (its attributes come with BUILD)
+        pop();  // args
+        PyPtr cls = pop();
+        if (cls->kind != Py::Kind::kGlobal) throw Error("pickle: NEWOBJ of a non-class");
+        PyPtr o = Make(Py::Kind::kObject);
+        o->s = cls->s;
+        stack.push_back(o);
+        break;
+      }
+      case 'b': {  // BUILD: the object's state (a dict of attributes)
+        PyPtr state = pop();
+        if (stack.empty() || stack.back()->kind != Py::Kind::kObject || state->kind != Py::Kind::kDict)
+          throw Error("pickle: BUILD of something other than a module's attribute dict");
+        stack.back()->entries = state->entries;
+        break;
+      }
+      case 'Q': {  // BINPERSID: ('storage', storage class, key, device, numel)
+        PyPtr pid = pop();
+        if (pid->kind != Py::Kind::kTuple || pid->items.size() != 5 || pid->items[0]->kind != Py::Kind::kStr ||
+            pid->items[0]->s != "storage" || pid->items[1]->kind != Py::Kind::kGlobal ||
+            pid->items[2]->kind != Py::Kind::kStr || pid->items[3]->kind != Py::Kind::kStr ||
+            pid->items[4]->kind != Py::Kind::kInt)
+          throw Error("pickle: a persistent reference that is not a tensor storage");
+        PyPtr st = Make(Py::Kind::kStorage);
+        st->type = pid->items[1]->s;
+        st->s = pid->items[2]->s;
+        st->i = pid->items[4]->i;
+        if (st->type != "torch.FloatStorage") throw Error("storage " + st->s + " is a " + st->type + ", not float32");
+        if (pid->items[3]->s != "cpu") throw Error("storage " + st->s + " is on device " + pid->items[3]->s);
+        stack.push_back(st);
+        break;
+      }
+      case 'R': {  // REDUCE: callable(*args)
+        PyPtr args = pop(), fn = pop();
+        if (fn->kind != Py::Kind::kGlobal || args->kind != Py::Kind::kTuple) throw Error("pickle: REDUCE of a non-callable");
+        if (fn->s == "collections.OrderedDict") {
+          stack.push_back(Make(Py::Kind::kDict));
+        } else if (fn->s == "torch._utils._rebuild_tensor_v2") {
+          // (storage, storage offset, size, stride, requires_grad, backward hooks[, metadata])
+          if (args->items.size() < 4 || args->items[0]->kind != Py::Kind::kStorage || args->items[1]->kind != Py::Kind::kInt)
+            throw Error("pickle: a tensor with unexpected arguments");
+          PyPtr t = Make(Py::Kind::kTensor);
+          t->storage = args->items[0];
+          t->i = args->items[1]->i;
+          t->shape = Ints(args->items[2], "size");
+          t->stride = Ints(args->items[3], "stride");
+          if (t->shape.size() != t->stride.size()) throw Error("pickle: a tensor's size and stride differ in length");
+          stack.push_back(t);
+        } else {
+          throw Error("pickle: unsupported callable " + fn->s);
+        }
+        break;
+      }
+      default: {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02x", op);
+        throw Error(std::string("pickle: unsupported opcode ") + hex + " at byte " + std::to_string(at - 1));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::map<std::string, ArchiveTensor> ReadTorchArchive(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw Error("cannot open the file");
+  const std::string b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const auto entries = ZipEntries(b);
+  // The one <dir>/data.pkl of the archive (dir: the name the file was saved under).
+  std::string dir;
+  for (const auto& [name, where] : entries) {
+    const size_t slash = name.find('/');
+    if (slash != std::string::npos && name.substr(slash) == "/data.pkl") {
+      if (!dir.empty()) throw Error("zip: more than one data.pkl");
+      dir = name.substr(0, slash);
+    }
+  }
+  if (dir.empty()) throw Error("zip: no data.pkl (not a torch::save archive)");
+  auto entry = [&](const std::string& name) {
+    const auto it = entries.find(dir + "/" + name);
+    if (it == entries.end()) throw Error("zip: entry " + dir + "/" + name + " is missing");
+    if (!it->second.stored) throw Error("zip: entry " + dir + "/" + name + " is compressed (torch::save stores it)");
+    return std::string_view(b).substr(it->second.data, it->second.size);
+  };
+  const PyPtr root = Unpickle(std::string(entry("data.pkl")));
+  if (!root || root->kind != Py::Kind::kObject) throw Error("pickle: the archive does not hold a module");
+  std::map<std::string, ArchiveTensor> out;
+  // Depth-first over the module tree: attributes that are tensors, then submodules' by dotted name.
+  auto walk = [&](auto&& self, const Py& module, const std::string& prefix, int depth) -> void {
+    if (depth > 64) throw Error("pickle: modules nested too deep");
+    for (const auto& [key, value] : module.entries) {
+      if (key->kind != Py::Kind::kStr) throw Error("pickle: a module attribute without a name");
+      const std::string name = prefix + key->s;
+      if (value->kind == Py::Kind::kObject) {
+        self(self, *value, name + ".", depth + 1);
+        continue;
+      }
+      if (value->kind != Py::Kind::kTensor) continue;  // other attributes (flags, ...) are not parameters
+      const Py& t = *value;
+      const std::string_view data = entry("data/" + t.storage->s);
+      if (static_cast<int64_t>(data.size()) != 4 * t.storage->i)
+        throw Error("storage " + t.storage->s + " of " + name + " holds " + std::to_string(data.size()) +
+                    " bytes, not the " + std::to_string(4 * t.storage->i) + " its reference says");
+      ArchiveTensor a;
+      a.shape = t.shape;
+      int64_t count = 1, last = t.i;  // elements; the farthest storage index reached
+      for (size_t d = 0; d < t.shape.size(); ++d) {
+        if (t.shape[d] < 0 || t.stride[d] < 0 || t.shape[d] > (int64_t{1} << 31)) throw Error(name + ": a negative or huge size or stride");
+        count *= t.shape[d];
+        if (count > (int64_t{1} << 31)) throw Error(name + ": too many elements");
+        if (t.shape[d] > 0) last += (t.shape[d] - 1) * t.stride[d];
+      }
+      if (t.i < 0 || (count > 0 && last >= t.storage->i))
+        throw Error(name + ": reaches past the end of its storage " + t.storage->s);
+      a.values.resize(static_cast<size_t>(count));
+      std::vector<int64_t> index(t.shape.size(), 0);
+      for (int64_t k = 0; k < count; ++k) {
+        int64_t at = t.i;
+        for (size_t d = 0; d < index.size(); ++d) at += index[d] * t.stride[d];
+        std::memcpy(&a.values[static_cast<size_t>(k)], data.data() + 4 * at, 4);
+        for (size_t d = index.size(); d-- > 0;) {  // the next index, last dimension fastest (row-major)
+          if (++index[d] < t.shape[d]) break;
+          index[d] = 0;
+        }
+      }
+      out[name] = std::move(a);
+    }
+  };
+  walk(walk, *root, "", 0);
+  return out;
+}
+
+}  // namespace swarmnav
