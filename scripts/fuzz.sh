@@ -12,14 +12,16 @@ flags="-fsanitize=address,fuzzer-no-link -g -O1"
 CC=clang CXX=clang++ cmake -S "$root" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DSWARMNAV_BUILD_FUZZ=ON -DSWARMNAV_BUILD_TESTS=OFF \
   -DSWARMNAV_WITH_TORCH=OFF -DSWARMNAV_WITH_MUJOCO=OFF -DSWARMNAV_WITH_RENDER=OFF -DSWARMNAV_WITH_MPI=OFF >/dev/null
-cmake --build "$dir" -j "$(nproc)" --target fuzz_config fuzz_sidecar fuzz_custom_keys
+cmake --build "$dir" -j "$(nproc)" --target fuzz_config fuzz_sidecar fuzz_torch_archive fuzz_custom_keys
 status=0
-for name in config sidecar custom_keys; do
+for name in config sidecar torch_archive custom_keys; do
+  max_len=8192
+  [ "$name" = torch_archive ] && max_len=65536  # a small checkpoint is ~40 kB
   corpus=$root/tests/fuzz/corpus/$name
   found=$dir/corpus/$name
   mkdir -p "$found"
   echo "[fuzz] $name: ${seconds} s from $(ls "$corpus" | wc -l) seed inputs" >&2
-  (cd "$dir" && ASAN_OPTIONS=detect_leaks=0 bin/fuzz_$name -max_total_time="$seconds" -max_len=8192 -print_final_stats=1 \
+  (cd "$dir" && ASAN_OPTIONS=detect_leaks=0 bin/fuzz_$name -max_total_time="$seconds" -max_len="$max_len" -print_final_stats=1 \
      "$found" "$corpus" 2> "$dir/fuzz_$name.log") || { status=1; echo "[fuzz] $name: FINDING, see $dir/fuzz_$name.log" >&2; }
   grep -E "stat::number_of_executed_units|Done [0-9]+ runs" "$dir/fuzz_$name.log" | tail -1 >&2 || true
 done

@@ -7,11 +7,11 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
 #include "core/config.h"
+#include "core/module_path.h"
 
 namespace swarmnav::dist {
 namespace {
@@ -21,36 +21,16 @@ std::unique_ptr<Backend> g_backend;  // set only under mpirun (the MPI module lo
 
 constexpr const char* kModule = "libswarmnav_dist_mpi.so";
 
-// The MPI module: $SWARMNAV_DIST_MPI, else beside the binary that holds this code (build tree: bin/ and
-// lib/ side by side; an install: <prefix>/bin and <prefix>/lib).
+// The MPI module: $SWARMNAV_DIST_MPI, else beside the binary that holds this code (core/module_path.h).
 std::unique_ptr<Backend> LoadBackend() {
-  namespace fs = std::filesystem;
-  std::vector<fs::path> candidates;
-  if (const char* env = std::getenv("SWARMNAV_DIST_MPI"); env && *env) {
-    candidates.emplace_back(env);
-  } else {
-    Dl_info info{};
-    if (dladdr(reinterpret_cast<void*>(&LoadBackend), &info) && info.dli_fname) {
-      std::error_code ec;
-      const fs::path self = fs::canonical(info.dli_fname, ec);
-      const fs::path dir = ec ? fs::path(info.dli_fname).parent_path() : self.parent_path();
-      candidates.push_back(dir / kModule);
-      candidates.push_back(dir.parent_path() / "lib" / kModule);
-      candidates.push_back(dir.parent_path() / SWARMNAV_INSTALL_LIBDIR / kModule);
-    }
-  }
   std::string tried;
-  for (const fs::path& path : candidates) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) {
-      tried += (tried.empty() ? "" : ", ") + path.string();
-      continue;
-    }
+  const std::string path = FindModule(kModule, "SWARMNAV_DIST_MPI", reinterpret_cast<void*>(&LoadBackend), tried);
+  if (!path.empty()) {
     // RTLD_GLOBAL: OpenMPI's own components, which it dlopens, resolve their symbols in libmpi.
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
-    if (!handle) throw InputError(path.string() + ": cannot load the MPI module: " + dlerror());
+    if (!handle) throw InputError(path + ": cannot load the MPI module: " + dlerror());
     auto make = reinterpret_cast<Backend* (*)()>(dlsym(handle, "swarmnav_dist_mpi_backend"));
-    if (!make) throw InputError(path.string() + ": not a SwarmNav MPI module (no swarmnav_dist_mpi_backend)");
+    if (!make) throw InputError(path + ": not a SwarmNav MPI module (no swarmnav_dist_mpi_backend)");
     return std::unique_ptr<Backend>(make());
   }
 #ifdef SWARMNAV_WITH_MPI

@@ -10,7 +10,6 @@ add_library(swarmnav_policy STATIC
 target_link_libraries(swarmnav_policy
   PUBLIC swarmnav_eval swarmnav_planners swarmnav_world swarmnav_core Eigen3::Eigen
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
-target_compile_definitions(swarmnav_policy PRIVATE SWARMNAV_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 
 add_library(swarmnav_train_objects OBJECT network.cc ppo.cc)
 target_link_libraries(swarmnav_train_objects PUBLIC swarmnav_policy PRIVATE ${TORCH_LIBRARIES} yaml-cpp
