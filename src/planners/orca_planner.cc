@@ -10,13 +10,16 @@ OrcaParams OrcaParams::FromConfig(const Config& config) {
   return p;
 }
 
-OrcaConstraint ComputeOrcaConstraint(Vec2 rel_pos, Vec2 rel_vel, double combined_radius, double time_horizon,
-                                     double time_step) {
+namespace {
+
+// ComputeOrcaConstraint with 1 / time_horizon and 1 / time_step given (the planner computes them once
+// per robot, not once per neighbour; the same values, so the same results).
+inline OrcaConstraint OrcaConstraintInv(Vec2 rel_pos, Vec2 rel_vel, double combined_radius, double inv_tau,
+                                        double inv_dt) {
   const double dist_sq = NormSq(rel_pos);
   const double r_sq = combined_radius * combined_radius;
   OrcaConstraint c;
   if (dist_sq > r_sq) {
-    const double inv_tau = 1.0 / time_horizon;
     // w: from the centre of the cut-off disc (p_B − p_A)/τ to the relative velocity.
     const Vec2 w = rel_vel - rel_pos * inv_tau;
     const double w_sq = NormSq(w);
@@ -51,7 +54,6 @@ OrcaConstraint ComputeOrcaConstraint(Vec2 rel_pos, Vec2 rel_vel, double combined
   } else {
     // Overlap: the "cut-off disc" of radius R/dt around rel_pos/dt; u moves the relative velocity to its
     // boundary, which separates the pair within one step.
-    const double inv_dt = 1.0 / time_step;
     const Vec2 w = rel_vel - rel_pos * inv_dt;
     const double w_len = Norm(w);
     Vec2 unit_w;
@@ -66,6 +68,13 @@ OrcaConstraint ComputeOrcaConstraint(Vec2 rel_pos, Vec2 rel_vel, double combined
     c.u = unit_w * (combined_radius * inv_dt - w_len);
   }
   return c;
+}
+
+}  // namespace
+
+OrcaConstraint ComputeOrcaConstraint(Vec2 rel_pos, Vec2 rel_vel, double combined_radius, double time_horizon,
+                                     double time_step) {
+  return OrcaConstraintInv(rel_pos, rel_vel, combined_radius, 1.0 / time_horizon, 1.0 / time_step);
 }
 
 HalfPlane OrcaHalfPlane(const OrcaConstraint& c, Vec2 vel_a, double responsibility) {
@@ -86,20 +95,20 @@ Vec2 OrcaPlanner::ComputeVelocity(const LocalView& view) {
   lines_.clear();
   const Vec2 p_a = view.self.position;
   const Vec2 v_a = view.self.velocity;
+  const double inv_tau = 1.0 / params_.time_horizon, inv_tau_obstacle = 1.0 / params_.time_horizon_obstacle,
+               inv_dt = 1.0 / params_.time_step;
   // Static obstacles first: they are the hard constraints of the 3-D LP.
   for (const Neighbor& nb : view.neighbors) {
     if (nb.kind != Neighbor::Kind::kStaticObstacle) continue;
-    const OrcaConstraint c = ComputeOrcaConstraint(nb.position - p_a, v_a, view.radius + nb.radius,
-                                                   params_.time_horizon_obstacle, params_.time_step);
+    const OrcaConstraint c = OrcaConstraintInv(nb.position - p_a, v_a, view.radius + nb.radius, inv_tau_obstacle, inv_dt);
     lines_.push_back(OrcaHalfPlane(c, v_a, 1.0));
   }
   const size_t num_hard = lines_.size();
   for (const Neighbor& nb : view.neighbors) {
     if (nb.kind == Neighbor::Kind::kStaticObstacle) continue;
     const bool robot = nb.reciprocal();
-    const OrcaConstraint c =
-        ComputeOrcaConstraint(nb.position - p_a, v_a - nb.velocity, view.radius + nb.radius,
-                              robot ? params_.time_horizon : params_.time_horizon_obstacle, params_.time_step);
+    const OrcaConstraint c = OrcaConstraintInv(nb.position - p_a, v_a - nb.velocity, view.radius + nb.radius,
+                                               robot ? inv_tau : inv_tau_obstacle, inv_dt);
     lines_.push_back(OrcaHalfPlane(c, v_a, robot ? 0.5 : 1.0));
   }
 

@@ -32,10 +32,10 @@ void SpatialGrid::Build(std::span<const Vec2> points) {
   const double budget = static_cast<double>(std::max(kMinCells, kCellsPerPoint * n));
   cell_ = base_cell_;
   while (((xmax - xmin) / cell_ + 2.0) * ((ymax - ymin) / cell_ + 2.0) > budget) cell_ *= 2.0;
-  x0_ = static_cast<long long>(std::floor(xmin / cell_));
-  y0_ = static_cast<long long>(std::floor(ymin / cell_));
-  nx_ = static_cast<long long>(std::floor(xmax / cell_)) - x0_ + 1;
-  ny_ = static_cast<long long>(std::floor(ymax / cell_)) - y0_ + 1;
+  x0_ = FloorInt(xmin / cell_);
+  y0_ = FloorInt(ymin / cell_);
+  nx_ = FloorInt(xmax / cell_) - x0_ + 1;
+  ny_ = FloorInt(ymax / cell_) - y0_ + 1;
   const size_t cells = static_cast<size_t>(nx_ * ny_);
   start_.assign(cells + 1, 0);
   cell_of_.resize(n);
@@ -143,7 +143,8 @@ void SpatialGrid::Nearest(Vec2 p, double radius, int k, int skip, std::vector<st
   // yet visited or the radius lies within. Every point not yet visited lies at least
   // `inner` + ring · cell from p (`inner`: p's distance to the edge of its cell, less a margin for the
   // rounding of floor(x / cell)).
-  const double fx = p.x / cell_ - std::floor(p.x / cell_), fy = p.y / cell_ - std::floor(p.y / cell_);
+  const double fx = p.x / cell_ - static_cast<double>(FloorInt(p.x / cell_)),
+               fy = p.y / cell_ - static_cast<double>(FloorInt(p.y / cell_));
   const double inner = std::max(0.0, std::min({fx, 1.0 - fx, fy, 1.0 - fy}) * cell_ - 1e-9 * (1.0 + cell_));
   const long long max_ring = std::max({pcx, nx_ - 1 - pcx, pcy, ny_ - 1 - pcy});  // beyond: outside the grid
   for (long long ring = 0; ring <= max_ring; ++ring) {

@@ -48,8 +48,15 @@ class SpatialGrid {
   double cell_size() const { return cell_; }  // of the last Build
 
  private:
-  long long CellX(double x) const { return static_cast<long long>(std::floor(x / cell_)) - x0_; }
-  long long CellY(double y) const { return static_cast<long long>(std::floor(y / cell_)) - y0_; }
+  // floor(v) as an integer, the value of static_cast<long long>(std::floor(v)) for every v that fits,
+  // without the call into libm that std::floor is on baseline x86-64 (no rounding instruction before
+  // SSE4.1): a query makes several.
+  static long long FloorInt(double v) {
+    const long long t = static_cast<long long>(v);  // towards zero
+    return t - (static_cast<double>(t) > v);
+  }
+  long long CellX(double x) const { return FloorInt(x / cell_) - x0_; }
+  long long CellY(double y) const { return FloorInt(y / cell_) - y0_; }
   // Visits the points of dense cell (cx, cy) (relative to x0_, y0_), if it lies in the grid.
   template <typename Visit>
   void ForCell(long long cx, long long cy, Visit&& visit) const;  // Query's
