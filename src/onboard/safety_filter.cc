@@ -175,8 +175,14 @@ bool SafetyFilter::SafeFrom(const Bounds& bounds, const Bounds& bounds_moving, d
   auto closer = [&](const std::vector<Vec2>& pts, const std::vector<double>& limit, Vec2 centre, double theta) {
     if (pts.empty()) return false;
     const Pose pose(centre, theta);
-    for (size_t i = 0; i < pts.size(); ++i)
+    for (size_t i = 0; i < pts.size(); ++i) {
+      // Skipped without computing the clearance where it cannot be below the limit: a limit of −∞, or
+      // a return at least limit + reach_ (and 1 µm, far more than the rounding) from the centre.
+      if (!(limit[i] > -std::numeric_limits<double>::infinity())) continue;
+      const double r = limit[i] + reach_ + 1e-6;
+      if (r > 0.0 && NormSq(pts[i] - pose.centre) >= r * r) continue;
       if (Clearance(pts[i], pose, footprint) < limit[i]) return true;
+    }
     return false;
   };
 

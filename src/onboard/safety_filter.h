@@ -142,7 +142,11 @@ class SafetyFilter {
  private:
   SafetyFilter(const SafetyFilterParams& p, const AckermannParams& car, double rear_axle_x)
       : params_(p), car_(car), rear_axle_x_(rear_axle_x),
-        wheel_reach_(std::hypot(car.wheel_radius, p.wheel_half_width)) {}
+        wheel_reach_(std::hypot(car.wheel_radius, p.wheel_half_width)),
+        reach_(std::max(std::hypot(p.half_length, p.half_width),
+                        p.wheel_half_width > 0.0
+                            ? std::hypot(rear_axle_x + car.wheelbase, 0.5 * car.front_track) + wheel_reach_
+                            : 0.0)) {}
   // The front wheels' boxes for bicycle steering δ: centres and angles in the chassis frame.
   struct Footprint {
     Vec2 wheel[2];
@@ -174,6 +178,9 @@ class SafetyFilter {
   AckermannParams car_;
   double rear_axle_x_;  // the rear axle (the bicycle model's reference point) in the chassis frame [m]
   double wheel_reach_;  // a front wheel box's half-diagonal: no point further from its knuckle touches it [m]
+  // The footprint (rectangle and front wheels, any steering) lies within this distance of the chassis
+  // centre, so a return at distance d has a clearance of at least d − reach_ [m].
+  double reach_;
   SafetyAction action_ = SafetyAction::kPass;
   double recovery_left_ = 0.0;  // [s]
   double recovery_speed_ = 0.0;  // signed
