@@ -11,6 +11,7 @@
 #include "sim/car_names.h"
 #include "sim/custom_keys.h"
 #include "sim/lidar.h"
+#include "sim/lidar_caster.h"
 #include "sim/mj_model.h"
 #include "sim/pedestrian_driver.h"
 #include "sim/scene_config.h"
@@ -40,6 +41,7 @@ struct MujocoHost::Bindings {
     std::unique_ptr<LidarRing> lidar;
   };
   std::vector<Car> cars;
+  std::unique_ptr<LidarCaster> caster;  // the cars' LiDAR rays (sim/lidar_caster.h)
   std::vector<PedestrianDriver> pedestrians;
   std::vector<int> pedestrian_bodies;
   std::vector<std::string> pedestrian_names;
@@ -94,6 +96,16 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
       throw InputError(src + ": car '" + a.name + "' has " + std::to_string(lc.sensor_adr.size()) + " rays, expected " +
                        std::to_string(config.lidar_rays));
     b.cars.push_back(std::move(car));
+  }
+  // The rays are cast by LidarCaster (the values MuJoCo's rangefinders give, faster).
+  {
+    std::vector<std::vector<int>> rings;
+    for (const AgentConfig& a : config.agents) {
+      rings.emplace_back();
+      for (int k = 0; k < config.lidar_rays; ++k)
+        rings.back().push_back(Require(m, mjOBJ_SENSOR, CarNames{a.name}.Ray(k), "sensor", src));
+    }
+    b.caster = std::make_unique<LidarCaster>(m, std::move(rings));
   }
   // The LiDAR origin in the chassis frame (the ring's centre site; every car is the same model).
   {
@@ -198,7 +210,7 @@ bool MujocoHost::BeginStep() {
   controlled_ = d_->time >= next_control_ - 1e-9;
   saved_flags_ = m_->opt.disableflags;
   // The physics runs with sensors off; at the control rate the position and velocity sensors (the
-  // LiDAR's rangefinders among them) are computed after mj_step1 on the same state mj_step1 would have
+  // LiDAR's rangefinders among them, cast by LidarCaster: the same values) are computed after mj_step1 on the same state mj_step1 would have
   // computed them on (nothing between its mj_sensorPos / mj_sensorVel and its end changes positions or
   // velocities; the scenes have no acceleration-stage sensors), so their values are unchanged and their
   // cost is measured on its own. The flags are restored by EndStep (or here, on an error).
@@ -210,7 +222,7 @@ bool MujocoHost::BeginStep() {
     profile_.physics += Seconds(t0, t1);
     if (controlled_) {
       m_->opt.disableflags = saved_flags_ & ~mjDSBL_SENSOR;
-      mj_sensorPos(m_, d_);
+      b_->caster->SensorPos(m_, d_);  // mj_sensorPos, the LiDAR rays cast by the caster: the same values
       mj_sensorVel(m_, d_);
       m_->opt.disableflags |= mjDSBL_SENSOR;
       profile_.sensors += Seconds(t1, Clock::now());

@@ -34,7 +34,7 @@ struct ContactRecord {
 // Wall seconds spent in each part of MujocoHost::Step since Reset (the brain's own split: brain().profile()).
 struct HostProfile {
   double physics = 0.0;      // mj_step1 + mj_step2 with sensors off: collisions, constraint solver, integration
-  double sensors = 0.0;      // mj_sensorPos + mj_sensorVel at the control rate: the rangefinders and pose sensors
+  double sensors = 0.0;      // mj_sensorPos (LiDAR rays by LidarCaster) + mj_sensorVel at the control rate: rangefinders, pose sensors
   double measure = 0.0;      // reading the sensors into measurements, LiDAR noise (LidarRing::Compute)
   double brain = 0.0;        // SwarmBrain::Step
   double pedestrians = 0.0;  // the pedestrian drivers

@@ -192,7 +192,7 @@ std::vector<OutputSchema> MakeSchemas() {
              {"health", "", "ok, or why the simulation was unhealthy (contact buffer full, NaN, reset)"},
              {"profile.wall_s", "s", "the stepping loop's wall time (= wall_time); the parts below add up to it"},
              {"profile.physics_s", "s", "mj_step1 + mj_step2 with sensors off: collisions, constraint solver, integration"},
-             {"profile.sensors_s", "s", "rangefinders and pose sensors (mj_sensorPos, mj_sensorVel) at the control rate"},
+             {"profile.sensors_s", "s", "rangefinders and pose sensors (mj_sensorPos with the LiDAR rays cast by sim/lidar_caster.h, mj_sensorVel) at the control rate"},
              {"profile.measure_s", "s", "sensor readout into the cars' measurements, LiDAR noise"},
              {"profile.perception_s", "s", "localisation, LiDAR perception, stuck escape, keep-right, the planner's view"},
              {"profile.planner_s", "s", "the planner or policy"},

@@ -1,0 +1,39 @@
+// The cars' LiDAR rays cast by SwarmNav instead of by MuJoCo's rangefinder sensors, with the values
+// mj_sensorPos writes (what mj_ray returns: the nearest hit along the site's z axis of any geom but
+// those of the site's body and invisible ones, or -1; then the sensor's cutoff). mj_ray tests every
+// geom of the scene with its exact shape; here the geoms go nearest first (by their bounding spheres'
+// distance from the ring), a ray stops at the first sphere beyond its nearest hit so far, and a geom is
+// tested with its shape only when the ray passes through its sphere. The spheres are widened far
+// beyond the rounding, so a geom passed over has no hit, or none nearer: the same distance, ray for ray
+// (test LidarCaster.WritesWhatMujocosRangefindersWrite).
+//
+// SensorPos replaces mj_sensorPos: during it the rings' rangefinders are of type mjSENS_USER, so that
+// mj_sensorPos leaves them alone, then their values are cast here; outside it the model is unchanged
+// (mj_forward, the renderer's rangefinder rays and a host's own code see rangefinders as before).
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+namespace swarmnav {
+
+class LidarCaster {
+ public:
+  // Each ring: its rangefinder sensor ids. Throws InputError when one is not a rangefinder on a site.
+  LidarCaster(const mjModel* m, std::vector<std::vector<int>> rings);
+
+  // mj_sensorPos(m, d) with the rings' rays cast here: the same sensordata.
+  void SensorPos(mjModel* m, mjData* d);
+  long long rays() const { return rays_; }  // cast so far
+
+ private:
+  void Cast(const mjModel* m, mjData* d);
+  std::vector<std::vector<int>> rings_;
+  std::vector<int> visible_;  // geoms a ray can hit (not invisible), in index order
+  std::vector<std::pair<mjtNum, int>> order_;  // Cast's scratch: (nearest reach of the sphere, geom)
+  long long rays_ = 0;
+};
+
+}  // namespace swarmnav
