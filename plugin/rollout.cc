@@ -51,6 +51,7 @@ RolloutResult RunRollout(const RolloutOptions& o) {
   r.agents.resize(n);
   for (int i = 0; i < n; ++i) r.agents[i].name = cfg.agents[i].name;
   std::vector<Vec2> last(n);
+  std::vector<Vec2> positions(n), pedestrian_positions(host->pedestrians());  // this step's, read once
   std::map<std::pair<std::string, std::string>, double> last_touch;  // contact pair → last time touching
   constexpr double kRetouch = 0.5;  // [s]
   std::map<std::string, int> agent_index;
@@ -119,8 +120,17 @@ RolloutResult RunRollout(const RolloutOptions& o) {
         last_heading[k] = heading;
       }
     }
+    for (int i = 0; i < n; ++i) positions[i] = host->TruePose(i).position;
+    for (int k = 0; k < host->pedestrians(); ++k) pedestrian_positions[k] = host->PedestrianPosition(k);
+    // The smallest distance, a square root only where it can be below the smallest so far (the slack
+    // keeps the squared test below the one that decides): the same minimum.
+    auto closer = [](double& best, Vec2 d) {
+      const double d2 = NormSq(d);
+      if (std::isfinite(best) && d2 > best * best * (1.0 + 1e-9) + 1e-300) return;
+      best = std::min(best, Norm(d));
+    };
     for (int i = 0; i < n; ++i) {
-      const Vec2 p = host->TruePose(i).position;
+      const Vec2 p = positions[i];
       // Path length sampled at the control rate: per physics step, the chassis' mm-scale vibration on
       // its wheels would add up to more than the distance travelled.
       // The path ends at the goal: a parked car's braking and settling are not part of it.
@@ -136,9 +146,8 @@ RolloutResult RunRollout(const RolloutOptions& o) {
         r.events.push_back({t - t0, cfg.agents[i].name, "goal_reached", ""});
         ++reached;
       }
-      for (int j = i + 1; j < n; ++j) r.min_separation = std::min(r.min_separation, Norm(p - host->TruePose(j).position));
-      for (int k = 0; k < host->pedestrians(); ++k)
-        r.min_pedestrian_separation = std::min(r.min_pedestrian_separation, Norm(p - host->PedestrianPosition(k)));
+      for (int j = i + 1; j < n; ++j) closer(r.min_separation, p - positions[j]);
+      for (int k = 0; k < host->pedestrians(); ++k) closer(r.min_pedestrian_separation, p - pedestrian_positions[k]);
     }
     // A collision is a contact pair that starts touching after at least kRetouch s apart (contact
     // points flicker while two bodies press on each other). A car-car pair counts once.
