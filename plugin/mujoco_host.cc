@@ -100,11 +100,7 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
   // The rays are cast by LidarCaster (the values MuJoCo's rangefinders give, faster).
   {
     std::vector<std::vector<int>> rings;
-    for (const AgentConfig& a : config.agents) {
-      rings.emplace_back();
-      for (int k = 0; k < config.lidar_rays; ++k)
-        rings.back().push_back(Require(m, mjOBJ_SENSOR, CarNames{a.name}.Ray(k), "sensor", src));
-    }
+    for (const Bindings::Car& car : b.cars) rings.push_back(car.lidar->config().sensor_id);
     b.caster = std::make_unique<LidarCaster>(m, std::move(rings));
   }
   // The LiDAR origin in the chassis frame (the ring's centre site; every car is the same model).

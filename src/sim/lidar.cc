@@ -27,6 +27,7 @@ LidarRing::Config LidarRing::Config::FromModel(const mjModel* m, const std::stri
     if (id < 0 || m->sensor_type[id] != mjSENS_RANGEFINDER)
       throw InputError(source + ": rangefinder sensor '" + name + "' is missing");
     c.sensor_adr.push_back(m->sensor_adr[id]);
+    c.sensor_id.push_back(id);
   }
   // Every rangefinder of the ring is read: a ray count below the sensors there would leave some unread.
   const std::string extra = names.Ray(rays);

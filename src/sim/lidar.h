@@ -25,6 +25,7 @@ class LidarRing {
     double range = 4.0;          // r_max [m]
     double noise = 0.0;          // range noise std [m]
     std::vector<int> sensor_adr; // sensordata address of ray k
+    std::vector<int> sensor_id;  // its rangefinder sensor
 
     // Rays from swarmnav/lidar/rays, range and noise from swarmnav/lidar/range and /noise; finds the
     // rangefinders "<prefix>_lidar_%02d". Throws InputError naming `source` and what is missing.
