@@ -21,9 +21,19 @@ LidarRing::Config LidarRing::Config::FromModel(const mjModel* m, const std::stri
   c.range = r.Number("lidar/range");
   c.noise = r.Number("lidar/noise");
   const CarNames names{prefix};
+  // The next sensor when it has the next ray's name (the generated cars list their rays in order), else
+  // MuJoCo's search by name (a linear scan over every sensor in MuJoCo 2.2.2): the same id either way.
+  auto find = [&](const std::string& name, int after) {
+    const int next = after + 1;
+    if (after >= 0 && next < m->nsensor) {
+      const char* n = mj_id2name(m, mjOBJ_SENSOR, next);
+      if (n && name == n) return next;
+    }
+    return mj_name2id(m, mjOBJ_SENSOR, name.c_str());
+  };
   for (int k = 0; k < rays; ++k) {
     const std::string name = names.Ray(k);
-    const int id = mj_name2id(m, mjOBJ_SENSOR, name.c_str());
+    const int id = find(name, c.sensor_id.empty() ? -1 : c.sensor_id.back());
     if (id < 0 || m->sensor_type[id] != mjSENS_RANGEFINDER)
       throw InputError(source + ": rangefinder sensor '" + name + "' is missing");
     c.sensor_adr.push_back(m->sensor_adr[id]);
