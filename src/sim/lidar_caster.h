@@ -9,7 +9,9 @@
 //
 // SensorPos replaces mj_sensorPos: during it the rings' rangefinders are of type mjSENS_USER, so that
 // mj_sensorPos leaves them alone, then their values are cast here; outside it the model is unchanged
-// (mj_forward, the renderer's rangefinder rays and a host's own code see rangefinders as before).
+// (mj_forward, the renderer's rangefinder rays and a host's own code see rangefinders as before). So a
+// model must not be stepped by another thread during SensorPos (MujocoHost already owns its model's
+// flags; every rollout and training world loads its own model).
 #pragma once
 
 #include <utility>
