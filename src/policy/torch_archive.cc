@@ -282,6 +282,7 @@ PyPtr Unpickle(const std::string& b) {
         st->type = pid->items[1]->s;
         st->s = pid->items[2]->s;
         st->i = pid->items[4]->i;
+        if (st->i < 0 || st->i > (int64_t{1} << 40)) throw Error("storage " + st->s + ": an impossible element count");
         if (st->type != "torch.FloatStorage") throw Error("storage " + st->s + " is a " + st->type + ", not float32");
         if (pid->items[3]->s != "cpu") throw Error("storage " + st->s + " is on device " + pid->items[3]->s);
         stack.push_back(st);
@@ -370,6 +371,9 @@ std::map<std::string, ArchiveTensor> ReadTorchArchive(const std::string& path) {
       }
       if (t.i < 0 || (count > 0 && last >= t.storage->i))
         throw Error(name + ": reaches past the end of its storage " + t.storage->s);
+      // A parameter holds no more elements than its storage (no stride-0 broadcast): the file's size
+      // bounds what is allocated.
+      if (count > t.storage->i) throw Error(name + ": more elements than its storage " + t.storage->s + " holds");
       a.values.resize(static_cast<size_t>(count));
       std::vector<int64_t> index(t.shape.size(), 0);
       for (int64_t k = 0; k < count; ++k) {
