@@ -28,7 +28,8 @@ mjtNum Cutoff(const mjModel* m, int s, mjtNum v) {
 
 }  // namespace
 
-LidarCaster::LidarCaster(const mjModel* m, std::vector<std::vector<int>> rings) : rings_(std::move(rings)) {
+LidarCaster::LidarCaster(const mjModel* m, std::vector<std::vector<int>> rings)
+    : rings_(std::move(rings)), order_(rings_.size()) {
   for (const std::vector<int>& r : rings_) {
     for (int s : r)
       if (s < 0 || s >= m->nsensor || m->sensor_type[s] != mjSENS_RANGEFINDER || m->sensor_objtype[s] != mjOBJ_SITE)
@@ -59,9 +60,12 @@ void LidarCaster::SensorPos(mjModel* m, mjData* d) {
 }
 
 void LidarCaster::Cast(const mjModel* m, mjData* d) {
-  for (const std::vector<int>& r : rings_) {
+  for (size_t ri = 0; ri < rings_.size(); ++ri) {
+    const std::vector<int>& r = rings_[ri];
+    std::vector<Entry>& order = order_[ri];
     // The ring's geoms by how near their bounding spheres come to its first ray start (planes first):
-    // a ray can stop at the first whose sphere lies beyond its nearest hit so far.
+    // a ray can stop at the first whose sphere lies beyond its nearest hit so far. Last step's order,
+    // re-sorted by insertion (the scene moves little between control steps).
     const mjtNum* origin = d->site_xpos + 3 * m->sensor_objid[r[0]];
     mjtNum spread = 0, scale = 1;  // the farthest ray start from the first; the coordinates' size
     for (int s : r) {
@@ -70,34 +74,40 @@ void LidarCaster::Cast(const mjModel* m, mjData* d) {
                                           (p[1] - origin[1]) * (p[1] - origin[1]) + (p[2] - origin[2]) * (p[2] - origin[2])));
       scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
     }
-    order_.clear();
-    for (int g : visible_) {
-      const mjtNum rb = m->geom_rbound[g];
-      const mjtNum* c = d->geom_xpos + 3 * g;
-      const mjtNum near = rb > 0 ? std::sqrt((c[0] - origin[0]) * (c[0] - origin[0]) + (c[1] - origin[1]) * (c[1] - origin[1]) +
-                                             (c[2] - origin[2]) * (c[2] - origin[2])) - rb
-                                 : -std::numeric_limits<mjtNum>::infinity();
-      order_.push_back({near, g});
+    if (order.empty())
+      for (int g : visible_) order.push_back({0, g, {0, 0, 0}, 0});
+    for (Entry& e : order) {
+      const mjtNum rb = m->geom_rbound[e.geom];
+      const mjtNum* c = d->geom_xpos + 3 * e.geom;
+      for (int k = 0; k < 3; ++k) e.w[k] = c[k] - origin[k];
+      e.ww = e.w[0] * e.w[0] + e.w[1] * e.w[1] + e.w[2] * e.w[2];
+      e.near = rb > 0 ? std::sqrt(e.ww) - rb : -std::numeric_limits<mjtNum>::infinity();
     }
-    std::sort(order_.begin(), order_.end());
+    for (size_t i = 1; i < order.size(); ++i)
+      for (size_t j = i; j > 0 && order[j].near < order[j - 1].near; --j) std::swap(order[j], order[j - 1]);
     const mjtNum slack = 1e-9 * (scale + spread);
     for (int s : r) {
       const int site = m->sensor_objid[s];
       const int exclude = m->site_bodyid[site];
       const mjtNum* pnt = d->site_xpos + 3 * site;
+      const bool at_origin = pnt[0] == origin[0] && pnt[1] == origin[1] && pnt[2] == origin[2];
       const mjtNum vec[3] = {d->site_xmat[9 * site + 2], d->site_xmat[9 * site + 5], d->site_xmat[9 * site + 8]};
       const mjtNum vv = vec[0] * vec[0] + vec[1] * vec[1] + vec[2] * vec[2], vlen = std::sqrt(vv);
       mjtNum dist = -1;  // mj_ray's: in units of |vec| along the ray
-      for (const auto& [near, g] : order_) {
+      for (const Entry& e : order) {
         // Every geom from here on lies at least near - spread from this start: none can be nearer.
-        if (dist >= 0 && near - spread - slack > dist * vlen) break;
+        if (dist >= 0 && e.near - spread - slack > dist * vlen) break;
+        const int g = e.geom;
         if (m->geom_bodyid[g] == exclude) continue;
         const mjtNum rb = m->geom_rbound[g];
         if (rb > 0) {
           // The ray misses the geom's bounding sphere (widened far beyond the rounding): no hit.
-          const mjtNum* c = d->geom_xpos + 3 * g;
-          const mjtNum w[3] = {c[0] - pnt[0], c[1] - pnt[1], c[2] - pnt[2]};
-          const mjtNum ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+          mjtNum w[3] = {e.w[0], e.w[1], e.w[2]}, ww = e.ww;  // from this ray's start
+          if (!at_origin) {
+            const mjtNum* c = d->geom_xpos + 3 * g;
+            for (int k = 0; k < 3; ++k) w[k] = c[k] - pnt[k];
+            ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+          }
           const mjtNum wv = w[0] * vec[0] + w[1] * vec[1] + w[2] * vec[2];
           const mjtNum R = rb + slack + 1e-9 * rb;
           const mjtNum off2 = wv > 0 ? ww - wv * wv / vv : ww;  // squared distance from the centre to the ray

@@ -34,7 +34,14 @@ class LidarCaster {
   void Cast(const mjModel* m, mjData* d);
   std::vector<std::vector<int>> rings_;
   std::vector<int> visible_;  // geoms a ray can hit (not invisible), in index order
-  std::vector<std::pair<mjtNum, int>> order_;  // Cast's scratch: (nearest reach of the sphere, geom)
+  // Per ring, its visible geoms by the distance from its first ray start to their bounding spheres
+  // (kept between steps: the next sort starts from it), with the centre's offset from that start.
+  struct Entry {
+    mjtNum near;
+    int geom;
+    mjtNum w[3], ww;
+  };
+  std::vector<std::vector<Entry>> order_;
   long long rays_ = 0;
 };
 

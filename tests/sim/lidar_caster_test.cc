@@ -1,7 +1,8 @@
 // LidarCaster writes what MuJoCo's own rangefinders write, ray for ray: every shipped scene stepped
 // with random controls, a generated 30-car circle, and a hand-made model with the cases its pruning must
 // get right (a tilted site whose rays meet the floor plane, a mesh, a geom invisible by its material,
-// a rangefinder with a cutoff, a geom right beside the ray starts, rays that hit nothing).
+// a rangefinder with a cutoff, a geom right beside the ray starts, thin pillars all around, a ring with
+// two ray starts, rays that hit nothing).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -86,6 +87,7 @@ TEST(LidarCaster, HandlesPlanesMeshesInvisibleMaterialsCutoffsAndMisses) {
     <geom type="sphere" pos="0.25 0 0.3" size="0.2"/>
     <geom type="cylinder" pos="-2 -2 0.3" size="0.3 0.3"/>
     <geom type="capsule" fromto="-3 1 0.3 -1 3 0.3" size="0.1"/>
+    PILLARS
     <body name="sensor_body" pos="0 0 0.3">
       <freejoint/>
       <geom type="box" size="0.05 0.05 0.05" mass="1"/>)";
@@ -98,13 +100,23 @@ TEST(LidarCaster, HandlesPlanesMeshesInvisibleMaterialsCutoffsAndMisses) {
     sensors += "<rangefinder name=\"c_lidar_" + std::to_string(k) + "\" site=\"r" + std::to_string(k) + "\"" +
                (k % 3 == 0 ? " cutoff=\"0.3\"" : "") + "/>\n";
   }
-  for (int k = 0; k < 12; ++k) {  // level rays of a second ring, 1 m up: some see nothing at all
+  for (int k = 0; k < 12; ++k) {  // rays of a second ring from two starts 1 m up: some see nothing at all
     const double a = 2 * M_PI * k / 12;
-    sites += "<site name=\"h" + std::to_string(k) + "\" pos=\"0 0 1\" zaxis=\"" + std::to_string(std::cos(a)) + " " +
+    sites += "<site name=\"h" + std::to_string(k) + "\" pos=\"" + (k % 2 ? "0.3 0.1" : "0 0") + " 1\" zaxis=\"" +
+             std::to_string(std::cos(a)) + " " +
              std::to_string(std::sin(a)) + " 0.3\"/>\n";
     sensors += "<rangefinder name=\"d_lidar_" + std::to_string(k) + "\" site=\"h" + std::to_string(k) + "\"/>\n";
   }
-  MjModelPtr m = LoadModelFromString(xml + sites + "</body></worldbody><sensor>" + sensors + "</sensor></mujoco>", "caster.xml");
+  // Thin pillars all around (rays pass close by many of them: a sphere test off by a few centimetres
+  // would drop real hits).
+  std::string pillars;
+  for (int i = -4; i <= 4; ++i)
+    for (int j = -4; j <= 4; ++j)
+      if (std::abs(i) + std::abs(j) > 1)
+        pillars += "<geom type=\"cylinder\" size=\"0.03 0.8\" pos=\"" + std::to_string(0.7 * i + 0.11) + " " +
+                   std::to_string(0.7 * j + 0.07) + " 0.8\"/>\n";
+  const std::string xml_with = std::regex_replace(xml, std::regex("PILLARS"), pillars);
+  MjModelPtr m = LoadModelFromString(xml_with + sites + "</body></worldbody><sensor>" + sensors + "</sensor></mujoco>", "caster.xml");
   MjDataPtr d = MakeData(m.get());
   mj_forward(m.get(), d.get());
   int misses = 0, cut = 0;
