@@ -35,12 +35,6 @@ LidarCaster::LidarCaster(const mjModel* m, std::vector<std::vector<int>> rings)
       if (s < 0 || s >= m->nsensor || m->sensor_type[s] != mjSENS_RANGEFINDER || m->sensor_objtype[s] != mjOBJ_SITE)
         throw InputError("LidarCaster: sensor " + std::to_string(s) + " is not a rangefinder on a site");
   }
-  // mj_ray passes over invisible geoms: alpha 0 in their own colour, or in their material's.
-  for (int g = 0; g < m->ngeom; ++g) {
-    const int mat = m->geom_matid[g];
-    const float alpha = mat < 0 ? m->geom_rgba[4 * g + 3] : m->mat_rgba[4 * mat + 3];
-    if (alpha != 0) visible_.push_back(g);
-  }
 }
 
 void LidarCaster::SensorPos(mjModel* m, mjData* d) {
@@ -60,6 +54,13 @@ void LidarCaster::SensorPos(mjModel* m, mjData* d) {
 }
 
 void LidarCaster::Cast(const mjModel* m, mjData* d) {
+  // mj_ray passes over invisible geoms: alpha 0 in their own colour, or in their material's (read each
+  // step: a host may change colours).
+  visible_.resize(m->ngeom);
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int mat = m->geom_matid[g];
+    visible_[g] = (mat < 0 ? m->geom_rgba[4 * g + 3] : m->mat_rgba[4 * mat + 3]) != 0;
+  }
   for (size_t ri = 0; ri < rings_.size(); ++ri) {
     const std::vector<int>& r = rings_[ri];
     std::vector<Entry>& order = order_[ri];
@@ -75,7 +76,7 @@ void LidarCaster::Cast(const mjModel* m, mjData* d) {
       scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
     }
     if (order.empty())
-      for (int g : visible_) order.push_back({0, g, {0, 0, 0}, 0});
+      for (int g = 0; g < m->ngeom; ++g) order.push_back({0, g, {0, 0, 0}, 0});
     for (Entry& e : order) {
       const mjtNum rb = m->geom_rbound[e.geom];
       const mjtNum* c = d->geom_xpos + 3 * e.geom;
@@ -98,7 +99,7 @@ void LidarCaster::Cast(const mjModel* m, mjData* d) {
         // Every geom from here on lies at least near - spread from this start: none can be nearer.
         if (dist >= 0 && e.near - spread - slack > dist * vlen) break;
         const int g = e.geom;
-        if (m->geom_bodyid[g] == exclude) continue;
+        if (!visible_[g] || m->geom_bodyid[g] == exclude) continue;
         const mjtNum rb = m->geom_rbound[g];
         if (rb > 0) {
           // The ray misses the geom's bounding sphere (widened far beyond the rounding): no hit.

@@ -33,14 +33,14 @@ class LidarCaster {
  private:
   void Cast(const mjModel* m, mjData* d);
   std::vector<std::vector<int>> rings_;
-  std::vector<int> visible_;  // geoms a ray can hit (not invisible), in index order
-  // Per ring, its visible geoms by the distance from its first ray start to their bounding spheres
-  // (kept between steps: the next sort starts from it), with the centre's offset from that start.
+  // Per ring, the geoms by the distance from its first ray start to their bounding spheres (kept
+  // between steps: the next sort starts from it), with the centre's offset from that start.
   struct Entry {
     mjtNum near;
     int geom;
     mjtNum w[3], ww;
   };
+  std::vector<char> visible_;  // per geom, this step: not alpha 0 (mj_ray passes over those)
   std::vector<std::vector<Entry>> order_;
   long long rays_ = 0;
 };

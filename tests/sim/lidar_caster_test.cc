@@ -127,6 +127,9 @@ TEST(LidarCaster, HandlesPlanesMeshesInvisibleMaterialsCutoffsAndMisses) {
   EXPECT_GT(misses, 0);  // the test reaches each case
   EXPECT_GT(cut, 0);
   EXPECT_GT(Compare(m.get(), 600, 20, 3), 0);  // the body tumbles under gravity: rays in all directions
+  // A host that hides geoms at run time (alpha 0): mj_ray passes over them, and so does the caster.
+  for (int g = 1; g < m->ngeom; g += 2) m->geom_rgba[4 * g + 3] = 0;
+  EXPECT_GT(Compare(m.get(), 200, 20, 4), 0);
 }
 
 }  // namespace
