@@ -1,5 +1,6 @@
 #include "policy/checkpoint.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/file_hash.h"
 #include "core/observation.h"
 #include "eval/report.h"  // WriteFileAtomic
 
@@ -215,6 +217,42 @@ void CheckLayout(const CheckpointMeta& meta, const TableI& table, const std::str
   if (meta.m != table.m)
     throw InputError(SidecarPath(checkpoint_path) + ": layout.m: the policy was trained with m=" +
                      std::to_string(meta.m) + " neighbours but the config has table_i.m=" + std::to_string(table.m));
+}
+
+namespace {
+
+std::string ShapeText(const std::vector<int64_t>& shape) {
+  std::string s = "[";
+  for (size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
+  return s + "]";
+}
+
+}  // namespace
+
+void CheckWeightsHash(const std::string& path, const CheckpointMeta& meta) {
+  if (!meta.weights_sha256.empty() && Sha256File(path) != meta.weights_sha256)
+    throw InputError(path + ": its content does not match files.pt_sha256 in " + SidecarPath(path) +
+                     " (corrupted, or a checkpoint write was cut off)");
+}
+
+void CheckParameterShapes(const std::string& path, const CheckpointMeta& meta, const ParameterShapes& expected,
+                          const ParameterShapes& loaded) {
+  for (const auto& [name, shape] : expected) {
+    const auto it = std::find_if(loaded.begin(), loaded.end(), [&](const auto& p) { return p.first == name; });
+    if (it == loaded.end() || it->second != shape)
+      throw InputError(path + ": parameter " + name + " has shape " +
+                       (it == loaded.end() ? "(missing)" : ShapeText(it->second)) + ", but the network section of " +
+                       SidecarPath(path) + " implies " + ShapeText(shape));
+  }
+  if (loaded.size() != expected.size())
+    throw InputError(path + ": holds " + std::to_string(loaded.size()) + " tensors, but the network section of " +
+                     SidecarPath(path) + " implies " + std::to_string(expected.size()));
+  auto sorted = [](ParameterShapes v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  if (!meta.tensor_shapes.empty() && sorted(meta.tensor_shapes) != sorted(loaded))
+    throw InputError(SidecarPath(path) + ": tensors: the recorded parameter shapes differ from " + path + "'s");
 }
 
 }  // namespace swarmnav

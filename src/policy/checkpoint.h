@@ -57,6 +57,16 @@ void WriteSidecar(const std::string& checkpoint_path, const CheckpointMeta& meta
 // The observation layout of `meta` must match the config's m; InputError otherwise.
 void CheckLayout(const CheckpointMeta& meta, const TableI& table, const std::string& checkpoint_path);
 
+// The checks both checkpoint readers make (LoadCheckpoint with libtorch, LoadPolicyWeights without):
+// the file against the sidecar's files.pt_sha256 (when it has one); then every parameter of `expected`
+// (the network the sidecar's network section implies, in its parameter order) found in `loaded` with the
+// same shape, and `loaded` against the sidecar's recorded tensor shapes (when it has them). InputError
+// naming the file and what differs.
+using ParameterShapes = std::vector<std::pair<std::string, std::vector<int64_t>>>;
+void CheckWeightsHash(const std::string& checkpoint_path, const CheckpointMeta& meta);
+void CheckParameterShapes(const std::string& checkpoint_path, const CheckpointMeta& meta,
+                          const ParameterShapes& expected, const ParameterShapes& loaded);
+
 // Loads a checkpoint (sidecar + parameters) into plain weights for FastPolicy.
 PolicyWeights LoadPolicyWeights(const std::string& checkpoint_path, CheckpointMeta* meta = nullptr);
 

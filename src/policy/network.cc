@@ -135,11 +135,6 @@ std::vector<std::pair<std::string, std::vector<int64_t>>> Shapes(ActorCritic& ne
   return out;
 }
 
-std::string ShapeText(const std::vector<int64_t>& shape) {
-  std::string s = "[";
-  for (size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
-  return s + "]";
-}
 
 }  // namespace
 
@@ -234,9 +229,7 @@ std::string ResumeCheckpoint(const std::string& last_path) {
 
 ActorCritic LoadCheckpoint(const std::string& path, CheckpointMeta* meta_out) {
   CheckpointMeta meta = ReadSidecar(path);  // also refuses a missing .pt
-  if (!meta.weights_sha256.empty() && Sha256File(path) != meta.weights_sha256)
-    throw InputError(path + ": its content does not match files.pt_sha256 in " + SidecarPath(path) +
-                     " (corrupted, or a checkpoint write was cut off)");
+  CheckWeightsHash(path, meta);
   ActorCritic net = MakeNetwork(meta);
   const auto expected = Shapes(net);  // what the sidecar's network section implies
   try {
@@ -245,18 +238,7 @@ ActorCritic LoadCheckpoint(const std::string& path, CheckpointMeta* meta_out) {
     throw InputError(path + ": cannot load the parameters (does the sidecar " + SidecarPath(path) +
                      " match the file?): " + e.what_without_backtrace());
   }
-  const auto loaded = Shapes(net);
-  for (size_t i = 0; i < expected.size(); ++i)
-    if (i >= loaded.size() || loaded[i] != expected[i])
-      throw InputError(path + ": parameter " + expected[i].first + " has shape " +
-                       (i < loaded.size() ? ShapeText(loaded[i].second) : "(missing)") + ", but the network section of " +
-                       SidecarPath(path) + " implies " + ShapeText(expected[i].second));
-  auto sorted = [](std::vector<std::pair<std::string, std::vector<int64_t>>> v) {
-    std::sort(v.begin(), v.end());
-    return v;
-  };
-  if (!meta.tensor_shapes.empty() && sorted(meta.tensor_shapes) != sorted(loaded))
-    throw InputError(SidecarPath(path) + ": tensors: the recorded parameter shapes differ from " + path + "'s");
+  CheckParameterShapes(path, meta, expected, Shapes(net));
   if (meta_out) *meta_out = meta;
   return net;
 }

@@ -2,9 +2,6 @@
 // torch::save archive by torch_archive.h, checked against the shapes the sidecar's network section
 // implies (in the network's parameter order, as LoadCheckpoint checks them) and against the shapes the
 // sidecar records.
-#include <algorithm>
-
-#include "core/file_hash.h"
 #include "policy/checkpoint.h"
 #include "policy/torch_archive.h"
 
@@ -13,17 +10,11 @@ namespace {
 
 using Shape = std::vector<int64_t>;
 
-std::string ShapeText(const Shape& shape) {
-  std::string s = "[";
-  for (size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
-  return s + "]";
-}
-
 // ActorCriticImpl's parameters (network.cc) in its named_parameters() order, with their shapes.
-std::vector<std::pair<std::string, Shape>> ExpectedShapes(const CheckpointMeta& meta) {
+ParameterShapes ExpectedShapes(const CheckpointMeta& meta) {
   const int64_t H = meta.network.gru_hidden, F = 2 * H + meta.self_dim, A = meta.network.actor_hidden,
                 C = meta.network.critic_hidden, S = meta.sur_dim;
-  std::vector<std::pair<std::string, Shape>> out = {{"log_std", {2}}};
+  ParameterShapes out = {{"log_std", {2}}};
   for (const std::string suffix : {"", "_reverse"}) {
     out.push_back({"gru.weight_ih_l0" + suffix, {3 * H, S}});
     out.push_back({"gru.weight_hh_l0" + suffix, {3 * H, H}});
@@ -52,9 +43,7 @@ Eigen::VectorXf Vector(const ArchiveTensor& t) { return Eigen::Map<const Eigen::
 
 PolicyWeights LoadPolicyWeights(const std::string& path, CheckpointMeta* meta_out) {
   const CheckpointMeta meta = ReadSidecar(path);  // also refuses a missing .pt
-  if (!meta.weights_sha256.empty() && Sha256File(path) != meta.weights_sha256)
-    throw InputError(path + ": its content does not match files.pt_sha256 in " + SidecarPath(path) +
-                     " (corrupted, or a checkpoint write was cut off)");
+  CheckWeightsHash(path, meta);
   std::map<std::string, ArchiveTensor> tensors;
   try {
     tensors = ReadTorchArchive(path);
@@ -62,24 +51,9 @@ PolicyWeights LoadPolicyWeights(const std::string& path, CheckpointMeta* meta_ou
     throw InputError(path + ": cannot load the parameters (does the sidecar " + SidecarPath(path) +
                      " match the file?): " + e.what());
   }
-  const auto expected = ExpectedShapes(meta);
-  for (const auto& [name, shape] : expected) {
-    const auto it = tensors.find(name);
-    if (it == tensors.end() || it->second.shape != shape)
-      throw InputError(path + ": parameter " + name + " has shape " +
-                       (it == tensors.end() ? "(missing)" : ShapeText(it->second.shape)) +
-                       ", but the network section of " + SidecarPath(path) + " implies " + ShapeText(shape));
-  }
-  if (tensors.size() != expected.size())
-    throw InputError(path + ": holds " + std::to_string(tensors.size()) + " tensors, but the network section of " +
-                     SidecarPath(path) + " implies " + std::to_string(expected.size()));
-  if (!meta.tensor_shapes.empty()) {
-    std::vector<std::pair<std::string, Shape>> recorded = meta.tensor_shapes, loaded;
-    for (const auto& [name, t] : tensors) loaded.emplace_back(name, t.shape);  // by name, as std::map keeps them
-    std::sort(recorded.begin(), recorded.end());
-    if (recorded != loaded)
-      throw InputError(SidecarPath(path) + ": tensors: the recorded parameter shapes differ from " + path + "'s");
-  }
+  ParameterShapes loaded;
+  for (const auto& [name, t] : tensors) loaded.emplace_back(name, t.shape);
+  CheckParameterShapes(path, meta, ExpectedShapes(meta), loaded);
   PolicyWeights w;
   w.self_dim = meta.self_dim;
   w.sur_dim = meta.sur_dim;
