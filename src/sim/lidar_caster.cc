@@ -17,6 +17,23 @@ mjtNum RayGeom(const mjModel* m, const mjData* d, int g, const mjtNum* pnt, cons
   return mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g, pnt, vec, m->geom_type[g]);
 }
 
+// How far geom g reaches from its centre along the unit vector n (its support in +-n), for the shapes
+// whose extent is exact; the bounding radius for the others.
+mjtNum Reach(const mjModel* m, const mjData* d, int g, const mjtNum* n) {
+  const mjtNum* x = d->geom_xmat + 9 * g;  // columns: the geom's axes
+  const mjtNum* s = m->geom_size + 3 * g;
+  mjtNum a[3];  // n in the geom's frame
+  for (int k = 0; k < 3; ++k) a[k] = std::abs(n[0] * x[k] + n[1] * x[3 + k] + n[2] * x[6 + k]);
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE: return s[0];
+    case mjGEOM_BOX: return a[0] * s[0] + a[1] * s[1] + a[2] * s[2];
+    case mjGEOM_CAPSULE: return s[0] + a[2] * s[1];
+    case mjGEOM_CYLINDER: return s[0] * std::sqrt(std::max<mjtNum>(0, 1 - a[2] * a[2])) + a[2] * s[1];
+    case mjGEOM_ELLIPSOID: return std::sqrt(a[0] * a[0] * s[0] * s[0] + a[1] * a[1] * s[1] * s[1] + a[2] * a[2] * s[2] * s[2]);
+    default: return m->geom_rbound[g];
+  }
+}
+
 // What mj_sensorPos does to a sensor's value after computing it: its cutoff.
 mjtNum Cutoff(const mjModel* m, int s, mjtNum v) {
   const mjtNum c = m->sensor_cutoff[s];
@@ -75,6 +92,12 @@ void LidarCaster::Cast(const mjModel* m, mjData* d) {
                                           (p[1] - origin[1]) * (p[1] - origin[1]) + (p[2] - origin[2]) * (p[2] - origin[2])));
       scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
     }
+    const mjtNum slack = 1e-9 * (scale + spread);
+    if (spread == 0 && CastFlat(m, d, r, slack)) {
+      for (size_t i = 0; i < r.size(); ++i) d->sensordata[m->sensor_adr[r[i]]] = Cutoff(m, r[i], dist_[i]);
+      rays_ += static_cast<long long>(r.size());
+      continue;
+    }
     if (order.empty())
       for (int g = 0; g < m->ngeom; ++g) order.push_back({0, g, {0, 0, 0}, 0});
     for (Entry& e : order) {
@@ -86,7 +109,6 @@ void LidarCaster::Cast(const mjModel* m, mjData* d) {
     }
     for (size_t i = 1; i < order.size(); ++i)
       for (size_t j = i; j > 0 && order[j].near < order[j - 1].near; --j) std::swap(order[j], order[j - 1]);
-    const mjtNum slack = 1e-9 * (scale + spread);
     for (int s : r) {
       const int site = m->sensor_objid[s];
       const int exclude = m->site_bodyid[site];
@@ -121,6 +143,107 @@ void LidarCaster::Cast(const mjModel* m, mjData* d) {
       d->sensordata[m->sensor_adr[s]] = Cutoff(m, s, dist);
     }
   }
+}
+
+bool LidarCaster::CastFlat(const mjModel* m, const mjData* d, const std::vector<int>& ring, mjtNum slack) {
+  const size_t n = ring.size();
+  if (n < 3) return false;
+  const int site0 = m->sensor_objid[ring[0]];
+  const int body = m->site_bodyid[site0];
+  const mjtNum* pnt = d->site_xpos + 3 * site0;  // every ray's start (the caller checked)
+  auto vec_of = [&](size_t i) { return d->site_xmat + 9 * m->sensor_objid[ring[i]]; };  // z axis: [2], [5], [8]
+  unit_.resize(3 * n);
+  for (size_t i = 0; i < n; ++i) {
+    if (m->site_bodyid[m->sensor_objid[ring[i]]] != body) return false;
+    const mjtNum* x = vec_of(i);
+    const mjtNum len = std::sqrt(x[2] * x[2] + x[5] * x[5] + x[8] * x[8]);
+    if (!(len > 0)) return false;
+    for (int k = 0; k < 3; ++k) unit_[3 * i + k] = x[2 + 3 * k] / len;
+  }
+  // The plane: the first ray and the ray most across it.
+  const mjtNum* u0 = unit_.data();
+  mjtNum nrm[3] = {0, 0, 0}, best = 0;
+  for (size_t i = 1; i < n; ++i) {
+    const mjtNum* u = &unit_[3 * i];
+    const mjtNum c[3] = {u0[1] * u[2] - u0[2] * u[1], u0[2] * u[0] - u0[0] * u[2], u0[0] * u[1] - u0[1] * u[0]};
+    const mjtNum cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    if (cc > best) best = cc, nrm[0] = c[0], nrm[1] = c[1], nrm[2] = c[2];
+  }
+  if (best < 0.01) return false;  // the rays span less than about 6 degrees
+  for (mjtNum& c : nrm) c /= std::sqrt(best);
+  mjtNum off_plane = 0;  // the largest |sin| of a ray's angle with the plane
+  for (size_t i = 0; i < n; ++i) {
+    const mjtNum* u = &unit_[3 * i];
+    off_plane = std::max(off_plane, std::abs(u[0] * nrm[0] + u[1] * nrm[1] + u[2] * nrm[2]));
+  }
+  if (off_plane > 1e-3) return false;  // not flat
+  off_plane += 1e-12;
+  // In-plane axes: e1 along the first ray, e2 = n x e1; each ray's bearing from e1.
+  mjtNum e2[3] = {nrm[1] * u0[2] - nrm[2] * u0[1], nrm[2] * u0[0] - nrm[0] * u0[2], nrm[0] * u0[1] - nrm[1] * u0[0]};
+  const mjtNum e2n = std::sqrt(e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2]);
+  for (mjtNum& c : e2) c /= e2n;
+  bearing_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const mjtNum* u = &unit_[3 * i];
+    bearing_[i] = std::atan2(u[0] * e2[0] + u[1] * e2[1] + u[2] * e2[2], u[0] * u0[0] + u[1] * u0[1] + u[2] * u0[2]);
+  }
+  by_bearing_.resize(n);
+  for (size_t i = 0; i < n; ++i) by_bearing_[i] = static_cast<int>(i);
+  std::sort(by_bearing_.begin(), by_bearing_.end(), [&](int a, int b) { return bearing_[a] < bearing_[b]; });
+  sorted_.resize(n);
+  for (size_t k = 0; k < n; ++k) sorted_[k] = bearing_[by_bearing_[k]];
+
+  dist_.assign(n, -1);
+  // Ray i against geom g: the fallback's sphere test (the same widening), then the geom's own.
+  auto test = [&](size_t i, int g, const mjtNum* w, mjtNum ww, mjtNum R) {
+    const mjtNum* x = vec_of(i);
+    const mjtNum vec[3] = {x[2], x[5], x[8]};
+    if (R > 0) {
+      const mjtNum vv = vec[0] * vec[0] + vec[1] * vec[1] + vec[2] * vec[2];
+      const mjtNum wv = w[0] * vec[0] + w[1] * vec[1] + w[2] * vec[2];
+      const mjtNum off2 = wv > 0 ? ww - wv * wv / vv : ww;
+      if (off2 > R * R) return;
+    }
+    const mjtNum t = RayGeom(m, d, g, pnt, vec);
+    if (t >= 0 && (t < dist_[i] || dist_[i] < 0)) dist_[i] = t;
+  };
+  auto visit = [&](mjtNum lo, mjtNum hi, int g, const mjtNum* w, mjtNum ww, mjtNum R) {
+    for (size_t k = std::lower_bound(sorted_.begin(), sorted_.end(), lo) - sorted_.begin(); k < n && sorted_[k] <= hi; ++k)
+      test(static_cast<size_t>(by_bearing_[k]), g, w, ww, R);
+  };
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (!visible_[g] || m->geom_bodyid[g] == body) continue;
+    const mjtNum rb = m->geom_rbound[g];
+    const mjtNum* c = d->geom_xpos + 3 * g;
+    const mjtNum w[3] = {c[0] - pnt[0], c[1] - pnt[1], c[2] - pnt[2]};
+    const mjtNum ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+    if (rb <= 0) {  // planes: every ray
+      for (size_t i = 0; i < n; ++i) test(i, g, w, ww, 0);
+      continue;
+    }
+    const mjtNum R = rb + slack + 1e-9 * rb;  // the fallback's sphere
+    const mjtNum Rw = R * (1 + 1e-7) + slack;  // and a little more for the bounds below
+    // A ray point at distance s from the start lies within s * off_plane of the plane, and one inside
+    // the sphere has s <= |w| + R: a geom reaching less than that from the plane meets no ray (its reach
+    // along the normal: a box's or a cylinder's own, a car's flat marker above the ring passed over).
+    const mjtNum h = w[0] * nrm[0] + w[1] * nrm[1] + w[2] * nrm[2];
+    const mjtNum reach = std::min(Rw, Reach(m, d, g, nrm) * (1 + 1e-7) + slack);
+    if (std::abs(h) > reach + (std::sqrt(ww) + Rw) * off_plane) continue;
+    // In the plane, a ray that enters the sphere passes within R of the centre's projection (the
+    // projection shortens distances): its bearing is within asin(R / q) of the centre's.
+    const mjtNum px = w[0] * u0[0] + w[1] * u0[1] + w[2] * u0[2], py = w[0] * e2[0] + w[1] * e2[1] + w[2] * e2[2];
+    const mjtNum q = std::sqrt(px * px + py * py);
+    if (q <= 2 * Rw) {  // near or around the start: every ray
+      for (size_t i = 0; i < n; ++i) test(i, g, w, ww, R);
+      continue;
+    }
+    const mjtNum th = std::atan2(py, px), half = std::asin(Rw / q) + 1e-9;
+    const mjtNum lo = th - half, hi = th + half;  // within (-3pi/2, 3pi/2), less than pi/3 wide
+    visit(lo, hi, g, w, ww, R);
+    if (lo < -M_PI) visit(lo + 2 * M_PI, 4, g, w, ww, R);
+    if (hi > M_PI) visit(-4, hi - 2 * M_PI, g, w, ww, R);
+  }
+  return true;
 }
 
 }  // namespace swarmnav

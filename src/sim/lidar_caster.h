@@ -7,6 +7,12 @@
 // beyond the rounding, so a geom passed over has no hit, or none nearer: the same distance, ray for ray
 // (test LidarCaster.WritesWhatMujocosRangefindersWrite).
 //
+// A flat ring (every ray from one point on one body, the directions in one plane: a car's LiDAR) goes
+// the other way round: each geom is tested only by the rays whose bearing in the ring's plane lies
+// within its sphere's angular half-width asin(R/q) of the centre's bearing, and not at all when its
+// sphere lies farther from the plane than R (widened by how far the rays leave the plane); the nearest
+// hit per ray is the minimum over the geoms tested, the same value in any order.
+//
 // SensorPos replaces mj_sensorPos: during it the rings' rangefinders are of type mjSENS_USER, so that
 // mj_sensorPos leaves them alone, then their values are cast here; outside it the model is unchanged
 // (mj_forward, the renderer's rangefinder rays and a host's own code see rangefinders as before). So a
@@ -32,6 +38,8 @@ class LidarCaster {
 
  private:
   void Cast(const mjModel* m, mjData* d);
+  // The ring's rays cast the flat ring's way into dist_; false when the ring is not flat.
+  bool CastFlat(const mjModel* m, const mjData* d, const std::vector<int>& ring, mjtNum slack);
   std::vector<std::vector<int>> rings_;
   // Per ring, the geoms by the distance from its first ray start to their bounding spheres (kept
   // between steps: the next sort starts from it), with the centre's offset from that start.
@@ -42,6 +50,10 @@ class LidarCaster {
   };
   std::vector<char> visible_;  // per geom, this step: not alpha 0 (mj_ray passes over those)
   std::vector<std::vector<Entry>> order_;
+  // CastFlat's scratch, per ray of the ring in hand: unit direction, bearing, nearest hit; the rays by
+  // bearing.
+  std::vector<mjtNum> unit_, bearing_, sorted_, dist_;
+  std::vector<int> by_bearing_;
   long long rays_ = 0;
 };
 

@@ -2,7 +2,7 @@
 // with random controls, a generated 30-car circle, and a hand-made model with the cases its pruning must
 // get right (a tilted site whose rays meet the floor plane, a mesh, a geom invisible by its material,
 // a rangefinder with a cutoff, a geom right beside the ray starts, thin pillars all around, a ring with
-// two ray starts, rays that hit nothing).
+// two ray starts, rays that hit nothing, flat rings at every tilt).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -107,6 +107,18 @@ TEST(LidarCaster, HandlesPlanesMeshesInvisibleMaterialsCutoffsAndMisses) {
              std::to_string(std::sin(a)) + " 0.3\"/>\n";
     sensors += "<rangefinder name=\"d_lidar_" + std::to_string(k) + "\" site=\"h" + std::to_string(k) + "\"/>\n";
   }
+  // Two flat rings from one start (cast the flat way): one level in the body, one upright, so that
+  // as the body tumbles their planes take every tilt and the upright one meets the floor.
+  for (int k = 0; k < 48; ++k) {
+    const double a = 2 * M_PI * k / 48 + 0.01;
+    sites += "<site name=\"f" + std::to_string(k) + "\" pos=\"0.02 0 0.01\" zaxis=\"" + std::to_string(std::cos(a)) +
+             " " + std::to_string(std::sin(a)) + " 0\"/>\n";
+    sensors += "<rangefinder name=\"f_lidar_" + std::to_string(k) + "\" site=\"f" + std::to_string(k) + "\"" +
+               (k % 5 == 0 ? " cutoff=\"0.3\"" : "") + "/>\n";
+    sites += "<site name=\"v" + std::to_string(k) + "\" pos=\"0 0.02 0\" zaxis=\"" + std::to_string(std::cos(a)) +
+             " 0 " + std::to_string(std::sin(a)) + "\"/>\n";
+    sensors += "<rangefinder name=\"v_lidar_" + std::to_string(k) + "\" site=\"v" + std::to_string(k) + "\"/>\n";
+  }
   // Thin pillars all around (rays pass close by many of them: a sphere test off by a few centimetres
   // would drop real hits).
   std::string pillars;
@@ -115,6 +127,11 @@ TEST(LidarCaster, HandlesPlanesMeshesInvisibleMaterialsCutoffsAndMisses) {
       if (std::abs(i) + std::abs(j) > 1)
         pillars += "<geom type=\"cylinder\" size=\"0.03 0.8\" pos=\"" + std::to_string(0.7 * i + 0.11) + " " +
                    std::to_string(0.7 * j + 0.07) + " 0.8\"/>\n";
+  // Balls around at several heights: their spheres are their shapes, so a ray that only grazes one
+  // still hits it (an angular or plane bound a little too tight drops such hits).
+  for (int k = 0; k < 40; ++k)
+    pillars += "<geom type=\"sphere\" size=\"0.1\" pos=\"" + std::to_string((1.4 + 0.03 * k) * std::cos(2.3 * k)) + " " +
+               std::to_string((1.4 + 0.03 * k) * std::sin(2.3 * k)) + " " + std::to_string(0.05 + 0.02 * k) + "\"/>\n";
   const std::string xml_with = std::regex_replace(xml, std::regex("PILLARS"), pillars);
   MjModelPtr m = LoadModelFromString(xml_with + sites + "</body></worldbody><sensor>" + sensors + "</sensor></mujoco>", "caster.xml");
   MjDataPtr d = MakeData(m.get());
@@ -130,6 +147,72 @@ TEST(LidarCaster, HandlesPlanesMeshesInvisibleMaterialsCutoffsAndMisses) {
   // A host that hides geoms at run time (alpha 0): mj_ray passes over them, and so does the caster.
   for (int g = 1; g < m->ngeom; g += 2) m->geom_rgba[4 * g + 3] = 0;
   EXPECT_GT(Compare(m.get(), 200, 20, 4), 0);
+}
+
+// A flat ring's bounds are tight where the geom fills its bounding sphere: rays that only graze balls,
+// at the edge of a ball's bearing (half-width asin(r/q)) or through a ball whose centre lies just off
+// the ring's plane, still hit, and so do rays just below the top of boxes and a cylinder (their reach
+// from the plane), at the distances worked out by hand.
+TEST(LidarCaster, FlatRingFindsGrazingHits) {
+  const double r = 0.1, q = 2.0, lift = 0.09999;  // ball radius, centre distance, off-plane centre
+  std::string balls, sites, sensors;
+  std::vector<double> want;  // per ray: the hand-computed distance
+  for (int k = 0; k < 6; ++k) {
+    const double th = k * M_PI / 3;
+    char pos[96];
+    std::snprintf(pos, sizeof pos, "%.17g %.17g %s", q * std::cos(th), q * std::sin(th), k % 2 ? "0.59999" : "0.5");
+    balls += std::string("<geom type=\"sphere\" size=\"0.1\" pos=\"") + pos + "\"/>\n";
+    // Even balls: a ray just inside the tangent on each side, hitting near the tangent point at
+    // sqrt(q^2 - r^2). Odd balls (lifted): a ray at the centre's bearing, through the thin cap, at
+    // q - sqrt(r^2 - lift^2).
+    const std::vector<double> bearings = k % 2 ? std::vector<double>{th}
+                                                : std::vector<double>{th + std::asin(r / q) * (1 - 1e-6), th - std::asin(r / q) * (1 - 1e-6)};
+    for (double b : bearings) {
+      const int i = static_cast<int>(want.size());
+      char z[96];
+      std::snprintf(z, sizeof z, "%.17g %.17g 0", std::cos(b), std::sin(b));
+      sites += "<site name=\"s" + std::to_string(i) + "\" zaxis=\"" + z + "\"/>\n";
+      sensors += "<rangefinder name=\"g_lidar_" + std::to_string(i) + "\" site=\"s" + std::to_string(i) + "\"/>\n";
+      want.push_back(k % 2 ? q - std::sqrt(r * r - lift * lift) : std::sqrt(q * q - r * r));
+    }
+  }
+  // Shapes whose top lies 1e-5 above the ring's plane, a ray at each one's bearing: a box turned to
+  // face it, an upright cylinder, a cube turned 45 degrees about the ray (its top edge along the ray);
+  // each is met at the near face, q - 0.1.
+  const double lid = 1e-5;
+  const struct { double bearing; std::string geom; } tops[] = {
+      {M_PI / 6, "type=\"box\" size=\"0.1 0.1 0.1\" euler=\"0 0 30\" zpos=" + std::to_string(-0.1 + lid)},
+      {5 * M_PI / 6, "type=\"cylinder\" size=\"0.1 0.1\" zpos=" + std::to_string(-0.1 + lid)},
+      {3 * M_PI / 2, "type=\"box\" size=\"0.1 0.1 0.1\" euler=\"0 45 0\" zpos=" + std::to_string(-0.1 * std::sqrt(2.0) + lid)}};
+  for (const auto& t : tops) {
+    const size_t at = t.geom.find(" zpos=");
+    char pos[128];
+    std::snprintf(pos, sizeof pos, "%.17g %.17g %.17g", q * std::cos(t.bearing), q * std::sin(t.bearing),
+                  0.5 + std::stod(t.geom.substr(at + 6)));
+    balls += "<geom " + t.geom.substr(0, at) + " pos=\"" + pos + "\"/>\n";
+    const int i = static_cast<int>(want.size());
+    char z[96];
+    std::snprintf(z, sizeof z, "%.17g %.17g 0", std::cos(t.bearing), std::sin(t.bearing));
+    sites += "<site name=\"s" + std::to_string(i) + "\" zaxis=\"" + z + "\"/>\n";
+    sensors += "<rangefinder name=\"g_lidar_" + std::to_string(i) + "\" site=\"s" + std::to_string(i) + "\"/>\n";
+    want.push_back(q - 0.1);
+  }
+  MjModelPtr m = LoadModelFromString("<mujoco><compiler angle=\"degree\"/><worldbody>" + balls + "<body name=\"eye\" pos=\"0 0 0.5\">" + sites +
+                                         "</body></worldbody><sensor>" + sensors + "</sensor></mujoco>",
+                                     "grazing.xml");
+  MjDataPtr d = MakeData(m.get());
+  mj_kinematics(m.get(), d.get());
+  mj_comPos(m.get(), d.get());
+  mj_sensorPos(m.get(), d.get());
+  std::vector<mjtNum> mujoco(d->sensordata, d->sensordata + m->nsensordata);
+  std::fill(d->sensordata, d->sensordata + m->nsensordata, 12345.0);
+  LidarCaster caster(m.get(), Rings(m.get()));
+  caster.SensorPos(m.get(), d.get());
+  ASSERT_EQ(m->nsensordata, static_cast<int>(want.size()));
+  for (size_t i = 0; i < want.size(); ++i) {
+    EXPECT_NEAR(d->sensordata[i], want[i], 2e-3) << "ray " << i;  // near the tangent: the chord's half is ~1e-3
+    EXPECT_EQ(d->sensordata[i], mujoco[i]) << "ray " << i;
+  }
 }
 
 }  // namespace
