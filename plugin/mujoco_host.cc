@@ -68,9 +68,12 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
   PluginConfig config = PluginConfigFromKeys(keys);
   const KeyReader reader(keys);
 
+  if (options.threads < 1 || options.threads > 256)
+    throw InputError(src + ": threads must be in [1, 256], got " + std::to_string(options.threads));
   std::unique_ptr<MujocoHost> h(new MujocoHost());
   h->m_ = m;
   h->d_ = d;
+  if (options.threads > 1) h->pool_ = std::make_unique<WorkerPool>(options.threads);
   h->b_ = std::make_unique<Bindings>();
   Bindings& b = *h->b_;
   auto sensor_adr = [&](const std::string& name) {
@@ -101,7 +104,7 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
   {
     std::vector<std::vector<int>> rings;
     for (const Bindings::Car& car : b.cars) rings.push_back(car.lidar->config().sensor_id);
-    b.caster = std::make_unique<LidarCaster>(m, std::move(rings));
+    b.caster = std::make_unique<LidarCaster>(m, std::move(rings), h->pool_.get());
   }
   // The LiDAR origin in the chassis frame (the ring's centre site; every car is the same model).
   {
@@ -130,7 +133,7 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
       for (int k = 0; k < 3; ++k) b.inertia0.push_back(m->body_inertia[3 * body + k]);
     }
 
-  h->brain_ = std::make_unique<SwarmBrain>(config, options.planner_factory(config));
+  h->brain_ = std::make_unique<SwarmBrain>(config, options.planner_factory(config), h->pool_.get());
   h->measurements_.resize(config.agents.size());
   for (CarMeasurement& cm : h->measurements_) cm.scan.angles = b.ring_angles;
   h->Reset(config.seed);

@@ -23,6 +23,9 @@ struct HostOptions {
   std::string options;             // "key=value;..." overrides (plugin_config.h ApplyOptions)
   PluginPlannerFactory planner_factory = MakeDefaultPlanner;
   bool drive_pedestrians = true;   // drive swarmnav/pedestrians with sim/pedestrian_driver.h
+  // Threads for each control step's per-car work (LiDAR rays, perception, control and safety; the
+  // planner and the physics stay on the caller's): the same results on any count.
+  int threads = 1;
 };
 
 // A contact between a car and something that is not the ground.
@@ -102,6 +105,7 @@ class MujocoHost {
   void JitterStarts(uint64_t seed);
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
+  std::unique_ptr<WorkerPool> pool_;  // HostOptions::threads; declared first, so destroyed last
   std::unique_ptr<SwarmBrain> brain_;
   std::unique_ptr<Bindings> b_;
   std::vector<CarMeasurement> measurements_;

@@ -32,6 +32,7 @@ RolloutResult RunRollout(const RolloutOptions& o) {
   HostOptions ho;
   ho.source = o.scene;
   ho.planner_factory = o.planner_factory;
+  ho.threads = o.threads;
   ho.options = "seed=" + std::to_string(o.seed);
   if (!o.planner.empty()) ho.options += ";planner=" + o.planner;
   if (!o.policy.empty()) ho.options += ";policy=" + o.policy;
@@ -46,6 +47,7 @@ RolloutResult RunRollout(const RolloutOptions& o) {
   r.planner = host->brain().planner().name();
   if (IsLearnedMethod(cfg.planner)) r.policy = cfg.policy.empty() ? DefaultPolicyPath(cfg.planner) : cfg.policy;
   r.seed = o.seed;
+  r.threads = o.threads;
   r.min_separation = kInfinity;
   r.min_pedestrian_separation = kInfinity;
   r.agents.resize(n);
@@ -189,7 +191,7 @@ namespace {
 void PutRollout(dist::ByteWriter& w, const RolloutResult& r) {
   w.Put(r.scene).Put(r.planner).Put(r.policy).Put(r.seed).Put(r.time_limit).Put(r.sim_time).Put(r.wall_time)
       .Put(r.real_time_factor).Put(r.success).Put(r.collisions).Put(r.min_separation).Put(r.min_pedestrian_separation)
-      .Put(r.compute_ms_mean).Put(r.compute_ms_max).Put(r.control_steps).Put(r.health).Put(r.profile);
+      .Put(r.compute_ms_mean).Put(r.compute_ms_max).Put(r.control_steps).Put(r.health).Put(r.threads).Put(r.profile);
   w.Put(static_cast<unsigned long long>(r.agents.size()));
   for (const AgentResult& a : r.agents)
     w.Put(a.name).Put(a.reached).Put(a.arrival_time).Put(a.path_length).Put(a.average_speed).Put(a.collisions)
@@ -220,6 +222,7 @@ RolloutResult GetRollout(dist::ByteReader& in) {
   r.compute_ms_max = in.Get<double>();
   r.control_steps = in.Get<int>();
   r.health = in.GetString();
+  r.threads = in.Get<int>();
   r.profile = in.Get<RolloutProfile>();
   r.agents.resize(in.Get<unsigned long long>());
   for (AgentResult& a : r.agents) {
@@ -304,6 +307,7 @@ void WriteRollout(const RolloutResult& r, const std::string& dir) {
   j["compute_time_per_control_step_ms"] = {{"mean", r.compute_ms_mean}, {"max", r.compute_ms_max}};
   j["control_steps"] = r.control_steps;
   j["health"] = r.health.empty() ? "ok" : r.health;
+  j["threads"] = r.threads;
   const RolloutProfile& p = r.profile;
   j["profile"] = {{"wall_s", p.wall}, {"physics_s", p.physics}, {"sensors_s", p.sensors}, {"measure_s", p.measure},
                   {"perception_s", p.perception}, {"planner_s", p.planner}, {"control_s", p.control},

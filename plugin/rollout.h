@@ -29,6 +29,8 @@ struct RolloutOptions {
   double seconds = 0.0;
   uint64_t seed = 0;
   bool stop_when_done = true;    // stop early once every car is at its goal
+  // Threads for each control step's per-car work (HostOptions::threads): the same results on any count.
+  int threads = 1;
   PluginPlannerFactory planner_factory = MakeDefaultPlanner;
   // Called once after attaching (t = t0) and after every physics step, e.g. to record video frames.
   std::function<void(const mjModel*, mjData*)> on_step;
@@ -91,6 +93,7 @@ struct RolloutResult {
   double compute_ms_mean = 0.0, compute_ms_max = 0.0;  // brain (perception+planner+controller) per control step
   int control_steps = 0;
   std::string health;              // first StepMonitor problem ("" when healthy)
+  int threads = 1;                 // RolloutOptions::threads (wall times only)
   RolloutProfile profile;
   std::vector<AgentResult> agents;
   std::vector<RolloutEvent> events;

@@ -4,8 +4,8 @@
 
 namespace swarmnav {
 
-SwarmBrain::SwarmBrain(const PluginConfig& config, std::unique_ptr<Planner> planner)
-    : config_(config), planner_(std::move(planner)) {
+SwarmBrain::SwarmBrain(const PluginConfig& config, std::unique_ptr<Planner> planner, WorkerPool* pool)
+    : config_(config), planner_(std::move(planner)), pool_(pool) {
   if (!planner_) throw InputError(config.source + ": no planner");
   agents_.reserve(config.agents.size());
   for (int i = 0; i < static_cast<int>(config.agents.size()); ++i) agents_.emplace_back(config_.Onboard(i), i);
@@ -30,9 +30,21 @@ using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 }  // namespace
 
+template <typename F>
+void SwarmBrain::ForEachAgent(F f) {
+  const int n = static_cast<int>(agents_.size());
+  if (!pool_) {
+    for (int i = 0; i < n; ++i) f(i);
+    return;
+  }
+  pool_->Run(n, [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) f(i);
+  });
+}
+
 void SwarmBrain::Perceive(std::span<const CarMeasurement> measurements) {
   const auto t0 = Clock::now();
-  for (size_t i = 0; i < agents_.size(); ++i) agents_[i].Perceive(measurements[i], views_[i]);
+  ForEachAgent([&](int i) { agents_[i].Perceive(measurements[i], views_[i]); });
   profile_.perception += Seconds(t0, Clock::now());
 }
 
@@ -42,10 +54,10 @@ void SwarmBrain::Decide(std::vector<AckermannCommand>& commands) {
   const auto t2 = Clock::now();
   commands.resize(agents_.size());
   const double dt = 1.0 / config_.control_rate;
-  for (size_t i = 0; i < agents_.size(); ++i) {
+  ForEachAgent([&](int i) {
     commands[i] = agents_[i].Act(velocities_[i], dt);
     velocities_[i] = agents_[i].last_command();  // what the controller got (parked, a manoeuvre, ...)
-  }
+  });
   profile_.planner += Seconds(t1, t2);
   profile_.control += Seconds(t2, Clock::now());
 }

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "core/worker_pool.h"
 #include "onboard/onboard_pipeline.h"
 #include "plugin/plugin_config.h"
 
@@ -19,8 +20,10 @@ struct BrainProfile {
 
 class SwarmBrain {
  public:
-  // Throws InputError for a bad config; `planner` must not be null.
-  SwarmBrain(const PluginConfig& config, std::unique_ptr<Planner> planner);
+  // Throws InputError for a bad config; `planner` must not be null. With a pool, each car's Perceive and
+  // Act run on its threads (the cars are independent: the same commands on any thread count); the pool
+  // must outlive the brain. The planner runs on the caller.
+  SwarmBrain(const PluginConfig& config, std::unique_ptr<Planner> planner, WorkerPool* pool = nullptr);
 
   void Reset(uint64_t seed);
 
@@ -40,8 +43,11 @@ class SwarmBrain {
   const BrainProfile& profile() const { return profile_; }
 
  private:
+  template <typename F>
+  void ForEachAgent(F f);  // f(i) for every car, on the pool when there is one
   PluginConfig config_;
   std::unique_ptr<Planner> planner_;
+  WorkerPool* pool_;
   std::vector<OnboardPipeline> agents_;
   std::vector<LocalView> views_;
   std::vector<Vec2> velocities_;

@@ -63,12 +63,15 @@ class CollectingReporter : public benchmark::ConsoleReporter {
 // MuJoCo rollouts with the ORCA brain, every physics step and the whole control loop (LiDAR,
 // perception, planner, controller, safety filter), timed end to end: the shipped 4-car circle with 2
 // pedestrians (72-ray LiDAR) for 30 s, the same with a 640x480, 30 fps H.264 recording, and a generated
-// 30-car circle with 4 pedestrians for 20 s. Each reports simulated / wall seconds (real-time factor).
+// 30-car circle with 4 pedestrians for 20 s, on the threads `swarmnav rollout` uses by default (2) and
+// the 30-car circle also on one. Each reports simulated / wall seconds (real-time factor).
 struct RolloutBench {
-  RolloutBench(std::string scene_, double seconds_, bool video_) : scene(std::move(scene_)), seconds(seconds_), video(video_) {}
+  RolloutBench(std::string scene_, double seconds_, bool video_, int threads_ = 2)
+      : scene(std::move(scene_)), seconds(seconds_), video(video_), threads(threads_) {}
   std::string scene;     // "" for the generated 30-car scene
   double seconds = 30.0;
   bool video = false;
+  int threads = 2;       // RolloutOptions::threads
   double sim_time = std::nan(""), wall_time = std::nan("");
   int frames = 0;
   RolloutProfile profile;  // where the run's wall time went (RunRollout's own timers)
@@ -103,6 +106,7 @@ void RolloutCase(benchmark::State& state, RolloutBench& b) {
     o.seconds = b.seconds;
     o.seed = 1;
     o.stop_when_done = false;
+    o.threads = b.threads;
     render::RecorderOptions ro;
     ro.video_path = mp4;
     ro.render.width = 640;
@@ -361,9 +365,11 @@ int RunBench(const BenchArgs& a) {
   RolloutBench four{"models/scenes/real_circle_pedestrians.xml", 30.0, false};
   RolloutBench four_video{"models/scenes/real_circle_pedestrians.xml", 30.0, true};
   RolloutBench thirty{"", 20.0, false};
+  RolloutBench thirty_one{"", 20.0, false, 1};
   for (auto& [name, b] : {std::pair<const char*, RolloutBench*>{"rollout/4cars_2peds_30s/no_video", &four},
                           {"rollout/4cars_2peds_30s/video_640x480_30fps", &four_video},
-                          {"rollout/30cars_4peds_20s/no_video", &thirty}}) {
+                          {"rollout/30cars_4peds_20s/no_video", &thirty},
+                          {"rollout/30cars_4peds_20s/no_video_1thread", &thirty_one}}) {
     RolloutBench* bp = b;
     benchmark::RegisterBenchmark(name, [bp](benchmark::State& st) { RolloutCase(st, *bp); })
         ->Iterations(1)
@@ -431,11 +437,14 @@ int RunBench(const BenchArgs& a) {
   }
 #endif
 #ifdef SWARMNAV_BENCH_VIDEO
-  if (!std::isnan(four.wall_time) || !std::isnan(thirty.wall_time) || !std::isnan(four_video.wall_time)) {
-    std::printf("\nMuJoCo rollouts (ORCA brain, 72-ray LiDAR, whole control loop; simulated / wall seconds):\n");
+  if (!std::isnan(four.wall_time) || !std::isnan(thirty.wall_time) || !std::isnan(four_video.wall_time) ||
+      !std::isnan(thirty_one.wall_time)) {
+    std::printf("\nMuJoCo rollouts (ORCA brain, 72-ray LiDAR, whole control loop; simulated / wall seconds; per-car work\n"
+                "on 2 threads as `swarmnav rollout` runs it, physics and planner on one):\n");
     for (const auto& [name, b] : {std::pair<const char*, const RolloutBench*>{"4 cars + 2 pedestrians, 30 s (real_circle_pedestrians)", &four},
                                   {"  the same with a 640x480 30 fps mp4", &four_video},
-                                  {"30 cars + 4 pedestrians, 20 s (generated circle, 12 m)", &thirty}}) {
+                                  {"30 cars + 4 pedestrians, 20 s (generated circle, 12 m)", &thirty},
+                                  {"  the same on 1 thread (--threads 1)", &thirty_one}}) {
       if (std::isnan(b->wall_time)) continue;
       std::printf("  %-58s %6.2f s wall  %6.2fx real time", name, b->wall_time, b->sim_time / b->wall_time);
       if (b->video) std::printf("  %5.1f frames per wall second", b->frames / b->wall_time);
@@ -450,6 +459,8 @@ int RunBench(const BenchArgs& a) {
     }
     if (!std::isnan(four.wall_time) && !std::isnan(four_video.wall_time))
       std::printf("  video / no video wall time: %.2fx\n", four_video.wall_time / four.wall_time);
+    if (!std::isnan(thirty.wall_time) && !std::isnan(thirty_one.wall_time))
+      std::printf("  30 cars, 1 thread / 2 threads wall time: %.2fx\n", thirty_one.wall_time / thirty.wall_time);
   }
 #endif
   return 0;

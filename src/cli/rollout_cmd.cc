@@ -104,6 +104,11 @@ SWARMNAV_COMMAND("rollout", "Run a MuJoCo scene headless with the plugin; trajec
   sub.add_option("--set", a->options.extra_options,
                  "extra plugin options key=value;... (e.g. \"perception/gate=0.5;localization/latency=0.1\")");
   sub.add_flag("--full-time", a->full_time, "keep stepping after every car has arrived");
+  a->options.threads = 2;
+  sub.add_option("--threads", a->options.threads,
+                 "threads for each control step's per-car work: LiDAR rays, perception, control (results do not depend on it)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   sub.add_option("--out", a->out, "output directory")->required();
   sub.add_option("--video", a->video, "record an H.264 mp4 here (runs the full time limit)");
   sub.add_option("--frames", a->frames, "write PNG frames into this directory");

@@ -190,6 +190,7 @@ std::vector<OutputSchema> MakeSchemas() {
              {"compute_time_per_control_step_ms.max", "ms", "its maximum"},
              {"control_steps", "", "control steps run"},
              {"health", "", "ok, or why the simulation was unhealthy (contact buffer full, NaN, reset)"},
+             {"threads", "", "threads for each control step's per-car work (LiDAR rays, perception, control); wall times only"},
              {"profile.wall_s", "s", "the stepping loop's wall time (= wall_time); the parts below add up to it"},
              {"profile.physics_s", "s", "mj_step1 + mj_step2 with sensors off: collisions, constraint solver, integration"},
              {"profile.sensors_s", "s", "rangefinders and pose sensors (mj_sensorPos with the LiDAR rays cast by sim/lidar_caster.h, mj_sensorVel) at the control rate"},

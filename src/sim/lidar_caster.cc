@@ -45,8 +45,8 @@ mjtNum Cutoff(const mjModel* m, int s, mjtNum v) {
 
 }  // namespace
 
-LidarCaster::LidarCaster(const mjModel* m, std::vector<std::vector<int>> rings)
-    : rings_(std::move(rings)), order_(rings_.size()) {
+LidarCaster::LidarCaster(const mjModel* m, std::vector<std::vector<int>> rings, WorkerPool* pool)
+    : rings_(std::move(rings)), order_(rings_.size()), pool_(pool) {
   for (const std::vector<int>& r : rings_) {
     for (int s : r)
       if (s < 0 || s >= m->nsensor || m->sensor_type[s] != mjSENS_RANGEFINDER || m->sensor_objtype[s] != mjOBJ_SITE)
@@ -78,93 +78,105 @@ void LidarCaster::Cast(const mjModel* m, mjData* d) {
     const int mat = m->geom_matid[g];
     visible_[g] = (mat < 0 ? m->geom_rgba[4 * g + 3] : m->mat_rgba[4 * mat + 3]) != 0;
   }
-  for (size_t ri = 0; ri < rings_.size(); ++ri) {
-    const std::vector<int>& r = rings_[ri];
-    std::vector<Entry>& order = order_[ri];
-    // The ring's geoms by how near their bounding spheres come to its first ray start (planes first):
-    // a ray can stop at the first whose sphere lies beyond its nearest hit so far. Last step's order,
-    // re-sorted by insertion (the scene moves little between control steps).
-    const mjtNum* origin = d->site_xpos + 3 * m->sensor_objid[r[0]];
-    mjtNum spread = 0, scale = 1;  // the farthest ray start from the first; the coordinates' size
-    for (int s : r) {
-      const mjtNum* p = d->site_xpos + 3 * m->sensor_objid[s];
-      spread = std::max(spread, std::sqrt((p[0] - origin[0]) * (p[0] - origin[0]) +
-                                          (p[1] - origin[1]) * (p[1] - origin[1]) + (p[2] - origin[2]) * (p[2] - origin[2])));
-      scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
-    }
-    const mjtNum slack = 1e-9 * (scale + spread);
-    if (spread == 0 && CastFlat(m, d, r, slack)) {
-      for (size_t i = 0; i < r.size(); ++i) d->sensordata[m->sensor_adr[r[i]]] = Cutoff(m, r[i], dist_[i]);
-      rays_ += static_cast<long long>(r.size());
-      continue;
-    }
-    if (order.empty())
-      for (int g = 0; g < m->ngeom; ++g) order.push_back({0, g, {0, 0, 0}, 0});
-    for (Entry& e : order) {
-      const mjtNum rb = m->geom_rbound[e.geom];
-      const mjtNum* c = d->geom_xpos + 3 * e.geom;
-      for (int k = 0; k < 3; ++k) e.w[k] = c[k] - origin[k];
-      e.ww = e.w[0] * e.w[0] + e.w[1] * e.w[1] + e.w[2] * e.w[2];
-      e.near = rb > 0 ? std::sqrt(e.ww) - rb : -std::numeric_limits<mjtNum>::infinity();
-    }
-    for (size_t i = 1; i < order.size(); ++i)
-      for (size_t j = i; j > 0 && order[j].near < order[j - 1].near; --j) std::swap(order[j], order[j - 1]);
-    for (int s : r) {
-      const int site = m->sensor_objid[s];
-      const int exclude = m->site_bodyid[site];
-      const mjtNum* pnt = d->site_xpos + 3 * site;
-      const bool at_origin = pnt[0] == origin[0] && pnt[1] == origin[1] && pnt[2] == origin[2];
-      const mjtNum vec[3] = {d->site_xmat[9 * site + 2], d->site_xmat[9 * site + 5], d->site_xmat[9 * site + 8]};
-      const mjtNum vv = vec[0] * vec[0] + vec[1] * vec[1] + vec[2] * vec[2], vlen = std::sqrt(vv);
-      mjtNum dist = -1;  // mj_ray's: in units of |vec| along the ray
-      for (const Entry& e : order) {
-        // Every geom from here on lies at least near - spread from this start: none can be nearer.
-        if (dist >= 0 && e.near - spread - slack > dist * vlen) break;
-        const int g = e.geom;
-        if (!visible_[g] || m->geom_bodyid[g] == exclude) continue;
-        const mjtNum rb = m->geom_rbound[g];
-        if (rb > 0) {
-          // The ray misses the geom's bounding sphere (widened far beyond the rounding): no hit.
-          mjtNum w[3] = {e.w[0], e.w[1], e.w[2]}, ww = e.ww;  // from this ray's start
-          if (!at_origin) {
-            const mjtNum* c = d->geom_xpos + 3 * g;
-            for (int k = 0; k < 3; ++k) w[k] = c[k] - pnt[k];
-            ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-          }
-          const mjtNum wv = w[0] * vec[0] + w[1] * vec[1] + w[2] * vec[2];
-          const mjtNum R = rb + slack + 1e-9 * rb;
-          const mjtNum off2 = wv > 0 ? ww - wv * wv / vv : ww;  // squared distance from the centre to the ray
-          if (off2 > R * R) continue;
+  long long rays = 0;
+  for (const std::vector<int>& r : rings_) rays += static_cast<long long>(r.size());
+  const int n = static_cast<int>(rings_.size());
+  auto cast = [&](int begin, int end, int thread) {
+    for (int ri = begin; ri < end; ++ri) CastRing(m, d, ri, scratch_[thread]);
+  };
+  scratch_.resize(pool_ ? pool_->threads() : 1);
+  if (pool_)
+    pool_->Run(n, cast);
+  else
+    cast(0, n, 0);
+  rays_ += rays;
+}
+
+void LidarCaster::CastRing(const mjModel* m, mjData* d, int ri, Scratch& scratch) {
+  const std::vector<int>& r = rings_[ri];
+  std::vector<Entry>& order = order_[ri];
+  // The ring's geoms by how near their bounding spheres come to its first ray start (planes first):
+  // a ray can stop at the first whose sphere lies beyond its nearest hit so far. Last step's order,
+  // re-sorted by insertion (the scene moves little between control steps).
+  const mjtNum* origin = d->site_xpos + 3 * m->sensor_objid[r[0]];
+  mjtNum spread = 0, scale = 1;  // the farthest ray start from the first; the coordinates' size
+  for (int s : r) {
+    const mjtNum* p = d->site_xpos + 3 * m->sensor_objid[s];
+    spread = std::max(spread, std::sqrt((p[0] - origin[0]) * (p[0] - origin[0]) +
+                                        (p[1] - origin[1]) * (p[1] - origin[1]) + (p[2] - origin[2]) * (p[2] - origin[2])));
+    scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
+  }
+  const mjtNum slack = 1e-9 * (scale + spread);
+  if (spread == 0 && CastFlat(m, d, r, slack, scratch)) {
+    for (size_t i = 0; i < r.size(); ++i) d->sensordata[m->sensor_adr[r[i]]] = Cutoff(m, r[i], scratch.dist[i]);
+    return;
+  }
+  if (order.empty())
+    for (int g = 0; g < m->ngeom; ++g) order.push_back({0, g, {0, 0, 0}, 0});
+  for (Entry& e : order) {
+    const mjtNum rb = m->geom_rbound[e.geom];
+    const mjtNum* c = d->geom_xpos + 3 * e.geom;
+    for (int k = 0; k < 3; ++k) e.w[k] = c[k] - origin[k];
+    e.ww = e.w[0] * e.w[0] + e.w[1] * e.w[1] + e.w[2] * e.w[2];
+    e.near = rb > 0 ? std::sqrt(e.ww) - rb : -std::numeric_limits<mjtNum>::infinity();
+  }
+  for (size_t i = 1; i < order.size(); ++i)
+    for (size_t j = i; j > 0 && order[j].near < order[j - 1].near; --j) std::swap(order[j], order[j - 1]);
+  for (int s : r) {
+    const int site = m->sensor_objid[s];
+    const int exclude = m->site_bodyid[site];
+    const mjtNum* pnt = d->site_xpos + 3 * site;
+    const bool at_origin = pnt[0] == origin[0] && pnt[1] == origin[1] && pnt[2] == origin[2];
+    const mjtNum vec[3] = {d->site_xmat[9 * site + 2], d->site_xmat[9 * site + 5], d->site_xmat[9 * site + 8]};
+    const mjtNum vv = vec[0] * vec[0] + vec[1] * vec[1] + vec[2] * vec[2], vlen = std::sqrt(vv);
+    mjtNum dist = -1;  // mj_ray's: in units of |vec| along the ray
+    for (const Entry& e : order) {
+      // Every geom from here on lies at least near - spread from this start: none can be nearer.
+      if (dist >= 0 && e.near - spread - slack > dist * vlen) break;
+      const int g = e.geom;
+      if (!visible_[g] || m->geom_bodyid[g] == exclude) continue;
+      const mjtNum rb = m->geom_rbound[g];
+      if (rb > 0) {
+        // The ray misses the geom's bounding sphere (widened far beyond the rounding): no hit.
+        mjtNum w[3] = {e.w[0], e.w[1], e.w[2]}, ww = e.ww;  // from this ray's start
+        if (!at_origin) {
+          const mjtNum* c = d->geom_xpos + 3 * g;
+          for (int k = 0; k < 3; ++k) w[k] = c[k] - pnt[k];
+          ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
         }
-        const mjtNum t = RayGeom(m, d, g, pnt, vec);
-        if (t >= 0 && (t < dist || dist < 0)) dist = t;
+        const mjtNum wv = w[0] * vec[0] + w[1] * vec[1] + w[2] * vec[2];
+        const mjtNum R = rb + slack + 1e-9 * rb;
+        const mjtNum off2 = wv > 0 ? ww - wv * wv / vv : ww;  // squared distance from the centre to the ray
+        if (off2 > R * R) continue;
       }
-      ++rays_;
-      d->sensordata[m->sensor_adr[s]] = Cutoff(m, s, dist);
+      const mjtNum t = RayGeom(m, d, g, pnt, vec);
+      if (t >= 0 && (t < dist || dist < 0)) dist = t;
     }
+    d->sensordata[m->sensor_adr[s]] = Cutoff(m, s, dist);
   }
 }
 
-bool LidarCaster::CastFlat(const mjModel* m, const mjData* d, const std::vector<int>& ring, mjtNum slack) {
+bool LidarCaster::CastFlat(const mjModel* m, const mjData* d, const std::vector<int>& ring, mjtNum slack,
+                           Scratch& sc) {
   const size_t n = ring.size();
   if (n < 3) return false;
   const int site0 = m->sensor_objid[ring[0]];
   const int body = m->site_bodyid[site0];
   const mjtNum* pnt = d->site_xpos + 3 * site0;  // every ray's start (the caller checked)
   auto vec_of = [&](size_t i) { return d->site_xmat + 9 * m->sensor_objid[ring[i]]; };  // z axis: [2], [5], [8]
-  unit_.resize(3 * n);
+  sc.unit.resize(3 * n);
   for (size_t i = 0; i < n; ++i) {
     if (m->site_bodyid[m->sensor_objid[ring[i]]] != body) return false;
     const mjtNum* x = vec_of(i);
     const mjtNum len = std::sqrt(x[2] * x[2] + x[5] * x[5] + x[8] * x[8]);
     if (!(len > 0)) return false;
-    for (int k = 0; k < 3; ++k) unit_[3 * i + k] = x[2 + 3 * k] / len;
+    for (int k = 0; k < 3; ++k) sc.unit[3 * i + k] = x[2 + 3 * k] / len;
   }
   // The plane: the first ray and the ray most across it.
-  const mjtNum* u0 = unit_.data();
+  const mjtNum* u0 = sc.unit.data();
   mjtNum nrm[3] = {0, 0, 0}, best = 0;
   for (size_t i = 1; i < n; ++i) {
-    const mjtNum* u = &unit_[3 * i];
+    const mjtNum* u = &sc.unit[3 * i];
     const mjtNum c[3] = {u0[1] * u[2] - u0[2] * u[1], u0[2] * u[0] - u0[0] * u[2], u0[0] * u[1] - u0[1] * u[0]};
     const mjtNum cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
     if (cc > best) best = cc, nrm[0] = c[0], nrm[1] = c[1], nrm[2] = c[2];
@@ -173,7 +185,7 @@ bool LidarCaster::CastFlat(const mjModel* m, const mjData* d, const std::vector<
   for (mjtNum& c : nrm) c /= std::sqrt(best);
   mjtNum off_plane = 0;  // the largest |sin| of a ray's angle with the plane
   for (size_t i = 0; i < n; ++i) {
-    const mjtNum* u = &unit_[3 * i];
+    const mjtNum* u = &sc.unit[3 * i];
     off_plane = std::max(off_plane, std::abs(u[0] * nrm[0] + u[1] * nrm[1] + u[2] * nrm[2]));
   }
   if (off_plane > 1e-3) return false;  // not flat
@@ -182,18 +194,18 @@ bool LidarCaster::CastFlat(const mjModel* m, const mjData* d, const std::vector<
   mjtNum e2[3] = {nrm[1] * u0[2] - nrm[2] * u0[1], nrm[2] * u0[0] - nrm[0] * u0[2], nrm[0] * u0[1] - nrm[1] * u0[0]};
   const mjtNum e2n = std::sqrt(e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2]);
   for (mjtNum& c : e2) c /= e2n;
-  bearing_.resize(n);
+  sc.bearing.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    const mjtNum* u = &unit_[3 * i];
-    bearing_[i] = std::atan2(u[0] * e2[0] + u[1] * e2[1] + u[2] * e2[2], u[0] * u0[0] + u[1] * u0[1] + u[2] * u0[2]);
+    const mjtNum* u = &sc.unit[3 * i];
+    sc.bearing[i] = std::atan2(u[0] * e2[0] + u[1] * e2[1] + u[2] * e2[2], u[0] * u0[0] + u[1] * u0[1] + u[2] * u0[2]);
   }
-  by_bearing_.resize(n);
-  for (size_t i = 0; i < n; ++i) by_bearing_[i] = static_cast<int>(i);
-  std::sort(by_bearing_.begin(), by_bearing_.end(), [&](int a, int b) { return bearing_[a] < bearing_[b]; });
-  sorted_.resize(n);
-  for (size_t k = 0; k < n; ++k) sorted_[k] = bearing_[by_bearing_[k]];
+  sc.by_bearing.resize(n);
+  for (size_t i = 0; i < n; ++i) sc.by_bearing[i] = static_cast<int>(i);
+  std::sort(sc.by_bearing.begin(), sc.by_bearing.end(), [&](int a, int b) { return sc.bearing[a] < sc.bearing[b]; });
+  sc.sorted.resize(n);
+  for (size_t k = 0; k < n; ++k) sc.sorted[k] = sc.bearing[sc.by_bearing[k]];
 
-  dist_.assign(n, -1);
+  sc.dist.assign(n, -1);
   // Ray i against geom g: the fallback's sphere test (the same widening), then the geom's own.
   auto test = [&](size_t i, int g, const mjtNum* w, mjtNum ww, mjtNum R) {
     const mjtNum* x = vec_of(i);
@@ -205,11 +217,11 @@ bool LidarCaster::CastFlat(const mjModel* m, const mjData* d, const std::vector<
       if (off2 > R * R) return;
     }
     const mjtNum t = RayGeom(m, d, g, pnt, vec);
-    if (t >= 0 && (t < dist_[i] || dist_[i] < 0)) dist_[i] = t;
+    if (t >= 0 && (t < sc.dist[i] || sc.dist[i] < 0)) sc.dist[i] = t;
   };
   auto visit = [&](mjtNum lo, mjtNum hi, int g, const mjtNum* w, mjtNum ww, mjtNum R) {
-    for (size_t k = std::lower_bound(sorted_.begin(), sorted_.end(), lo) - sorted_.begin(); k < n && sorted_[k] <= hi; ++k)
-      test(static_cast<size_t>(by_bearing_[k]), g, w, ww, R);
+    for (size_t k = std::lower_bound(sc.sorted.begin(), sc.sorted.end(), lo) - sc.sorted.begin(); k < n && sc.sorted[k] <= hi; ++k)
+      test(static_cast<size_t>(sc.by_bearing[k]), g, w, ww, R);
   };
   for (int g = 0; g < m->ngeom; ++g) {
     if (!visible_[g] || m->geom_bodyid[g] == body) continue;

@@ -25,21 +25,32 @@
 
 #include <mujoco/mujoco.h>
 
+#include "core/worker_pool.h"
+
 namespace swarmnav {
 
 class LidarCaster {
  public:
   // Each ring: its rangefinder sensor ids. Throws InputError when one is not a rangefinder on a site.
-  LidarCaster(const mjModel* m, std::vector<std::vector<int>> rings);
+  // With a pool, the rings are cast on its threads (the same values: each ring's rays are its own);
+  // the pool must outlive the caster.
+  LidarCaster(const mjModel* m, std::vector<std::vector<int>> rings, WorkerPool* pool = nullptr);
 
   // mj_sensorPos(m, d) with the rings' rays cast here: the same sensordata.
   void SensorPos(mjModel* m, mjData* d);
   long long rays() const { return rays_; }  // cast so far
 
  private:
+  // A thread's buffers for CastFlat, per ray of the ring in hand: unit direction, bearing, nearest hit;
+  // the rays by bearing.
+  struct Scratch {
+    std::vector<mjtNum> unit, bearing, sorted, dist;
+    std::vector<int> by_bearing;
+  };
   void Cast(const mjModel* m, mjData* d);
-  // The ring's rays cast the flat ring's way into dist_; false when the ring is not flat.
-  bool CastFlat(const mjModel* m, const mjData* d, const std::vector<int>& ring, mjtNum slack);
+  void CastRing(const mjModel* m, mjData* d, int ring, Scratch& scratch);
+  // The ring's rays cast the flat ring's way into scratch.dist; false when the ring is not flat.
+  bool CastFlat(const mjModel* m, const mjData* d, const std::vector<int>& ring, mjtNum slack, Scratch& scratch);
   std::vector<std::vector<int>> rings_;
   // Per ring, the geoms by the distance from its first ray start to their bounding spheres (kept
   // between steps: the next sort starts from it), with the centre's offset from that start.
@@ -50,10 +61,8 @@ class LidarCaster {
   };
   std::vector<char> visible_;  // per geom, this step: not alpha 0 (mj_ray passes over those)
   std::vector<std::vector<Entry>> order_;
-  // CastFlat's scratch, per ray of the ring in hand: unit direction, bearing, nearest hit; the rays by
-  // bearing.
-  std::vector<mjtNum> unit_, bearing_, sorted_, dist_;
-  std::vector<int> by_bearing_;
+  WorkerPool* pool_ = nullptr;
+  std::vector<Scratch> scratch_;  // one per thread
   long long rays_ = 0;
 };
 

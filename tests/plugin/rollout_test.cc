@@ -218,5 +218,41 @@ TEST(SceneRollout, SeedsVaryTheRunsOfAShippedScene) {
   EXPECT_NE(a, b);
 }
 
+// Each control step's per-car work (LiDAR rays, perception, control and safety) may run on several
+// threads: the run is the same on any count, row for row and event for event, including counts that
+// leave a thread without a car.
+TEST(SceneRollout, ThreadsDoNotChangeTheRun) {
+  auto run = [](int threads) {
+    RolloutOptions o;
+    o.scene = testing::kRoot + "/models/scenes/real_circle_pedestrians.xml";
+    o.planner = "orca";
+    o.seed = 3;
+    o.seconds = 8.0;
+    o.threads = threads;
+    return RunRollout(o);
+  };
+  const RolloutResult one = run(1);
+  ASSERT_FALSE(one.trajectory.empty());
+  for (int threads : {2, 3, 5}) {
+    const RolloutResult r = run(threads);
+    EXPECT_EQ(r.threads, threads);
+    ASSERT_EQ(r.trajectory.size(), one.trajectory.size()) << threads << " threads";
+    for (size_t k = 0; k < r.trajectory.size(); ++k) {
+      const RolloutResult::Row &a = one.trajectory[k], &b = r.trajectory[k];
+      const std::vector<double> va = {a.time, a.x, a.y, a.heading, a.cmd_vx, a.cmd_vy, a.vx, a.vy, a.speed, a.steering},
+                                vb = {b.time, b.x, b.y, b.heading, b.cmd_vx, b.cmd_vy, b.vx, b.vy, b.speed, b.steering};
+      ASSERT_EQ(va, vb) << "row " << k << ", " << threads << " threads";
+      ASSERT_EQ(a.agent, b.agent);
+      ASSERT_EQ(a.safety, b.safety);
+    }
+    ASSERT_EQ(r.events.size(), one.events.size());
+    for (size_t k = 0; k < r.events.size(); ++k) {
+      EXPECT_EQ(r.events[k].time, one.events[k].time);
+      EXPECT_EQ(r.events[k].agent + r.events[k].type + r.events[k].other,
+                one.events[k].agent + one.events[k].type + one.events[k].other);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace swarmnav
