@@ -24,6 +24,7 @@ struct RenderArgs {
   double seconds = 0.0, fps = 30.0;
   bool shadows = false, reflections = false, rays = false, no_trails = false;
   int msaa = 0;
+  int render_threads = 2;
 };
 
 int RunRender(const RenderArgs& a) {
@@ -52,6 +53,7 @@ int RunRender(const RenderArgs& a) {
     o.video_path = a.video;
     o.frames_dir = a.frames;
     o.fps = a.fps;
+    o.render_threads = a.render_threads;
     o.trails = !a.no_trails;
     auto rec = render::Recorder::Create(m.get(), o, render::AgentTracksFromScene(m.get(), a.scene));
     if (!a.replay.empty()) {
@@ -117,6 +119,10 @@ SWARMNAV_COMMAND("render", "Render a scene headless (OSMesa) to a PNG, an mp4 or
   sub.add_option("--camera", a->camera, "top | track:BODY | an MJCF camera name")->capture_default_str();
   sub.add_option("--size", a->size, "WIDTHxHEIGHT (default: the scene's <visual><global offwidth offheight>)");
   sub.add_option("--fps", a->fps, "frames per simulated second")->capture_default_str();
+  sub.add_option("--render-threads", a->render_threads,
+                 "renderers drawing alternate frames of a video or --frames, each on its own thread (the frames do not depend on it)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 8));
   sub.add_flag("--shadows", a->shadows, "render shadows (slow in software)");
   sub.add_flag("--reflections", a->reflections, "render reflections (slow in software)");
   sub.add_option("--msaa", a->msaa, "offscreen multisamples (slow in software)")->capture_default_str();

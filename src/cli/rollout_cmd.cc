@@ -26,6 +26,7 @@ struct RolloutArgs {
   bool full_time = false;
   std::string video, frames, camera = "top", size = "640x480";
   double fps = 30.0;
+  int render_threads = 2;
 };
 
 
@@ -39,6 +40,7 @@ int RunRolloutCommand(const RolloutArgs& a) {
   ro.video_path = a.video;
   ro.frames_dir = a.frames;
   ro.fps = a.fps;
+  ro.render_threads = a.render_threads;
   ro.render.camera = render::ParseCameraSpec(a.camera);
   render::ParseFrameSize(a.size, "--size", &ro.render.width, &ro.render.height);
   if (!(a.fps > 0.0 && a.fps <= 240.0)) throw InputError("--fps: must be in (0, 240] frames per simulated second");
@@ -115,6 +117,10 @@ SWARMNAV_COMMAND("rollout", "Run a MuJoCo scene headless with the plugin; trajec
   sub.add_option("--camera", a->camera, "top | track:car2 | a camera name in the MJCF")->capture_default_str();
   sub.add_option("--size", a->size, "frame size WxH")->capture_default_str();
   sub.add_option("--fps", a->fps, "video frames per simulated second")->capture_default_str();
+  sub.add_option("--render-threads", a->render_threads,
+                 "renderers drawing alternate frames, each on its own thread (the frames do not depend on it)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 8));
   return [a] { return RunRolloutCommand(*a); };
 });
 

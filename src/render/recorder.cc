@@ -24,6 +24,7 @@ std::unique_ptr<Recorder> Recorder::Create(const mjModel* m, const RecorderOptio
     throw InputError("recorder: neither a video path nor a frames directory was given");
   if (!(o.fps > 0.0) || !std::isfinite(o.fps)) throw InputError("recorder: --fps must be > 0");
   if (!(o.trail_spacing >= 0.0)) throw InputError("recorder: trail_spacing must be >= 0");
+  if (o.render_threads < 1 || o.render_threads > 8) throw InputError("recorder: render_threads must be in [1, 8]");
   std::unique_ptr<Recorder> r(new Recorder());
   r->m_ = m;
   r->options_ = o;
@@ -39,7 +40,44 @@ std::unique_ptr<Recorder> Recorder::Create(const mjModel* m, const RecorderOptio
   }
   r->agents_ = std::move(agents);
   r->floor_z_ = FindArena(m).center[2];
-  r->renderer_ = Renderer::Create(m, o.render);
+  // Slot 0 here (it refuses bad render options with their message); the others on their threads, each
+  // creating its renderer there (an OSMesa context stays on the thread that made it current).
+  r->slots_.push_back(std::make_unique<Slot>());
+  r->slots_[0]->renderer = Renderer::Create(m, o.render);
+  for (int k = 1; k < o.render_threads; ++k) {
+    r->slots_.push_back(std::make_unique<Slot>());
+    Slot& slot = *r->slots_.back();
+    slot.busy = true;  // until its renderer exists
+    slot.thread = std::thread([&slot, m, ro = o.render] {
+      std::unique_lock<std::mutex> lock(slot.mu);
+      try {
+        slot.renderer = Renderer::Create(m, ro);
+      } catch (...) {
+        slot.error = std::current_exception();
+      }
+      slot.busy = false;
+      slot.cv.notify_all();
+      while (slot.renderer) {
+        slot.cv.wait(lock, [&] { return slot.busy || slot.quit; });
+        if (slot.quit) break;
+        lock.unlock();
+        std::exception_ptr error;
+        try {
+          slot.renderer->Draw();
+        } catch (...) {
+          error = std::current_exception();
+        }
+        lock.lock();
+        slot.error = error;
+        slot.busy = false;
+        slot.cv.notify_all();
+      }
+      slot.renderer.reset();  // its OpenGL context is current here
+    });
+    std::unique_lock<std::mutex> lock(slot.mu);
+    slot.cv.wait(lock, [&] { return !slot.busy; });
+    if (slot.error) std::rethrow_exception(slot.error);  // ~Recorder joins the threads
+  }
   if (!o.frames_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(o.frames_dir, ec);
@@ -47,8 +85,8 @@ std::unique_ptr<Recorder> Recorder::Create(const mjModel* m, const RecorderOptio
   }
   if (!o.video_path.empty()) {
     VideoOptions vo = o.video;
-    vo.width = r->renderer_->width();
-    vo.height = r->renderer_->height();
+    vo.width = r->slots_[0]->renderer->width();
+    vo.height = r->slots_[0]->renderer->height();
     vo.fps = o.fps;
     r->video_ = VideoWriter::Open(o.video_path, vo);
   }
@@ -71,17 +109,63 @@ int Recorder::Observe(mjData* d, const Overlays& extra) {
   }
   int written = 0;
   // Frame k is due at t0 + k / fps; the small tolerance absorbs the rounding of summed timesteps.
-  while (d->time + 1e-9 >= t0_ + frames_ / options_.fps) {
+  while (d->time + 1e-9 >= t0_ + submitted_ / options_.fps) {
     Overlays o = extra;
     o.floor_z = floor_z_;
     for (size_t i = 0; i < agents_.size(); ++i)
       if (agents_[i].has_goal)
         o.goals.push_back({agents_[i].goal, agents_[i].goal_radius, RobotRgba(static_cast<int>(i), 0.45f)});
     if (options_.trails) o.trails.insert(o.trails.end(), trails_.begin(), trails_.end());
-    WriteFrame(renderer_->Render(d, o));
-    ++written;
+    const int before = frames_;
+    Submit(d, o);
+    written += frames_ - before;
   }
   return written;
+}
+
+void Recorder::Submit(mjData* d, const Overlays& o) {
+  const int n = static_cast<int>(slots_.size());
+  Slot& slot = *slots_[submitted_ % n];
+  // Its previous frame, submitted n frames ago, is the oldest one not yet written.
+  if (slot.frame >= 0) Collect(slot);
+  if (submitted_ > 0) slot.renderer->ContinueCamera(*slots_[(submitted_ - 1) % n]->renderer);
+  slot.renderer->Prepare(d, o);
+  slot.frame = submitted_++;
+  if (&slot == slots_[0].get()) {
+    slot.renderer->Draw();
+  } else {
+    std::lock_guard<std::mutex> lock(slot.mu);
+    slot.busy = true;
+    slot.cv.notify_all();
+  }
+  if (n == 1) Collect(slot);
+}
+
+void Recorder::Collect(Slot& slot) {
+  if (slot.thread.joinable()) {
+    std::unique_lock<std::mutex> lock(slot.mu);
+    slot.cv.wait(lock, [&] { return !slot.busy; });
+    if (slot.error) {
+      std::exception_ptr e = slot.error;
+      slot.error = nullptr;
+      std::rethrow_exception(e);
+    }
+  }
+  if (slot.frame != frames_) throw std::logic_error("recorder: frames out of order");
+  slot.frame = -1;
+  WriteFrame(slot.renderer->frame());
+}
+
+Recorder::~Recorder() {
+  for (size_t k = 1; k < slots_.size(); ++k) {
+    Slot& slot = *slots_[k];
+    {
+      std::lock_guard<std::mutex> lock(slot.mu);
+      slot.quit = true;
+    }
+    slot.cv.notify_all();
+    if (slot.thread.joinable()) slot.thread.join();
+  }
 }
 
 void Recorder::WriteFrame(const Frame& f) {
@@ -96,6 +180,8 @@ void Recorder::WriteFrame(const Frame& f) {
 }
 
 void Recorder::Finish() {
+  const int n = static_cast<int>(slots_.size());
+  while (frames_ < submitted_) Collect(*slots_[frames_ % n]);
   if (video_) video_->Close();
 }
 

@@ -6,6 +6,11 @@
 //   rec->Observe(d);  for (...) { mj_step(m, d); rec->Observe(d); }  rec->Finish();
 #pragma once
 
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
 #include <mujoco/mujoco.h>
 
 #include <memory>
@@ -35,6 +40,10 @@ struct RecorderOptions {
   double trail_spacing = 0.02;  // a trail point is stored when the car has moved this far [m]
   double trail_line_width = 3.0;  // [pixels]; 0: capsules of radius 0.015 m (slow)
   VideoOptions video;           // ffmpeg / codec settings; size and fps are taken from above
+  // Renderers drawing alternate frames, the first on the caller's thread, each other on its own with
+  // its own OSMesa context (software rasterising is mostly one thread's work per frame, so two draw
+  // about 1.3-1.7x the frames); the frames and the video are the same on any count. 1..8.
+  int render_threads = 2;
 };
 
 class Recorder {
@@ -52,11 +61,26 @@ class Recorder {
   // Finishes the video (renames it into place). Throws std::runtime_error when ffmpeg failed.
   void Finish();
 
-  int frames() const { return frames_; }
-  const Renderer& renderer() const { return *renderer_; }
+  int frames() const { return frames_; }  // written so far
+  const Renderer& renderer() const { return *slots_[0]->renderer; }
+
+  ~Recorder();
 
  private:
   Recorder() = default;
+  // One renderer; slot 0 draws on the caller's thread, the others on their own.
+  struct Slot {
+    std::unique_ptr<Renderer> renderer;
+    std::thread thread;
+    std::mutex mu;
+    std::condition_variable cv;
+    bool busy = false;   // Draw asked for and not finished
+    bool quit = false;
+    int frame = -1;      // the frame it holds, not yet written (-1: none)
+    std::exception_ptr error;
+  };
+  void Submit(mjData* d, const Overlays& o);  // prepares the next frame and has its slot draw it
+  void Collect(Slot& slot);                   // waits for the slot's frame and writes it
   void WriteFrame(const Frame& f);
 
   const mjModel* m_ = nullptr;
@@ -64,12 +88,13 @@ class Recorder {
   std::vector<AgentTrack> agents_;
   std::vector<int> body_ids_;
   std::vector<Trail> trails_;
-  std::unique_ptr<Renderer> renderer_;
+  std::vector<std::unique_ptr<Slot>> slots_;
   std::unique_ptr<VideoWriter> video_;
   double floor_z_ = 0.0;
   bool started_ = false;
   double t0_ = 0.0;
-  int frames_ = 0;
+  int frames_ = 0;     // written
+  int submitted_ = 0;  // prepared and handed to a slot
 };
 
 // Parses "WIDTHxHEIGHT" (e.g. "640x480"); throws InputError naming `field`.

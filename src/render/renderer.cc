@@ -112,8 +112,11 @@ Renderer::~Renderer() {
 }
 
 const Frame& Renderer::Render(mjData* d, const Overlays& overlays) {
-  gl_->MakeCurrent();
-  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+  Prepare(d, overlays);
+  return Draw();
+}
+
+void Renderer::Prepare(mjData* d, const Overlays& overlays) {
   if (cam_.type == mjCAMERA_TRACKING && !tracking_started_) {
     // MuJoCo's tracking camera eases its lookat towards the body; start it on the body instead of
     // swooping in from the origin.
@@ -122,6 +125,11 @@ const Frame& Renderer::Render(mjData* d, const Overlays& overlays) {
   }
   mjv_updateScene(m_, d, &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
   dropped_ = AddOverlays(overlays, &scn_);
+}
+
+const Frame& Renderer::Draw() {
+  gl_->MakeCurrent();
+  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
   const mjrRect viewport{0, 0, frame_.width, frame_.height};
   mjr_render(viewport, &scn_, &con_);
   mjr_readPixels(raw_.data(), nullptr, viewport, &con_);

@@ -41,8 +41,20 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Renders the state `d` (positions must be current: call after mj_step or mj_forward). The frame is
-  // owned by the renderer and overwritten by the next call.
+  // owned by the renderer and overwritten by the next call. Render = Prepare, then Draw.
   const Frame& Render(mjData* d, const Overlays& overlays = {});
+  // The abstract scene of `d` with the overlays (mjv_updateScene; no OpenGL: any thread, while no Draw
+  // runs), then the frame of the last prepared scene (OpenGL: on the thread that created the renderer
+  // or that calls it alone).
+  void Prepare(mjData* d, const Overlays& overlays = {});
+  const Frame& Draw();
+  const Frame& frame() const { return frame_; }  // the last one drawn
+  // Continues another renderer's camera (a tracking camera eases towards its body frame by frame), so
+  // that renderers taking turns draw what one would.
+  void ContinueCamera(const Renderer& from) {
+    cam_ = from.cam_;
+    tracking_started_ = from.tracking_started_;
+  }
 
   // Overlay geoms dropped in the last Render because the scene was full (raise max_geoms if > 0).
   int dropped_overlay_geoms() const { return dropped_; }
