@@ -66,12 +66,13 @@ class CollectingReporter : public benchmark::ConsoleReporter {
 // 30-car circle with 4 pedestrians for 20 s, on the threads `swarmnav rollout` uses by default (2) and
 // the 30-car circle also on one. Each reports simulated / wall seconds (real-time factor).
 struct RolloutBench {
-  RolloutBench(std::string scene_, double seconds_, bool video_, int threads_ = 2)
-      : scene(std::move(scene_)), seconds(seconds_), video(video_), threads(threads_) {}
+  RolloutBench(std::string scene_, double seconds_, bool video_, int threads_ = 2, int render_threads_ = 2)
+      : scene(std::move(scene_)), seconds(seconds_), video(video_), threads(threads_), render_threads(render_threads_) {}
   std::string scene;     // "" for the generated 30-car scene
   double seconds = 30.0;
   bool video = false;
   int threads = 2;       // RolloutOptions::threads
+  int render_threads = 2;  // RecorderOptions::render_threads
   double sim_time = std::nan(""), wall_time = std::nan("");
   int frames = 0;
   RolloutProfile profile;  // where the run's wall time went (RunRollout's own timers)
@@ -111,6 +112,7 @@ void RolloutCase(benchmark::State& state, RolloutBench& b) {
     ro.video_path = mp4;
     ro.render.width = 640;
     ro.render.height = 480;
+    ro.render_threads = b.render_threads;
     std::unique_ptr<render::Recorder> rec;
     if (b.video)
       o.on_step = [&](const mjModel* m, mjData* d) {
@@ -365,9 +367,11 @@ int RunBench(const BenchArgs& a) {
   RolloutBench four{"models/scenes/real_circle_pedestrians.xml", 30.0, false};
   RolloutBench four_video{"models/scenes/real_circle_pedestrians.xml", 30.0, true};
   RolloutBench thirty{"", 20.0, false};
+  RolloutBench four_video_one{"models/scenes/real_circle_pedestrians.xml", 30.0, true, 2, 1};
   RolloutBench thirty_one{"", 20.0, false, 1};
   for (auto& [name, b] : {std::pair<const char*, RolloutBench*>{"rollout/4cars_2peds_30s/no_video", &four},
                           {"rollout/4cars_2peds_30s/video_640x480_30fps", &four_video},
+                          {"rollout/4cars_2peds_30s/video_640x480_30fps_1renderer", &four_video_one},
                           {"rollout/30cars_4peds_20s/no_video", &thirty},
                           {"rollout/30cars_4peds_20s/no_video_1thread", &thirty_one}}) {
     RolloutBench* bp = b;
@@ -437,12 +441,13 @@ int RunBench(const BenchArgs& a) {
   }
 #endif
 #ifdef SWARMNAV_BENCH_VIDEO
-  if (!std::isnan(four.wall_time) || !std::isnan(thirty.wall_time) || !std::isnan(four_video.wall_time) ||
+  if (!std::isnan(four.wall_time) || !std::isnan(thirty.wall_time) || !std::isnan(four_video.wall_time) || !std::isnan(four_video_one.wall_time) ||
       !std::isnan(thirty_one.wall_time)) {
     std::printf("\nMuJoCo rollouts (ORCA brain, 72-ray LiDAR, whole control loop; simulated / wall seconds; per-car work\n"
-                "on 2 threads as `swarmnav rollout` runs it, physics and planner on one):\n");
+                "on 2 threads and video frames by 2 renderers as `swarmnav rollout` runs them, physics and planner on one):\n");
     for (const auto& [name, b] : {std::pair<const char*, const RolloutBench*>{"4 cars + 2 pedestrians, 30 s (real_circle_pedestrians)", &four},
                                   {"  the same with a 640x480 30 fps mp4", &four_video},
+                                  {"  the same mp4 with 1 renderer (--render-threads 1)", &four_video_one},
                                   {"30 cars + 4 pedestrians, 20 s (generated circle, 12 m)", &thirty},
                                   {"  the same on 1 thread (--threads 1)", &thirty_one}}) {
       if (std::isnan(b->wall_time)) continue;
@@ -459,6 +464,8 @@ int RunBench(const BenchArgs& a) {
     }
     if (!std::isnan(four.wall_time) && !std::isnan(four_video.wall_time))
       std::printf("  video / no video wall time: %.2fx\n", four_video.wall_time / four.wall_time);
+    if (!std::isnan(four_video.wall_time) && !std::isnan(four_video_one.wall_time))
+      std::printf("  video, 1 renderer / 2 renderers wall time: %.2fx\n", four_video_one.wall_time / four_video.wall_time);
     if (!std::isnan(thirty.wall_time) && !std::isnan(thirty_one.wall_time))
       std::printf("  30 cars, 1 thread / 2 threads wall time: %.2fx\n", thirty_one.wall_time / thirty.wall_time);
   }
