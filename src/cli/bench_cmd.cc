@@ -66,11 +66,16 @@ class CollectingReporter : public benchmark::ConsoleReporter {
 // 30-car circle with 4 pedestrians for 20 s, on the threads `swarmnav rollout` uses by default (2) and
 // the 30-car circle also on one. Each reports simulated / wall seconds (real-time factor).
 struct RolloutBench {
-  RolloutBench(std::string scene_, double seconds_, bool video_, int threads_ = 2, int render_threads_ = 2)
-      : scene(std::move(scene_)), seconds(seconds_), video(video_), threads(threads_), render_threads(render_threads_) {}
+  RolloutBench(std::string scene_, double seconds_, bool video_, int repeats_, int threads_ = 2, int render_threads_ = 2)
+      : scene(std::move(scene_)), seconds(seconds_), video(video_), repeats(repeats_), threads(threads_),
+        render_threads(render_threads_) {}
   std::string scene;     // "" for the generated 30-car scene
   double seconds = 30.0;
   bool video = false;
+  // The same rollout this many times (identical runs); the row reports the median run (its wall time
+  // and profile) and the fastest and slowest, since a shared machine has slow spells of a second.
+  int repeats = 1;
+  double fastest = std::nan(""), slowest = std::nan("");  // wall seconds
   int threads = 2;       // RolloutOptions::threads
   int render_threads = 2;  // RecorderOptions::render_threads
   double sim_time = std::nan(""), wall_time = std::nan("");
@@ -100,7 +105,14 @@ void RolloutCase(benchmark::State& state, RolloutBench& b) {
   const std::string scene = b.scene.empty() ? ThirtyCarScene() : ResolveDataPath(b.scene);
   const std::string mp4 =
       (std::filesystem::temp_directory_path() / ("swarmnav_bench_" + std::to_string(::getpid()) + ".mp4")).string();
+  struct Run {
+    double wall, sim, setup;
+    int frames;
+    RolloutProfile profile;
+  };
+  std::vector<Run> runs;
   for (auto _ : state) {
+   for (int rep = 0; rep < b.repeats; ++rep) {
     RolloutOptions o;
     o.scene = scene;
     o.planner = "orca";
@@ -122,18 +134,28 @@ void RolloutCase(benchmark::State& state, RolloutBench& b) {
     const auto t0 = std::chrono::steady_clock::now();
     const RolloutResult r = RunRollout(o);
     const auto t1 = std::chrono::steady_clock::now();
+    int frames = 0;
     if (rec) {
       rec->Finish();
-      b.frames = rec->frames();
+      frames = rec->frames();
     }
     const auto t2 = std::chrono::steady_clock::now();
-    b.wall_time = std::chrono::duration<double>(t2 - t0).count();
-    b.sim_time = r.sim_time;
-    b.profile = r.profile;
-    b.profile.video += std::chrono::duration<double>(t2 - t1).count();  // the recorder's final flush
-    b.setup = std::chrono::duration<double>(t1 - t0).count() - r.wall_time;
-    b.profile.wall = b.wall_time;
+    Run run{std::chrono::duration<double>(t2 - t0).count(), r.sim_time,
+            std::chrono::duration<double>(t1 - t0).count() - r.wall_time, frames, r.profile};
+    run.profile.video += std::chrono::duration<double>(t2 - t1).count();  // the recorder's final flush
+    run.profile.wall = run.wall;
+    runs.push_back(run);
+   }
   }
+  std::sort(runs.begin(), runs.end(), [](const Run& x, const Run& y) { return x.wall < y.wall; });
+  const Run& median = runs[runs.size() / 2];
+  b.wall_time = median.wall;
+  b.sim_time = median.sim;
+  b.setup = median.setup;
+  b.frames = median.frames;
+  b.profile = median.profile;
+  b.fastest = runs.front().wall;
+  b.slowest = runs.back().wall;
   std::error_code ec;
   std::filesystem::remove(mp4, ec);
   if (b.scene.empty()) std::filesystem::remove(scene, ec);
@@ -364,11 +386,12 @@ int RunBench(const BenchArgs& a) {
       ->Unit(benchmark::kSecond);
 
 #ifdef SWARMNAV_BENCH_VIDEO
-  RolloutBench four{"models/scenes/real_circle_pedestrians.xml", 30.0, false};
-  RolloutBench four_video{"models/scenes/real_circle_pedestrians.xml", 30.0, true};
-  RolloutBench thirty{"", 20.0, false};
-  RolloutBench four_video_one{"models/scenes/real_circle_pedestrians.xml", 30.0, true, 2, 1};
-  RolloutBench thirty_one{"", 20.0, false, 1};
+  // Repeats: the 4-car row 5 times, the 30-car rows 3, the 20-second video rows once.
+  RolloutBench four{"models/scenes/real_circle_pedestrians.xml", 30.0, false, 5};
+  RolloutBench four_video{"models/scenes/real_circle_pedestrians.xml", 30.0, true, 1};
+  RolloutBench four_video_one{"models/scenes/real_circle_pedestrians.xml", 30.0, true, 1, 2, 1};
+  RolloutBench thirty{"", 20.0, false, 3};
+  RolloutBench thirty_one{"", 20.0, false, 3, 1};
   for (auto& [name, b] : {std::pair<const char*, RolloutBench*>{"rollout/4cars_2peds_30s/no_video", &four},
                           {"rollout/4cars_2peds_30s/video_640x480_30fps", &four_video},
                           {"rollout/4cars_2peds_30s/video_640x480_30fps_1renderer", &four_video_one},
@@ -453,6 +476,8 @@ int RunBench(const BenchArgs& a) {
       if (std::isnan(b->wall_time)) continue;
       std::printf("  %-58s %6.2f s wall  %6.2fx real time", name, b->wall_time, b->sim_time / b->wall_time);
       if (b->video) std::printf("  %5.1f frames per wall second", b->frames / b->wall_time);
+      if (b->repeats > 1)
+        std::printf("  (median of %d runs; %.2f-%.2fx)", b->repeats, b->sim_time / b->slowest, b->sim_time / b->fastest);
       std::printf("\n");
       const RolloutProfile& p = b->profile;
       const double w = p.wall / 100.0;
