@@ -35,8 +35,10 @@ constexpr double kLog2Pi = 1.8378770664093453;
 
 // Threads of the collector (VecEnv's pool). One: with two (and torch on two threads for the forward
 // passes) collection measured slower, 0.78x against one (`swarmnav bench --filter train`; 0.75x when
-// VecEnv started its threads every step, so it is not the thread start). Not yet understood. The
-// results are the same for any value (VecEnv's contract).
+// VecEnv started its threads every step, so it is not the thread start). With two collector threads
+// and torch on one it measured 0.98x (2026-12-22, the count overridden by hand in the bench's rows):
+// collection is bound by the policy's torch forward pass on one thread, not by stepping the worlds.
+// The results are the same for any value (VecEnv's contract).
 constexpr int kCollectorThreads = 1;
 
 // With few torch threads OpenBLAS must not spawn its own (oversubscription is ~3× slower).
