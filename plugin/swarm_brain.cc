@@ -32,12 +32,7 @@ double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 
 template <typename F>
 void SwarmBrain::ForEachAgent(F f) {
-  const int n = static_cast<int>(agents_.size());
-  if (!pool_) {
-    for (int i = 0; i < n; ++i) f(i);
-    return;
-  }
-  pool_->Run(n, [&](int begin, int end, int) {
+  RunBlocks(pool_, static_cast<int>(agents_.size()), [&](int begin, int end, int) {
     for (int i = begin; i < end; ++i) f(i);
   });
 }

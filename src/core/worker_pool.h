@@ -44,4 +44,13 @@ class WorkerPool {
   std::exception_ptr error_;
 };
 
+// pool->Run(n, body), or body(0, n, 0) on the caller when there is no pool (for the classes that take
+// an optional pool).
+inline void RunBlocks(WorkerPool* pool, int n, const std::function<void(int begin, int end, int thread)>& body) {
+  if (pool)
+    pool->Run(n, body);
+  else if (n > 0)
+    body(0, n, 0);
+}
+
 }  // namespace swarmnav

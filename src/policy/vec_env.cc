@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 #include "core/reward.h"
 #include "world/scenario.h"
@@ -72,8 +71,7 @@ VecEnv::VecEnv(const Config& config, const StageParams& stage, int envs, uint64_
       opt_(options),
       frame_(SpeedFrameScale(config.table, config.world.MaxSpeed(config.table.v_max))),
       rng_(seed),
-      start_(threads_),
-      done_(threads_) {
+      pool_(threads_) {
   config_.world.collision_margin = opt_.collision_margin;
   config_.world.obstacle_margin = opt_.obstacle_margin;
   scratch_.resize(threads_);
@@ -85,27 +83,12 @@ VecEnv::VecEnv(const Config& config, const StageParams& stage, int envs, uint64_
   returns_.assign(slots(), 0.0);
   episode_steps_.assign(slots(), 0);
   for (int e = 0; e < envs_; ++e) Reset(e);
-  for (int t = 1; t < threads_; ++t)
-    workers_.emplace_back([this, t] {
-      for (;;) {
-        start_.arrive_and_wait();
-        if (stop_) return;
-        StepBlock(t);
-        done_.arrive_and_wait();
-      }
-    });
 }
 
-VecEnv::~VecEnv() {
-  if (workers_.empty()) return;
-  stop_ = true;
-  start_.arrive_and_wait();
-  for (std::thread& t : workers_) t.join();
-}
+VecEnv::~VecEnv() = default;
 
-void VecEnv::StepBlock(int thread) {
+void VecEnv::StepBlock(int begin, int end, int thread) {
   // Contiguous blocks of worlds per thread, so the threads write disjoint stretches of the slot arrays.
-  const int begin = envs_ * thread / threads_, end = envs_ * (thread + 1) / threads_;
   for (int e = begin; e < end; ++e) {
     world_stats_[e] = EpisodeStats{};
     finished_[e] = StepWorld(e, step_actions_, *step_rewards_, *step_dones_, world_stats_[e], scratch_[thread]);
@@ -164,9 +147,7 @@ void VecEnv::Step(std::span<const float> actions, std::vector<float>& rewards, s
   step_actions_ = actions;
   step_rewards_ = &rewards;
   step_dones_ = &dones;
-  if (!workers_.empty()) start_.arrive_and_wait();
-  StepBlock(0);
-  if (!workers_.empty()) done_.arrive_and_wait();
+  pool_.Run(envs_, [this](int begin, int end, int thread) { StepBlock(begin, end, thread); });
   // In world order: the statistics' sums and the resets' draws from rng_ do not depend on the threads.
   for (int e = 0; e < envs_; ++e) {
     const EpisodeStats& ws = world_stats_[e];

@@ -3,23 +3,21 @@
 // episode are inactive and contribute nothing. A world whose robots are all inactive, or that reached its
 // time limit, starts a new episode (scenario drawn from the stage's ranges).
 //
-// Step runs the worlds on `threads` threads, a pool started once (each world owns its RNG and its slots,
-// each thread a contiguous block of worlds and its scratch buffers); statistics are merged and finished
+// Step runs the worlds on `threads` threads, a WorkerPool started once (core/worker_pool.h; each world
+// owns its RNG and its slots, each thread a contiguous block of worlds and its scratch buffers); statistics are merged and finished
 // worlds reset afterwards in world order, from the one scenario RNG. So the results are the same for
 // every thread count.
 #pragma once
 
-#include <atomic>
-#include <barrier>
 #include <cstdint>
 #include <memory>
-#include <thread>
 #include <random>
 #include <span>
 #include <vector>
 
 #include "core/config.h"
 #include "core/observation.h"
+#include "core/worker_pool.h"
 #include "policy/policy_config.h"
 #include "policy/rollout_env.h"
 #include "world/world.h"
@@ -96,7 +94,7 @@ class VecEnv final : public RolloutEnv {
   // Steps world e and fills its slots' rewards and dones; returns true when its episode is over.
   bool StepWorld(int e, std::span<const float> actions, std::vector<float>& rewards, std::vector<uint8_t>& dones,
                  EpisodeStats& stats, Scratch& scratch);
-  void StepBlock(int thread);  // thread's block of worlds, with the current step's inputs below
+  void StepBlock(int begin, int end, int thread);  // worlds [begin, end), the current step's inputs below
 
   Config config_;
   StageParams stage_;
@@ -117,11 +115,7 @@ class VecEnv final : public RolloutEnv {
   std::span<const float> step_actions_;
   std::vector<float>* step_rewards_ = nullptr;
   std::vector<uint8_t>* step_dones_ = nullptr;
-  // The pool: threads_ − 1 workers; each step passes `start_` (inputs ready) and `done_` (blocks
-  // stepped). A worker that finds `stop_` at `start_` returns.
-  std::barrier<> start_, done_;
-  std::atomic<bool> stop_{false};
-  std::vector<std::thread> workers_;
+  WorkerPool pool_;  // threads_ threads, the caller's included
 };
 
 }  // namespace swarmnav

@@ -48,32 +48,7 @@ std::unique_ptr<Recorder> Recorder::Create(const mjModel* m, const RecorderOptio
     r->slots_.push_back(std::make_unique<Slot>());
     Slot& slot = *r->slots_.back();
     slot.busy = true;  // until its renderer exists
-    slot.thread = std::thread([&slot, m, ro = o.render] {
-      std::unique_lock<std::mutex> lock(slot.mu);
-      try {
-        slot.renderer = Renderer::Create(m, ro);
-      } catch (...) {
-        slot.error = std::current_exception();
-      }
-      slot.busy = false;
-      slot.cv.notify_all();
-      while (slot.renderer) {
-        slot.cv.wait(lock, [&] { return slot.busy || slot.quit; });
-        if (slot.quit) break;
-        lock.unlock();
-        std::exception_ptr error;
-        try {
-          slot.renderer->Draw();
-        } catch (...) {
-          error = std::current_exception();
-        }
-        lock.lock();
-        slot.error = error;
-        slot.busy = false;
-        slot.cv.notify_all();
-      }
-      slot.renderer.reset();  // its OpenGL context is current here
-    });
+    slot.thread = std::thread([&slot, m, ro = o.render] { SlotLoop(slot, m, ro); });
     std::unique_lock<std::mutex> lock(slot.mu);
     slot.cv.wait(lock, [&] { return !slot.busy; });
     if (slot.error) std::rethrow_exception(slot.error);  // ~Recorder joins the threads
@@ -91,6 +66,35 @@ std::unique_ptr<Recorder> Recorder::Create(const mjModel* m, const RecorderOptio
     r->video_ = VideoWriter::Open(o.video_path, vo);
   }
   return r;
+}
+
+// A slot's thread: creates its renderer (its OSMesa context is current on this thread from then on),
+// then draws whenever Submit asks, until ~Recorder says quit.
+void Recorder::SlotLoop(Slot& slot, const mjModel* m, const RenderOptions& ro) {
+  std::unique_lock<std::mutex> lock(slot.mu);
+  try {
+    slot.renderer = Renderer::Create(m, ro);
+  } catch (...) {
+    slot.error = std::current_exception();
+  }
+  slot.busy = false;
+  slot.cv.notify_all();
+  while (slot.renderer) {
+    slot.cv.wait(lock, [&] { return slot.busy || slot.quit; });
+    if (slot.quit) break;
+    lock.unlock();
+    std::exception_ptr error;
+    try {
+      slot.renderer->Draw();
+    } catch (...) {
+      error = std::current_exception();
+    }
+    lock.lock();
+    slot.error = error;
+    slot.busy = false;
+    slot.cv.notify_all();
+  }
+  slot.renderer.reset();  // its OpenGL context is current here
 }
 
 int Recorder::Observe(mjData* d, const Overlays& extra) {

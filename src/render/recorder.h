@@ -79,6 +79,7 @@ class Recorder {
     int frame = -1;      // the frame it holds, not yet written (-1: none)
     std::exception_ptr error;
   };
+  static void SlotLoop(Slot& slot, const mjModel* m, const RenderOptions& ro);  // slots 1.. on their threads
   void Submit(mjData* d, const Overlays& o);  // prepares the next frame and has its slot draw it
   void Collect(Slot& slot);                   // waits for the slot's frame and writes it
   void WriteFrame(const Frame& f);

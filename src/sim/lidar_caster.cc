@@ -34,6 +34,18 @@ mjtNum Reach(const mjModel* m, const mjData* d, int g, const mjtNum* n) {
   }
 }
 
+// The sphere a ray must pass through to hit a geom of bounding radius rb: widened far beyond the
+// rounding (slack: 1e-9 of the coordinates' size), so a ray that misses it has no hit.
+mjtNum WidenedRadius(mjtNum rb, mjtNum slack) { return rb + slack + 1e-9 * rb; }
+
+// Whether the ray from a start along vec (vv = |vec|^2) misses the sphere of radius R whose centre lies
+// at w from the start (ww = |w|^2): the centre's squared distance from the ray exceeds R^2.
+bool MissesSphere(const mjtNum* w, mjtNum ww, const mjtNum* vec, mjtNum vv, mjtNum R) {
+  const mjtNum wv = w[0] * vec[0] + w[1] * vec[1] + w[2] * vec[2];
+  const mjtNum off2 = wv > 0 ? ww - wv * wv / vv : ww;
+  return off2 > R * R;
+}
+
 // What mj_sensorPos does to a sensor's value after computing it: its cutoff.
 mjtNum Cutoff(const mjModel* m, int s, mjtNum v) {
   const mjtNum c = m->sensor_cutoff[s];
@@ -80,15 +92,10 @@ void LidarCaster::Cast(const mjModel* m, mjData* d) {
   }
   long long rays = 0;
   for (const std::vector<int>& r : rings_) rays += static_cast<long long>(r.size());
-  const int n = static_cast<int>(rings_.size());
-  auto cast = [&](int begin, int end, int thread) {
-    for (int ri = begin; ri < end; ++ri) CastRing(m, d, ri, scratch_[thread]);
-  };
   scratch_.resize(pool_ ? pool_->threads() : 1);
-  if (pool_)
-    pool_->Run(n, cast);
-  else
-    cast(0, n, 0);
+  RunBlocks(pool_, static_cast<int>(rings_.size()), [&](int begin, int end, int thread) {
+    for (int ri = begin; ri < end; ++ri) CastRing(m, d, ri, scratch_[thread]);
+  });
   rays_ += rays;
 }
 
@@ -144,10 +151,7 @@ void LidarCaster::CastRing(const mjModel* m, mjData* d, int ri, Scratch& scratch
           for (int k = 0; k < 3; ++k) w[k] = c[k] - pnt[k];
           ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
         }
-        const mjtNum wv = w[0] * vec[0] + w[1] * vec[1] + w[2] * vec[2];
-        const mjtNum R = rb + slack + 1e-9 * rb;
-        const mjtNum off2 = wv > 0 ? ww - wv * wv / vv : ww;  // squared distance from the centre to the ray
-        if (off2 > R * R) continue;
+        if (MissesSphere(w, ww, vec, vv, WidenedRadius(rb, slack))) continue;
       }
       const mjtNum t = RayGeom(m, d, g, pnt, vec);
       if (t >= 0 && (t < dist || dist < 0)) dist = t;
@@ -210,12 +214,7 @@ bool LidarCaster::CastFlat(const mjModel* m, const mjData* d, const std::vector<
   auto test = [&](size_t i, int g, const mjtNum* w, mjtNum ww, mjtNum R) {
     const mjtNum* x = vec_of(i);
     const mjtNum vec[3] = {x[2], x[5], x[8]};
-    if (R > 0) {
-      const mjtNum vv = vec[0] * vec[0] + vec[1] * vec[1] + vec[2] * vec[2];
-      const mjtNum wv = w[0] * vec[0] + w[1] * vec[1] + w[2] * vec[2];
-      const mjtNum off2 = wv > 0 ? ww - wv * wv / vv : ww;
-      if (off2 > R * R) return;
-    }
+    if (R > 0 && MissesSphere(w, ww, vec, vec[0] * vec[0] + vec[1] * vec[1] + vec[2] * vec[2], R)) return;
     const mjtNum t = RayGeom(m, d, g, pnt, vec);
     if (t >= 0 && (t < sc.dist[i] || sc.dist[i] < 0)) sc.dist[i] = t;
   };
@@ -233,7 +232,7 @@ bool LidarCaster::CastFlat(const mjModel* m, const mjData* d, const std::vector<
       for (size_t i = 0; i < n; ++i) test(i, g, w, ww, 0);
       continue;
     }
-    const mjtNum R = rb + slack + 1e-9 * rb;  // the fallback's sphere
+    const mjtNum R = WidenedRadius(rb, slack);  // the fallback's sphere
     const mjtNum Rw = R * (1 + 1e-7) + slack;  // and a little more for the bounds below
     // A ray point at distance s from the start lies within s * off_plane of the plane, and one inside
     // the sphere has s <= |w| + R: a geom reaching less than that from the plane meets no ray (its reach
