@@ -386,10 +386,10 @@ int RunBench(const BenchArgs& a) {
       ->Unit(benchmark::kSecond);
 
 #ifdef SWARMNAV_BENCH_VIDEO
-  // Repeats: the 4-car row 5 times, the 30-car rows 3, the 20-second video rows once.
+  // Repeats: the 4-car row 5 times, the 30-car and the 20-second video rows 3.
   RolloutBench four{"models/scenes/real_circle_pedestrians.xml", 30.0, false, 5};
-  RolloutBench four_video{"models/scenes/real_circle_pedestrians.xml", 30.0, true, 1};
-  RolloutBench four_video_one{"models/scenes/real_circle_pedestrians.xml", 30.0, true, 1, 2, 1};
+  RolloutBench four_video{"models/scenes/real_circle_pedestrians.xml", 30.0, true, 3};
+  RolloutBench four_video_one{"models/scenes/real_circle_pedestrians.xml", 30.0, true, 3, 2, 1};
   RolloutBench thirty{"", 20.0, false, 3};
   RolloutBench thirty_one{"", 20.0, false, 3, 1};
   for (auto& [name, b] : {std::pair<const char*, RolloutBench*>{"rollout/4cars_2peds_30s/no_video", &four},
