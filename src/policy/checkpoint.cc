@@ -61,6 +61,8 @@ std::string ConfigJson(const PolicyConfig& pc) {
                            {"collision_penalty", pc.stage_collision_penalty(s) > 0 ? pc.stage_collision_penalty(s) : t.g},
                            {"collision_margin", pc.stage_collision_margin(s)}});
     if (s.obstacle_margin >= 0) j["stages"].back()["obstacle_margin"] = s.obstacle_margin;
+    if (s.reset_optimizer) j["stages"].back()["reset_optimizer"] = true;
+    if (s.log_std) j["stages"].back()["log_std"] = *s.log_std;
     // Training-world overrides, recorded only where a stage has them (older sidecars are unchanged).
     if (!s.reward.empty()) j["stages"].back()["reward"] = s.reward;
     if (s.obstacle_speed_min) j["stages"].back()["obstacle_speed"] = {*s.obstacle_speed_min, *s.obstacle_speed_max};

@@ -213,8 +213,24 @@ void KeepPrevious(const std::string& path) {
   }
 }
 
+namespace {
+
+// A final checkpoint (final.pt or a shipped policy copied to last.pt): weights and sidecar whole, and the
+// sidecar names no optimiser state. Resumable only into a stage with reset_optimizer (the trainer checks).
+bool IsFinalCheckpoint(const std::string& path) {
+  if (std::filesystem::exists(path + ".opt") || !CheckpointIsConsistent(path, false)) return false;
+  try {
+    const CheckpointMeta meta = ReadSidecar(path);
+    return !meta.weights_sha256.empty() && meta.optimizer_sha256.empty();
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+}  // namespace
+
 std::string ResumeCheckpoint(const std::string& last_path) {
-  if (CheckpointIsConsistent(last_path, true)) return last_path;
+  if (CheckpointIsConsistent(last_path, true) || IsFinalCheckpoint(last_path)) return last_path;
   const std::string prev = last_path + ".prev";
   if (CheckpointIsConsistent(prev, true)) {
     std::fprintf(stderr, "[train] %s is incomplete (a checkpoint write was cut off): resuming from %s\n",

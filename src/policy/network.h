@@ -50,7 +50,9 @@ bool CheckpointIsConsistent(const std::string& path, bool with_optimizer);
 // <path>.prev, <path>.prev.json, <path>.prev.opt, <path>.prev.env (hard links, each renamed into place).
 void KeepPrevious(const std::string& path);
 // The checkpoint --resume continues from: <last_path> when whole, else <last_path>.prev when whole (a
-// kill cut the last write off; said on stderr), else an InputError.
+// kill cut the last write off; said on stderr), else an InputError. Whole means with its optimizer
+// state, or a final checkpoint whose sidecar names none (a shipped policy copied to last.pt: the trainer
+// continues it only into a stage with reset_optimizer).
 std::string ResumeCheckpoint(const std::string& last_path);
 
 // `path` (parameters) and its sidecar, atomically; the optimizer state to `path`.opt when given, the

@@ -217,6 +217,12 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
                {"collision_penalty", Into(file, s.collision_penalty)},
                {"collision_margin", Into(file, s.collision_margin)},
                {"obstacle_margin", Into(file, s.obstacle_margin)},
+               {"reset_optimizer", Into(file, s.reset_optimizer)},
+               {"log_std", [&](const YAML::Node& v, const std::string& f) {
+                  const double x = As<double>(v, file, f);
+                  Check(std::isfinite(x) && x >= -10 && x <= 2, file, f, "must be in [-10, 2] (a log-std)");
+                  s.log_std = x;
+                }},
                {"reward", [&](const YAML::Node& v, const std::string& f) {
                   Fields weights;
                   for (const StageRewardKey& k : kStageRewardKeys)

@@ -90,6 +90,13 @@ struct StageParams {
   double collision_penalty = -1.0;  // > 0: overrides training.collision_penalty in this stage
   double collision_margin = -1.0;   // >= 0: overrides training.collision_margin in this stage
   double obstacle_margin = -1.0;    // >= 0: the margin against obstacles in this stage (else collision_margin)
+  // true: the stage starts with a fresh optimiser (Adam's moments and step counts cleared), so it depends
+  // only on the parameters and the trainer's RNG at its start: `--resume` into it needs no `.pt.opt`, and
+  // a shipped final checkpoint (weights + sidecar) can be continued exactly as one run of the longer file.
+  bool reset_optimizer = false;
+  // Set: the actor's state-independent log-std (both components) is put to this value at the stage's
+  // start, so that a policy whose noise has collapsed explores again (it is learned from there on).
+  std::optional<double> log_std;
   // The stage's training worlds only (its evaluation, and every table, keep the config's own table_i and
   // world): eq. (10)/(12)'s weights by their Table I names (`reward: {b: 0.5}`, kStageRewardKeys)
   // and the dynamic obstacles' speed range and mean time between turns.

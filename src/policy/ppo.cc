@@ -288,7 +288,15 @@ TrainResult RunTraining(const TrainOptions& opt) {
   groups.emplace_back(CriticParameters(net), std::make_unique<torch::optim::AdamOptions>(
                                                  torch::optim::AdamOptions(pc.lr_critic()).eps(1e-5)));
   torch::optim::Adam optimizer(groups, torch::optim::AdamOptions(pc.lr_actor()).eps(1e-5));
-  if (opt.resume) LoadOptimizer(resume_path, optimizer);
+  // A resume at the start of a stage that resets the optimiser needs no saved optimiser state.
+  const bool resume_into_reset = start_epoch == 0 && start_stage < static_cast<int>(pc.stages.size()) &&
+                                 pc.stages[start_stage].reset_optimizer;
+  if (opt.resume && !resume_into_reset) {
+    if (!fs::exists(resume_path + ".opt"))
+      throw InputError(resume_path + ".opt: optimizer state not found (needed by --resume; a final checkpoint without "
+                       "it can be continued only into a stage with reset_optimizer: true)");
+    LoadOptimizer(resume_path, optimizer);
+  }
   const std::vector<torch::Tensor> actor_params = ActorParameters(net), critic_params = CriticParameters(net);
 
   const std::string csv_path = (fs::path(opt.out_dir) / "train.csv").string();
@@ -327,6 +335,12 @@ TrainResult RunTraining(const TrainOptions& opt) {
       } catch (const std::runtime_error& e) {
         throw InputError(resume_path + ".env: " + e.what());
       }
+    }
+    const bool stage_starts = !(si == start_stage && start_epoch > 0);  // not a mid-stage resume
+    if (stage.reset_optimizer && stage_starts) optimizer.state().clear();
+    if (stage.log_std && stage_starts) {
+      torch::NoGradGuard no_grad;
+      net->log_std.fill_(*stage.log_std);
     }
     const int A = env.slots();
     torch::Tensor obs_buf = torch::zeros({T, A, D});

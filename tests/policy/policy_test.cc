@@ -202,6 +202,9 @@ TEST(PolicyConfig, RlRvoOptionsParseAndBadValuesNameTheField) {
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"training:\n  on_arrival: leave\n", "training.on_arrival"},
       {"stages:\n  - epochs: 2\n    obstacle_margin: 2\n", "stages[0].obstacle_margin"},
+      {"stages:\n  - epochs: 2\n    log_std: 3\n", "stages[0].log_std"},
+      {"stages:\n  - epochs: 2\n    log_std: .nan\n", "stages[0].log_std"},
+      {"stages:\n  - epochs: 2\n    reset_optimizer: sometimes\n", "stages[0].reset_optimizer"},
       {"observation:\n  selection: loudest\n", "observation.selection"},
       {"observation:\n  risk_horizon: -1\n", "observation.risk_horizon"},
       {"observation:\n  risk_horizon: .inf\n", "observation.risk_horizon"},
@@ -705,16 +708,22 @@ void ExpectSameParameters(const std::string& path_a, const std::string& path_b) 
     EXPECT_TRUE(torch::equal(kv.value(), b->named_parameters()[kv.key()])) << kv.key();
 }
 
+// One thread, quiet: the options every training test here starts from.
+TrainOptions QuietTrainOptions(uint64_t seed) {
+  TrainOptions opt;
+  opt.seed = seed;
+  opt.threads = 1;
+  opt.quiet = true;
+  return opt;
+}
+
 TEST(Training, ResumeAtAStageBoundaryAfterAppendingAStageEqualsOneRun) {
   // How a curriculum grows: train stage 1, append stage 2 to the config, --resume. The result must be
   // the parameters of one uninterrupted two-stage run (weights, optimiser, counters and RNG restored;
   // the new stage draws new worlds from the restored RNG).
   const std::string dir = TempDir("resume_stage");
   const std::string two = TwoStageConfig(2);
-  TrainOptions opt;
-  opt.seed = 3;
-  opt.threads = 1;
-  opt.quiet = true;
+  TrainOptions opt = QuietTrainOptions(3);
   opt.config_path = WriteFile(dir, "two.yaml", two);
   opt.out_dir = dir + "/whole";
   const TrainResult whole = RunTraining(opt);
@@ -727,6 +736,71 @@ TEST(Training, ResumeAtAStageBoundaryAfterAppendingAStageEqualsOneRun) {
   ASSERT_EQ(grown.epochs.size(), 2u);  // only stage 2 ran after the resume
   EXPECT_EQ(grown.epochs.back().env_steps, whole.epochs.back().env_steps);
   ExpectSameParameters(whole.final_checkpoint, grown.final_checkpoint);
+}
+
+// A shipped run leaves final.pt and its sidecar, not the optimiser state. A stage appended with
+// `reset_optimizer: true` continues it exactly: --resume from a directory holding only final.pt (as
+// last.pt) and its sidecar gives the parameters of one uninterrupted run of the longer file. Without the
+// reset the same resume is refused (it needs last.pt.opt), and the reset changes the run (Adam's moments
+// from stage 1 are not what it starts stage 2 with).
+TEST(Training, ResetOptimizerStageContinuesAFinalCheckpointExactly) {
+  const std::string dir = TempDir("resume_reset");
+  const std::string two = TwoStageConfig(2), two_reset = two + "    reset_optimizer: true\n";
+  TrainOptions opt = QuietTrainOptions(5);
+  opt.config_path = WriteFile(dir, "two_reset.yaml", two_reset);
+  opt.out_dir = dir + "/whole";
+  const TrainResult whole = RunTraining(opt);
+  opt.config_path = WriteFile(dir, "two.yaml", two);
+  opt.out_dir = dir + "/whole_no_reset";
+  const TrainResult no_reset = RunTraining(opt);
+  opt.config_path = WriteFile(dir, "tiny.yaml", kTinyConfig);
+  opt.out_dir = dir + "/shipped";
+  const TrainResult shipped = RunTraining(opt);
+  for (const char* name : {"reset", "no_reset"}) {
+    const std::string cont = dir + "/continued_" + name;
+    fs::create_directories(cont);
+    fs::copy_file(shipped.final_checkpoint, cont + "/last.pt");
+    fs::copy_file(shipped.final_checkpoint + ".json", cont + "/last.pt.json");
+  }
+  opt.resume = true;
+  opt.config_path = dir + "/two_reset.yaml";
+  opt.out_dir = dir + "/continued_reset";
+  const TrainResult continued = RunTraining(opt);
+  ASSERT_EQ(continued.epochs.size(), 2u);  // stage 2 only
+  EXPECT_EQ(continued.epochs.back().env_steps, whole.epochs.back().env_steps);
+  ExpectSameParameters(whole.final_checkpoint, continued.final_checkpoint);
+  opt.config_path = dir + "/two.yaml";
+  opt.out_dir = dir + "/continued_no_reset";
+  EXPECT_THROW(RunTraining(opt), InputError);
+  ActorCritic a = LoadCheckpoint(whole.final_checkpoint), b = LoadCheckpoint(no_reset.final_checkpoint);
+  bool differ = false;
+  for (const auto& kv : a->named_parameters()) differ = differ || !torch::equal(kv.value(), b->named_parameters()[kv.key()]);
+  EXPECT_TRUE(differ);
+}
+
+// A stage's log_std puts the actor's noise back at its start. Stage 2 below runs 1 epoch of 2 update
+// epochs × 2 minibatches at lr 1e-3 × 0.001: 4 Adam steps, each moving a parameter by at most about
+// lr = 1e-6, so the final log-std is −0.5 to within 1e-4; without the key it stays where stage 1 left it,
+// within 3 epochs × 4 steps × 1e-3 of log_std_init (−0.7 by default: |Δ| ≤ 0.012).
+TEST(Training, StageLogStdResetsTheActorNoise) {
+  const std::string dir = TempDir("log_std");
+  const std::string second = "  - name: second\n    epochs: 1\n    robots: 2\n    map_size: 4\n    eval_map: 4\n"
+                             "    lr_scale: 0.001\n";
+  TrainOptions opt = QuietTrainOptions(2);
+  for (bool with : {true, false}) {
+    opt.config_path = WriteFile(dir, with ? "with.yaml" : "without.yaml",
+                                std::string(kTinyConfig) + second + (with ? "    log_std: -0.5\n" : ""));
+    opt.out_dir = dir + (with ? "/with" : "/without");
+    const TrainResult r = RunTraining(opt);
+    const ActorCritic net = LoadCheckpoint(r.final_checkpoint);
+    for (int i = 0; i < 2; ++i) {
+      const double ls = net->log_std[i].item<double>();
+      if (with)
+        EXPECT_NEAR(ls, -0.5, 1e-4);
+      else
+        EXPECT_NEAR(ls, -0.7, 0.012);
+    }
+  }
 }
 
 // A run in pieces, stopped mid-stage and at a stage boundary (--stop-after) and resumed each time,
