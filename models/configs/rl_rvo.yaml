@@ -76,8 +76,11 @@ training:
 # Their curriculum: a fixed circle of radius 4 m (our circle layout on an 8 m map), 4 robots (250 epochs ×
 # 500 steps = 0.5 M robot-steps), then 10 robots (2000 × 500 steps = 10 M). Ours: 8 worlds × 128 steps
 # per epoch; stage 1 matches their 0.5 M robot-steps; stage 2 (10 240 robot-steps per epoch: robots
-# that arrived stay in the episode) runs 4950 epochs, so that the whole run has 51.20 M robot-steps, at
-# least those of the shipped SwarmNav run (src/policy/README.md), 4.9x the authors' 10.5 M.
+# that arrived stay in the episode) runs 4950 epochs (51.20 M robot-steps in all), and stage 3, 360 more
+# epochs of the same, brings the run to 54.89 M robot-steps, at least the 54.83 M of the shipped
+# seventeen-stage SwarmNav run (src/policy/README.md), 5.2x the authors' 10.5 M. Stage 3 starts with a
+# fresh optimiser (reset_optimizer): the shipped 51.20 M-step checkpoint has no optimiser state, and this
+# is how the run was continued from it exactly (src/policy/README.md, "RL-RVO as its authors train it").
 stages:
   - name: stage1
     epochs: 125
@@ -95,5 +98,15 @@ stages:
     map_size: 8
     layouts: [circle]
     use_ap: false
+    eval_map: 8
+    eval_robots: 10
+  - name: stage3
+    epochs: 360
+    robots: 10
+    obstacles: 0
+    map_size: 8
+    layouts: [circle]
+    use_ap: false
+    reset_optimizer: true
     eval_map: 8
     eval_robots: 10

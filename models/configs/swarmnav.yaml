@@ -86,9 +86,13 @@ training:
 # obstacles (src/policy/README.md, "Stages 12-14"). Stages 15-16 (ours): a fourth round at b = 0.5, then
 # one with twice the worlds per batch (envs: 16, 150 epochs: the same robot-steps as a round), chosen on
 # the selection seed over a quarter b, a lower learning rate and a plain fifth round (src/policy/README.md,
-# "Stages 15-16").
-# models/policies/swarmnav.pt is final.pt (the end of stage 16; stage14.pt and stage11.pt were shipped
-# before and are kept as swarmnav_stage14.pt and swarmnav_stage11.pt); models/policies/swarmnav_stage6.pt
+# "Stages 15-16"). Stage 17 (ours): stage 16 once more, starting with the actor's log-std put back to
+# -1.5 (std 0.22 m/s; it had fallen to -3.8, so training no longer explored) and a fresh optimiser (so
+# the shipped sixteen-stage checkpoint could be continued exactly), chosen on the selection seed over
+# five other one-round changes (src/policy/README.md, "Stage 17").
+# models/policies/swarmnav.pt is final.pt (the end of stage 17; stage16.pt, stage14.pt and stage11.pt were
+# shipped before and are kept as swarmnav_stage16.pt, swarmnav_stage14.pt and swarmnav_stage11.pt);
+# models/policies/swarmnav_stage6.pt
 # is stage6.pt (the MuJoCo corridor's policy and the start of the MuJoCo fine-tunes). src/policy/README.md
 # has the runs and how each was chosen.
 stages:
@@ -307,6 +311,25 @@ stages:
     collision_margin: 0.05
     update_epochs: 4
     reward: {b: 0.5}
+    eval_robots: 20
+    eval_map: 10
+    eval_obstacles: 5
+  - name: stage17
+    epochs: 150
+    envs: 16
+    robots: [15, 30]
+    obstacles: [3, 10]
+    map_size: [8, 12]
+    layouts: [circle, circle, random]
+    use_ap: true
+    lr_scale: 0.3
+    anneal_lr: true
+    collision_penalty: 100
+    collision_margin: 0.05
+    update_epochs: 4
+    reward: {b: 0.5}
+    reset_optimizer: true
+    log_std: -1.5
     eval_robots: 20
     eval_map: 10
     eval_obstacles: 5

@@ -89,13 +89,13 @@ TEST(PolicyConfig, ShippedConfigHasTheTwoStagesOfSecIVF) {
   EXPECT_EQ(pc.stages[1].eval_obstacles, pc.base.table.n_3);
   for (size_t k = 2; k < pc.stages.size(); ++k) EXPECT_TRUE(pc.stages[k].use_ap);
   EXPECT_EQ(pc.training.method, "swarmnav");
-  // The density curriculum (stages 7-16): up to 40, then 60 robots with up to 10 obstacles in 10-20 m
-  // maps, then eight rounds of 15-30 robots among 3-10 obstacles in 8-12 m maps (200, then 300 epochs
-  // each; the last one 150 epochs of 16 worlds, the same robot-steps), the last five with eq. (10)'s b
+  // The density curriculum (stages 7-17): up to 40, then 60 robots with up to 10 obstacles in 10-20 m
+  // maps, then nine rounds of 15-30 robots among 3-10 obstacles in 8-12 m maps (200, then 300 epochs
+  // each; the last two 150 epochs of 16 worlds, the same robot-steps), the last six with eq. (10)'s b
   // halved in training; a 5 cm training collision margin, 4 update epochs; the first six stages train at
   // contact.
-  ASSERT_EQ(pc.stages.size(), 16u);
-  for (size_t k = 8; k < 16; ++k) {
+  ASSERT_EQ(pc.stages.size(), 17u);
+  for (size_t k = 8; k < 17; ++k) {
     EXPECT_EQ(pc.stages[k].robots_min, 15);
     EXPECT_EQ(pc.stages[k].robots_max, 30);
     EXPECT_EQ(pc.stages[k].obstacles_min, 3);
@@ -107,12 +107,22 @@ TEST(PolicyConfig, ShippedConfigHasTheTwoStagesOfSecIVF) {
     EXPECT_EQ(pc.stages[k].epochs, 300);
     EXPECT_EQ(pc.stage_envs(pc.stages[k]), 8);
   }
-  // Stage 16: half the epochs with twice the worlds, 150 x 16 = 300 x 8 world-rollouts.
-  EXPECT_EQ(pc.stages[15].epochs, 150);
-  EXPECT_EQ(pc.stage_envs(pc.stages[15]), 16);
-  // Only stages 12-16 change the training reward, and only b; every table evaluates with Table I's.
+  // Stages 16-17: half the epochs with twice the worlds, 150 x 16 = 300 x 8 world-rollouts.
+  for (size_t k = 15; k < 17; ++k) {
+    EXPECT_EQ(pc.stages[k].epochs, 150);
+    EXPECT_EQ(pc.stage_envs(pc.stages[k]), 16);
+  }
+  // Only stage 17 starts with a fresh optimiser and puts the actor's log-std back (to -1.5: std 0.22 m/s).
+  for (size_t k = 0; k < 16; ++k) {
+    EXPECT_FALSE(pc.stages[k].reset_optimizer);
+    EXPECT_FALSE(pc.stages[k].log_std.has_value());
+  }
+  EXPECT_TRUE(pc.stages[16].reset_optimizer);
+  ASSERT_TRUE(pc.stages[16].log_std.has_value());
+  EXPECT_EQ(*pc.stages[16].log_std, -1.5);
+  // Only stages 12-17 change the training reward, and only b; every table evaluates with Table I's.
   for (size_t k = 0; k < 11; ++k) EXPECT_TRUE(pc.stages[k].reward.empty());
-  for (size_t k = 11; k < 16; ++k) {
+  for (size_t k = 11; k < 17; ++k) {
     ASSERT_EQ(pc.stages[k].reward.size(), 1u);
     EXPECT_EQ(pc.stages[k].reward.at("b"), 0.5);
     EXPECT_EQ(pc.stage_world(pc.stages[k]).table.b, 0.5);
@@ -149,9 +159,11 @@ TEST(PolicyConfig, RlRvoConfigIsTheAuthorsRecipe) {
   EXPECT_EQ(pc.observation.selection, NeighborSelection::kHighestRisk);
   EXPECT_EQ(pc.observation.risk_horizon, 5.0);
   EXPECT_TRUE(pc.network.tanh_mean());
-  ASSERT_EQ(pc.stages.size(), 2u);
+  ASSERT_EQ(pc.stages.size(), 3u);  // stage 3: more of stage 2, for compute at least SwarmNav's
   EXPECT_EQ(pc.stages[0].robots_max, 4);
   EXPECT_EQ(pc.stages[1].robots_max, 10);
+  EXPECT_EQ(pc.stages[2].robots_max, 10);
+  EXPECT_TRUE(pc.stages[2].reset_optimizer);
   for (const StageParams& s : pc.stages) {
     EXPECT_FALSE(s.use_ap);
     EXPECT_EQ(s.obstacles_max, 0);
@@ -1054,7 +1066,7 @@ TEST(TorchArchive, EveryShippedCheckpointReadsAsTorchLoadsIt) {
     ExpectSameWeights(LoadPolicyWeights(path), ExportWeights(net), path);
     ++checked;
   }
-  EXPECT_EQ(checked, 7);  // swarmnav, its stages 6, 11 and 14, statics, mujoco, rl_rvo
+  EXPECT_EQ(checked, 8);  // swarmnav, its stages 6, 11, 14 and 16, statics, mujoco, rl_rvo
 }
 
 // A fresh network saved by SaveCheckpoint with odd sizes (GRU 5, actor 7, critic 3, tanh mean) reads
