@@ -839,8 +839,12 @@ TEST(Training, StoppedMidStageAndResumedEqualsOneRun) {
       EXPECT_TRUE(r.stopped_early);
       EXPECT_TRUE(fs::exists(opt.out_dir + "/last.pt.env")) << "piece " << runs;
     }
-    if (runs == 2) EXPECT_FALSE(fs::exists(opt.out_dir + "/last.pt.env"));  // a stage boundary: none
-    if (runs == 4) EXPECT_FALSE(r.stopped_early);
+    if (runs == 2) {
+      EXPECT_FALSE(fs::exists(opt.out_dir + "/last.pt.env"));  // a stage boundary: none
+    }
+    if (runs == 4) {
+      EXPECT_FALSE(r.stopped_early);
+    }
   }
   ExpectSameParameters(whole.final_checkpoint, opt.out_dir + "/final.pt");
   auto rows = [](const std::string& path) {  // train.csv without its wall-time columns
