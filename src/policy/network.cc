@@ -273,7 +273,9 @@ std::string LoadEnvState(const std::string& path) {
 
 void LoadOptimizer(const std::string& path, torch::optim::Optimizer& optimizer) {
   const std::string opt = path + ".opt";
-  if (!std::filesystem::exists(opt)) throw InputError(opt + ": optimizer state not found (needed by --resume)");
+  if (!std::filesystem::exists(opt))
+    throw InputError(opt + ": optimizer state not found (needed by --resume; a final checkpoint without it can be "
+                     "continued only into a stage with reset_optimizer: true)");
   const CheckpointMeta meta = ReadSidecar(path);
   if (!meta.optimizer_sha256.empty() && Sha256File(opt) != meta.optimizer_sha256)
     throw InputError(opt + ": its content does not match files.opt_sha256 in " + SidecarPath(path) +

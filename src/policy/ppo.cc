@@ -291,12 +291,7 @@ TrainResult RunTraining(const TrainOptions& opt) {
   // A resume at the start of a stage that resets the optimiser needs no saved optimiser state.
   const bool resume_into_reset = start_epoch == 0 && start_stage < static_cast<int>(pc.stages.size()) &&
                                  pc.stages[start_stage].reset_optimizer;
-  if (opt.resume && !resume_into_reset) {
-    if (!fs::exists(resume_path + ".opt"))
-      throw InputError(resume_path + ".opt: optimizer state not found (needed by --resume; a final checkpoint without "
-                       "it can be continued only into a stage with reset_optimizer: true)");
-    LoadOptimizer(resume_path, optimizer);
-  }
+  if (opt.resume && !resume_into_reset) LoadOptimizer(resume_path, optimizer);
   const std::vector<torch::Tensor> actor_params = ActorParameters(net), critic_params = CriticParameters(net);
 
   const std::string csv_path = (fs::path(opt.out_dir) / "train.csv").string();
