@@ -2,6 +2,7 @@
 
 #include "eval/output_schema.h"
 
+#include "core/crash_point.h"
 #include "core/parallel.h"
 #include "dist/bytes.h"
 #include "dist/job.h"
@@ -202,6 +203,7 @@ EvalResult RunEvaluation(const std::string& method, const EvalSpec& spec, const 
         return [&, planner = std::shared_ptr<Planner>(factory())](size_t k) {
           TrialTrace* trace = (k == 0 && spec.trace_first) ? &out.first_trace : nullptr;
           out.trials[k] = RunTrial(spec.scenario, config, TrialSeed(spec.seed, static_cast<int>(k)), *planner, trace);
+          CrashPoint("eval.trial");  // a kill test's instant: this process has finished one more trial
         };
       },
       progress);

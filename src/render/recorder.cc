@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/config.h"
+#include "core/crash_point.h"
 #include "plot/png.h"
 
 namespace swarmnav::render {
@@ -181,6 +182,7 @@ void Recorder::WriteFrame(const Frame& f) {
                       f.rgb.data());
   }
   ++frames_;
+  CrashPoint("video.frame");  // a kill test's instant: one more frame written
 }
 
 void Recorder::Finish() {

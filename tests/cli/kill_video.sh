@@ -7,11 +7,10 @@ d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 fail() { echo "FAILED: $*"; exit 1; }
 scene=$root/models/scenes/real_random.xml
-"$sn" rollout "$scene" --planner orca --seconds 20 --video "$d/v.mp4" --out "$d/a" >/dev/null 2>&1 &
+# The run kills itself (SIGKILL) after its 20th frame (core/crash_point.h): an event, not a time.
+SWARMNAV_CRASH_AT=video.frame:20 "$sn" rollout "$scene" --planner orca --seconds 20 --video "$d/v.mp4" --out "$d/a" >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 200); do ls "$d"/v.mp4.partial-* >/dev/null 2>&1 && break; sleep 0.05; done
-sleep 0.5
-kill -9 "$pid"; wait "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
 ls "$d"/v.mp4.partial-* >/dev/null 2>&1 || fail "no partial file to clean (the run ended before the kill?)"
 [ -e "$d/v.mp4" ] && fail "a video from a killed run"
 out=$("$sn" rollout "$scene" --planner orca --seconds 1 --video "$d/v.mp4" --out "$d/b" 2>&1) || fail "second run: $out"

@@ -90,31 +90,24 @@ module)
   lib=$(dirname "$sn")/../lib
   ldd "$sn" | grep -q libmpi && fail "swarmnav links libmpi"
   [ ! -e "$lib/libswarmnav_mujoco.so" ] || ! ldd "$lib/libswarmnav_mujoco.so" | grep -q libmpi || fail "the plugin links libmpi"
-  maps() { "$sn" eval --method orca --trials 2000 --robots 30 --map 10 --threads 1 >/dev/null 2>&1 & local p=$!; sleep 1.5; grep -c libmpi /proc/$p/maps; kill $p 2>/dev/null; wait $p 2>/dev/null; }
-  [ "$(maps)" -eq 0 ] || fail "a plain run mapped libmpi"
+  # Which shared objects a run loads, from the dynamic loader itself (LD_DEBUG=files), at its end: no timing.
+  loads() { LD_DEBUG=files "$@" 2>&1 >/dev/null | grep -c 'file=libmpi' ; }
+  [ "$(loads "$sn" eval --method orca --trials 4 --seed 1 --threads 1 --json plain.json)" -eq 0 ] || fail "a plain run loaded libmpi"
+  [ "$("${mpi[@]}" -x LD_DEBUG=files "$sn" eval --method orca --trials 4 --seed 1 --threads 1 --json two.json 2>&1 >/dev/null | grep -c 'file=libmpi')" -gt 0 ] || fail "a two-rank run did not load libmpi"
   "${mpi[@]}" "$sn" eval --method orca --trials 4 --seed 1 --threads 1 --json two.json >/dev/null 2>err || fail "two ranks: $(cat err)"
   out=$(SWARMNAV_DIST_MPI=/nonexistent/libswarmnav_dist_mpi.so "${mpi[@]}" -x SWARMNAV_DIST_MPI "$sn" eval --trials 2 --json x.json 2>&1); rc=$?
   [ "$rc" -eq 2 ] && grep -qF "the MPI module libswarmnav_dist_mpi.so is not there" <<<"$out" || fail "missing module: rc $rc $out"
   [ -e x.json ] && fail "a run without its MPI module wrote its output"
   ;;
 rank_dies)
-  "${mpi[@]}" "$sn" eval --method orca --map 20 --robots 60 --trials 400 --threads 1 --json out.json >out 2>err &
-  job=$!
-  victim=""
-  for _ in $(seq 100); do  # find rank 1 by its environment
-    for p in $(pgrep -f "swarmnav eval --method orca --map 20 --robots 60" || true); do
-      tr '\0' '\n' < /proc/$p/environ 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=1" && victim=$p
-    done
-    [ -n "$victim" ] && break
-    sleep 0.1
-  done
-  [ -n "$victim" ] || { kill $job; fail "rank 1 not found"; }
-  sleep 0.5
-  kill -9 "$victim"
-  wait $job; rc=$?
+  # Rank 1 kills itself (SIGKILL) after its third trial: an event, not a time, so the job cannot end
+  # before the kill however fast the machine. Rank 0 then waits for rank 1's share, which never comes.
+  args=(eval --method orca --map 20 --robots 60 --trials 400 --threads 1 --json out.json)
+  mpirun --allow-run-as-root --oversubscribe -np 1 "$sn" "${args[@]}" : \
+    -np 1 env SWARMNAV_CRASH_AT=eval.trial:3 "$sn" "${args[@]}" >out 2>err; rc=$?
   [ "$rc" -ne 0 ] || fail "the job succeeded without rank 1"
   [ -e out.json ] && fail "a result file after a rank died"
-  ls ./*.tmp 2>/dev/null && fail "temporary file left behind"
+  ls ./*.tmp ./.*.tmp 2>/dev/null && fail "temporary file left behind"
   ;;
 *) fail "unknown case $case" ;;
 esac
