@@ -6,6 +6,16 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(SWARMNAV_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/swarmnav)
 set(SWARMNAV_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/SwarmNav)
+# Installed binaries find SwarmNav's libraries beside them and the MuJoCo library they were built with
+# where it is (the pinned wheel's libmujoco.so.<version>, or the MuJoCo install's).
+if(SWARMNAV_MUJOCO_LIBRARY)
+  get_filename_component(swarmnav_mujoco_libdir ${SWARMNAV_MUJOCO_LIBRARY} DIRECTORY)
+endif()
+foreach(t swarmnav swarmnav_mujoco swarmnav_train_module swarmnav_dist_mpi)
+  if(TARGET ${t})
+    set_target_properties(${t} PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN;${swarmnav_mujoco_libdir}")
+  endif()
+endforeach()
 
 set_target_properties(swarmnav PROPERTIES EXPORT_NAME swarmnav)
 add_executable(SwarmNav::swarmnav ALIAS swarmnav)
@@ -34,4 +44,4 @@ configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/SwarmNavConfig.cmake.in
   PATH_VARS SWARMNAV_INSTALL_DATADIR)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/SwarmNavConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/SwarmNavConfig.cmake ${CMAKE_BINARY_DIR}/SwarmNavConfigVersion.cmake
-  ${CMAKE_CURRENT_LIST_DIR}/SwarmNavRegression.cmake DESTINATION ${SWARMNAV_INSTALL_CMAKEDIR})
+  ${CMAKE_CURRENT_LIST_DIR}/SwarmNavRegression.cmake ${CMAKE_CURRENT_LIST_DIR}/SwarmNavMujoco.cmake DESTINATION ${SWARMNAV_INSTALL_CMAKEDIR})

@@ -295,6 +295,7 @@ void WriteRollout(const RolloutResult& r, const std::string& dir) {
   j["schema_version"] = FindOutputSchema("swarmnav.rollout.metrics").version;
   j["scene"] = r.scene;
   j["planner"] = r.planner;
+  j["mujoco_version"] = mj_versionString();
   j["seed"] = r.seed;
   j["success"] = r.success;
   j["collisions"] = r.collisions;

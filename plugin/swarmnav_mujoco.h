@@ -1,4 +1,4 @@
-/* libswarmnav_mujoco.so: the SwarmNav plugin's C ABI for any MuJoCo 2.2.2 host.
+/* libswarmnav_mujoco.so: the SwarmNav plugin's C ABI for any MuJoCo 3.17 host.
  *
  *   char err[512];
  *   swarmnav_handle* h = swarmnav_attach(m, d, "planner=orca;seed=3", err, sizeof err);

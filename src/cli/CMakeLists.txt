@@ -4,7 +4,11 @@
 set(SWARMNAV_CLI_SOURCES main.cc eval_cmd.cc table2_cmd.cc bench_cmd.cc bench_cases.cc planner_choice.cc schemas_cmd.cc)
 set(SWARMNAV_CLI_LIBS swarmnav_core swarmnav_dist swarmnav_world swarmnav_planners swarmnav_eval CLI11::CLI11
     nlohmann_json::nlohmann_json benchmark::benchmark Threads::Threads)
-set(SWARMNAV_CLI_DEFINES SWARMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set(SWARMNAV_CLI_DEFINES SWARMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SWARMNAV_VERSION="${PROJECT_VERSION}")
+if(SWARMNAV_WITH_MUJOCO)
+  list(APPEND SWARMNAV_CLI_DEFINES SWARMNAV_WITH_MUJOCO=1)
+  list(APPEND SWARMNAV_CLI_LIBS mujoco::mujoco)
+endif()
 foreach(layer plot policy perception control keys sim render plugin regress gap)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}_commands.cmake)
     if(TARGET swarmnav_${layer} OR (layer STREQUAL "plugin" AND SWARMNAV_WITH_MUJOCO))

@@ -7,6 +7,9 @@
 #include "cli/command.h"
 #include "core/config.h"
 #include "dist/job.h"
+#ifdef SWARMNAV_WITH_MUJOCO
+#include <mujoco/mujoco.h>
+#endif
 
 namespace swarmnav::cli {
 std::vector<CommandSpec>& Registry() {
@@ -36,6 +39,14 @@ int main(int argc, char** argv) {
   using namespace swarmnav::cli;
   swarmnav::dist::Init(&argc, &argv);
   CLI::App app{"SwarmNav: swarm-robot navigation with RVO-shaped RL, baselines and MuJoCo simulation"};
+  // swarmnav --version: this build and, with the simulation, the MuJoCo library it runs on.
+  app.set_version_flag("--version", [] {
+    std::string v = "swarmnav " SWARMNAV_VERSION;
+#ifdef SWARMNAV_WITH_MUJOCO
+    v += std::string(" (MuJoCo ") + mj_versionString() + ")";
+#endif
+    return v;
+  });
   app.require_subcommand(1);
   auto& reg = Registry();
   std::sort(reg.begin(), reg.end(), [](const CommandSpec& a, const CommandSpec& b) { return a.name < b.name; });
@@ -60,6 +71,9 @@ int main(int argc, char** argv) {
     return Exit(swarmnav::dist::IsRoot() ? app.exit(e) : 0);
   } catch (const CLI::CallForAllHelp& e) {
     return Exit(swarmnav::dist::IsRoot() ? app.exit(e) : 0);
+  } catch (const CLI::CallForVersion& e) {
+    if (swarmnav::dist::IsRoot()) std::cout << e.what() << "\n";
+    return Exit(0);
   } catch (const CLI::ParseError& e) {
     std::cerr << "swarmnav: " << e.what() << RankTag() << "\n";
     return Exit(2);

@@ -177,6 +177,7 @@ std::vector<OutputSchema> MakeSchemas() {
          const std::vector<OutputField> rest = {
              {"scene", "", "the scene file"},
              {"planner", "", "what the cars ran"},
+             {"mujoco_version", "", "the MuJoCo library that ran it (mj_versionString)"},
              {"seed", "", "run seed"},
              {"success", "", "every car at its goal, no collision, healthy simulation"},
              {"collisions", "", "collision events (car-car, car-obstacle, car-pedestrian)"},

@@ -35,7 +35,7 @@ void AddConnector(mjvScene* scn, int type, double width, const double a[3], cons
   if (dx * dx + dy * dy + dz * dz < 1e-12) return;  // a zero-length connector has no orientation
   const mjtNum zero[3] = {0, 0, 0};
   mjvGeom* g = NewGeom(scn, type, zero, zero, c, dropped);
-  if (g) mjv_makeConnector(g, type, width, a[0], a[1], a[2], b[0], b[1], b[2]);
+  if (g) mjv_connector(g, type, width, a, b);
 }
 
 void AddDisc(mjvScene* scn, Vec2 p, double radius, double z, Rgba c, int& dropped) {

@@ -12,9 +12,9 @@ namespace {
 
 // mj_ray's own test of one geom (mesh and height field by their functions, the rest by mju_rayGeom).
 mjtNum RayGeom(const mjModel* m, const mjData* d, int g, const mjtNum* pnt, const mjtNum* vec) {
-  if (m->geom_type[g] == mjGEOM_MESH) return mj_rayMesh(m, d, g, pnt, vec);
-  if (m->geom_type[g] == mjGEOM_HFIELD) return mj_rayHfield(m, d, g, pnt, vec);
-  return mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g, pnt, vec, m->geom_type[g]);
+  if (m->geom_type[g] == mjGEOM_MESH) return mj_rayMesh(m, d, g, pnt, vec, nullptr);
+  if (m->geom_type[g] == mjGEOM_HFIELD) return mj_rayHfield(m, d, g, pnt, vec, nullptr);
+  return mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g, pnt, vec, m->geom_type[g], nullptr);
 }
 
 // How far geom g reaches from its centre along the unit vector n (its support in +-n), for the shapes

@@ -91,10 +91,10 @@ MjModelPtr LoadModelFromString(const std::string& xml, const std::string& name) 
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const std::string file = "swarmnav_inline.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), file.c_str(), static_cast<int>(xml.size())) != 0)
+  if (mj_addBufferVFS(vfs.get(), file.c_str(), xml.data(), static_cast<int>(xml.size())) != 0) {
+    mj_deleteVFS(vfs.get());
     throw InputError(name + ": could not create MuJoCo's in-memory file");
-  const int i = mj_findFileVFS(vfs.get(), file.c_str());
-  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
+  }
   char err[1024] = "";
   mjModel* m = mj_loadXML(file.c_str(), vfs.get(), err, sizeof(err));
   mj_deleteVFS(vfs.get());

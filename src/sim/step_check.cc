@@ -15,9 +15,8 @@ namespace swarmnav {
 std::string WarningName(int w) {
   switch (w) {
     case mjWARN_INERTIA: return "(near) singular inertia matrix";
-    case mjWARN_CONTACTFULL: return "contact buffer full (raise <size nconmax>)";
-    case mjWARN_CNSTRFULL: return "constraint buffer full (raise <size njmax>)";
-    case mjWARN_VGEOMFULL: return "visual geom buffer full";
+    case mjWARN_CONTACTFULL: return "contact buffer full (raise <size memory>, or <size nconmax>)";
+    case mjWARN_CNSTRFULL: return "constraint buffer full (raise <size memory>, or <size njmax>)";
     case mjWARN_BADQPOS: return "bad qpos (NaN/inf, state reset)";
     case mjWARN_BADQVEL: return "bad qvel (NaN/inf, state reset)";
     case mjWARN_BADQACC: return "bad qacc (NaN/inf, state reset)";

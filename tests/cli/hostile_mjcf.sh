@@ -54,9 +54,10 @@ for opt in "safety/range=nan|option \"safety/range\" (--set or the host's option
   n=$((n + 1))
 done
 # A contact buffer too small for the scene: the run is unhealthy; check and rollout exit 1 and say why.
-sed 's/<size nconmax="80"/<size nconmax="4"/' "$src" > "$d/ncon.xml"
+# MuJoCo 3: contacts and constraints live in the arena; 40 KB holds the model but not its constraints.
+sed 's|<size nconmax="80" njmax="360"/>|<size memory="40K"/>|' "$src" > "$d/ncon.xml"
 out=$(timeout 20 "$sn" rollout "$d/ncon.xml" --planner orca --seconds 2 --out "$d/out_ncon" 2>&1); rc=$?
-[ "$rc" -eq 1 ] && grep -qF "UNHEALTHY simulation: contact buffer full" <<<"$out" || fail "ncon: rollout rc $rc: $out"
+[ "$rc" -eq 1 ] && grep -qF "UNHEALTHY simulation: constraint buffer full" <<<"$out" || fail "ncon: rollout rc $rc: $out"
 out=$(timeout 20 "$sn" check "$d/ncon.xml" --seconds 2 2>&1); rc=$?
 [ "$rc" -eq 1 ] && grep -qF "PROBLEMS" <<<"$out" || fail "ncon: check rc $rc: $out"
 echo "ok: $n cases"

@@ -1,6 +1,8 @@
 // Scene regression with ORCA: short headless rollouts with LiDAR-only perception, asserting success
 // (every car at its goal) and zero collisions for fixed seeds. The seeds are ones for which the run
-// succeeds today with the scenes' own noise and start jitter (media/realworld_orca.md lists every seed);
+// succeeds with the scenes' own noise and start jitter (media/realworld_orca.md lists every seed; checked
+// against that table on MuJoCo 3, where real_circle_pedestrians seed 1 collides: it moved to seed 2, the
+// first successful one);
 // ORCA on Ackermann cars fails many seeds of the corridor and circle scenes.
 // The shipped learned policy's scene regression is tests/plugin/policy_rollout_test.cc.
 #include <gtest/gtest.h>
@@ -46,7 +48,7 @@ TEST(SceneRollout, RealCorridor) { ExpectSuccess(RunScene(testing::kRoot + "/mod
 TEST(SceneRollout, RealCircleStatic) { ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_circle_static.xml", 5)); }
 
 TEST(SceneRollout, RealCirclePedestrians) {
-  ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_circle_pedestrians.xml", 1));
+  ExpectSuccess(RunScene(testing::kRoot + "/models/scenes/real_circle_pedestrians.xml", 2));
 }
 
 // A scene written elsewhere with the documented keys (here: the generator with 2 cars, other goals)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # regress_cli.sh SWARMNAV ROOT CASE: `swarmnav regress` end to end on a copy of the circle scene with two
-# pedestrians (ORCA, seeds 2-3: both successful with the scene's noise and start jitter,
+# pedestrians (ORCA, seeds 8-9: both successful with the scene's noise and start jitter,
 # media/realworld_orca.csv), one ctest per CASE:
 #   record_check  record then check passes, JUnit with one testcase per run; recording twice is identical
 #   collision     a setting that makes cars collide fails with exit 1 naming scene, seed and metric
@@ -23,7 +23,7 @@ expect() {  # expect CODE PATTERN ARGS...: exit code and a fixed string of the o
 }
 
 expect 0 "recorded 2 runs (2 successful) of 1 scene(s) -> g/golden.json" \
-  regress record --scenes scene.xml --seeds 2 --first-seed 2 --planner orca -o g/golden.json
+  regress record --scenes scene.xml --seeds 2 --first-seed 8 --planner orca -o g/golden.json
 grep -q '"path": "../scene.xml"' g/golden.json || fail "scene path not stored relative to the golden file"
 
 case $case in
@@ -33,21 +33,21 @@ xmllint --noout --schema "$xsd" ok.xml || fail "ok.xml does not validate"
 [ "$(grep -c '<testcase ' ok.xml)" -eq 2 ] || fail "expected 2 testcases in ok.xml"
 grep -q '<failure' ok.xml && fail "a failure in ok.xml"
 # Recording again gives the same file (deterministic per seed).
-"$sn" regress record --scenes scene.xml --seeds 2 --first-seed 2 --planner orca -o g/again.json >/dev/null 2>&1
+"$sn" regress record --scenes scene.xml --seeds 2 --first-seed 8 --planner orca -o g/again.json >/dev/null 2>&1
 diff <(grep -v '"command"' g/golden.json) <(grep -v '"command"' g/again.json) || fail "two recordings differ"
 ;;
 collision)
 expect 1 "collisions: 0 -> " regress check g/golden.json --set "safety/range=0;sensing/radius=0.01" --junit bad.xml
-grep -qF "FAIL scene seed 3" <<<"$out" || fail "scene and seed not named: $out"
+grep -qF "FAIL scene seed 9" <<<"$out" || fail "scene and seed not named: $out"
 grep -qF "(1 regression" <<<"$out" || grep -qF "(2 regression" <<<"$out" || fail "no regression counted: $out"
 xmllint --noout --schema "$xsd" bad.xml || fail "bad.xml does not validate"
 grep -q '<failure type="regression" message="success: true -&gt; false' bad.xml || fail "no regression failure in bad.xml"
 [ "$(grep -c '<testcase ' bad.xml)" -eq 2 ] || fail "expected 2 testcases in bad.xml"
 ;;
 drift)
-# car0's recorded arrival of seed 3 moved by 2 % holds (tolerance max(0.5 s, 5 %)), by 50 % fails.
+# car0's recorded arrival of seed 9 moved by 2 % holds (tolerance max(0.5 s, 5 %)), by 50 % fails.
 scale() {
-  perl -pe 'if (!$done && /"seed":3\b/) { s/"arrival_time_s":\[([0-9.]+)/sprintf("\"arrival_time_s\":[%.4f", $1*'"$1"')/e; $done = 1 }' \
+  perl -pe 'if (!$done && /"seed":9\b/) { s/"arrival_time_s":\[([0-9.]+)/sprintf("\"arrival_time_s\":[%.4f", $1*'"$1"')/e; $done = 1 }' \
     g/golden.json > g/scaled.json
 }
 scale 1.02

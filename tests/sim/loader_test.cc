@@ -30,11 +30,11 @@ std::string LoadError(const std::string& path) {
 TEST(Loader, BrokenFilesNameTheFileAndMujocosReason) {
   struct Case {
     const char* file;
-    const char* reason;  // a fragment of MuJoCo 2.2.2's own message
+    const char* reason;  // a fragment of MuJoCo's own message
   };
   for (const Case& c : {Case{"unknown_element.xml", "unrecognized element"},
                         Case{"malformed.xml", "XML_ERROR_MISMATCHED_ELEMENT"},
-                        Case{"bad_number.xml", "problem reading attribute 'size'"},
+                        Case{"bad_number.xml", "bad format in attribute 'size'"},
                         Case{"missing_joint.xml", "unknown transmission target 'no_such_joint'"}}) {
     const std::string path = kData + c.file;
     const std::string msg = LoadError(path);
@@ -109,14 +109,21 @@ TEST(StepMonitor, HealthyStepsReportNothing) {
   }
 }
 
-TEST(StepMonitor, ContactOverflowIsReported) {
-  // Two resting boxes make 4 box-plane contacts each (8); nconmax = 2 overflows.
-  auto m = LoadModelFromString(BoxXml(2), "box");
+TEST(StepMonitor, ArenaOverflowIsReported) {
+  // MuJoCo 3 keeps contacts and constraints in the arena (<size memory>; nconmax is a legacy hint):
+  // four resting boxes make 16 box-plane contacts, whose constraints do not fit in 24 KB. MuJoCo drops
+  // them with mjWARN_CNSTRFULL and the boxes fall through the floor.
+  std::string boxes;
+  for (int i = 0; i < 4; ++i)
+    boxes += "<body pos=\"" + std::to_string(0.5 * i) + " 0 0.2\"><freejoint/><geom type=\"box\" size=\".1 .1 .1\"/></body>";
+  auto m = LoadModelFromString("<mujoco><size memory=\"24K\"/><worldbody><geom name=\"floor\" type=\"plane\" size=\"5 5 .1\"/>" +
+                                   boxes + "</worldbody></mujoco>",
+                               "boxes");
   CheckOptions opt;
   opt.seconds = 0.5;
-  const CheckReport r = CheckModel(m.get(), opt, "box");
+  const CheckReport r = CheckModel(m.get(), opt, "boxes");
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.problems[0].find("contact buffer full"), std::string::npos) << r.problems[0];
+  EXPECT_NE(r.problems[0].find("constraint buffer full"), std::string::npos) << r.problems[0];
 }
 
 TEST(StepMonitor, NanStateAndTimeResetAreReported) {
