@@ -1,4 +1,4 @@
-// The only plugin file that calls the MuJoCo API (see mujoco_host.h).
+// The plugin's seam to the MuJoCo API (see mujoco_host.h).
 #include "plugin/mujoco_host.h"
 
 #include <algorithm>
@@ -36,7 +36,7 @@ double YawOfQuat(const mjtNum* q) {  // q = (w, x, y, z)
 struct MujocoHost::Bindings {
   struct Car {
     int body = -1;
-    int pos = -1, quat = -1, vel = -1, gyro = -1;  // sensordata addresses
+    int imu = -1;  // the IMU site: the pose and velocities the car measures
     int steer_fl = -1, steer_fr = -1, drive_rl = -1, drive_rr = -1;  // actuator ids
     std::unique_ptr<LidarRing> lidar;
   };
@@ -58,9 +58,14 @@ struct MujocoHost::Bindings {
   std::vector<double> mass0, inertia0;
 };
 
+namespace {
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+}  // namespace
+
 MujocoHost::~MujocoHost() = default;
 
-std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const HostOptions& options) {
+std::unique_ptr<MujocoHost> MujocoHost::Attach(const mjModel* m, mjData* d, const HostOptions& options) {
   InstallMujocoErrorHandlers();
   const std::string& src = options.source;
   CustomKeys keys = ReadCustomKeys(m, src);
@@ -76,17 +81,11 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
   if (options.threads > 1) h->pool_ = std::make_unique<WorkerPool>(options.threads);
   h->b_ = std::make_unique<Bindings>();
   Bindings& b = *h->b_;
-  auto sensor_adr = [&](const std::string& name) {
-    return m->sensor_adr[Require(m, mjOBJ_SENSOR, name, "sensor", src)];
-  };
   for (const AgentConfig& a : config.agents) {
     const CarNames n{a.name};
     Bindings::Car car;
     car.body = Require(m, mjOBJ_BODY, n.Chassis(), "body", src);
-    car.pos = sensor_adr(n.Pos());
-    car.quat = sensor_adr(n.Quat());
-    car.vel = sensor_adr(n.Vel());
-    car.gyro = sensor_adr(n.Gyro());
+    car.imu = Require(m, mjOBJ_SITE, n.Imu(), "site", src);
     car.steer_fl = Require(m, mjOBJ_ACTUATOR, n.ActSteerFL(), "actuator", src);
     car.steer_fr = Require(m, mjOBJ_ACTUATOR, n.ActSteerFR(), "actuator", src);
     car.drive_rl = Require(m, mjOBJ_ACTUATOR, n.ActDriveRL(), "actuator", src);
@@ -95,15 +94,15 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
     lc.range = config.lidar_range;
     lc.noise = config.lidar_noise;
     car.lidar = std::make_unique<LidarRing>(LidarRing::Create(lc));
-    if (static_cast<int>(lc.sensor_adr.size()) != config.lidar_rays)
-      throw InputError(src + ": car '" + a.name + "' has " + std::to_string(lc.sensor_adr.size()) + " rays, expected " +
+    if (static_cast<int>(lc.site_id.size()) != config.lidar_rays)
+      throw InputError(src + ": car '" + a.name + "' has " + std::to_string(lc.site_id.size()) + " rays, expected " +
                        std::to_string(config.lidar_rays));
     b.cars.push_back(std::move(car));
   }
-  // The rays are cast by LidarCaster (the values MuJoCo's rangefinders give, faster).
+  // The rays are cast by LidarCaster (mj_ray's values, faster) from the ring's sites.
   {
     std::vector<std::vector<int>> rings;
-    for (const Bindings::Car& car : b.cars) rings.push_back(car.lidar->config().sensor_id);
+    for (const Bindings::Car& car : b.cars) rings.push_back(car.lidar->config().site_id);
     b.caster = std::make_unique<LidarCaster>(m, std::move(rings), h->pool_.get());
   }
   // The LiDAR origin in the chassis frame (the ring's centre site; every car is the same model).
@@ -136,34 +135,71 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(mjModel* m, mjData* d, const Host
   h->brain_ = std::make_unique<SwarmBrain>(config, options.planner_factory(config), h->pool_.get());
   h->measurements_.resize(config.agents.size());
   for (CarMeasurement& cm : h->measurements_) cm.scan.angles = b.ring_angles;
-  h->Reset(config.seed);
+  h->commands_.assign(b.cars.size(), AckermannCommand{});
   return h;
 }
 
 void MujocoHost::Reset(uint64_t seed) {
-  JitterStarts(seed);
+  resetting_ = true;
+  try {
+    JitterStarts(seed);
+  } catch (...) {
+    resetting_ = false;
+    throw;
+  }
+  resetting_ = false;
   brain_->Reset(seed);
   for (size_t i = 0; i < b_->cars.size(); ++i) b_->cars[i].lidar->Reset(seed * 31u + i * 7u + 3u);
   for (size_t k = 0; k < b_->pedestrians.size(); ++k) b_->pedestrians[k].Reset(seed * 131u + k * 17u + 5u);
   commands_.assign(b_->cars.size(), AckermannCommand{});
   next_control_ = d_->time;
+  last_compute_time_ = -1.0;
   control_steps_ = 0;
   controlled_ = false;
-  in_step_ = false;
+  pending_ = false;
   profile_ = {};
+  collided_.assign(b_->cars.size(), 0);
 }
 
-void MujocoHost::Restart(uint64_t seed) {
-  mj_resetData(m_, d_);
-  Reset(seed);
+void MujocoHost::Compute() {
+  if (resetting_ || d_->time == last_compute_time_) return;
+  last_compute_time_ = d_->time;
+  const auto t0 = Clock::now();
+  controlled_ = d_->time >= next_control_ - 1e-9;
+  if (controlled_) {
+    b_->caster->Cast(m_, d_);
+    profile_.sensors += Seconds(t0, Clock::now());
+    Measure();
+    pending_ = true;
+    if (!split_) FinishControl();
+  }
+  const auto t2 = Clock::now();
+  for (PedestrianDriver& p : b_->pedestrians) p.Compute(m_, d_);
+  Contacts(contacts_);  // this step's contacts (mj_collision ran before this stage)
+  for (const ContactRecord& c : contacts_) collided_[c.agent] = 1;
+  const auto t3 = Clock::now();
+  profile_.pedestrians += Seconds(t2, t3);
+  profile_.plugin += Seconds(t0, t3);
 }
 
-void MujocoHost::ScaleDynamics(double friction, double mass) {
-  for (int g = 0; g < m_->ngeom; ++g) m_->geom_friction[3 * g] = b_->friction0[g] * friction;
+void MujocoHost::FinishControl() {
+  if (!pending_) throw std::logic_error("MujocoHost::FinishControl without a pending control step");
+  const auto t0 = Clock::now();
+  pending_ = false;
+  Command();
+  // The next instant on the schedule that lies ahead (robust to a host that skipped steps).
+  const double period = 1.0 / config().control_rate;
+  while (next_control_ <= d_->time + 1e-9) next_control_ += period;
+  if (split_) profile_.plugin += Seconds(t0, Clock::now());
+}
+
+void MujocoHost::ScaleDynamics(mjModel* m, double friction, double mass) {
+  if (m != m_) throw std::logic_error("MujocoHost::ScaleDynamics: not this host's model");
+  for (int g = 0; g < m->ngeom; ++g) m->geom_friction[3 * g] = b_->friction0[g] * friction;
   for (size_t k = 0; k < b_->car_bodies.size(); ++k) {
     const int body = b_->car_bodies[k];
-    m_->body_mass[body] = b_->mass0[k] * mass;
-    for (int j = 0; j < 3; ++j) m_->body_inertia[3 * body + j] = b_->inertia0[3 * k + j] * mass;
+    m->body_mass[body] = b_->mass0[k] * mass;
+    for (int j = 0; j < 3; ++j) m->body_inertia[3 * body + j] = b_->inertia0[3 * k + j] * mass;
   }
 }
 
@@ -194,83 +230,21 @@ void MujocoHost::JitterStarts(uint64_t seed) {
   mj_forward(m_, d_);
 }
 
-namespace {
-using Clock = std::chrono::steady_clock;
-double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
-}  // namespace
-
-void MujocoHost::Step() {
-  BeginStep();
-  EndStep();
-}
-
-bool MujocoHost::BeginStep() {
-  if (in_step_) throw std::logic_error("MujocoHost::BeginStep: the previous step was not ended (EndStep)");
-  controlled_ = d_->time >= next_control_ - 1e-9;
-  saved_flags_ = m_->opt.disableflags;
-  // The physics runs with sensors off; at the control rate the position and velocity sensors (the
-  // LiDAR's rangefinders among them, cast by LidarCaster: the same values) are computed after mj_step1 on the same state mj_step1 would have
-  // computed them on (nothing between its mj_sensorPos / mj_sensorVel and its end changes positions or
-  // velocities; the scenes have no acceleration-stage sensors), so their values are unchanged and their
-  // cost is measured on its own. The flags are restored by EndStep (or here, on an error).
-  m_->opt.disableflags |= mjDSBL_SENSOR;
-  try {
-    const auto t0 = Clock::now();
-    mj_step1(m_, d_);
-    const auto t1 = Clock::now();
-    profile_.physics += Seconds(t0, t1);
-    if (controlled_) {
-      m_->opt.disableflags = saved_flags_ & ~mjDSBL_SENSOR;
-      b_->caster->SensorPos(m_, d_);  // mj_sensorPos, the LiDAR rays cast by the caster: the same values
-      mj_sensorVel(m_, d_);
-      m_->opt.disableflags |= mjDSBL_SENSOR;
-      profile_.sensors += Seconds(t1, Clock::now());
-      Measure();
-    }
-  } catch (...) {
-    m_->opt.disableflags = saved_flags_;
-    throw;
-  }
-  in_step_ = true;
-  return controlled_;
-}
-
-void MujocoHost::EndStep() {
-  if (!in_step_) throw std::logic_error("MujocoHost::EndStep without BeginStep");
-  in_step_ = false;
-  try {
-    if (controlled_) {
-      Command();
-      // The next instant on the schedule that lies ahead (robust to a host that skipped steps).
-      const double period = 1.0 / config().control_rate;
-      while (next_control_ <= d_->time + 1e-9) next_control_ += period;
-    }
-    const auto t2 = Clock::now();
-    for (PedestrianDriver& p : b_->pedestrians) p.Compute(m_, d_);
-    const auto t3 = Clock::now();
-    mj_step2(m_, d_);
-    profile_.pedestrians += Seconds(t2, t3);
-    profile_.physics += Seconds(t3, Clock::now());
-  } catch (...) {
-    m_->opt.disableflags = saved_flags_;
-    throw;
-  }
-  m_->opt.disableflags = saved_flags_;
-}
-
 void MujocoHost::Measure() {
   const auto measure_start = Clock::now();
   const double t = d_->time;
   for (size_t i = 0; i < b_->cars.size(); ++i) {
     const Bindings::Car& c = b_->cars[i];
     CarMeasurement& cm = measurements_[i];
-    const mjtNum* s = d_->sensordata;
     cm.time = t;
-    cm.pose.position = {s[c.pos], s[c.pos + 1]};
-    cm.pose.heading = YawOfQuat(s + c.quat);
-    cm.velocity = Rotated({s[c.vel], s[c.vel + 1]}, cm.pose.heading);  // velocimeter: chassis frame
-    cm.yaw_rate = s[c.gyro + 2];
-    c.lidar->Compute(d_, cm.scan.ranges);
+    cm.pose = ImuPose(static_cast<int>(i));
+    // What the velocimeter and gyro at the IMU site report (mj_objectVelocity in the site's frame),
+    // computed here: in the engine plugin's stage mj_sensorVel has not yet run for this step.
+    mjtNum v[6];
+    mj_objectVelocity(m_, d_, mjOBJ_SITE, c.imu, v, 1);  // [angular; linear], local frame
+    cm.velocity = Rotated({v[3], v[4]}, cm.pose.heading);  // chassis frame → world
+    cm.yaw_rate = v[2];
+    c.lidar->Compute(b_->caster->ranges(static_cast<int>(i)), cm.scan.ranges);
   }
   if (config().truth_neighbors) TruthNeighbors();
   const auto start = Clock::now();
@@ -337,6 +311,17 @@ void MujocoHost::TruthNeighbors() {
       }
     }
   }
+}
+
+Pose2 MujocoHost::ImuPose(int agent) const {
+  // What the framepos and framequat sensors of the IMU site report: its position, and its body's
+  // orientation times the site's own (as MuJoCo's framequat computes it), here from the state (a host
+  // may disable sensors).
+  const int site = b_->cars[agent].imu;
+  const mjtNum* x = d_->site_xpos + 3 * site;
+  mjtNum q[4];
+  mju_mulQuat(q, d_->xquat + 4 * m_->site_bodyid[site], m_->site_quat + 4 * site);
+  return {{x[0], x[1]}, YawOfQuat(q)};
 }
 
 Pose2 MujocoHost::TruePose(int agent) const {

@@ -8,6 +8,7 @@
 #include "core/data_path.h"
 #include "core/parallel.h"
 #include "core/reward.h"
+#include "plugin/engine_plugin.h"
 #include "plugin/mujoco_host.h"
 #include "plugin/rollout.h"
 #include "policy/policy_planner.h"
@@ -48,7 +49,7 @@ struct MujocoVecEnv::World {
   std::string scene;
   MjModelPtr model;
   MjDataPtr data;
-  std::unique_ptr<MujocoHost> host;
+  MujocoHost* host = nullptr;  // the scene's engine plugin host for `data` (split control)
   ActionPlanner* planner = nullptr;  // owned by the host's brain
   std::mt19937_64 rng;
   std::map<std::string, int> agent_index;
@@ -79,8 +80,6 @@ MujocoVecEnv::MujocoVecEnv(const PolicyConfig& pc, const StageParams& stage, con
     World& w = *worlds_[e];
     const std::string& name = stage.scenes[e % stage.scenes.size()];
     w.scene = ResolveDataPath(name);
-    w.model = LoadModel(w.scene);
-    w.data = MakeData(w.model.get());
     HostOptions ho;
     ho.source = w.scene;
     ho.options = stage.scene_options;
@@ -91,7 +90,12 @@ MujocoVecEnv::MujocoVecEnv(const PolicyConfig& pc, const StageParams& stage, con
       w.planner = p.get();
       return p;
     };
-    w.host = MujocoHost::Attach(w.model.get(), w.data.get(), ho);
+    w.model = LoadEngineModel(w.scene, ho);
+    w.data = MakeEngineData(w.model.get(), ho);
+    w.host = EnginePluginHost(w.model.get(), w.data.get());
+    // The policy's actions come between perception and planning: mj_step1, the actions, FinishControl,
+    // mj_step2 (BeginStep / EndStep below).
+    w.host->SetSplitControl(true);
     const PluginConfig& cfg = w.host->config();
     const int n = static_cast<int>(cfg.agents.size());
     if (n == 0) throw InputError(w.scene + ": swarmnav/agents: no cars to train");
@@ -105,6 +109,24 @@ MujocoVecEnv::MujocoVecEnv(const PolicyConfig& pc, const StageParams& stage, con
   active_.assign(slots(), 0);
   for (int e = 0; e < request.envs; ++e) StartEpisode(e);
 }
+
+namespace {
+
+// A physics step in two halves around the policy's actions: mj_step1 runs the plugin (on a control step
+// it stops after perception: true, the views are fresh), EndStep finishes the control step with the
+// planner's actions and runs mj_step2.
+template <class World>
+bool BeginStep(World& w) {
+  mj_step1(w.model.get(), w.data.get());
+  return w.host->control_pending();
+}
+template <class World>
+void EndStep(World& w) {
+  if (w.host->control_pending()) w.host->FinishControl();
+  mj_step2(w.model.get(), w.data.get());
+}
+
+}  // namespace
 
 void MujocoVecEnv::StartEpisode(int e) {
   World& w = *worlds_[e];
@@ -120,8 +142,8 @@ void MujocoVecEnv::StartEpisode(int e) {
   const uint64_t seed = w.seed = w.rng();
   const double friction = std::uniform_real_distribution<double>(stage_.friction_min, stage_.friction_max)(w.rng);
   const double mass = std::uniform_real_distribution<double>(stage_.mass_min, stage_.mass_max)(w.rng);
-  w.host->ScaleDynamics(friction, mass);
-  w.host->Restart(seed);
+  w.host->ScaleDynamics(w.model.get(), friction, mass);
+  ResetEngineRun(w.model.get(), w.data.get(), seed);
   w.monitor.Reset(w.data.get());
   w.t0 = w.data->time;
   w.arrived.assign(n, 0);
@@ -131,7 +153,7 @@ void MujocoVecEnv::StartEpisode(int e) {
   w.planner->parked.assign(n, 0);
   w.planner->actions.assign(2 * n, 0.0f);
   for (int i = 0; i < n; ++i) active_[slot(e, i)] = 1;
-  w.host->BeginStep();  // Reset scheduled a control step now: perception runs, the views are fresh
+  BeginStep(w);  // Reset scheduled a control step now: perception runs, the views are fresh
   Observe(e, nullptr, nullptr);
 }
 
@@ -195,7 +217,7 @@ void MujocoVecEnv::StepWorld(int e, std::span<const float> actions, std::vector<
   const double goal2 = cfg.goal_radius * cfg.goal_radius;
   bool failed = false;  // the physics reported a problem (a NaN reset, a full contact buffer)
   for (;;) {
-    w.host->EndStep();
+    EndStep(w);
     failed = !w.monitor.Check(w.model.get(), w.data.get()).empty();
     for (int i = 0; i < n; ++i)
       if (active_[slot(e, i)] && NormSq(w.host->TruePose(i).position - cfg.agents[i].goal) <= goal2) w.arrived[i] = 1;
@@ -206,7 +228,7 @@ void MujocoVecEnv::StepWorld(int e, std::span<const float> actions, std::vector<
       if (other != w.agent_index.end()) w.touched[other->second] = 1;
     }
     const bool timeout = w.data->time - w.t0 >= w.time_limit - 1e-9;
-    if (w.host->BeginStep() || timeout || failed) break;
+    if (BeginStep(w) || timeout || failed) break;
   }
   // Touches of cars already parked (arrived or collided) are no new events.
   for (int i = 0; i < n; ++i)

@@ -18,6 +18,7 @@
 #include "dist/job.h"
 #include "eval/report.h"
 #include "planners/factory.h"
+#include "plugin/engine_plugin.h"
 #include "plugin/mujoco_host.h"
 #include "sim/mj_model.h"
 #include "sim/step_check.h"
@@ -27,8 +28,6 @@ namespace swarmnav {
 RolloutResult RunRollout(const RolloutOptions& o) {
   if (!(o.seconds >= 0.0) || !std::isfinite(o.seconds))
     throw InputError("--seconds must be > 0 (or 0: the scene's swarmnav/time_limit)");
-  MjModelPtr model = LoadModel(o.scene);
-  MjDataPtr data = MakeData(model.get());
   HostOptions ho;
   ho.source = o.scene;
   ho.planner_factory = o.planner_factory;
@@ -37,7 +36,11 @@ RolloutResult RunRollout(const RolloutOptions& o) {
   if (!o.planner.empty()) ho.options += ";planner=" + o.planner;
   if (!o.policy.empty()) ho.options += ";policy=" + o.policy;
   if (!o.extra_options.empty()) ho.options += ";" + o.extra_options;
-  std::unique_ptr<MujocoHost> host = MujocoHost::Attach(model.get(), data.get(), ho);
+  // The scene's own swarmnav.swarm instance runs the cars inside mj_step; this host of it gives the
+  // run's options (seed, planner, --set) as MuJoCo creates the plugin's host, and reads what happened.
+  MjModelPtr model = LoadEngineModel(o.scene, ho);
+  MjDataPtr data = MakeEngineData(model.get(), ho);
+  MujocoHost* host = EnginePluginHost(model.get(), data.get());
   const PluginConfig& cfg = host->config();
   const int n = static_cast<int>(cfg.agents.size());
 
@@ -72,7 +75,7 @@ RolloutResult RunRollout(const RolloutOptions& o) {
   std::vector<double> last_heading(host->pedestrians(), 0.0);
   using Clock = std::chrono::steady_clock;
   const auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
-  double video = 0.0, bookkeeping = 0.0;
+  double video = 0.0, bookkeeping = 0.0, stepping = 0.0;  // stepping: all of mj_step, the plugin's work in it too
   if (o.on_step) {
     const auto v0 = Clock::now();
     mj_forward(model.get(), data.get());  // body poses of the initial state for the first frame
@@ -80,8 +83,10 @@ RolloutResult RunRollout(const RolloutOptions& o) {
     video += seconds(v0, Clock::now());
   }
   while (data->time - t0 < r.time_limit - 1e-9) {
-    host->Step();
+    const auto s0 = Clock::now();
+    mj_step(model.get(), data.get());
     auto after_video = Clock::now();
+    stepping += seconds(s0, after_video);
     if (o.on_step) {
       const auto after_step = after_video;
       o.on_step(model.get(), data.get());
@@ -173,8 +178,10 @@ RolloutResult RunRollout(const RolloutOptions& o) {
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   const HostProfile& hp = host->profile();
   const BrainProfile& bp = host->brain().profile();
-  r.profile = {r.wall_time, hp.physics, hp.sensors, hp.measure, bp.perception, bp.planner, bp.control,
-               hp.pedestrians, bookkeeping, video};
+  // MuJoCo's own physics: mj_step's time less the plugin's work inside it.
+  r.profile = {r.wall_time, std::max(0.0, stepping - hp.plugin), hp.sensors, hp.measure, bp.perception, bp.planner,
+               bp.control, hp.pedestrians, bookkeeping, video};
+  r.plugin_seconds = hp.plugin;
   r.sim_time = data->time - t0;
   r.real_time_factor = r.wall_time > 0.0 ? r.sim_time / r.wall_time : 0.0;
   r.compute_ms_mean = r.control_steps > 0 ? 1e3 * compute_sum / r.control_steps : 0.0;

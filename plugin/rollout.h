@@ -95,6 +95,7 @@ struct RolloutResult {
   std::string health;              // first StepMonitor problem ("" when healthy)
   int threads = 1;                 // RolloutOptions::threads (wall times only)
   RolloutProfile profile;
+  double plugin_seconds = 0.0;     // the engine plugin's work inside mj_step (HostProfile::plugin)
   std::vector<AgentResult> agents;
   std::vector<RolloutEvent> events;
   // Trajectory rows at every control step: time, agent, x, y, heading, commanded (planner) vx vy,

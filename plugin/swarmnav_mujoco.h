@@ -1,15 +1,16 @@
-/* libswarmnav_mujoco.so: the SwarmNav plugin's C ABI for any MuJoCo 3.17 host.
+/* libswarmnav_mujoco.so: SwarmNav as a MuJoCo engine plugin, and a small C ABI to query it.
  *
- *   char err[512];
- *   swarmnav_handle* h = swarmnav_attach(m, d, "planner=orca;seed=3", err, sizeof err);
- *   if (!h) { fprintf(stderr, "%s\n", err); ... }
- *   while (d->time < 30) swarmnav_step(h);      // replaces mj_step(m, d)
- *   swarmnav_detach(h);
+ * Loading the library registers the engine plugin swarmnav.swarm (plugin/engine_plugin.h); a scene
+ * that declares it in its <extension> block runs SwarmNav inside plain mj_step:
  *
- * The scene's <custom> keys configure everything (models/scenes/README.md, plugin/README.md); the
- * options string overrides them ("key=value;..."). Each handle owns its own state: handles on
- * different models/data never interfere. m's opt.disableflags are toggled inside swarmnav_step (sensors
- * are evaluated at the control rate only) and restored before it returns. */
+ *   mj_loadPluginLibrary("libswarmnav_mujoco.so");          // or link it, or mj_loadAllPluginLibraries
+ *   mjModel* m = mj_loadXML("real_random.xml", NULL, err, sizeof err);
+ *   mjData* d = mj_makeData(m);
+ *   while (d->time < 30) mj_step(m, d);
+ *
+ * The functions below are a convenience over the plugin's state for C hosts: which agent is where,
+ * at its goal, collided; the run as JSON. Each handle refers to one (mjModel, mjData); handles on
+ * different data never interfere. */
 #ifndef SWARMNAV_MUJOCO_H_
 #define SWARMNAV_MUJOCO_H_
 
@@ -21,18 +22,14 @@ extern "C" {
 
 typedef struct swarmnav_handle swarmnav_handle;
 
-/* Reads the configuration, binds the cars' sensors and actuators and builds one planner (orca, rvo or
- * pca, or the learned policy for "swarmnav" / "rl-rvo" when the library was built with libtorch: the
- * checkpoint the scene's swarmnav/policy key names, relative paths looked up in the working directory,
- * then $SWARMNAV_ROOT, then the source tree). Returns NULL on failure with a message in error (naming
- * the file/key), which may be NULL. */
-swarmnav_handle* swarmnav_attach(mjModel* m, mjData* d, const char* options, char* error, int error_size);
+/* A handle on d's swarmnav.swarm plugin instance. With options ("key=value;..." overrides of the
+ * scene's keys and the plugin's <config>, e.g. "planner=orca;seed=3"; NULL or "" for none) the
+ * instance's host is rebuilt with them and d is reset (mj_resetData). Returns NULL on failure with a
+ * message in error (naming the file/key), which may be NULL: m has no swarmnav.swarm instance, or a
+ * bad option. */
+swarmnav_handle* swarmnav_attach(const mjModel* m, mjData* d, const char* options, char* error, int error_size);
 
-/* One physics step with the plugin in the loop (mj_step1, control when due, mj_step2).
- * Returns 0, or -1 after an error (message via swarmnav_error). */
-int swarmnav_step(swarmnav_handle* h);
-
-/* After mj_resetData (or any jump of d->time): reseed, forget tracks, control again from d->time. */
+/* Another seeded run: stores seed as the instance's run seed (its plugin_state) and resets d. */
 void swarmnav_reset(swarmnav_handle* h, unsigned long long seed);
 
 /* The last error of this handle ("" when none). */
@@ -51,8 +48,7 @@ int swarmnav_agent_pose(const swarmnav_handle* h, int i, double out[3]);
 int swarmnav_agent_velocity(const swarmnav_handle* h, int i, double out[2]);
 int swarmnav_agent_goal(const swarmnav_handle* h, int i, double out[2]);
 
-/* 1 once agent i has touched anything but the ground since attach or the last reset (checked after
- * every swarmnav_step), else 0. */
+/* 1 once agent i has touched anything but the ground since the last reset (checked at every step), else 0. */
 int swarmnav_collided(const swarmnav_handle* h, int i);
 
 /* The run so far as one JSON object: {"schema": "swarmnav.capi.metrics", "schema_version": 1, "time",
@@ -60,6 +56,7 @@ int swarmnav_collided(const swarmnav_handle* h, int i);
  * "at_goal", "collided"}]} (units as above). Valid until the next call on this handle. */
 const char* swarmnav_metrics_json(swarmnav_handle* h);
 
+/* Frees the handle (the plugin instance and d are the host's: mj_deleteData frees them). */
 void swarmnav_detach(swarmnav_handle* h);
 
 #ifdef __cplusplus

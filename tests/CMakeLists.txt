@@ -1,11 +1,12 @@
 # One test directory per layer (tests/<layer>/CMakeLists.txt), each adding GoogleTest binaries with
 # gtest_discover_tests. Tests that need models/ or the paper's tables get SWARMNAV_SOURCE_DIR.
-foreach(layer core dist world planners eval plot policy perception control onboard keys sim render plugin regress gap mpi cli)
+foreach(layer core dist world planners eval plot policy perception control onboard keys sim render plugin regress gap mpi cli python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     if(layer STREQUAL "policy" AND NOT SWARMNAV_WITH_TORCH)
       continue()
     endif()
-    if((layer STREQUAL "sim" OR layer STREQUAL "plugin" OR layer STREQUAL "regress" OR layer STREQUAL "gap") AND NOT SWARMNAV_WITH_MUJOCO)
+    if((layer STREQUAL "sim" OR layer STREQUAL "plugin" OR layer STREQUAL "regress" OR layer STREQUAL "gap" OR
+        layer STREQUAL "python") AND NOT SWARMNAV_WITH_MUJOCO)
       continue()
     endif()
     if(layer STREQUAL "render" AND NOT SWARMNAV_WITH_RENDER)

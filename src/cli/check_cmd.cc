@@ -9,7 +9,8 @@
 
 #include "cli/command.h"
 #include "core/config.h"
-#include "plugin/mujoco_host.h"
+#include "cli/plugin_brain.h"
+#include "plugin/engine_plugin.h"
 #include "sim/custom_keys.h"
 #include "sim/mj_model.h"
 #include "sim/step_check.h"
@@ -39,15 +40,16 @@ SWARMNAV_COMMAND("check", "Load MJCF models and step them, reporting MuJoCo warn
       throw swarmnav::InputError("--sensor-rate: must be a finite rate in (0, 1e5] Hz");
     int failed = 0;
     for (const std::string& f : a->files) {
-      swarmnav::MjModelPtr m = swarmnav::LoadModel(f);
-      if (swarmnav::IsSwarmnavScene(swarmnav::ReadCustomKeys(m.get(), f))) {  // a SwarmNav scene: read its keys as rollout does
-        swarmnav::MjDataPtr d = swarmnav::MakeData(m.get());
-        swarmnav::HostOptions ho;
-        ho.source = f;
-        ho.options = "planner=orca";  // the scene's planner choice is checked; its checkpoint is rollout's
-        swarmnav::MujocoHost::Attach(m.get(), d.get(), ho);
-      }
-      const swarmnav::CheckReport r = swarmnav::CheckModel(m.get(), a->options, f);
+      // A SwarmNav scene's plugin is created as any host creates it (keys, <config>, its planner and
+      // checkpoint: already while MuJoCo compiles the model), and drives the cars and pedestrians while
+      // the model steps.
+      swarmnav::HostOptions ho;
+      ho.source = f;
+      ho.planner_factory = swarmnav::cli::MakePluginBrain;
+      swarmnav::MjModelPtr m = swarmnav::LoadEngineModel(f, ho);
+      swarmnav::CheckOptions options = a->options;
+      if (swarmnav::EnginePluginInstance(m.get()) >= 0) options.drive = false;
+      const swarmnav::CheckReport r = swarmnav::CheckModel(m.get(), options, f);
       std::cout << f << ": " << (r.ok() ? "ok" : "PROBLEMS") << ", " << r.steps << " steps to t=" << r.sim_time
                 << " s, max ncon " << r.max_ncon << "/" << r.nconmax << ", max nefc " << r.max_nefc << "/" << r.njmax
                 << "\n";

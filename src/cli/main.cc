@@ -9,6 +9,9 @@
 #include "dist/job.h"
 #ifdef SWARMNAV_WITH_MUJOCO
 #include <mujoco/mujoco.h>
+
+#include "cli/plugin_brain.h"
+#include "plugin/engine_plugin.h"
 #endif
 
 namespace swarmnav::cli {
@@ -38,6 +41,10 @@ std::string RankTag() {
 int main(int argc, char** argv) {
   using namespace swarmnav::cli;
   swarmnav::dist::Init(&argc, &argv);
+#ifdef SWARMNAV_WITH_MUJOCO
+  // The scenes' engine plugin, with every planner this build has (the learned policy too).
+  swarmnav::RegisterEnginePlugin(swarmnav::cli::MakePluginBrain);
+#endif
   CLI::App app{"SwarmNav: swarm-robot navigation with RVO-shaped RL, baselines and MuJoCo simulation"};
   // swarmnav --version: this build and, with the simulation, the MuJoCo library it runs on.
   app.set_version_flag("--version", [] {

@@ -9,7 +9,7 @@
 
 #include "cli/command.h"
 #include "core/config.h"
-#include "plugin/mujoco_host.h"
+#include "plugin/engine_plugin.h"
 #include "sim/car_spec.h"
 #include "sim/mj_model.h"
 #include "sim/mjcf_text.h"
@@ -94,14 +94,13 @@ std::function<int()> SetupScene(CLI::App& sub) {
       a->spec.command = cmd;
       xml = swarmnav::SceneXml(a->spec, car);
     }
-    auto model = swarmnav::LoadModelFromString(xml, a->output);  // refuse to write a model MuJoCo rejects
-    if (!a->pedestrian_model) {  // and a scene the plugin rejects (a `keys:` entry of a spec, e.g.)
-      swarmnav::MjDataPtr d = swarmnav::MakeData(model.get());
-      swarmnav::HostOptions ho;
-      ho.source = source;
-      ho.options = "planner=orca";  // the scene's planner choice is checked; its checkpoint is rollout's
-      swarmnav::MujocoHost::Attach(model.get(), d.get(), ho);
-    }
+    // Refuse to write a model MuJoCo rejects, or a scene the plugin rejects (a `keys:` entry of a spec,
+    // e.g.): MuJoCo's compiler creates the plugin's host.
+    swarmnav::HostOptions ho;
+    ho.source = source;
+    ho.options = "planner=orca";  // the scene's planner choice is checked; its checkpoint is rollout's
+    auto model = a->pedestrian_model ? swarmnav::LoadModelFromString(xml, a->output)
+                                     : swarmnav::LoadEngineModelFromString(xml, ho);
     swarmnav::WriteTextFileAtomically(a->output, xml);
     std::cout << "wrote " << a->output << " (nbody " << model->nbody << ", nsensor " << model->nsensor
               << ", nconmax " << model->nconmax << ", njmax " << model->njmax << ")\n";

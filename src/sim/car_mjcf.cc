@@ -38,7 +38,7 @@ void WriteCarDefaults(std::ostream& os, const CarSpec& s, const CarGains& g) {
   // conaffinity 5 accepts): one contact per wheel, where a cylinder on a plane makes two that scrub in
   // turns (the turning radius was 4% above the kinematic one, now 0.5%); the wheel cylinders (contype /
   // conaffinity 2) still touch other cars, obstacles and pedestrians, not the floor. Group 3 and alpha 0:
-  // hidden, and skipped by MuJoCo's rays (mj_ray ignores geoms of alpha 0), so the rangefinders, whose
+  // hidden, and skipped by MuJoCo's rays (mj_ray ignores geoms of alpha 0), so the LiDAR rays, whose
   // plane lies above them anyway, do not test them (-10 to -20 % ray time with 30 cars).
   os << "    <default class=\"swarmnav_car\">\n"
      << "      <geom contype=\"1\" conaffinity=\"3\" condim=\"3\" friction=\"" << Num(g.shell_friction)
@@ -141,8 +141,8 @@ void WriteCarActuators(std::ostream& os, const CarSpec& s, const std::string& pr
 
 void WriteCarSensors(std::ostream& os, const CarSpec& s, const std::string& prefix) {
   const CarNames n{prefix};
-  for (int k = 0; k < s.lidar_rays; ++k)
-    os << "    <rangefinder name=\"" << n.Ray(k) << "\" site=\"" << n.Ray(k) << "\"/>\n";
+  // No rangefinders: the LiDAR ring's rays are the sites <car>_lidar_NN, cast by the engine plugin at the
+  // control rate (MuJoCo would evaluate a rangefinder at every physics step).
   os << "    <framepos name=\"" << n.Pos() << "\" objtype=\"site\" objname=\"" << n.Imu() << "\"/>\n"
      << "    <framequat name=\"" << n.Quat() << "\" objtype=\"site\" objname=\"" << n.Imu() << "\"/>\n"
      << "    <velocimeter name=\"" << n.Vel() << "\" site=\"" << n.Imu() << "\"/>\n"

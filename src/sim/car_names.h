@@ -32,7 +32,7 @@ struct CarNames {
   std::string Quat() const { return Name("quat"); }      // framequat of the imu site (world)
   std::string Vel() const { return Name("vel"); }        // velocimeter (imu site frame)
   std::string Gyro() const { return Name("gyro"); }      // gyro (imu site frame)
-  // Ray k (0-based, CCW from +x) of the ring: site and rangefinder share the name "<prefix>_lidar_07".
+  // Ray k (0-based, CCW from +x) of the ring: the site "<prefix>_lidar_07" (its z axis is the ray).
   std::string Ray(int k) const {
     char buf[32];
     std::snprintf(buf, sizeof(buf), "_lidar_%02d", k);

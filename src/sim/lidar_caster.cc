@@ -46,43 +46,18 @@ bool MissesSphere(const mjtNum* w, mjtNum ww, const mjtNum* vec, mjtNum vv, mjtN
   return off2 > R * R;
 }
 
-// What mj_sensorPos does to a sensor's value after computing it: its cutoff.
-mjtNum Cutoff(const mjModel* m, int s, mjtNum v) {
-  const mjtNum c = m->sensor_cutoff[s];
-  if (c <= 0) return v;
-  if (m->sensor_datatype[s] == mjDATATYPE_REAL) return std::min(c, std::max(-c, v));
-  if (m->sensor_datatype[s] == mjDATATYPE_POSITIVE) return std::min(c, v);
-  return v;
-}
-
 }  // namespace
 
 LidarCaster::LidarCaster(const mjModel* m, std::vector<std::vector<int>> rings, WorkerPool* pool)
-    : rings_(std::move(rings)), order_(rings_.size()), pool_(pool) {
-  for (const std::vector<int>& r : rings_) {
-    for (int s : r)
-      if (s < 0 || s >= m->nsensor || m->sensor_type[s] != mjSENS_RANGEFINDER || m->sensor_objtype[s] != mjOBJ_SITE)
-        throw InputError("LidarCaster: sensor " + std::to_string(s) + " is not a rangefinder on a site");
+    : rings_(std::move(rings)), ranges_(rings_.size()), order_(rings_.size()), pool_(pool) {
+  for (size_t r = 0; r < rings_.size(); ++r) {
+    for (int s : rings_[r])
+      if (s < 0 || s >= m->nsite) throw InputError("LidarCaster: " + std::to_string(s) + " is not a site id");
+    ranges_[r].assign(rings_[r].size(), -1);
   }
 }
 
-void LidarCaster::SensorPos(mjModel* m, mjData* d) {
-  auto set = [&](int type) {
-    for (const std::vector<int>& r : rings_)
-      for (int s : r) m->sensor_type[s] = type;
-  };
-  set(mjSENS_USER);
-  try {
-    mj_sensorPos(m, d);
-  } catch (...) {  // MuJoCo's errors, when a handler turns them into exceptions
-    set(mjSENS_RANGEFINDER);
-    throw;
-  }
-  set(mjSENS_RANGEFINDER);
-  Cast(m, d);
-}
-
-void LidarCaster::Cast(const mjModel* m, mjData* d) {
+void LidarCaster::Cast(const mjModel* m, const mjData* d) {
   // mj_ray passes over invisible geoms: alpha 0 in their own colour, or in their material's (read each
   // step: a host may change colours).
   visible_.resize(m->ngeom);
@@ -99,23 +74,23 @@ void LidarCaster::Cast(const mjModel* m, mjData* d) {
   rays_ += rays;
 }
 
-void LidarCaster::CastRing(const mjModel* m, mjData* d, int ri, Scratch& scratch) {
+void LidarCaster::CastRing(const mjModel* m, const mjData* d, int ri, Scratch& scratch) {
   const std::vector<int>& r = rings_[ri];
   std::vector<Entry>& order = order_[ri];
   // The ring's geoms by how near their bounding spheres come to its first ray start (planes first):
   // a ray can stop at the first whose sphere lies beyond its nearest hit so far. Last step's order,
   // re-sorted by insertion (the scene moves little between control steps).
-  const mjtNum* origin = d->site_xpos + 3 * m->sensor_objid[r[0]];
+  const mjtNum* origin = d->site_xpos + 3 * r[0];
   mjtNum spread = 0, scale = 1;  // the farthest ray start from the first; the coordinates' size
   for (int s : r) {
-    const mjtNum* p = d->site_xpos + 3 * m->sensor_objid[s];
+    const mjtNum* p = d->site_xpos + 3 * s;
     spread = std::max(spread, std::sqrt((p[0] - origin[0]) * (p[0] - origin[0]) +
                                         (p[1] - origin[1]) * (p[1] - origin[1]) + (p[2] - origin[2]) * (p[2] - origin[2])));
     scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
   }
   const mjtNum slack = 1e-9 * (scale + spread);
   if (spread == 0 && CastFlat(m, d, r, slack, scratch)) {
-    for (size_t i = 0; i < r.size(); ++i) d->sensordata[m->sensor_adr[r[i]]] = Cutoff(m, r[i], scratch.dist[i]);
+    std::copy(scratch.dist.begin(), scratch.dist.end(), ranges_[ri].begin());
     return;
   }
   if (order.empty())
@@ -129,8 +104,8 @@ void LidarCaster::CastRing(const mjModel* m, mjData* d, int ri, Scratch& scratch
   }
   for (size_t i = 1; i < order.size(); ++i)
     for (size_t j = i; j > 0 && order[j].near < order[j - 1].near; --j) std::swap(order[j], order[j - 1]);
-  for (int s : r) {
-    const int site = m->sensor_objid[s];
+  for (size_t ray = 0; ray < r.size(); ++ray) {
+    const int site = r[ray];
     const int exclude = m->site_bodyid[site];
     const mjtNum* pnt = d->site_xpos + 3 * site;
     const bool at_origin = pnt[0] == origin[0] && pnt[1] == origin[1] && pnt[2] == origin[2];
@@ -156,7 +131,7 @@ void LidarCaster::CastRing(const mjModel* m, mjData* d, int ri, Scratch& scratch
       const mjtNum t = RayGeom(m, d, g, pnt, vec);
       if (t >= 0 && (t < dist || dist < 0)) dist = t;
     }
-    d->sensordata[m->sensor_adr[s]] = Cutoff(m, s, dist);
+    ranges_[ri][ray] = dist;
   }
 }
 
@@ -164,13 +139,13 @@ bool LidarCaster::CastFlat(const mjModel* m, const mjData* d, const std::vector<
                            Scratch& sc) {
   const size_t n = ring.size();
   if (n < 3) return false;
-  const int site0 = m->sensor_objid[ring[0]];
+  const int site0 = ring[0];
   const int body = m->site_bodyid[site0];
   const mjtNum* pnt = d->site_xpos + 3 * site0;  // every ray's start (the caller checked)
-  auto vec_of = [&](size_t i) { return d->site_xmat + 9 * m->sensor_objid[ring[i]]; };  // z axis: [2], [5], [8]
+  auto vec_of = [&](size_t i) { return d->site_xmat + 9 * ring[i]; };  // z axis: [2], [5], [8]
   sc.unit.resize(3 * n);
   for (size_t i = 0; i < n; ++i) {
-    if (m->site_bodyid[m->sensor_objid[ring[i]]] != body) return false;
+    if (m->site_bodyid[ring[i]] != body) return false;
     const mjtNum* x = vec_of(i);
     const mjtNum len = std::sqrt(x[2] * x[2] + x[5] * x[5] + x[8] * x[8]);
     if (!(len > 0)) return false;

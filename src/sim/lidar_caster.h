@@ -13,11 +13,9 @@
 // sphere lies farther from the plane than R (widened by how far the rays leave the plane); the nearest
 // hit per ray is the minimum over the geoms tested, the same value in any order.
 //
-// SensorPos replaces mj_sensorPos: during it the rings' rangefinders are of type mjSENS_USER, so that
-// mj_sensorPos leaves them alone, then their values are cast here; outside it the model is unchanged
-// (mj_forward, the renderer's rangefinder rays and a host's own code see rangefinders as before). So a
-// model must not be stepped by another thread during SensorPos (MujocoHost already owns its model's
-// flags; every rollout and training world loads its own model).
+// The rays start at sites and run along each site's z axis, as a site rangefinder's does: a car's ring
+// is its sites <car>_lidar_NN (the car has no rangefinder sensors, so that MuJoCo casts nothing at the
+// physics rate); the engine plugin casts them at the control rate.
 #pragma once
 
 #include <utility>
@@ -31,13 +29,16 @@ namespace swarmnav {
 
 class LidarCaster {
  public:
-  // Each ring: its rangefinder sensor ids. Throws InputError when one is not a rangefinder on a site.
+  // Each ring: the site ids its rays start from. Throws InputError for an id that is not a site.
   // With a pool, the rings are cast on its threads (the same values: each ring's rays are its own);
   // the pool must outlive the caster.
   LidarCaster(const mjModel* m, std::vector<std::vector<int>> rings, WorkerPool* pool = nullptr);
 
-  // mj_sensorPos(m, d) with the rings' rays cast here: the same sensordata.
-  void SensorPos(mjModel* m, mjData* d);
+  // Casts every ring on d's current positions (kinematics computed: mj_kinematics or a step's first stage).
+  void Cast(const mjModel* m, const mjData* d);
+  // Ring r's distances from the last Cast, ray for ray what mj_ray returns from the site along its z
+  // axis (geoms of the site's body excluded): in units of the axis' length, -1 when nothing is hit.
+  const std::vector<mjtNum>& ranges(int ring) const { return ranges_[ring]; }
   long long rays() const { return rays_; }  // cast so far
 
  private:
@@ -47,11 +48,11 @@ class LidarCaster {
     std::vector<mjtNum> unit, bearing, sorted, dist;
     std::vector<int> by_bearing;
   };
-  void Cast(const mjModel* m, mjData* d);
-  void CastRing(const mjModel* m, mjData* d, int ring, Scratch& scratch);
+  void CastRing(const mjModel* m, const mjData* d, int ring, Scratch& scratch);
   // The ring's rays cast the flat ring's way into scratch.dist; false when the ring is not flat.
   bool CastFlat(const mjModel* m, const mjData* d, const std::vector<int>& ring, mjtNum slack, Scratch& scratch);
   std::vector<std::vector<int>> rings_;
+  std::vector<std::vector<mjtNum>> ranges_;  // per ring, per ray
   // Per ring, the geoms by the distance from its first ray start to their bounding spheres (kept
   // between steps: the next sort starts from it), with the centre's offset from that start.
   struct Entry {

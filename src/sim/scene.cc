@@ -1,3 +1,4 @@
+#include "sim/engine_plugin_names.h"
 #include "sim/scene.h"
 
 #include <algorithm>
@@ -278,7 +279,12 @@ std::string SceneXml(const SceneSpec& spec, const SceneLayout& lay, const CarSpe
      << lay.obstacles.size() << " static obstacles, " << Num(spec.map_size) << " x " << Num(spec.map_size)
      << " m arena, seed " << spec.seed << ". Keys and names: models/scenes/README.md. -->\n"
      << "<mujoco model=\"swarmnav_" << spec.layout << "\">\n"
-     << "  <compiler angle=\"radian\"/>\n";
+     << "  <compiler angle=\"radian\"/>\n"
+     // The engine plugin that runs the cars inside mj_step (plugin/engine_plugin.h): a host loads
+     // libswarmnav_mujoco.so before the scene. Its settings are the <custom> keys below; an attribute
+     // in <config key="..." value="..."/> overrides the key of that name.
+     << "  <extension>\n    <plugin plugin=\"" << kEnginePluginName << "\">\n      <instance name=\""
+     << kEnginePluginInstance << "\"/>\n    </plugin>\n  </extension>\n";
   WriteOption(os);
   WriteSize(os, static_cast<int>(cars.size()), static_cast<int>(peds.size()));
   os << "  <statistic center=\"0 0 0.3\" extent=\"" << Num(spec.map_size) << "\"/>\n";

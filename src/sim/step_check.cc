@@ -55,10 +55,11 @@ CheckReport CheckModel(mjModel* m, const CheckOptions& opt, const std::string& s
   MjDataPtr d = MakeData(m);
   const CustomKeys keys = ReadCustomKeys(m, source);
   const KeyReader r(keys);
-  std::vector<PedestrianDriver> peds = PedestrianDriversFromModel(m, r);
+  std::vector<PedestrianDriver> peds;
+  if (opt.drive) peds = PedestrianDriversFromModel(m, r);
   for (size_t i = 0; i < peds.size(); ++i) peds[i].Reset(opt.seed * 1000003ULL + i);
   std::vector<int> drive;
-  if (IsSwarmnavScene(keys)) {
+  if (opt.drive && IsSwarmnavScene(keys)) {
     const double wheel_radius = r.RequireNumber("car/wheel_radius");
     for (const std::string& a : r.Names("agents")) {
       const CarNames n{a};

@@ -34,6 +34,9 @@ struct CheckOptions {
   double sensor_rate = 10.0;   // [Hz] sensors are evaluated at this rate only (mjDSBL_SENSOR otherwise)
   double drive_speed = 0.0;    // [m/s] rear wheels of every car "<agent>" driven at this speed, steering 0
   uint64_t seed = 0;           // pedestrian walk seed
+  // Drive the cars (drive_speed) and the pedestrians here; off when the model's own engine plugin
+  // (swarmnav.swarm) drives them.
+  bool drive = true;
 };
 
 struct CheckReport {

@@ -34,7 +34,7 @@ case_ map_nan 's|"swarmnav/map_size" data="5"|"swarmnav/map_size" data="nan"|' '
 case_ time_limit_zero 's|"swarmnav/time_limit" data="[^"]*"|"swarmnav/time_limit" data="0"|' 'swarmnav/time_limit" must be in (0, 1e6] s, got 0'
 case_ duplicate_agent 's|data="car0 car1 car2 car3"|data="car0 car0 car2 car3"|' "lists 'car0' twice"
 case_ goal_outside 's|"swarmnav/goal/car0" data="[^"]*"|"swarmnav/goal/car0" data="100 100"|' 'swarmnav/goal/car0" lies outside the arena'
-case_ rays_below_sensors 's|"swarmnav/lidar/rays" data="72"|"swarmnav/lidar/rays" data="5"|' "has more rangefinders (car0_lidar_05 exists)"
+case_ rays_below_sensors 's|"swarmnav/lidar/rays" data="72"|"swarmnav/lidar/rays" data="5"|' "has more LiDAR ray sites (car0_lidar_05 exists)"
 case_ key_typo 's|"swarmnav/goal_radius"|"swarmnav/goal_raduis"|' '<custom> key "swarmnav/goal_raduis": unknown key (known: agents,'
 case_ layout_unknown 's|"swarmnav/layout" data="random"|"swarmnav/layout" data="room"|' 'swarmnav/layout" must be circle, random, corridor or custom, not '"'room'"
 # Plugin options through --set: a number given as text, a path-check step that would never finish,

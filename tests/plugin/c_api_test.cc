@@ -14,6 +14,7 @@
 namespace swarmnav {
 namespace {
 
+// The library's engine plugin drives the scene inside plain mj_step; the C ABI reads its state.
 TEST(PluginCApi, AttachStepDetach) {
   const std::string scene = testing::kRoot + "/models/scenes/real_random.xml";
   MjModelPtr m = LoadModel(scene);
@@ -25,16 +26,20 @@ TEST(PluginCApi, AttachStepDetach) {
   EXPECT_EQ(swarmnav_agents(h), 4);
   // 1 s of the scene's physics steps (4 ms: 250).
   const int second = static_cast<int>(std::lround(1.0 / m->opt.timestep));
-  for (int k = 0; k < second; ++k) ASSERT_EQ(swarmnav_step(h), 0) << swarmnav_error(h);
+  for (int k = 0; k < second; ++k) mj_step(m.get(), d.get());
   EXPECT_NEAR(d->time, 1.0, 1e-9);
   EXPECT_EQ(swarmnav_at_goal(h, 0), 0);  // goals are metres away
   EXPECT_EQ(swarmnav_at_goal(h, 99), 0);
-  // Reset after mj_resetData: control resumes at t = 0 (the first step is a control step again and
-  // drives the same as the first time: same seed, same state → same qpos after 1 s).
+  // swarmnav_reset (the run seed into plugin_state, then mj_resetData): control resumes at t = 0 and
+  // drives the same as the first time (same seed, same state → same qpos after 1 s); a plain
+  // mj_resetData keeps the seed, so it does the same.
   std::vector<double> qpos(d->qpos, d->qpos + m->nq);
-  mj_resetData(m.get(), d.get());
   swarmnav_reset(h, 1);
-  for (int k = 0; k < second; ++k) ASSERT_EQ(swarmnav_step(h), 0);
+  EXPECT_EQ(d->time, 0.0);
+  for (int k = 0; k < second; ++k) mj_step(m.get(), d.get());
+  for (int i = 0; i < m->nq; ++i) EXPECT_EQ(d->qpos[i], qpos[i]) << i;
+  mj_resetData(m.get(), d.get());
+  for (int k = 0; k < second; ++k) mj_step(m.get(), d.get());
   for (int i = 0; i < m->nq; ++i) EXPECT_EQ(d->qpos[i], qpos[i]) << i;
   swarmnav_detach(h);
 }
@@ -54,6 +59,11 @@ TEST(PluginCApi, AttachFailureReportsTheError) {
   EXPECT_EQ(swarmnav_attach(m.get(), d.get(), "planner=nonsense", err, sizeof err), nullptr);
   EXPECT_NE(std::string(err).find("nonsense"), std::string::npos) << err;
   EXPECT_EQ(swarmnav_attach(nullptr, d.get(), "", err, sizeof err), nullptr);
+  // A model without the plugin instance (the bare car) has nothing to attach to.
+  MjModelPtr car = LoadModel(testing::kRoot + "/models/cars/ackermann_car.xml");
+  MjDataPtr cd = MakeData(car.get());
+  EXPECT_EQ(swarmnav_attach(car.get(), cd.get(), "", err, sizeof err), nullptr);
+  EXPECT_NE(std::string(err).find("no swarmnav.swarm plugin instance"), std::string::npos) << err;
   swarmnav_handle* h = swarmnav_attach(m.get(), d.get(), "", nullptr, 0);  // a NULL error buffer is fine
   EXPECT_NE(h, nullptr);
   swarmnav_detach(h);
@@ -80,7 +90,7 @@ TEST(PluginCApi, AgentStateCollisionsAndMetrics) {
   EXPECT_EQ(swarmnav_agent_velocity(nullptr, 0, vel), -1);
   ASSERT_EQ(swarmnav_agent_pose(h, 0, pose), 0);
   const double x0 = pose[0], y0 = pose[1];
-  for (int k = 0; k < static_cast<int>(std::lround(3.0 / m->opt.timestep)); ++k) ASSERT_EQ(swarmnav_step(h), 0);  // 3 s
+  for (int k = 0; k < static_cast<int>(std::lround(3.0 / m->opt.timestep)); ++k) mj_step(m.get(), d.get());  // 3 s
   ASSERT_EQ(swarmnav_agent_pose(h, 0, pose), 0);
   ASSERT_EQ(swarmnav_agent_velocity(h, 0, vel), 0);
   // Moving at up to the car's 0.6 m/s: it covered more than 0.3 m in 3 s (a 1 s ramp), less than 1.8 m.
@@ -115,12 +125,11 @@ TEST(PluginCApi, CollidedFlagsTurnOnAndAResetClearsThem) {
   ASSERT_NE(h, nullptr) << err;
   int collided = 0;
   for (int k = 0; k < 10000 && collided == 0; ++k) {  // up to 20 s
-    ASSERT_EQ(swarmnav_step(h), 0);
+    mj_step(m.get(), d.get());
     for (int i = 0; i < 4; ++i) collided += swarmnav_collided(h, i);
   }
   EXPECT_GT(collided, 0);
   EXPECT_GT(nlohmann::json::parse(swarmnav_metrics_json(h))["collided"].get<int>(), 0);
-  mj_resetData(m.get(), d.get());
   swarmnav_reset(h, 3);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(swarmnav_collided(h, i), 0);
   swarmnav_detach(h);

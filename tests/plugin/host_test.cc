@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <regex>
+#include <thread>
 
+#include "plugin/engine_plugin.h"
 #include "plugin/mujoco_host.h"
 #include "sim/car_names.h"
 #include "test_scenes.h"
@@ -25,7 +28,7 @@ class ConstantPlanner final : public Planner {
 struct OneCar {
   MjModelPtr m;
   MjDataPtr d;
-  std::unique_ptr<MujocoHost> host;
+  MujocoHost* host = nullptr;  // the scene's engine plugin host of d
   double heading0 = 0.0;
   Vec2 start;
 };
@@ -33,24 +36,27 @@ struct OneCar {
 // One car of the circle layout, commanded `v` expressed in its initial heading frame (x forward).
 OneCar MakeOneCar(Vec2 v_car_frame) {
   OneCar c;
-  c.m = LoadModelFromString(testing::GeneratedSceneXml("circle", 1), "one_car.xml");
-  c.d = MakeData(c.m.get());
-  mj_forward(c.m.get(), c.d.get());
+  HostOptions o;
+  o.source = "one_car.xml";
+  o.options = "planner=orca";  // the generated scene names the policy; the planner below replaces it
+  c.m = LoadEngineModelFromString(testing::GeneratedSceneXml("circle", 1), o);
+  c.d = MakeEngineData(c.m.get(), o);  // a first data, only to read the start pose
+  mj_kinematics(c.m.get(), c.d.get());
   // Initial heading from the chassis quaternion (yaw only).
   const int body = mj_name2id(c.m.get(), mjOBJ_BODY, "car0_chassis");
   const mjtNum* q = c.d->xquat + 4 * body;
   c.heading0 = std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
   c.start = {c.d->xpos[3 * body], c.d->xpos[3 * body + 1]};
-  HostOptions o;
   const Vec2 world = Rotated(v_car_frame, c.heading0);
   o.planner_factory = [world](const PluginConfig&) { return std::make_unique<ConstantPlanner>(world); };
-  c.host = MujocoHost::Attach(c.m.get(), c.d.get(), o);
+  c.d = MakeEngineData(c.m.get(), o);
+  c.host = EnginePluginHost(c.m.get(), c.d.get());
   return c;
 }
 
 void RunFor(OneCar& c, double seconds) {
   const double end = c.d->time + seconds;
-  while (c.d->time < end - 1e-9) c.host->Step();
+  while (c.d->time < end - 1e-9) mj_step(c.m.get(), c.d.get());
 }
 
 // 0.5 m/s straight ahead. The controller ramps 0.05 m/s per 0.1 s control step (a_max = 0.5 m/s²), so
@@ -87,54 +93,52 @@ TEST(PluginHost, CarTurnsToACommandedDirection) {
   EXPECT_LE(max_speed, 0.6 + 0.03);
 }
 
-// Sensors are evaluated on control steps only (every 0.1 s = 25 physics steps of 4 ms): between two
-// control steps the car moves but its framepos sensor keeps the value of the last control step; the
-// model's disableflags are restored after every Step.
-TEST(PluginHost, EvaluatesSensorsAtTheControlRateOnly) {
+// The plugin acts on control steps only (every 0.1 s = 25 physics steps of 4 ms): between two control
+// steps the car moves, but its measurement (the pose it was given) and its actuator commands keep the
+// values of the last control step.
+TEST(PluginHost, ActsAtTheControlRateOnly) {
   OneCar c = MakeOneCar({0.5, 0.0});
   RunFor(c, 1.0);
-  const int flags = c.m->opt.disableflags;
-  c.host->Step();  // at t = 1.0: a control step
+  mj_step(c.m.get(), c.d.get());  // at t = 1.0: a control step
   ASSERT_TRUE(c.host->controlled_last_step());
-  const int adr = c.m->sensor_adr[mj_name2id(c.m.get(), mjOBJ_SENSOR, CarNames{"car0"}.Pos().c_str())];
-  const double sensed = c.d->sensordata[adr];
+  const double sensed = c.host->measurements()[0].pose.position.x;
+  const std::vector<mjtNum> ctrl(c.d->ctrl, c.d->ctrl + c.m->nu);
   for (int k = 0; k < 10; ++k) {
-    c.host->Step();
+    mj_step(c.m.get(), c.d.get());
     EXPECT_FALSE(c.host->controlled_last_step());
-    EXPECT_EQ(c.m->opt.disableflags, flags);
   }
-  // 10 steps = 20 ms at 0.5 m/s: the car moved ≈ 0.01 m, the sensor did not.
-  EXPECT_EQ(c.d->sensordata[adr], sensed);
-  EXPECT_EQ(sensed, c.host->measurements()[0].pose.position.x);
-  EXPECT_GT(Norm(c.host->TruePose(0).position - c.host->measurements()[0].pose.position), 0.005);
+  // 10 steps = 40 ms at 0.5 m/s: the car moved ≈ 0.02 m, its measurement and commands did not.
+  EXPECT_EQ(c.host->measurements()[0].pose.position.x, sensed);
+  EXPECT_EQ(std::vector<mjtNum>(c.d->ctrl, c.d->ctrl + c.m->nu), ctrl);
+  EXPECT_GT(Norm(c.host->TruePose(0).position - c.host->measurements()[0].pose.position), 0.01);
+  mj_forward(c.m.get(), c.d.get());  // a host's extra mj_forward in the same instant is no extra control step
+  EXPECT_EQ(c.host->measurements()[0].pose.position.x, sensed);
 }
 
 // Two scenes in one process: stepping two hosts interleaved gives exactly the trajectories each gives
 // alone (no shared state), for the 4-car random scene with ORCA over 3 s.
 TEST(PluginHost, TwoScenesInOneProcessDoNotInterfere) {
   const std::string scene = testing::kRoot + "/models/scenes/real_random.xml";
+  const HostOptions options{scene, "planner=orca;seed=4"};
   auto run_alone = [&]() {
-    MjModelPtr m = LoadModel(scene);
-    MjDataPtr d = MakeData(m.get());
-    auto h = MujocoHost::Attach(m.get(), d.get(), HostOptions{scene, "planner=orca;seed=4"});
-    mj_forward(m.get(), d.get());
+    MjModelPtr m = LoadEngineModel(scene, options);
+    MjDataPtr d = MakeEngineData(m.get(), options);
+    MujocoHost* h = EnginePluginHost(m.get(), d.get());
     std::vector<Pose2> out;
     for (int i = 0; i < h->brain().size(); ++i) out.push_back(h->TruePose(i));  // start
-    while (d->time < 3.0) h->Step();
+    while (d->time < 3.0) mj_step(m.get(), d.get());
     for (int i = 0; i < h->brain().size(); ++i) out.push_back(h->TruePose(i));  // after 3 s
     return out;
   };
   const std::vector<Pose2> alone = run_alone();
-  MjModelPtr ma = LoadModel(scene), mb = LoadModel(scene);
-  MjDataPtr da = MakeData(ma.get()), db = MakeData(mb.get());
-  auto a = MujocoHost::Attach(ma.get(), da.get(), HostOptions{scene, "planner=orca;seed=4"});
-  auto b = MujocoHost::Attach(mb.get(), db.get(), HostOptions{scene, "planner=orca;seed=4"});
-  mj_forward(ma.get(), da.get());  // as run_alone does
-  mj_forward(mb.get(), db.get());
+  MjModelPtr ma = LoadEngineModel(scene, options), mb = LoadEngineModel(scene, options);
+  MjDataPtr da = MakeEngineData(ma.get(), options), db = MakeEngineData(mb.get(), options);
   while (da->time < 3.0) {
-    a->Step();
-    b->Step();
+    mj_step(ma.get(), da.get());
+    mj_step(mb.get(), db.get());
   }
+  const MujocoHost* a = EnginePluginHost(ma.get(), da.get());
+  const MujocoHost* b = EnginePluginHost(mb.get(), db.get());
   ASSERT_EQ(alone.size(), 8u);
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(a->TruePose(i).position, alone[4 + i].position) << i;
@@ -145,16 +149,42 @@ TEST(PluginHost, TwoScenesInOneProcessDoNotInterfere) {
   }
 }
 
+// Two mjData of one mjModel, each with its own plugin host (plugin_data), stepped on two threads at
+// once: the same runs as one after the other; the run seed in plugin_state and mj_resetData start
+// another seeded run, and the first seed again gives the first run.
+TEST(PluginHost, TwoDataOfOneModelRunOnThreadsAndReseed) {
+  const std::string scene = testing::kRoot + "/models/scenes/real_random.xml";
+  MjModelPtr m = LoadEngineModel(scene, HostOptions{scene, "planner=orca"});
+  auto run = [&](mjData* d, uint64_t seed) {
+    ResetEngineRun(m.get(), d, seed);
+    while (d->time < 2.0) mj_step(m.get(), d);
+    std::vector<mjtNum> q(d->qpos, d->qpos + m->nq);
+    return q;
+  };
+  MjDataPtr d1 = MakeEngineData(m.get(), HostOptions{scene, "planner=orca"});
+  MjDataPtr d2 = MakeEngineData(m.get(), HostOptions{scene, "planner=orca"});
+  const std::vector<mjtNum> a = run(d1.get(), 1), b = run(d1.get(), 2), a_again = run(d1.get(), 1);
+  EXPECT_EQ(a, a_again);
+  EXPECT_NE(a, b);
+  std::vector<mjtNum> ta, tb;
+  std::thread t1([&] { ta = run(d1.get(), 1); });
+  std::thread t2([&] { tb = run(d2.get(), 2); });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(ta, a);
+  EXPECT_EQ(tb, b);
+}
+
 // Start jitter (swarmnav/start/*, models/scenes/README.md): each reset puts every car at its start pose
 // moved by N(0, σ) in x and y, turned by N(0, σ_h), clipped to 3 σ; the same seed the same poses, another
 // seed other poses; σ = 0 leaves the scene's pose exactly.
 TEST(PluginHost, StartJitterMovesEachCarWithinThreeSigmaPerSeed) {
   const std::string scene = testing::kRoot + "/models/scenes/real_random.xml";
-  MjModelPtr m = LoadModel(scene);
+  MjModelPtr m = LoadEngineModel(scene, HostOptions{scene, "planner=orca"});
   auto starts = [&](const std::string& options) {
-    MjDataPtr d = MakeData(m.get());
-    auto h = MujocoHost::Attach(m.get(), d.get(), HostOptions{scene, "planner=orca;" + options});
-    mj_forward(m.get(), d.get());
+    MjDataPtr d = MakeEngineData(m.get(), HostOptions{scene, "planner=orca;" + options});
+    const MujocoHost* h = EnginePluginHost(m.get(), d.get());
+    mj_forward(m.get(), d.get());  // the poses of the state the reset left
     std::vector<Pose2> out;
     for (int i = 0; i < h->brain().size(); ++i) out.push_back(h->TruePose(i));
     return out;
@@ -180,17 +210,51 @@ TEST(PluginHost, StartJitterMovesEachCarWithinThreeSigmaPerSeed) {
   EXPECT_GT(moved, 0.0);
 }
 
-TEST(PluginHost, AttachNamesWhatIsMissing) {
-  // A car model without the scene keys (goal) cannot be driven.
-  const std::string car = testing::kRoot + "/models/cars/ackermann_car.xml";
-  MjModelPtr m = LoadModel(car);
-  MjDataPtr d = MakeData(m.get());
-  try {
-    MujocoHost::Attach(m.get(), d.get(), HostOptions{car, ""});
+// A bad configuration fails when MuJoCo creates the plugin's host (already while it compiles the
+// model: its compiler makes an mjData), with one message naming the key or attribute: for a C++ host
+// (LoadEngineModel) as an InputError naming the scene; for any host through MuJoCo's own error channel,
+// naming the plugin instance; an attribute the plugin does not declare is MuJoCo's compiler's error.
+TEST(PluginHost, BadConfigurationNamesTheKeyOrAttribute) {
+  const std::string xml = testing::GeneratedSceneXml("circle", 1);
+  const std::string no_goal = std::regex_replace(xml, std::regex("<numeric name=\"swarmnav/goal/car0\"[^>]*/>"), "");
+  ASSERT_NE(no_goal, xml);
+  try {  // a C++ host: the InputError itself, naming its source
+    LoadEngineModelFromString(no_goal, HostOptions{"no_goal.xml", "planner=orca"});
     FAIL();
   } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_goal.xml"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("swarmnav/goal/car0"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("ackermann_car.xml"), std::string::npos) << e.what();
+  }
+  try {  // as any host loads it: MuJoCo's compiler creates the plugin and reports its error
+    LoadModelFromString(no_goal, "no_goal.xml");
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("plugin swarmnav.swarm instance 'swarmnav'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("swarmnav/goal/car0"), std::string::npos) << e.what();
+  }
+  auto with_config = [&](const std::string& config) {
+    return std::regex_replace(xml, std::regex("<instance name=\"swarmnav\"/>"),
+                              "<instance name=\"swarmnav\">" + config + "</instance>");
+  };
+  try {
+    LoadEngineModelFromString(with_config("<config key=\"lidar/rays\" value=\"0\"/>"), HostOptions{"rays.xml", "planner=orca"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("lidar/rays"), std::string::npos) << e.what();
+  }
+  try {
+    LoadEngineModelFromString(with_config("<config key=\"lidar/rayz\" value=\"8\"/>"), HostOptions{"typo.xml", "planner=orca"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("lidar/rayz"), std::string::npos) << e.what();
+  }
+  // A scene without the plugin instance is refused by name.
+  MjModelPtr car = LoadModel(testing::kRoot + "/models/cars/ackermann_car.xml");
+  try {
+    MakeEngineData(car.get(), HostOptions{"ackermann_car.xml", ""});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no swarmnav.swarm plugin instance"), std::string::npos) << e.what();
   }
 }
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <torch/torch.h>
 
+#include "plugin/engine_plugin.h"
 #include "plugin/mujoco_host.h"
 #include "plugin/mujoco_vec_env.h"
 #include "policy/checkpoint.h"
@@ -64,25 +65,31 @@ TEST(MujocoVecEnv, MeanActionsReplayThePolicyPlannersEpisode) {
   const std::vector<Vec2> trained = MeanActionRun(env, policy, steps);
 
   MjModelPtr m = LoadModel(Scene("real_random"));
-  MjDataPtr d = MakeData(m.get());
   HostOptions ho;
   ho.options = std::string(kLayersOff) + ";planner=swarmnav";
   const Config base = pc.base;
   ho.planner_factory = [&](const PluginConfig&) { return LoadPolicyPlanner(testing::kRoot + "/" + kPolicy, base); };
-  auto host = MujocoHost::Attach(m.get(), d.get(), ho);
-  host->Restart(env.episode_seed(0));  // as the back-end starts its episode
+  MjDataPtr d = MakeEngineData(m.get(), ho);
+  MujocoHost* host = EnginePluginHost(m.get(), d.get());
+  host->SetSplitControl(true);
+  ResetEngineRun(m.get(), d.get(), env.episode_seed(0));  // as the back-end starts its episode
   const int cars = static_cast<int>(host->config().agents.size());
   std::vector<Vec2> planned;
+  auto end_step = [&] {
+    if (host->control_pending()) host->FinishControl();
+    mj_step2(m.get(), d.get());
+  };
   for (int t = 0; t < steps; ++t) {
     // Up to the perception of control step t + 1, where the back-end's Step returns.
     for (;;) {
-      const bool due = host->BeginStep();
+      mj_step1(m.get(), d.get());
+      const bool due = host->control_pending();
       if (due && host->control_steps() == t + 1) {
         for (int i = 0; i < cars; ++i) planned.push_back(host->TruePose(i).position);
-        host->EndStep();
+        end_step();
         break;
       }
-      host->EndStep();
+      end_step();
     }
   }
   ASSERT_EQ(planned.size(), trained.size());

@@ -46,9 +46,9 @@ TEST(PolicySceneRollout, RealCirclePedestrians) {
   for (uint64_t s : {1, 2}) ExpectSuccess("real_circle_pedestrians", s);
 }
 
-// Any MuJoCo host gets the policy through the C ABI: libswarmnav_mujoco.so loads the checkpoint the
-// scene names. Stepping the circle with two pedestrians for 30 s with the options of seed 1 brings every
-// car to its goal, as RunRollout does for that seed.
+// Any MuJoCo host gets the policy through the engine plugin: libswarmnav_mujoco.so loads the checkpoint
+// the scene names. Stepping the circle with two pedestrians for 30 s with plain mj_step, seed 1, brings
+// every car to its goal, as RunRollout does for that seed.
 TEST(PluginCApiPolicy, TheSceneCheckpointDrivesTheCarsToTheirGoals) {
   MjModelPtr m = LoadModel(testing::kRoot + "/models/scenes/real_circle_pedestrians.xml");
   MjDataPtr d = MakeData(m.get());
@@ -56,7 +56,7 @@ TEST(PluginCApiPolicy, TheSceneCheckpointDrivesTheCarsToTheirGoals) {
   const std::string options = "planner=swarmnav;seed=1";
   swarmnav_handle* h = swarmnav_attach(m.get(), d.get(), options.c_str(), err, sizeof err);
   ASSERT_NE(h, nullptr) << err;
-  while (d->time < 30.0) ASSERT_EQ(swarmnav_step(h), 0) << swarmnav_error(h);
+  while (d->time < 30.0) mj_step(m.get(), d.get());
   for (int i = 0; i < swarmnav_agents(h); ++i) EXPECT_EQ(swarmnav_at_goal(h, i), 1) << "car " << i;
   swarmnav_detach(h);
 }

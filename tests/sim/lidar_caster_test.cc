@@ -1,4 +1,4 @@
-// LidarCaster writes what MuJoCo's own rangefinders write, ray for ray: every shipped scene stepped
+// LidarCaster gives what mj_ray gives (the value of a site rangefinder without cutoff), ray for ray: every shipped scene stepped
 // with random controls, a generated 30-car circle, and a hand-made model with the cases its pruning must
 // get right (a tilted site whose rays meet the floor plane, a mesh, a geom invisible by its material,
 // a rangefinder with a cutoff, a geom right beside the ray starts, thin pillars all around, a ring with
@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <random>
 #include <regex>
 
@@ -16,51 +17,64 @@
 namespace swarmnav {
 namespace {
 
-// The rangefinders of the model, grouped in rings by the name before "_lidar_" (or one ring of all).
+// The rings of the model, by the name before "_lidar_": the sites of its rangefinders, or (a car's ring,
+// which has no rangefinders) its sites "<car>_lidar_NN".
 std::vector<std::vector<int>> Rings(const mjModel* m) {
   std::map<std::string, std::vector<int>> by_car;
   for (int s = 0; s < m->nsensor; ++s) {
     if (m->sensor_type[s] != mjSENS_RANGEFINDER) continue;
     const char* name = mj_id2name(m, mjOBJ_SENSOR, s);
     const std::string n = name ? name : "";
-    by_car[n.substr(0, n.find("_lidar_"))].push_back(s);
+    by_car[n.substr(0, n.find("_lidar_"))].push_back(m->sensor_objid[s]);
+  }
+  if (by_car.empty()) {
+    const std::regex ray("(.*)_lidar_[0-9]+");
+    for (int s = 0; s < m->nsite; ++s) {
+      const char* name = mj_id2name(m, mjOBJ_SITE, s);
+      std::cmatch match;
+      if (name && std::regex_match(name, match, ray)) by_car[match[1]].push_back(s);
+    }
   }
   std::vector<std::vector<int>> rings;
   for (auto& [car, ids] : by_car) rings.push_back(ids);
   return rings;
 }
 
-// Steps `m` with random controls; at every `every`-th step compares mj_sensorPos's sensordata with
-// LidarCaster::SensorPos's (every position-stage sensor, bit for bit). Returns the rays compared.
+// mj_ray from the site along its z axis, the site's body excluded: a site rangefinder's value.
+mjtNum Reference(const mjModel* m, const mjData* d, int site) {
+  const mjtNum* x = d->site_xmat + 9 * site;
+  const mjtNum vec[3] = {x[2], x[5], x[8]};
+  int geom = -1;
+  return mj_ray(m, d, d->site_xpos + 3 * site, vec, nullptr, 1, m->site_bodyid[site], &geom, nullptr);
+}
+
+// Steps `m` with random controls; at every `every`-th step compares the caster's distances with
+// mj_ray's, bit for bit. Returns the rays compared.
 long long Compare(mjModel* m, int steps, int every, uint64_t seed) {
   MjDataPtr d = MakeData(m);
-  LidarCaster caster(m, Rings(m));
+  const std::vector<std::vector<int>> rings = Rings(m);
+  LidarCaster caster(m, rings);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   long long compared = 0;
-  std::vector<mjtNum> want(m->nsensordata);
   for (int k = 0; k < steps; ++k) {
     for (int a = 0; a < m->nu; ++a) d->ctrl[a] = u(rng) * (m->actuator_ctrllimited[a] ? m->actuator_ctrlrange[2 * a + 1] : 1.0);
     mj_step(m, d.get());
     if (k % every) continue;
     mj_kinematics(m, d.get());
-    mj_comPos(m, d.get());
-    mj_sensorPos(m, d.get());
-    std::copy(d->sensordata, d->sensordata + m->nsensordata, want.begin());
-    std::fill(d->sensordata, d->sensordata + m->nsensordata, 12345.0);
-    caster.SensorPos(m, d.get());
-    for (int s = 0; s < m->nsensor; ++s)
-      for (int j = 0; j < m->sensor_dim[s] && m->sensor_needstage[s] == mjSTAGE_POS; ++j) {
-        const int adr = m->sensor_adr[s] + j;
-        EXPECT_EQ(d->sensordata[adr], want[adr]) << "sensor " << (mj_id2name(m, mjOBJ_SENSOR, s) ?: "?") << " step " << k;
+    caster.Cast(m, d.get());
+    for (size_t r = 0; r < rings.size(); ++r)
+      for (size_t i = 0; i < rings[r].size(); ++i) {
+        const int site = rings[r][i];
+        EXPECT_EQ(caster.ranges(static_cast<int>(r))[i], Reference(m, d.get(), site))
+            << "site " << (mj_id2name(m, mjOBJ_SITE, site) ?: "?") << " step " << k;
+        ++compared;
       }
-    compared += caster.rays() - compared;
-    for (int s = 0; s < m->nsensor; ++s) EXPECT_NE(m->sensor_type[s], mjSENS_USER);  // handed back
   }
   return compared;
 }
 
-TEST(LidarCaster, WritesWhatMujocosRangefindersWriteInEveryShippedScene) {
+TEST(LidarCaster, GivesWhatMjRayGivesInEveryShippedScene) {
   int scenes = 0;
   for (const auto& e : std::filesystem::directory_iterator(std::string(SWARMNAV_SOURCE_DIR) + "/models/scenes")) {
     if (e.path().extension() != ".xml") continue;
@@ -204,14 +218,14 @@ TEST(LidarCaster, FlatRingFindsGrazingHits) {
   mj_kinematics(m.get(), d.get());
   mj_comPos(m.get(), d.get());
   mj_sensorPos(m.get(), d.get());
-  std::vector<mjtNum> mujoco(d->sensordata, d->sensordata + m->nsensordata);
-  std::fill(d->sensordata, d->sensordata + m->nsensordata, 12345.0);
-  LidarCaster caster(m.get(), Rings(m.get()));
-  caster.SensorPos(m.get(), d.get());
+  const std::vector<std::vector<int>> rings = Rings(m.get());
+  ASSERT_EQ(rings.size(), 1u);
+  LidarCaster caster(m.get(), rings);
+  caster.Cast(m.get(), d.get());
   ASSERT_EQ(m->nsensordata, static_cast<int>(want.size()));
   for (size_t i = 0; i < want.size(); ++i) {
-    EXPECT_NEAR(d->sensordata[i], want[i], 2e-3) << "ray " << i;  // near the tangent: the chord's half is ~1e-3
-    EXPECT_EQ(d->sensordata[i], mujoco[i]) << "ray " << i;
+    EXPECT_NEAR(caster.ranges(0)[i], want[i], 2e-3) << "ray " << i;  // near the tangent: the chord's half is ~1e-3
+    EXPECT_EQ(caster.ranges(0)[i], d->sensordata[i]) << "ray " << i;  // MuJoCo's rangefinder (no cutoff)
   }
 }
 

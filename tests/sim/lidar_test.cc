@@ -9,6 +9,7 @@
 #include "sim/car_names.h"
 #include "sim/car_spec.h"
 #include "sim/lidar.h"
+#include "sim/lidar_caster.h"
 #include "sim/mj_model.h"
 
 namespace swarmnav {
@@ -49,10 +50,11 @@ std::string TestScene(double yaw0, double noise) {
   return os.str();
 }
 
-double Raw(const mjModel* m, const mjData* d, const std::string& sensor) {
-  const int id = mj_name2id(m, mjOBJ_SENSOR, sensor.c_str());
-  EXPECT_GE(id, 0) << sensor;
-  return d->sensordata[m->sensor_adr[id]];
+// The ring's rays cast as the plugin casts them (mj_ray's values: distance, or -1 on a miss).
+std::vector<mjtNum> Cast(const mjModel* m, const mjData* d, const LidarRing& ring) {
+  LidarCaster caster(m, {ring.config().site_id});
+  caster.Cast(m, d);
+  return caster.ranges(0);
 }
 
 constexpr double kDeg = M_PI / 180.0;
@@ -64,7 +66,7 @@ TEST(Lidar, RangesAtTimeZeroMatchGeometry) {
   LidarRing ring = LidarRing::Create(LidarRing::Config::FromModel(m.get(), "car0", "lidar_scene"));
   ASSERT_EQ(ring.rays(), 72);  // 5 deg apart
   std::vector<double> r;
-  ring.Compute(d.get(), r);
+  ring.Compute(Cast(m.get(), d.get(), ring), r);
   const double tol = 1e-6;
   EXPECT_NEAR(r[0], 1.9, tol);                        // wall face x = 2 - 0.1
   EXPECT_NEAR(r[1], 1.9 / std::cos(5 * kDeg), tol);    // = 1.907252; hits at y = 1.9 tan 5 deg = 0.166 < 0.5
@@ -72,9 +74,9 @@ TEST(Lidar, RangesAtTimeZeroMatchGeometry) {
   EXPECT_NEAR(r[17], 1.4 / std::sin(85 * kDeg), tol);  // = 1.405333 at x = 0.122 < 0.15 (shell half length)
   EXPECT_NEAR(r[45], std::sqrt(2.0) - 0.15, tol);     // capsule axis at (-1,-1): sqrt(2) - radius = 1.264214
   EXPECT_EQ(r[36], -1.0);                             // -x: nothing (own shell and own wheels excluded/below)
-  EXPECT_NEAR(Raw(m.get(), d.get(), "car0_lidar_54"), 4.9, tol);  // far box face y = -4.9 ...
+  EXPECT_NEAR(Cast(m.get(), d.get(), ring)[54], 4.9, tol);  // far box face y = -4.9 ...
   EXPECT_EQ(r[54], -1.0);                                          // ... beyond r_max = 4 m
-  EXPECT_EQ(Raw(m.get(), d.get(), "car0_lidar_36"), -1.0);         // MuJoCo's miss value
+  EXPECT_EQ(Cast(m.get(), d.get(), ring)[36], -1.0);       // MuJoCo's miss value
   // No ray sees its own car: every hit is at least 1.2 m away in this scene.
   for (int k = 0; k < 72; ++k)
     if (r[k] >= 0.0) {
@@ -82,7 +84,7 @@ TEST(Lidar, RangesAtTimeZeroMatchGeometry) {
     }
   // car1 looking down (-y, ray 54) sees car0's shell face y = 0.1 at 1.5 - 0.1 = 1.4.
   LidarRing ring1 = LidarRing::Create(LidarRing::Config::FromModel(m.get(), "car1", "lidar_scene"));
-  ring1.Compute(d.get(), r);
+  ring1.Compute(Cast(m.get(), d.get(), ring1), r);
   EXPECT_NEAR(r[54], 1.4, tol);
 }
 
@@ -94,7 +96,7 @@ TEST(Lidar, RaysTurnWithTheCar) {
   mj_forward(m.get(), d.get());
   LidarRing ring = LidarRing::Create(LidarRing::Config::FromModel(m.get(), "car0", "lidar_scene"));
   std::vector<double> r;
-  ring.Compute(d.get(), r);
+  ring.Compute(Cast(m.get(), d.get(), ring), r);
   EXPECT_NEAR(r[0], 1.4, 1e-6);
   EXPECT_NEAR(r[54], 1.9, 1e-6);
   EXPECT_EQ(r[18], -1.0);
@@ -110,11 +112,12 @@ TEST(Lidar, NoiseIsSeededAndLeavesMissesAlone) {
   a.Reset(3);
   b.Reset(3);
   std::vector<double> ra, rb;
+  const std::vector<mjtNum> cast = Cast(m.get(), d.get(), a);
   const int n = 4000;
   double sum = 0.0, sum_sq = 0.0;
   for (int i = 0; i < n; ++i) {
-    a.Compute(d.get(), ra);
-    b.Compute(d.get(), rb);
+    a.Compute(cast, ra);
+    b.Compute(cast, rb);
     ASSERT_EQ(ra, rb);              // same seed, same readings
     ASSERT_EQ(ra[36], -1.0);        // a miss stays a miss
     sum += ra[0];

@@ -157,8 +157,14 @@ TEST_P(Scene, CustomKeysDescribeTheRun) {
   EXPECT_EQ(cfg.lidar_rays, 72);
   EXPECT_DOUBLE_EQ(cfg.lidar_range, 4.0);
   EXPECT_DOUBLE_EQ(cfg.control_rate, 10.0);
-  // 72 rangefinders + pos, quat, vel, gyro + 2 steer jointpos + 2 wheel jointvel per car; 2 per pedestrian.
-  EXPECT_EQ(m->nsensor, c.cars * (72 + 8) + 2 * c.pedestrians);
+  // pos, quat, vel, gyro + 2 steer jointpos + 2 wheel jointvel per car (the LiDAR's 72 rays are sites
+  // the plugin casts, no rangefinders); 2 per pedestrian.
+  EXPECT_EQ(m->nsensor, c.cars * 8 + 2 * c.pedestrians);
+  for (int k = 0; k < 72; ++k) {
+    char ray[32];
+    std::snprintf(ray, sizeof ray, "car0_lidar_%02d", k);
+    EXPECT_GE(mj_name2id(m.get(), mjOBJ_SITE, ray), 0) << ray;
+  }
   MjDataPtr d = MakeData(m.get());
   mj_forward(m.get(), d.get());
   for (size_t i = 0; i < cfg.agents.size(); ++i) {

@@ -1,8 +1,10 @@
-/* A MuJoCo host in plain C driving the cars of a SwarmNav scene through libswarmnav_mujoco's C ABI.
+/* A MuJoCo host in plain C: the scene's SwarmNav engine plugin (registered when libswarmnav_mujoco.so
+ * is loaded; this program links it, mj_loadPluginLibrary would do the same) drives its cars inside plain
+ * mj_step, and the library's C ABI reads their state.
  *   c_client SCENE.xml [SECONDS]
- * Steps the scene with the ORCA brain (seed 1) until every car is at its goal or SECONDS (default 40)
- * have passed, prints each car's final pose and the run's metrics JSON, and exits 0 when every car
- * arrived without touching anything, 1 otherwise, 2 on a bad scene. */
+ * Steps the scene with the ORCA brain (seed 1, given through swarmnav_attach's options) until every car
+ * is at its goal or SECONDS (default 40) have passed, prints each car's final pose and the run's metrics
+ * JSON, and exits 0 when every car arrived without touching anything, 1 otherwise, 2 on a bad scene. */
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -32,10 +34,7 @@ int main(int argc, char** argv) {
   const int n = swarmnav_agents(h);
   int arrived = 0;
   while (d->time < seconds && arrived < n) {
-    if (swarmnav_step(h) != 0) {
-      fprintf(stderr, "%s\n", swarmnav_error(h));
-      break;
-    }
+    mj_step(m, d);
     arrived = 0;
     for (int i = 0; i < n; ++i) arrived += swarmnav_at_goal(h, i);
   }

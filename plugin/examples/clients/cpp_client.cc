@@ -1,4 +1,5 @@
-// The same host in C++: RAII around the C ABI, the metrics JSON read back, several seeds of one scene.
+// The same host in C++: RAII around MuJoCo and the C ABI, the metrics JSON read back, several seeds of
+// one scene; the scene's engine plugin drives the cars inside mj_step.
 //   cpp_client SCENE.xml [SEEDS]
 // Runs seeds 1..SEEDS (default 3) of the scene with the ORCA brain for up to 40 s each and prints one
 // line per seed; exits 0 when every car of every seed arrived, 1 otherwise, 2 on a bad scene.
@@ -48,10 +49,7 @@ int main(int argc, char** argv) {
     const int n = swarmnav_agents(h.get());
     int arrived = 0;
     while (d->time < 40.0 && arrived < n) {
-      if (swarmnav_step(h.get()) != 0) {
-        std::fprintf(stderr, "seed %d: %s\n", seed, swarmnav_error(h.get()));
-        return 1;
-      }
+      mj_step(m.get(), d.get());
       arrived = 0;
       for (int i = 0; i < n; ++i) arrived += swarmnav_at_goal(h.get(), i);
     }

@@ -2,7 +2,12 @@
      Layout circle, 2 cars, 1 pedestrians, 0 static obstacles, 4 x 4 m arena, seed 1. Keys and names: models/scenes/README.md. -->
 <mujoco model="swarmnav_circle">
   <compiler angle="radian"/>
-  <option timestep="0.002"/>
+  <extension>
+    <plugin plugin="swarmnav.swarm">
+      <instance name="swarmnav"/>
+    </plugin>
+  </extension>
+  <option timestep="0.004" jacobian="sparse"/>
   <size nconmax="64" njmax="292"/>
   <statistic center="0 0 0.3" extent="4"/>
   <asset>
@@ -19,7 +24,10 @@
         <geom type="box" contype="0" conaffinity="0" rgba="0.95 0.95 0.95 1"/>
       </default>
       <default class="swarmnav_car_wheel">
-        <geom type="cylinder" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
+        <geom type="cylinder" contype="2" conaffinity="2" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
+      </default>
+      <default class="swarmnav_car_tyre">
+        <geom type="sphere" contype="4" conaffinity="0" group="3" rgba="0 0 0 0" friction="1 0.005 0.0001"/>
       </default>
       <default class="swarmnav_car_steer">
         <joint type="hinge" axis="0 0 1" limited="true" range="-0.5 0.5" damping="0.2" armature="0.001"/>
@@ -65,17 +73,22 @@
     <numeric name="swarmnav/car/limits" data="0.6 1.1 0.5"/>
     <numeric name="swarmnav/lidar/rays" data="72"/>
     <numeric name="swarmnav/lidar/range" data="4"/>
-    <numeric name="swarmnav/lidar/noise" data="0"/>
+    <numeric name="swarmnav/lidar/noise" data="0.02"/>
     <numeric name="swarmnav/lidar/height" data="0.15"/>
     <text name="swarmnav/pedestrians" data="ped0"/>
     <text name="swarmnav/ped/ped0/mode" data="random"/>
     <numeric name="swarmnav/ped/ped0/speed" data="0.3"/>
     <numeric name="swarmnav/ped/ped0/waypoints" data="0.287439133 0.331905276 -0.287439133 -0.331905276"/>
     <numeric name="swarmnav/ped/ped0/turn_mean" data="2"/>
+    <numeric name="swarmnav/ped/ped0/speed_spread" data="0.15"/>
+    <numeric name="swarmnav/localization/position_sigma" data="0.01"/>
+    <numeric name="swarmnav/localization/heading_sigma" data="0.01"/>
+    <numeric name="swarmnav/start/position_sigma" data="0.03"/>
+    <numeric name="swarmnav/start/heading_sigma" data="0.05"/>
   </custom>
   <worldbody>
     <light name="swarmnav_sun" pos="0 0 9" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="3 3 0.05" material="swarmnav_floor" contype="1" conaffinity="1"/>
+    <geom name="floor" type="plane" size="3 3 0.05" material="swarmnav_floor" contype="1" conaffinity="5"/>
     <geom name="arena_border0" type="box" pos="0 2 0.001" size="2.01 0.01 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
     <geom name="arena_border1" type="box" pos="0 -2 0.001" size="2.01 0.01 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
     <geom name="arena_border2" type="box" pos="2 0 0.001" size="0.01 2.01 0.001" contype="0" conaffinity="0" rgba="0.9 0.9 0.9 1"/>
@@ -168,6 +181,7 @@
           <joint name="car0_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car0_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car0_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car0_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -177,17 +191,20 @@
           <joint name="car0_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car0_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car0_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car0_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car0_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car0_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car0_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car0_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car0_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car0_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car0_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="car1_chassis" pos="-2 0 0" euler="0 0 0" childclass="swarmnav_car">
@@ -276,6 +293,7 @@
           <joint name="car1_spin_fl" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car1_wheel_fl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car1_wheel_fl_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car1_knuckle_fr" pos="0.1 -0.085 0.04">
@@ -285,17 +303,20 @@
           <joint name="car1_spin_fr" class="swarmnav_car_spin"/>
           <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
           <geom name="car1_wheel_fr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+          <geom name="car1_wheel_fr_contact" class="swarmnav_car_tyre" size="0.04"/>
         </body>
       </body>
       <body name="car1_wheel_rl" pos="-0.1 0.085 0.04">
         <joint name="car1_spin_rl" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car1_wheel_rl" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car1_wheel_rl_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
       <body name="car1_wheel_rr" pos="-0.1 -0.085 0.04">
         <joint name="car1_spin_rr" class="swarmnav_car_spin"/>
         <inertial pos="0 0 0" mass="0.05" diaginertia="2.375e-05 4e-05 2.375e-05"/>
         <geom name="car1_wheel_rr" class="swarmnav_car_wheel" size="0.04 0.015" zaxis="0 1 0"/>
+        <geom name="car1_wheel_rr_contact" class="swarmnav_car_tyre" size="0.04"/>
       </body>
     </body>
     <body name="ped0" pos="0.287439133 0.331905276 0" childclass="swarmnav_pedestrian">
@@ -324,78 +345,6 @@
     <velocity name="ped0_vy" joint="ped0_y" kv="700" ctrllimited="true" ctrlrange="-1.5 1.5" forcelimited="true" forcerange="-300 300"/>
   </actuator>
   <sensor>
-    <rangefinder name="car0_lidar_00" site="car0_lidar_00"/>
-    <rangefinder name="car0_lidar_01" site="car0_lidar_01"/>
-    <rangefinder name="car0_lidar_02" site="car0_lidar_02"/>
-    <rangefinder name="car0_lidar_03" site="car0_lidar_03"/>
-    <rangefinder name="car0_lidar_04" site="car0_lidar_04"/>
-    <rangefinder name="car0_lidar_05" site="car0_lidar_05"/>
-    <rangefinder name="car0_lidar_06" site="car0_lidar_06"/>
-    <rangefinder name="car0_lidar_07" site="car0_lidar_07"/>
-    <rangefinder name="car0_lidar_08" site="car0_lidar_08"/>
-    <rangefinder name="car0_lidar_09" site="car0_lidar_09"/>
-    <rangefinder name="car0_lidar_10" site="car0_lidar_10"/>
-    <rangefinder name="car0_lidar_11" site="car0_lidar_11"/>
-    <rangefinder name="car0_lidar_12" site="car0_lidar_12"/>
-    <rangefinder name="car0_lidar_13" site="car0_lidar_13"/>
-    <rangefinder name="car0_lidar_14" site="car0_lidar_14"/>
-    <rangefinder name="car0_lidar_15" site="car0_lidar_15"/>
-    <rangefinder name="car0_lidar_16" site="car0_lidar_16"/>
-    <rangefinder name="car0_lidar_17" site="car0_lidar_17"/>
-    <rangefinder name="car0_lidar_18" site="car0_lidar_18"/>
-    <rangefinder name="car0_lidar_19" site="car0_lidar_19"/>
-    <rangefinder name="car0_lidar_20" site="car0_lidar_20"/>
-    <rangefinder name="car0_lidar_21" site="car0_lidar_21"/>
-    <rangefinder name="car0_lidar_22" site="car0_lidar_22"/>
-    <rangefinder name="car0_lidar_23" site="car0_lidar_23"/>
-    <rangefinder name="car0_lidar_24" site="car0_lidar_24"/>
-    <rangefinder name="car0_lidar_25" site="car0_lidar_25"/>
-    <rangefinder name="car0_lidar_26" site="car0_lidar_26"/>
-    <rangefinder name="car0_lidar_27" site="car0_lidar_27"/>
-    <rangefinder name="car0_lidar_28" site="car0_lidar_28"/>
-    <rangefinder name="car0_lidar_29" site="car0_lidar_29"/>
-    <rangefinder name="car0_lidar_30" site="car0_lidar_30"/>
-    <rangefinder name="car0_lidar_31" site="car0_lidar_31"/>
-    <rangefinder name="car0_lidar_32" site="car0_lidar_32"/>
-    <rangefinder name="car0_lidar_33" site="car0_lidar_33"/>
-    <rangefinder name="car0_lidar_34" site="car0_lidar_34"/>
-    <rangefinder name="car0_lidar_35" site="car0_lidar_35"/>
-    <rangefinder name="car0_lidar_36" site="car0_lidar_36"/>
-    <rangefinder name="car0_lidar_37" site="car0_lidar_37"/>
-    <rangefinder name="car0_lidar_38" site="car0_lidar_38"/>
-    <rangefinder name="car0_lidar_39" site="car0_lidar_39"/>
-    <rangefinder name="car0_lidar_40" site="car0_lidar_40"/>
-    <rangefinder name="car0_lidar_41" site="car0_lidar_41"/>
-    <rangefinder name="car0_lidar_42" site="car0_lidar_42"/>
-    <rangefinder name="car0_lidar_43" site="car0_lidar_43"/>
-    <rangefinder name="car0_lidar_44" site="car0_lidar_44"/>
-    <rangefinder name="car0_lidar_45" site="car0_lidar_45"/>
-    <rangefinder name="car0_lidar_46" site="car0_lidar_46"/>
-    <rangefinder name="car0_lidar_47" site="car0_lidar_47"/>
-    <rangefinder name="car0_lidar_48" site="car0_lidar_48"/>
-    <rangefinder name="car0_lidar_49" site="car0_lidar_49"/>
-    <rangefinder name="car0_lidar_50" site="car0_lidar_50"/>
-    <rangefinder name="car0_lidar_51" site="car0_lidar_51"/>
-    <rangefinder name="car0_lidar_52" site="car0_lidar_52"/>
-    <rangefinder name="car0_lidar_53" site="car0_lidar_53"/>
-    <rangefinder name="car0_lidar_54" site="car0_lidar_54"/>
-    <rangefinder name="car0_lidar_55" site="car0_lidar_55"/>
-    <rangefinder name="car0_lidar_56" site="car0_lidar_56"/>
-    <rangefinder name="car0_lidar_57" site="car0_lidar_57"/>
-    <rangefinder name="car0_lidar_58" site="car0_lidar_58"/>
-    <rangefinder name="car0_lidar_59" site="car0_lidar_59"/>
-    <rangefinder name="car0_lidar_60" site="car0_lidar_60"/>
-    <rangefinder name="car0_lidar_61" site="car0_lidar_61"/>
-    <rangefinder name="car0_lidar_62" site="car0_lidar_62"/>
-    <rangefinder name="car0_lidar_63" site="car0_lidar_63"/>
-    <rangefinder name="car0_lidar_64" site="car0_lidar_64"/>
-    <rangefinder name="car0_lidar_65" site="car0_lidar_65"/>
-    <rangefinder name="car0_lidar_66" site="car0_lidar_66"/>
-    <rangefinder name="car0_lidar_67" site="car0_lidar_67"/>
-    <rangefinder name="car0_lidar_68" site="car0_lidar_68"/>
-    <rangefinder name="car0_lidar_69" site="car0_lidar_69"/>
-    <rangefinder name="car0_lidar_70" site="car0_lidar_70"/>
-    <rangefinder name="car0_lidar_71" site="car0_lidar_71"/>
     <framepos name="car0_pos" objtype="site" objname="car0_imu"/>
     <framequat name="car0_quat" objtype="site" objname="car0_imu"/>
     <velocimeter name="car0_vel" site="car0_imu"/>
@@ -404,78 +353,6 @@
     <jointpos name="car0_steer_fr_pos" joint="car0_steer_fr"/>
     <jointvel name="car0_spin_rl_vel" joint="car0_spin_rl"/>
     <jointvel name="car0_spin_rr_vel" joint="car0_spin_rr"/>
-    <rangefinder name="car1_lidar_00" site="car1_lidar_00"/>
-    <rangefinder name="car1_lidar_01" site="car1_lidar_01"/>
-    <rangefinder name="car1_lidar_02" site="car1_lidar_02"/>
-    <rangefinder name="car1_lidar_03" site="car1_lidar_03"/>
-    <rangefinder name="car1_lidar_04" site="car1_lidar_04"/>
-    <rangefinder name="car1_lidar_05" site="car1_lidar_05"/>
-    <rangefinder name="car1_lidar_06" site="car1_lidar_06"/>
-    <rangefinder name="car1_lidar_07" site="car1_lidar_07"/>
-    <rangefinder name="car1_lidar_08" site="car1_lidar_08"/>
-    <rangefinder name="car1_lidar_09" site="car1_lidar_09"/>
-    <rangefinder name="car1_lidar_10" site="car1_lidar_10"/>
-    <rangefinder name="car1_lidar_11" site="car1_lidar_11"/>
-    <rangefinder name="car1_lidar_12" site="car1_lidar_12"/>
-    <rangefinder name="car1_lidar_13" site="car1_lidar_13"/>
-    <rangefinder name="car1_lidar_14" site="car1_lidar_14"/>
-    <rangefinder name="car1_lidar_15" site="car1_lidar_15"/>
-    <rangefinder name="car1_lidar_16" site="car1_lidar_16"/>
-    <rangefinder name="car1_lidar_17" site="car1_lidar_17"/>
-    <rangefinder name="car1_lidar_18" site="car1_lidar_18"/>
-    <rangefinder name="car1_lidar_19" site="car1_lidar_19"/>
-    <rangefinder name="car1_lidar_20" site="car1_lidar_20"/>
-    <rangefinder name="car1_lidar_21" site="car1_lidar_21"/>
-    <rangefinder name="car1_lidar_22" site="car1_lidar_22"/>
-    <rangefinder name="car1_lidar_23" site="car1_lidar_23"/>
-    <rangefinder name="car1_lidar_24" site="car1_lidar_24"/>
-    <rangefinder name="car1_lidar_25" site="car1_lidar_25"/>
-    <rangefinder name="car1_lidar_26" site="car1_lidar_26"/>
-    <rangefinder name="car1_lidar_27" site="car1_lidar_27"/>
-    <rangefinder name="car1_lidar_28" site="car1_lidar_28"/>
-    <rangefinder name="car1_lidar_29" site="car1_lidar_29"/>
-    <rangefinder name="car1_lidar_30" site="car1_lidar_30"/>
-    <rangefinder name="car1_lidar_31" site="car1_lidar_31"/>
-    <rangefinder name="car1_lidar_32" site="car1_lidar_32"/>
-    <rangefinder name="car1_lidar_33" site="car1_lidar_33"/>
-    <rangefinder name="car1_lidar_34" site="car1_lidar_34"/>
-    <rangefinder name="car1_lidar_35" site="car1_lidar_35"/>
-    <rangefinder name="car1_lidar_36" site="car1_lidar_36"/>
-    <rangefinder name="car1_lidar_37" site="car1_lidar_37"/>
-    <rangefinder name="car1_lidar_38" site="car1_lidar_38"/>
-    <rangefinder name="car1_lidar_39" site="car1_lidar_39"/>
-    <rangefinder name="car1_lidar_40" site="car1_lidar_40"/>
-    <rangefinder name="car1_lidar_41" site="car1_lidar_41"/>
-    <rangefinder name="car1_lidar_42" site="car1_lidar_42"/>
-    <rangefinder name="car1_lidar_43" site="car1_lidar_43"/>
-    <rangefinder name="car1_lidar_44" site="car1_lidar_44"/>
-    <rangefinder name="car1_lidar_45" site="car1_lidar_45"/>
-    <rangefinder name="car1_lidar_46" site="car1_lidar_46"/>
-    <rangefinder name="car1_lidar_47" site="car1_lidar_47"/>
-    <rangefinder name="car1_lidar_48" site="car1_lidar_48"/>
-    <rangefinder name="car1_lidar_49" site="car1_lidar_49"/>
-    <rangefinder name="car1_lidar_50" site="car1_lidar_50"/>
-    <rangefinder name="car1_lidar_51" site="car1_lidar_51"/>
-    <rangefinder name="car1_lidar_52" site="car1_lidar_52"/>
-    <rangefinder name="car1_lidar_53" site="car1_lidar_53"/>
-    <rangefinder name="car1_lidar_54" site="car1_lidar_54"/>
-    <rangefinder name="car1_lidar_55" site="car1_lidar_55"/>
-    <rangefinder name="car1_lidar_56" site="car1_lidar_56"/>
-    <rangefinder name="car1_lidar_57" site="car1_lidar_57"/>
-    <rangefinder name="car1_lidar_58" site="car1_lidar_58"/>
-    <rangefinder name="car1_lidar_59" site="car1_lidar_59"/>
-    <rangefinder name="car1_lidar_60" site="car1_lidar_60"/>
-    <rangefinder name="car1_lidar_61" site="car1_lidar_61"/>
-    <rangefinder name="car1_lidar_62" site="car1_lidar_62"/>
-    <rangefinder name="car1_lidar_63" site="car1_lidar_63"/>
-    <rangefinder name="car1_lidar_64" site="car1_lidar_64"/>
-    <rangefinder name="car1_lidar_65" site="car1_lidar_65"/>
-    <rangefinder name="car1_lidar_66" site="car1_lidar_66"/>
-    <rangefinder name="car1_lidar_67" site="car1_lidar_67"/>
-    <rangefinder name="car1_lidar_68" site="car1_lidar_68"/>
-    <rangefinder name="car1_lidar_69" site="car1_lidar_69"/>
-    <rangefinder name="car1_lidar_70" site="car1_lidar_70"/>
-    <rangefinder name="car1_lidar_71" site="car1_lidar_71"/>
     <framepos name="car1_pos" objtype="site" objname="car1_imu"/>
     <framequat name="car1_quat" objtype="site" objname="car1_imu"/>
     <velocimeter name="car1_vel" site="car1_imu"/>

@@ -1,0 +1,11 @@
+# pytest suites run by ctest with the project's Python environment (.venv/, scripts/setup.sh): hosts
+# nobody here wrote (the official `mujoco` bindings of the pinned wheel) loading libswarmnav_mujoco.so.
+set(SWARMNAV_TEST_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH "the Python that runs tests/python")
+if(NOT EXISTS ${SWARMNAV_TEST_PYTHON})
+  message(WARNING "tests/python: ${SWARMNAV_TEST_PYTHON} is missing (scripts/setup.sh makes it): no Python tests")
+  return()
+endif()
+add_test(NAME python.engine_plugin
+         COMMAND ${SWARMNAV_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_engine_plugin.py)
+set_tests_properties(python.engine_plugin PROPERTIES LABELS python TIMEOUT 600
+  ENVIRONMENT "SWARMNAV_PLUGIN_LIB=$<TARGET_FILE:swarmnav_mujoco>;SWARMNAV_BIN=$<TARGET_FILE:swarmnav>;SWARMNAV_ROOT=${PROJECT_SOURCE_DIR};MUJOCO_GL=osmesa;OPENBLAS_NUM_THREADS=1")
