@@ -24,6 +24,7 @@
 #include "render/recorder.h"
 #include "render/scene_agents.h"
 #include "sim/car_spec.h"
+#include "sim/mj_model.h"
 #include "sim/mjcf_text.h"
 #include "sim/scene.h"
 #define SWARMNAV_BENCH_VIDEO 1
@@ -81,7 +82,11 @@ struct RolloutBench {
   double sim_time = std::nan(""), wall_time = std::nan("");
   int frames = 0;
   RolloutProfile profile;  // where the run's wall time went (RunRollout's own timers)
+  double plugin = std::nan("");  // the engine plugin's work inside mj_step [s]
   double setup = std::nan("");  // loading the model and attaching the plugin [s]
+  // The same scene's physics alone: as many plain mj_step calls on it with its <extension> block
+  // removed (no plugin; the cars stand with zero ctrl) [wall s].
+  double plain = std::nan("");
 };
 
 std::string ThirtyCarScene() {
@@ -109,6 +114,7 @@ void RolloutCase(benchmark::State& state, RolloutBench& b) {
     double wall, sim, setup;
     int frames;
     RolloutProfile profile;
+    double plugin;
   };
   std::vector<Run> runs;
   for (auto _ : state) {
@@ -141,7 +147,7 @@ void RolloutCase(benchmark::State& state, RolloutBench& b) {
     }
     const auto t2 = std::chrono::steady_clock::now();
     Run run{std::chrono::duration<double>(t2 - t0).count(), r.sim_time,
-            std::chrono::duration<double>(t1 - t0).count() - r.wall_time, frames, r.profile};
+            std::chrono::duration<double>(t1 - t0).count() - r.wall_time, frames, r.profile, r.plugin_seconds};
     run.profile.video += std::chrono::duration<double>(t2 - t1).count();  // the recorder's final flush
     run.profile.wall = run.wall;
     runs.push_back(run);
@@ -154,8 +160,21 @@ void RolloutCase(benchmark::State& state, RolloutBench& b) {
   b.setup = median.setup;
   b.frames = median.frames;
   b.profile = median.profile;
+  b.plugin = median.plugin;
   b.fastest = runs.front().wall;
   b.slowest = runs.back().wall;
+  if (!b.video) {  // the baseline: the same number of plain mj_step calls without the plugin
+    std::ifstream in(scene);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string xml = std::regex_replace(text.str(), std::regex("<extension>[\\s\\S]*?</extension>"), "");
+    MjModelPtr m = LoadModelFromString(xml, scene + " without its plugin");
+    MjDataPtr d = MakeData(m.get());
+    const long steps = std::lround(b.sim_time / m->opt.timestep);
+    const auto p0 = std::chrono::steady_clock::now();
+    for (long k = 0; k < steps; ++k) mj_step(m.get(), d.get());
+    b.plain = std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+  }
   std::error_code ec;
   std::filesystem::remove(mp4, ec);
   if (b.scene.empty()) std::filesystem::remove(scene, ec);
@@ -481,7 +500,13 @@ int RunBench(const BenchArgs& a) {
       std::printf("\n");
       const RolloutProfile& p = b->profile;
       const double w = p.wall / 100.0;
-      std::printf("    profile (%% of wall): physics %.1f, rangefinders+pose sensors %.1f, readout %.1f, perception %.1f, "
+      if (!std::isnan(b->plain) && !std::isnan(b->plugin)) {
+        const double stepping = p.physics + b->plugin;
+        std::printf("    the engine plugin's share of mj_step: %.1f %% (%.3f of %.3f s); plain mj_step of the scene without the "
+                    "plugin %.3f s: mj_step with it %.2fx\n",
+                    100.0 * b->plugin / stepping, b->plugin, stepping, b->plain, stepping / b->plain);
+      }
+      std::printf("    profile (%% of wall): physics %.1f, LiDAR rays %.1f, readout %.1f, perception %.1f, "
                   "planner %.1f, control+safety %.1f, pedestrians %.1f, bookkeeping %.1f, video %.1f, setup (load, "
                   "attach) %.1f; accounted %.1f\n",
                   p.physics / w, p.sensors / w, p.measure / w, p.perception / w, p.planner / w, p.control / w,
