@@ -86,8 +86,8 @@ const std::vector<std::string>& EnginePluginAttributes() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
     for (const SceneKey& k : SceneKeyTable())
-      if (k.name.find('<') == std::string::npos && k.name != "run_seed") out.push_back(k.name);
-    return out;  // "seed" (ApplyOptions: the run seed) is among them, from the table
+      if (!k.PluginAttribute().empty()) out.push_back(k.PluginAttribute());
+    return out;
   }();
   return names;
 }

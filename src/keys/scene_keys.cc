@@ -419,9 +419,15 @@ void CheckKeyValue(const std::string& name, double v, const std::string& where) 
   if (!k.range.Contains(v)) throw InputError(where + " must be " + k.range.Requirement(k.unit) + " (got " + KeyNumberText(v) + ")");
 }
 
+std::string SceneKey::PluginAttribute() const {
+  if (name.find('<') != std::string::npos || name == "seed") return "";
+  return name == "run_seed" ? "seed" : name;
+}
+
 std::string SceneKeysMarkdown() {
   std::ostringstream os;
-  os << "| Key | Type | Unit | Default | Allowed | Required | Meaning |\n|---|---|---|---|---|---|---|\n";
+  os << "| Key | Type | Unit | Default | Allowed | Required | Plugin attribute | Meaning |\n"
+        "|---|---|---|---|---|---|---|---|\n";
   for (const SceneKey& k : SceneKeyTable()) {
     std::string allowed;
     if (k.type == KeyType::kChoice) {
@@ -432,8 +438,9 @@ std::string SceneKeysMarkdown() {
     std::string name = k.name;
     for (char& c : name)
       if (c == '<' || c == '>') c = c == '<' ? '{' : '}';  // Markdown would eat <car> as a tag
+    const std::string attribute = k.PluginAttribute();
     os << "| `" << name << "` | " << k.TypeText() << " | " << k.unit << " | " << k.DefaultText() << " | " << allowed
-       << " | " << k.required << " | " << k.doc << " |\n";
+       << " | " << k.required << " | " << (attribute.empty() ? "" : "`" + attribute + "`") << " | " << k.doc << " |\n";
   }
   return os.str();
 }

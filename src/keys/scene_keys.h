@@ -58,6 +58,10 @@ struct SceneKey {
   std::string DefaultText() const;
   // "number", "integer", "2 numbers", "x y pairs", "text", "choice", "names".
   std::string TypeText() const;
+  // Its name as an attribute of the engine plugin's <config> (plugin/engine_plugin.h), or "" when it is
+  // none: per-car and per-pedestrian keys stay in <custom>; the run seed is the attribute "seed" (as
+  // in `--set seed=`), so the generator's own swarmnav/seed has none.
+  std::string PluginAttribute() const;
   // A <numeric> key (kNumber, kInteger, kNumbers, kPoints), as opposed to a <text> one.
   bool numeric() const;
 };

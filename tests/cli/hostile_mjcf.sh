@@ -36,6 +36,21 @@ case_ duplicate_agent 's|data="car0 car1 car2 car3"|data="car0 car0 car2 car3"|'
 case_ goal_outside 's|"swarmnav/goal/car0" data="[^"]*"|"swarmnav/goal/car0" data="100 100"|' 'swarmnav/goal/car0" lies outside the arena'
 case_ rays_below_sensors 's|"swarmnav/lidar/rays" data="72"|"swarmnav/lidar/rays" data="5"|' "has more LiDAR ray sites (car0_lidar_05 exists)"
 case_ key_typo 's|"swarmnav/goal_radius"|"swarmnav/goal_raduis"|' '<custom> key "swarmnav/goal_raduis": unknown key (known: agents,'
+# The engine plugin's <config>: an attribute it does not declare (MuJoCo's compiler refuses it), a bad
+# value, a car the model lacks, a missing policy file.
+case_ plugin_unknown_attribute 's|<instance name="swarmnav"/>|<instance name="swarmnav"><config key="lidar/rayz" value="8"/></instance>|' 'lidar/rayz'
+case_ plugin_bad_value 's|<instance name="swarmnav"/>|<instance name="swarmnav"><config key="lidar/rays" value="0"/></instance>|' 'lidar/rays'
+case_ plugin_missing_car 's|<instance name="swarmnav"/>|<instance name="swarmnav"><config key="agents" value="car0 car1 car2 car3 car9"/></instance>|' 'car9'
+# A missing policy file is refused where the scene's own planner needs it (check, a rollout of the
+# scene's planner); `rollout --planner orca` does not load it.
+sed 's|<instance name="swarmnav"/>|<instance name="swarmnav"><config key="policy" value="/nonexistent/p.pt"/></instance>|' "$src" > "$d/no_policy.xml"
+for args in "check $d/no_policy.xml" "rollout $d/no_policy.xml --seconds 1 --out $d/out_no_policy"; do
+  out=$(timeout 10 "$sn" $args 2>&1); rc=$?
+  [ "$rc" -eq 2 ] && grep -qF "/nonexistent/p.pt" <<<"$out" || fail "no_policy: $args: rc $rc: $out"
+done
+[ -e "$d/out_no_policy" ] && fail "no_policy: rollout wrote its output folder"
+timeout 10 "$sn" rollout "$d/no_policy.xml" --planner orca --seconds 1 --out "$d/out_no_policy_orca" >/dev/null 2>&1 ||
+  fail "no_policy: rollout --planner orca needs no policy"
 case_ layout_unknown 's|"swarmnav/layout" data="random"|"swarmnav/layout" data="room"|' 'swarmnav/layout" must be circle, random, corridor or custom, not '"'room'"
 # Plugin options through --set: a number given as text, a path-check step that would never finish,
 # unknown keys at the top level and in a group, a planner that does not exist.
