@@ -101,6 +101,9 @@ if(SWARMNAV_WITH_RENDER)
                     rollout models/scenes/real_random.xml --fps 1e9 --frames /tmp/sn_cli_frames --out /tmp/sn_cli_fps)
   add_test(NAME cli.kill_video COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_video.sh ${SN} ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.kill_video PROPERTIES TIMEOUT 120)
+  # Recording a run (--video, --frames) leaves its trajectories and events byte for byte as they are.
+  add_test(NAME cli.video_same_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/video_same_run.sh ${SN} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.video_same_run PROPERTIES TIMEOUT 300 ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 endif()
 # SIGKILLs at random instants of table2 never leave a mixed table (WriteFilesAtomic + RecoverCommit).
 add_test(NAME cli.kill_table2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_table2.sh ${SN})
