@@ -18,7 +18,9 @@ section() {  # section FILE NAME COMMAND...
   grep -qxF "$begin" "$file" && grep -qxF "$end" "$file" || { echo "$file: $name markers missing" >&2; exit 2; }
   local table tmp
   table=$("$sn" "$@")
-  tmp=$(mktemp "$file.XXXXXX")
+  # --check writes its copy outside the tree: a temporary beside the file would appear in the working
+  # directory of tests running at the same time (tests/cli/expect_exit.sh checks that it gains no entry).
+  if [ $check = 1 ]; then tmp=$(mktemp); else tmp=$(mktemp "$file.XXXXXX"); fi
   awk -v begin="$begin" -v end="$end" -v table="$table" '
     $0 == begin { print; print table; skip = 1; next }
     $0 == end { skip = 0 }
