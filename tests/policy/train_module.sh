@@ -25,6 +25,13 @@ LD_DEBUG=files OPENBLAS_NUM_THREADS=1 "$sn" train --config "$root/tests/mpi/tiny
   fail "train: $(grep -v ' file=\| calling \|^ *[0-9]*: *$' t.log | tail -3)"
 [ "$(loaded libswarmnav_train.so t.log)" -ge 1 ] && [ "$(loaded libtorch t.log)" -ge 1 ] || fail "train did not load the module and libtorch"
 [ -e run/final.pt ] || fail "train wrote no final.pt"
+# Started by its bare name through $PATH (the loader then names it "swarmnav"), from another directory:
+# the module is found beside the binary's real location.
+mkdir elsewhere
+(cd elsewhere && PATH="$(cd "$(dirname "$sn")" && pwd):$PATH" OPENBLAS_NUM_THREADS=1 swarmnav train \
+  --config "$root/tests/mpi/tiny_train.yaml" --out run --seed 2 --threads 1 --quiet >/dev/null 2>../p.log) ||
+  fail "train found through \$PATH: $(tail -3 p.log)"
+[ -e elsewhere/run/final.pt ] || fail "train through \$PATH wrote no final.pt"
 out=$(SWARMNAV_TRAIN_MODULE=/nonexistent/libswarmnav_train.so "$sn" train --config "$root/tests/mpi/tiny_train.yaml" --out gone --seed 2 2>&1); rc=$?
 [ "$rc" -eq 2 ] && grep -qF "training needs the module libswarmnav_train.so, which is not there (looked for /nonexistent/libswarmnav_train.so" <<<"$out" ||
   fail "missing module: rc $rc $out"
