@@ -26,7 +26,7 @@ struct TableArgs {
   std::string scenes =
       "models/scenes/real_random.xml,models/scenes/real_corridor.xml,models/scenes/real_circle_static.xml,"
       "models/scenes/real_circle_pedestrians.xml";
-  std::string planner, policy, extra, out = "media", name = "realworld";  // planner "": each scene's
+  std::string planner, policy, extra, out = "out/tables", name = "realworld";  // planner "": each scene's
   int seeds = 20, first_seed = 1, threads = 2;
   double seconds = 0.0;  // 0: each scene's swarmnav/time_limit
 };

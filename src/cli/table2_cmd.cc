@@ -15,7 +15,7 @@ namespace swarmnav::cli {
 namespace {
 
 struct Table2Args {
-  std::string methods = "orca,rvo,pca", config = "models/configs/swarmnav.yaml", out = "media";
+  std::string methods = "orca,rvo,pca", config = "models/configs/swarmnav.yaml", out = "out/tables";
   std::string paper = "media/paper/table2.csv", rows, notes;
   int trials = 100, threads = 2;
   uint64_t seed = 1000;

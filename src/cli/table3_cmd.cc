@@ -16,7 +16,7 @@ namespace swarmnav::cli {
 namespace {
 
 struct Table3Args {
-  std::string methods = "rl-rvo,swarmnav", config = "models/configs/swarmnav.yaml", out = "media", name = "table3";
+  std::string methods = "rl-rvo,swarmnav", config = "models/configs/swarmnav.yaml", out = "out/tables", name = "table3";
   std::string paper = "media/paper/table3.csv", robots = "40,60";
   // The paper gives no map size; 60 robots on a 10 m circle would start 0.12 m apart.
   std::string maps = "20";

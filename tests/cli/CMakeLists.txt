@@ -31,6 +31,8 @@ swarmnav_cli_test(yaml_huge_radius 2 "bad_radius.yaml: world.robot_radius: must 
 swarmnav_cli_test(yaml_unknown_section 2 "reward_section.yaml: reward: unknown section"
                   eval --config tests/cli/data/reward_section.yaml --trials 1)
 swarmnav_cli_test(help 0 "eval" --help)
+# The table commands write under out/tables unless told (never into the repository's media/ by default).
+swarmnav_cli_test(table2_default_out 0 "out/tables" table2 --help)
 # A real evaluation: ORCA on the default row writes its JSON with the documented keys.
 add_test(NAME cli.eval_json COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval_json.sh ${SN})
 set_tests_properties(cli.eval_json PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 300)
