@@ -50,9 +50,10 @@ SWARMNAV_COMMAND("check", "Load MJCF models and step them, reporting MuJoCo warn
       swarmnav::CheckOptions options = a->options;
       if (swarmnav::EnginePluginInstance(m.get()) >= 0) options.drive = false;
       const swarmnav::CheckReport r = swarmnav::CheckModel(m.get(), options, f);
+      // MuJoCo 3 sizes contacts and constraints by its arena; nconmax / njmax are legacy hints (-1: unset).
+      auto of = [](int hint) { return hint > 0 ? "/" + std::to_string(hint) : std::string(); };
       std::cout << f << ": " << (r.ok() ? "ok" : "PROBLEMS") << ", " << r.steps << " steps to t=" << r.sim_time
-                << " s, max ncon " << r.max_ncon << "/" << r.nconmax << ", max nefc " << r.max_nefc << "/" << r.njmax
-                << "\n";
+                << " s, max ncon " << r.max_ncon << of(r.nconmax) << ", max nefc " << r.max_nefc << of(r.njmax) << "\n";
       for (const std::string& p : r.problems) std::cout << "  " << p << "\n";
       if (r.problem_count > static_cast<int>(r.problems.size()))
         std::cout << "  ... " << r.problem_count << " steps with problems in all\n";

@@ -33,6 +33,12 @@ swarmnav_cli_test(yaml_unknown_section 2 "reward_section.yaml: reward: unknown s
 swarmnav_cli_test(help 0 "eval" --help)
 # The table commands write under out/tables unless told (never into the repository's media/ by default).
 swarmnav_cli_test(table2_default_out 0 "out/tables" table2 --help)
+if(SWARMNAV_WITH_MUJOCO)
+  # The project's own models load and step: the bare car (no plugin, no goals) and the pedestrian.
+  swarmnav_cli_test(check_car_model 0 "models/cars/ackermann_car.xml: ok, 250 steps to t=1 s" check models/cars/ackermann_car.xml --seconds 1)
+  swarmnav_cli_test(check_pedestrian_model 0 "models/obstacles/pedestrian.xml: ok, 250 steps to t=1 s, max ncon 0, max nefc 0"
+                    check models/obstacles/pedestrian.xml --seconds 1)
+endif()
 # A real evaluation: ORCA on the default row writes its JSON with the documented keys.
 add_test(NAME cli.eval_json COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval_json.sh ${SN})
 set_tests_properties(cli.eval_json PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 300)
