@@ -85,6 +85,10 @@ if(SWARMNAV_WITH_MUJOCO)
   add_subdirectory(src/gap)  # above the plugin: swarmnav gap
 endif()
 add_subdirectory(src/cli)  # last: it links every layer, the plugin included
+set(SWARMNAV_PYTHON ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH "the project's Python (.venv/)")
+if(TARGET swarmnav_policy AND EXISTS ${SWARMNAV_PYTHON})
+  add_subdirectory(python)  # the Python package swarmnav (policy layer and below)
+endif()
 include(cmake/Install.cmake)
 include(cmake/SwarmNavRegression.cmake)  # swarmnav_add_scene_regression for the project's own scene tests
 if(SWARMNAV_BUILD_FUZZ)

@@ -16,3 +16,11 @@ elif [ $# -gt 0 ]; then
 fi
 # Progress lines are dropped; warnings and errors stay. pipefail keeps cmake's exit status.
 cmake --build "$build" -j "$jobs" 2>&1 | sed -E '/^\[[0-9]+\/[0-9]+\] /d'
+# The Python package (build/python/swarmnav) in the project's Python environment: a .pth file that puts
+# the build's package directory on .venv's path, so `import swarmnav` works there (python/CMakeLists.txt).
+venv=${SWARMNAV_VENV:-$root/.venv}
+if [ -d "$build/python/swarmnav" ] && [ -x "$venv/bin/python" ]; then
+  site=$("$venv/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+  want="$build/python"
+  [ "$(cat "$site/swarmnav-build.pth" 2>/dev/null)" = "$want" ] || echo "$want" > "$site/swarmnav-build.pth"
+fi

@@ -6,7 +6,7 @@
 include(GNUInstallDirs)
 add_library(swarmnav_policy STATIC
   policy_config.cc checkpoint.cc torch_archive.cc policy_weights.cc fast_policy.cc vec_env.cc policy_planner.cc
-  training_module.cc)
+  parallel_env.cc training_module.cc)
 target_link_libraries(swarmnav_policy
   PUBLIC swarmnav_eval swarmnav_planners swarmnav_world swarmnav_core Eigen3::Eigen
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})

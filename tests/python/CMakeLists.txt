@@ -9,3 +9,10 @@ add_test(NAME python.engine_plugin
          COMMAND ${SWARMNAV_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_engine_plugin.py)
 set_tests_properties(python.engine_plugin PROPERTIES LABELS python TIMEOUT 600
   ENVIRONMENT "SWARMNAV_PLUGIN_LIB=$<TARGET_FILE:swarmnav_mujoco>;SWARMNAV_BIN=$<TARGET_FILE:swarmnav>;SWARMNAV_ROOT=${PROJECT_SOURCE_DIR};MUJOCO_GL=osmesa;OPENBLAS_NUM_THREADS=1")
+# The swarmnav package (python/): PettingZoo's API tests, equality with swarmnav eval, bad arguments.
+if(TARGET swarmnav_python)
+  add_test(NAME python.envs
+           COMMAND ${SWARMNAV_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_python_envs.py)
+  set_tests_properties(python.envs PROPERTIES LABELS python TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SWARMNAV_BIN=$<TARGET_FILE:swarmnav>;SWARMNAV_ROOT=${PROJECT_SOURCE_DIR};OPENBLAS_NUM_THREADS=1")
+endif()

@@ -1,0 +1,173 @@
+// swarmnav._swarmnav: the C++ behind the Python package (python/swarmnav). Numpy arrays in and out; the
+// GIL is released while the world steps. Bad arguments raise ValueError with SwarmNav's message.
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/string.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "core/data_path.h"
+#include "policy/checkpoint.h"
+#include "policy/fast_policy.h"
+#include "policy/parallel_env.h"
+
+namespace nb = nanobind;
+using namespace nb::literals;
+
+namespace swarmnav {
+namespace {
+
+using FloatArray = nb::ndarray<nb::numpy, float>;
+
+FloatArray ToNumpy(const std::vector<float>& v, size_t rows, size_t cols) {
+  auto* data = new std::vector<float>(v);  // owned by the array
+  nb::capsule owner(data, [](void* p) noexcept { delete static_cast<std::vector<float>*>(p); });
+  const size_t shape[2] = {rows, cols};
+  return FloatArray(data->data(), 2, shape, owner);
+}
+
+nb::ndarray<nb::numpy, uint8_t> ToNumpy(const std::vector<uint8_t>& v) {
+  auto* data = new std::vector<uint8_t>(v);
+  nb::capsule owner(data, [](void* p) noexcept { delete static_cast<std::vector<uint8_t>*>(p); });
+  const size_t shape[1] = {v.size()};
+  return nb::ndarray<nb::numpy, uint8_t>(data->data(), 1, shape, owner);
+}
+
+// A policy checkpoint run torch-free (the project's Eigen forward pass), as `swarmnav eval` runs it.
+class Policy {
+ public:
+  explicit Policy(const std::string& path) : path_(ResolveDataPath(path)) {
+    CheckpointMeta meta = ReadSidecar(path_);
+    policy_ = std::make_unique<FastPolicy>(LoadPolicyWeights(path_, &meta));
+    obs_dim_ = policy_->weights().obs_dim();
+    method_ = meta.method;
+  }
+  // The mean action (the deterministic policy) of each row of obs [n, obs_dim].
+  FloatArray Mean(nb::ndarray<const float, nb::ndim<2>, nb::c_contig, nb::device::cpu> obs) {
+    if (static_cast<int>(obs.shape(1)) != obs_dim_)
+      throw InputError("obs: expected rows of " + std::to_string(obs_dim_) + " values, got " + std::to_string(obs.shape(1)));
+    const int n = static_cast<int>(obs.shape(0));
+    std::vector<float> out(static_cast<size_t>(n) * 2, 0.0f);
+    // Copied as PolicyPlanner holds its batch (a std::vector): the forward pass then runs on memory laid
+    // out as the C++ planner's, and gives its actions bit for bit.
+    std::vector<float> in(obs.data(), obs.data() + static_cast<size_t>(n) * obs_dim_);
+    if (n > 0) {
+      nb::gil_scoped_release release;
+      policy_->Mean(in, n, out);
+    }
+    return ToNumpy(out, n, 2);
+  }
+  int obs_dim() const { return obs_dim_; }
+  const std::string& path() const { return path_; }
+  const std::string& method() const { return method_; }
+
+ private:
+  std::string path_, method_;
+  std::unique_ptr<FastPolicy> policy_;
+  int obs_dim_ = 0;
+};
+
+}  // namespace
+}  // namespace swarmnav
+
+NB_MODULE(_swarmnav, m) {
+  using namespace swarmnav;
+  m.doc() = "SwarmNav's C++ core: the 2-D world as a multi-agent environment and the torch-free policy.";
+  nb::register_exception_translator([](const std::exception_ptr& p, void*) {
+    try {
+      std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+
+  nb::class_<ParallelWorldEnv>(m, "World2D",
+                               "One 2-D world: every robot an agent (observation eq. 4, action Δv of eq. 6, reward eq. 15).")
+      .def("__init__",
+           [](ParallelWorldEnv* self, const std::string& layout, double map_size, int robots, int obstacles,
+              int static_obstacles, double start_jitter, const std::string& config, double action_clip, bool use_ap) {
+             ParallelEnvSpec spec;
+             spec.scenario.layout = layout;
+             spec.scenario.map_size = map_size;
+             spec.scenario.robots = robots;
+             spec.scenario.dynamic_obstacles = obstacles;
+             spec.scenario.static_obstacles = static_obstacles;
+             spec.scenario.start_jitter = start_jitter;
+             spec.config = LoadConfig(ResolveDataPath(config));
+             spec.action_clip = action_clip;
+             spec.use_ap = use_ap;
+             new (self) ParallelWorldEnv(std::move(spec));
+           },
+           "layout"_a = "circle", "map_size"_a = 10.0, "robots"_a = 10, "obstacles"_a = 0, "static_obstacles"_a = 0,
+           "start_jitter"_a = 0.0, "config"_a = "models/configs/swarmnav.yaml", "action_clip"_a = 1.5, "use_ap"_a = true)
+      .def("reset", &ParallelWorldEnv::Reset, "seed"_a, "A new episode: trial 0 of `swarmnav eval --seed seed`.")
+      .def(
+          "step",
+          [](ParallelWorldEnv& e, nb::ndarray<const float, nb::ndim<2>, nb::c_contig, nb::device::cpu> actions) {
+            if (static_cast<int>(actions.shape(0)) != e.robots() || actions.shape(1) != 2)
+              throw InputError("actions: expected shape (" + std::to_string(e.robots()) + ", 2)");
+            std::span<const float> a(actions.data(), actions.size());
+            nb::gil_scoped_release release;
+            e.Step(a);
+          },
+          "actions"_a, "One control step; row i is robot i's Δv (eq. 6).")
+      .def_prop_ro("robots", &ParallelWorldEnv::robots)
+      .def_prop_ro("obs_dim", &ParallelWorldEnv::obs_dim)
+      .def_prop_ro("obs", [](const ParallelWorldEnv& e) { return ToNumpy(e.obs(), e.robots(), e.obs_dim()); }, nb::rv_policy::move)
+      .def_prop_ro("active", [](const ParallelWorldEnv& e) { return ToNumpy(e.active()); }, nb::rv_policy::move)
+      .def_prop_ro("rewards", [](const ParallelWorldEnv& e) { return ToNumpy(e.rewards(), e.robots(), 1); }, nb::rv_policy::move)
+      .def_prop_ro("terminated", [](const ParallelWorldEnv& e) { return ToNumpy(e.terminated()); }, nb::rv_policy::move)
+      .def_prop_ro("truncated", &ParallelWorldEnv::truncated)
+      .def_prop_ro("done", &ParallelWorldEnv::done)
+      .def_prop_ro("steps", [](const ParallelWorldEnv& e) { return e.world().steps(); })
+      .def_prop_ro("dt", [](const ParallelWorldEnv& e) { return e.world().config().world.dt; })
+      .def_prop_ro("status", [](const ParallelWorldEnv& e) {
+        switch (e.world().status()) {
+          case TrialStatus::kRunning: return "running";
+          case TrialStatus::kSuccess: return "success";
+          case TrialStatus::kCollision: return "collision";
+          case TrialStatus::kTimeout: return "timeout";
+        }
+        return "running";
+      })
+      .def_prop_ro("positions", [](const ParallelWorldEnv& e) {
+        std::vector<float> p;
+        for (const Robot& r : e.world().robots()) {
+          p.push_back(static_cast<float>(r.position.x));
+          p.push_back(static_cast<float>(r.position.y));
+        }
+        return ToNumpy(p, e.robots(), 2);
+      }, nb::rv_policy::move)
+      .def_prop_ro("positions64", [](const ParallelWorldEnv& e) {
+        nb::list out;
+        for (const Robot& r : e.world().robots()) out.append(nb::make_tuple(r.position.x, r.position.y));
+        return out;
+      })
+      .def_prop_ro("goals", [](const ParallelWorldEnv& e) {
+        nb::list out;
+        for (const Robot& r : e.world().robots()) out.append(nb::make_tuple(r.goal.x, r.goal.y));
+        return out;
+      })
+      .def_prop_ro("arrival_steps", [](const ParallelWorldEnv& e) {
+        nb::list out;
+        const double dt = e.world().config().world.dt;
+        for (const Robot& r : e.world().robots()) {
+          if (r.arrived)
+            out.append(nb::int_(static_cast<long>(std::lround(r.arrival_time / dt))));
+          else
+            out.append(nb::none());
+        }
+        return out;
+      })
+      .def_prop_ro("map_size", [](const ParallelWorldEnv& e) { return e.spec().scenario.map_size; });
+
+  nb::class_<Policy>(m, "Policy", "A SwarmNav policy checkpoint, run torch-free as swarmnav eval runs it.")
+      .def(nb::init<const std::string&>(), "path"_a)
+      .def("mean", &Policy::Mean, "obs"_a, "The mean action of each observation row.")
+      .def_prop_ro("obs_dim", &Policy::obs_dim)
+      .def_prop_ro("path", &Policy::path)
+      .def_prop_ro("method", &Policy::method);
+}

@@ -1,0 +1,17 @@
+"""SwarmNav from Python: the 2-D swarm world as a PettingZoo ParallelEnv and the shipped policies.
+
+    import swarmnav
+    env = swarmnav.parallel_env(layout="circle", robots=10, obstacles=5, map_size=10)
+    obs, infos = env.reset(seed=1000)
+    policy = swarmnav.Policy.load("models/policies/swarmnav.pt")
+    while env.agents:
+        obs, rewards, terminations, truncations, infos = env.step(policy.act(obs, env.agents))
+
+Every robot is an agent ("robot_0", ...) with the paper's observation (eq. 4), action (Δv of eq. 6)
+and reward (eq. 10-15); an episode is trial 0 of `swarmnav eval --seed S` with the same options.
+"""
+from swarmnav._swarmnav import World2D
+from swarmnav.envs import SwarmNavParallelEnv, parallel_env
+from swarmnav.policy import Policy
+
+__all__ = ["SwarmNavParallelEnv", "parallel_env", "Policy", "World2D"]

@@ -1,0 +1,126 @@
+"""The `swarmnav` Python package: PettingZoo's own API tests on the 2-D world's ParallelEnv (three
+layouts), an episode of the shipped policy from Python equal to `swarmnav eval` of the same seed, and
+bad arguments raising ValueError naming the argument. Run by ctest (tests/python/CMakeLists.txt)."""
+import csv
+import os
+import subprocess
+
+import numpy as np
+import pytest
+from pettingzoo.test import parallel_api_test, parallel_seed_test
+
+import swarmnav
+
+ROOT = os.environ.get("SWARMNAV_ROOT", os.path.join(os.path.dirname(__file__), "..", ".."))
+BIN = os.environ.get("SWARMNAV_BIN", os.path.join(ROOT, "build", "bin", "swarmnav"))
+POLICY = "models/policies/swarmnav.pt"
+
+LAYOUTS = [dict(layout="circle", robots=10, obstacles=5, map_size=10),
+           dict(layout="random", robots=8, obstacles=2, map_size=10),
+           dict(layout="corridor", robots=6, obstacles=0, map_size=10)]
+
+
+@pytest.mark.parametrize("kwargs", LAYOUTS, ids=lambda k: k["layout"])
+def test_pettingzoo_parallel_api(kwargs):
+  parallel_api_test(swarmnav.parallel_env(**kwargs), num_cycles=200)
+
+
+@pytest.mark.parametrize("kwargs", LAYOUTS, ids=lambda k: k["layout"])
+def test_pettingzoo_seed(kwargs):
+  parallel_seed_test(lambda: swarmnav.parallel_env(**kwargs))
+
+
+def trace_of(tmp_path, seed, kwargs):
+  """swarmnav eval's trial 0 of `seed`: its per-trial JSON fields and the trace's last row per robot."""
+  out = tmp_path / f"e{seed}"
+  out.mkdir()
+  args = [BIN, "eval", "--method", "swarmnav", "--policy", POLICY, "--layout", kwargs["layout"],
+          "--map", str(kwargs["map_size"]), "--robots", str(kwargs["robots"]), "--obstacles", str(kwargs["obstacles"]),
+          "--trials", "1", "--seed", str(seed), "--threads", "1", "--json", str(out / "e.json"), "--trace", str(out / "t.csv")]
+  subprocess.run(args, check=True, capture_output=True, cwd=ROOT, env=dict(os.environ, OPENBLAS_NUM_THREADS="1"))
+  import json
+  trial = json.load(open(out / "e.json"))["per_trial"][0]
+  last = {}
+  with open(out / "t.csv") as f:
+    for r in csv.DictReader(l for l in f if not l.startswith("#")):
+      if r["kind"] == "robot":
+        last[int(r["agent"][len("robot"):])] = (float(r["time"]), float(r["x"]), float(r["y"]))
+  return trial, last
+
+
+@pytest.mark.parametrize("seed", [1000, 7])
+@pytest.mark.parametrize("kwargs", LAYOUTS[:2], ids=lambda k: k["layout"])
+def test_a_policy_episode_equals_swarmnav_eval(tmp_path, seed, kwargs):
+  trial, last = trace_of(tmp_path, seed, kwargs)
+  env = swarmnav.parallel_env(**kwargs)
+  policy = swarmnav.Policy.load(POLICY)
+  obs, _ = env.reset(seed=seed)
+  while env.agents:
+    obs, _, _, _, _ = env.step(policy.act(obs, env.agents))
+  w = env.world
+  assert w.status == trial["status"]
+  assert w.steps * w.dt == pytest.approx(trial["time"], abs=1e-9)
+  arrived = [s for s in w.arrival_steps if s is not None]
+  assert len(arrived) == trial["arrived"]
+  for i, (x, y) in enumerate(w.positions64):
+    _, tx, ty = last[i]
+    assert abs(x - tx) <= 5e-7 + 1e-12 and abs(y - ty) <= 5e-7 + 1e-12, (i, (x, y), (tx, ty))  # the trace's 6 decimals
+
+
+def test_rewards_terminations_and_render():
+  env = swarmnav.parallel_env(layout="circle", robots=4, map_size=5, render_mode="rgb_array")
+  obs, _ = env.reset(seed=3)
+  assert set(obs) == {f"robot_{i}" for i in range(4)}
+  assert all(o.shape == (env.world.obs_dim,) and o.dtype == np.float32 for o in obs.values())
+  history = {a: [] for a in env.possible_agents}
+  ended = {}
+  policy = swarmnav.Policy.load(POLICY)
+  while env.agents:
+    obs, rewards, term, trunc, _ = env.step(policy.act(obs, env.agents))
+    for a, r in rewards.items():
+      history[a].append(r)
+      if term[a]:
+        ended[a] = r
+      assert not trunc[a]
+  assert env.world.status == "success" and set(ended) == set(env.possible_agents)
+  # Each robot's reward of its arrival step holds r_g = g of eq. (13): the largest reward of its episode,
+  # and the same for all four (each arrives alone at its goal: the same r_rvo and r_ap there).
+  for a, r in ended.items():
+    assert r == max(history[a]) and r > 5.0
+  assert len(set(ended.values())) == 1
+  frame = env.render()
+  assert frame.shape == (240, 240, 3) and frame.dtype == np.uint8
+  assert (frame == (40, 90, 220)).all(axis=-1).sum() > 0  # the robots are drawn
+
+
+@pytest.mark.parametrize("kwargs, fragment", [
+    (dict(layout="maze"), "layout"),
+    (dict(robots=-1), "robots"),
+    (dict(robots=2.5), "robots"),
+    (dict(map_size=-3), "map"),
+    (dict(config="/nonexistent.yaml"), "/nonexistent.yaml"),
+])
+def test_bad_constructor_arguments_raise(kwargs, fragment):
+  with pytest.raises(ValueError) as e:
+    swarmnav.parallel_env(**kwargs)
+  assert fragment in str(e.value)
+
+
+def test_bad_actions_and_checkpoints_raise():
+  env = swarmnav.parallel_env(robots=3, map_size=5)
+  env.reset(seed=1)
+  good = {a: np.zeros(2, np.float32) for a in env.agents}
+  with pytest.raises(ValueError, match="not finite"):
+    env.step({**good, "robot_0": np.array([np.nan, 0.0])})
+  with pytest.raises(ValueError, match="expected shape"):
+    env.step({**good, "robot_1": np.zeros(3)})
+  with pytest.raises(ValueError, match="no action for robot_2"):
+    env.step({"robot_0": good["robot_0"], "robot_1": good["robot_1"]})
+  with pytest.raises(ValueError, match="unknown agent"):
+    env.step({**good, "robot_9": good["robot_0"]})
+  with pytest.raises(ValueError, match="seed"):
+    env.reset(seed=-4)
+  with pytest.raises(ValueError, match="nosuch.pt"):
+    swarmnav.Policy.load("nosuch.pt")
+  with pytest.raises(ValueError, match="obs"):
+    swarmnav.Policy.load(POLICY).mean(np.zeros((2, 5), np.float32))
