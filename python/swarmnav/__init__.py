@@ -13,5 +13,6 @@ and reward (eq. 10-15); an episode is trial 0 of `swarmnav eval --seed S` with t
 from swarmnav._swarmnav import World2D
 from swarmnav.envs import SwarmNavParallelEnv, parallel_env
 from swarmnav.policy import Policy
+from swarmnav.single import SingleRobotEnv
 
-__all__ = ["SwarmNavParallelEnv", "parallel_env", "Policy", "World2D"]
+__all__ = ["SwarmNavParallelEnv", "SingleRobotEnv", "parallel_env", "Policy", "World2D"]

@@ -16,3 +16,10 @@ if(TARGET swarmnav_python)
   set_tests_properties(python.envs PROPERTIES LABELS python TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SWARMNAV_BIN=$<TARGET_FILE:swarmnav>;SWARMNAV_ROOT=${PROJECT_SOURCE_DIR};OPENBLAS_NUM_THREADS=1")
 endif()
+if(TARGET swarmnav_python)
+  # The Python example runs and its policy episode succeeds.
+  add_test(NAME python.examples COMMAND ${SWARMNAV_TEST_PYTHON} ${PROJECT_SOURCE_DIR}/examples/python/random_agents.py)
+  set_tests_properties(python.examples PROPERTIES LABELS python WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PASS_REGULAR_EXPRESSION "policy: success after 107 steps, 10/10 arrived"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;OPENBLAS_NUM_THREADS=1")
+endif()

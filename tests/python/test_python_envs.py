@@ -124,3 +124,23 @@ def test_bad_actions_and_checkpoints_raise():
     swarmnav.Policy.load("nosuch.pt")
   with pytest.raises(ValueError, match="obs"):
     swarmnav.Policy.load(POLICY).mean(np.zeros((2, 5), np.float32))
+
+
+def test_single_robot_env_passes_gymnasiums_env_checker():
+  from gymnasium.utils.env_checker import check_env
+  env = swarmnav.SingleRobotEnv(layout="circle", robots=6, obstacles=2, map_size=8)
+  check_env(env, skip_render_check=True)
+  # The learner driven by the policy too: the same run as the parallel env of that seed.
+  obs, _ = env.reset(seed=11)
+  policy = swarmnav.Policy.load(POLICY)
+  ended = False
+  while not ended:
+    obs, r, term, trunc, _ = env.step(policy.mean(obs[None, :])[0])
+    ended = term or trunc
+  par = swarmnav.parallel_env(layout="circle", robots=6, obstacles=2, map_size=8)
+  o, _ = par.reset(seed=11)
+  while "robot_0" in par.agents:
+    o, *_ = par.step(policy.act(o, par.agents))
+  # robot 0 acted alone in its batch in the single-agent run: its float sums differ from the batched
+  # run in the last bits, so the two runs agree to within a millimetre, not bit for bit.
+  np.testing.assert_allclose(env.world.positions64[0], par.world.positions64[0], atol=1e-3)
