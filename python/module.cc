@@ -4,6 +4,7 @@
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/string.h>
 
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -117,6 +118,8 @@ NB_MODULE(_swarmnav, m) {
       .def_prop_ro("robots", &ParallelWorldEnv::robots)
       .def_prop_ro("obs_dim", &ParallelWorldEnv::obs_dim)
       .def_prop_ro("obs", [](const ParallelWorldEnv& e) { return ToNumpy(e.obs(), e.robots(), e.obs_dim()); }, nb::rv_policy::move)
+      .def_prop_ro("last_obs", [](const ParallelWorldEnv& e) { return ToNumpy(e.last_obs(), e.robots(), e.obs_dim()); },
+                   nb::rv_policy::move)
       .def_prop_ro("active", [](const ParallelWorldEnv& e) { return ToNumpy(e.active()); }, nb::rv_policy::move)
       .def_prop_ro("rewards", [](const ParallelWorldEnv& e) { return ToNumpy(e.rewards(), e.robots(), 1); }, nb::rv_policy::move)
       .def_prop_ro("terminated", [](const ParallelWorldEnv& e) { return ToNumpy(e.terminated()); }, nb::rv_policy::move)
@@ -163,6 +166,57 @@ NB_MODULE(_swarmnav, m) {
         return out;
       })
       .def_prop_ro("map_size", [](const ParallelWorldEnv& e) { return e.spec().scenario.map_size; });
+
+  nb::class_<BatchWorldEnv>(m, "BatchWorld",
+                            "Many 2-D worlds stepped together on threads; slot s = world s // robots, robot s % robots.")
+      .def("__init__",
+           [](BatchWorldEnv* self, int worlds, const std::string& layout, double map_size, int robots, int obstacles,
+              int static_obstacles, double start_jitter, const std::string& config, double action_clip, uint64_t seed,
+              int threads) {
+             ParallelEnvSpec spec;
+             spec.scenario.layout = layout;
+             spec.scenario.map_size = map_size;
+             spec.scenario.robots = robots;
+             spec.scenario.dynamic_obstacles = obstacles;
+             spec.scenario.static_obstacles = static_obstacles;
+             spec.scenario.start_jitter = start_jitter;
+             spec.config = LoadConfig(ResolveDataPath(config));
+             spec.action_clip = action_clip;
+             new (self) BatchWorldEnv(spec, worlds, seed, threads);
+           },
+           "worlds"_a, "layout"_a = "circle", "map_size"_a = 10.0, "robots"_a = 10, "obstacles"_a = 0,
+           "static_obstacles"_a = 0, "start_jitter"_a = 0.0, "config"_a = "models/configs/swarmnav.yaml",
+           "action_clip"_a = 1.5, "seed"_a = 0, "threads"_a = 2)
+      .def("reset", &BatchWorldEnv::Reset, "seed"_a)
+      .def(
+          "step",
+          [](BatchWorldEnv& e, nb::ndarray<const float, nb::ndim<2>, nb::c_contig, nb::device::cpu> actions) {
+            if (static_cast<int>(actions.shape(0)) != e.slots() || actions.shape(1) != 2)
+              throw InputError("actions: expected shape (" + std::to_string(e.slots()) + ", 2)");
+            for (size_t k = 0; k < actions.size(); ++k)
+              if (!std::isfinite(actions.data()[k])) throw InputError("actions: not finite");
+            std::span<const float> a(actions.data(), actions.size());
+            nb::gil_scoped_release release;
+            e.Step(a);
+          },
+          "actions"_a)
+      .def(
+          "step_zero",
+          [](BatchWorldEnv& e, int steps) {
+            nb::gil_scoped_release release;
+            e.StepZero(steps);
+          },
+          "steps"_a, "steps with zero actions in C++ alone (the benchmark's baseline)")
+      .def_prop_ro("slots", &BatchWorldEnv::slots)
+      .def_prop_ro("obs_dim", &BatchWorldEnv::obs_dim)
+      .def_prop_ro("episodes", &BatchWorldEnv::episodes)
+      .def_prop_ro("obs", [](const BatchWorldEnv& e) { return ToNumpy(e.obs(), e.slots(), e.obs_dim()); }, nb::rv_policy::move)
+      .def_prop_ro("final_obs", [](const BatchWorldEnv& e) { return ToNumpy(e.final_obs(), e.slots(), e.obs_dim()); },
+                   nb::rv_policy::move)
+      .def_prop_ro("active", [](const BatchWorldEnv& e) { return ToNumpy(e.active()); }, nb::rv_policy::move)
+      .def_prop_ro("rewards", [](const BatchWorldEnv& e) { return ToNumpy(e.rewards(), e.slots(), 1); }, nb::rv_policy::move)
+      .def_prop_ro("terminated", [](const BatchWorldEnv& e) { return ToNumpy(e.terminated()); }, nb::rv_policy::move)
+      .def_prop_ro("truncated", [](const BatchWorldEnv& e) { return ToNumpy(e.truncated()); }, nb::rv_policy::move);
 
   nb::class_<Policy>(m, "Policy", "A SwarmNav policy checkpoint, run torch-free as swarmnav eval runs it.")
       .def(nb::init<const std::string&>(), "path"_a)

@@ -14,5 +14,7 @@ from swarmnav._swarmnav import World2D
 from swarmnav.envs import SwarmNavParallelEnv, parallel_env
 from swarmnav.policy import Policy
 from swarmnav.single import SingleRobotEnv
+from swarmnav.vector import SwarmNavVectorEnv, vector_env
 
-__all__ = ["SwarmNavParallelEnv", "SingleRobotEnv", "parallel_env", "Policy", "World2D"]
+__all__ = ["SwarmNavParallelEnv", "SingleRobotEnv", "SwarmNavVectorEnv", "parallel_env", "vector_env", "Policy",
+           "World2D"]

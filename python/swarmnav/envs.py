@@ -80,7 +80,7 @@ class SwarmNavParallelEnv(ParallelEnv):
         raise ValueError(f"actions: unknown agent {agent!r}")
     self._world.step(a)
     rewards_all, term_all, truncated = self._world.rewards, self._world.terminated, self._world.truncated
-    obs = self._world.obs
+    obs = self._world.last_obs  # each agent's observation at the step's end (its final one if it left)
     observations, rewards, terminations, truncations, infos = {}, {}, {}, {}, {}
     for agent in self.agents:
       i = self._index[agent]

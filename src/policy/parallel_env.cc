@@ -25,6 +25,7 @@ void ParallelWorldEnv::Reset(uint64_t seed) {
   const int n = robots();
   active_.assign(n, 1);
   terminated_.assign(n, 0);
+  last_obs_.assign(static_cast<size_t>(n) * obs_dim_, 0.0f);
   rewards_.assign(n, 0.0f);
   truncated_ = false;
   Observe();
@@ -81,11 +82,12 @@ void ParallelWorldEnv::Step(std::span<const float> actions) {
   SensingParams sensing = SensingParams::FromTable(spec_.config.table);
   sensing.max_speed = spec_.config.world.MaxSpeed(sensing.max_speed);
   const double range = std::min(sensing.range, spec_.config.table.r_max);
-  std::vector<float> row(obs_dim_);
+  last_obs_.assign(static_cast<size_t>(n) * obs_dim_, 0.0f);
   for (int i = 0; i < n; ++i) {
     rewards_[i] = 0.0f;
     terminated_[i] = 0;
     if (!was_active[i]) continue;
+    std::span<float> row(last_obs_.data() + static_cast<size_t>(i) * obs_dim_, obs_dim_);
     world_->PerceiveNearest(i, sensing.max_neighbors, views_[i].neighbors, range);
     MakeLocalViewSelf(world_->Self(i), sensing, views_[i]);
     RewardInput in;
@@ -100,6 +102,95 @@ void ParallelWorldEnv::Step(std::span<const float> actions) {
   }
   truncated_ = world_->done() && world_->status() != TrialStatus::kSuccess;
   Observe();
+}
+
+namespace {
+
+uint64_t WorldEpisodeSeed(uint64_t seed, int world, uint64_t episode) {
+  return TrialSeed(TrialSeed(seed, world), static_cast<int>(episode));
+}
+
+}  // namespace
+
+BatchWorldEnv::BatchWorldEnv(const ParallelEnvSpec& spec, int worlds, uint64_t seed, int threads) {
+  if (worlds < 1 || worlds > 4096) throw InputError("num_worlds: must be in [1, 4096], got " + std::to_string(worlds));
+  if (threads < 1 || threads > 256) throw InputError("threads: must be in [1, 256], got " + std::to_string(threads));
+  worlds_.reserve(worlds);
+  for (int k = 0; k < worlds; ++k) worlds_.emplace_back(spec);
+  robots_ = worlds_[0].robots();
+  obs_dim_ = worlds_[0].obs_dim();
+  if (threads > 1) pool_ = std::make_unique<WorkerPool>(threads);
+  const size_t n = static_cast<size_t>(slots());
+  obs_.assign(n * obs_dim_, 0.0f);
+  final_obs_.assign(n * obs_dim_, 0.0f);
+  rewards_.assign(n, 0.0f);
+  active_.assign(n, 0);
+  terminated_.assign(n, 0);
+  truncated_.assign(n, 0);
+  Reset(seed);
+}
+
+void BatchWorldEnv::Reset(uint64_t seed) {
+  seed_ = seed;
+  episode_.assign(worlds_.size(), 0);
+  episodes_ = 0;
+  RunBlocks(pool_.get(), worlds(), [&](int begin, int end, int) {
+    for (int k = begin; k < end; ++k) {
+      worlds_[k].Reset(WorldEpisodeSeed(seed_, k, 0));
+      Gather(k, false);
+    }
+  });
+}
+
+void BatchWorldEnv::Gather(int k, bool step_result) {
+  const ParallelWorldEnv& w = worlds_[k];
+  const size_t s0 = static_cast<size_t>(k) * robots_, row = obs_dim_;
+  std::copy(w.obs().begin(), w.obs().end(), obs_.begin() + s0 * row);
+  for (int i = 0; i < robots_; ++i) {
+    active_[s0 + i] = w.active()[i];
+    rewards_[s0 + i] = step_result ? w.rewards()[i] : 0.0f;
+    terminated_[s0 + i] = step_result ? w.terminated()[i] : 0;
+    truncated_[s0 + i] = 0;
+  }
+}
+
+void BatchWorldEnv::Step(std::span<const float> actions) {
+  if (static_cast<int>(actions.size()) != 2 * slots())
+    throw InputError("actions: expected " + std::to_string(slots()) + " x 2 values, got " + std::to_string(actions.size()));
+  std::vector<uint8_t> reset(worlds_.size(), 0);
+  RunBlocks(pool_.get(), worlds(), [&](int begin, int end, int) {
+    for (int k = begin; k < end; ++k) {
+      ParallelWorldEnv& w = worlds_[k];
+      const size_t s0 = static_cast<size_t>(k) * robots_;
+      std::vector<uint8_t> was_active(active_.begin() + s0, active_.begin() + s0 + robots_);
+      w.Step(actions.subspan(2 * s0, 2 * static_cast<size_t>(robots_)));
+      Gather(k, true);
+      for (int i = 0; i < robots_; ++i)
+        if (terminated_[s0 + i])
+          std::copy_n(w.last_obs().begin() + static_cast<size_t>(i) * obs_dim_, obs_dim_,
+                      final_obs_.begin() + (s0 + i) * obs_dim_);
+      if (!w.done()) continue;
+      // The episode's end: the final observations, truncation of the robots still active, a new episode.
+      std::copy(w.last_obs().begin(), w.last_obs().end(), final_obs_.begin() + s0 * obs_dim_);
+      for (int i = 0; i < robots_; ++i)
+        truncated_[s0 + i] = was_active[i] && !terminated_[s0 + i] && w.truncated();
+      w.Reset(WorldEpisodeSeed(seed_, k, ++episode_[k]));
+      const std::vector<float> rewards(rewards_.begin() + s0, rewards_.begin() + s0 + robots_);
+      const std::vector<uint8_t> term(terminated_.begin() + s0, terminated_.begin() + s0 + robots_);
+      const std::vector<uint8_t> trunc(truncated_.begin() + s0, truncated_.begin() + s0 + robots_);
+      Gather(k, false);
+      std::copy(rewards.begin(), rewards.end(), rewards_.begin() + s0);
+      std::copy(term.begin(), term.end(), terminated_.begin() + s0);
+      std::copy(trunc.begin(), trunc.end(), truncated_.begin() + s0);
+      reset[k] = 1;
+    }
+  });
+  for (uint8_t r : reset) episodes_ += r;
+}
+
+void BatchWorldEnv::StepZero(int steps) {
+  const std::vector<float> zero(2 * static_cast<size_t>(slots()), 0.0f);
+  for (int t = 0; t < steps; ++t) Step(zero);
 }
 
 }  // namespace swarmnav

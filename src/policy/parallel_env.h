@@ -14,6 +14,7 @@
 
 #include "core/config.h"
 #include "core/observation.h"
+#include "core/worker_pool.h"
 #include "planners/planner.h"
 #include "world/scenario.h"
 #include "world/world.h"
@@ -45,6 +46,9 @@ class ParallelWorldEnv {
   int robots() const { return static_cast<int>(world_->robots().size()); }
   int obs_dim() const { return obs_dim_; }
   const std::vector<float>& obs() const { return obs_; }        // robots() × obs_dim(); zero rows when inactive
+  // After a Step: the observation each robot that was active saw at its end (an arrived, collided or
+  // truncated robot's final one; zero rows for robots that were not active).
+  const std::vector<float>& last_obs() const { return last_obs_; }
   const std::vector<uint8_t>& active() const { return active_; }
   const std::vector<float>& rewards() const { return rewards_; }
   const std::vector<uint8_t>& terminated() const { return terminated_; }
@@ -62,9 +66,49 @@ class ParallelWorldEnv {
   std::vector<std::vector<NeighborFeature>> features_;
   std::vector<SelfState> selves_;
   std::vector<Neighbor> scaled_;
-  std::vector<float> obs_, rewards_;
+  std::vector<float> obs_, last_obs_, rewards_;
   std::vector<uint8_t> active_, terminated_;
   bool truncated_ = false;
+};
+
+// Many such worlds stepped together on threads (the Python package's Gymnasium VectorEnv): slot
+// s = world s / R, robot s % R (R robots per world). A world whose episode ended is reset at once with
+// the next seed of the batch's sequence (episode e of world k: seed SplitMix(seed, k, e)); a robot that
+// arrived or collided before its world ended waits, inactive (zero observation and reward), until then.
+// The same results on any thread count.
+class BatchWorldEnv {
+ public:
+  BatchWorldEnv(const ParallelEnvSpec& spec, int worlds, uint64_t seed, int threads);
+  void Reset(uint64_t seed);
+  // actions: slots() × 2. Afterwards per slot: obs (of the episode now running: a new one where the
+  // world was reset), active, rewards, terminated (arrived or collided at this step), truncated (its
+  // world ended otherwise at this step), and final_obs (the observation the step ended on, for slots
+  // that terminated or were truncated).
+  void Step(std::span<const float> actions);
+  // `steps` steps with zero actions, in C++ alone (the Python overhead benchmark's baseline).
+  void StepZero(int steps);
+  int slots() const { return static_cast<int>(worlds_.size()) * robots_; }
+  int worlds() const { return static_cast<int>(worlds_.size()); }
+  int robots() const { return robots_; }
+  int obs_dim() const { return obs_dim_; }
+  const std::vector<float>& obs() const { return obs_; }
+  const std::vector<float>& final_obs() const { return final_obs_; }
+  const std::vector<uint8_t>& active() const { return active_; }
+  const std::vector<float>& rewards() const { return rewards_; }
+  const std::vector<uint8_t>& terminated() const { return terminated_; }
+  const std::vector<uint8_t>& truncated() const { return truncated_; }
+  long long episodes() const { return episodes_; }  // worlds reset so far (after the first Reset)
+
+ private:
+  void Gather(int k, bool step_result);
+  std::vector<ParallelWorldEnv> worlds_;
+  std::unique_ptr<WorkerPool> pool_;
+  std::vector<uint64_t> episode_;  // per world: episodes started
+  uint64_t seed_ = 0;
+  int robots_ = 0, obs_dim_ = 0;
+  long long episodes_ = 0;
+  std::vector<float> obs_, final_obs_, rewards_;
+  std::vector<uint8_t> active_, terminated_, truncated_;
 };
 
 }  // namespace swarmnav

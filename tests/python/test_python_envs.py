@@ -144,3 +144,68 @@ def test_single_robot_env_passes_gymnasiums_env_checker():
   # robot 0 acted alone in its batch in the single-agent run: its float sums differ from the batched
   # run in the last bits, so the two runs agree to within a millimetre, not bit for bit.
   np.testing.assert_allclose(env.world.positions64[0], par.world.positions64[0], atol=1e-3)
+
+
+def test_vector_env_is_the_same_on_any_thread_count_and_seeded():
+  runs = []
+  for threads in (1, 2, 3):
+    v = swarmnav.vector_env(num_worlds=4, robots=6, map_size=8, obstacles=2, threads=threads)
+    assert v.observation_space.shape == (24, v.single_observation_space.shape[0])
+    obs, info = v.reset(seed=5)
+    assert obs in v.observation_space and info["active"].all()
+    rng = np.random.default_rng(0)
+    trace = []
+    for _ in range(60):
+      obs, r, term, trunc, info = v.step(rng.uniform(-1.5, 1.5, (24, 2)).astype(np.float32))
+      trace.append((obs.copy(), r.copy(), term.copy(), trunc.copy()))
+    runs.append(trace)
+  for other in runs[1:]:
+    for a, b in zip(runs[0], other):
+      for x, y in zip(a, b):
+        np.testing.assert_array_equal(x, y)
+  v = swarmnav.vector_env(num_worlds=4, robots=6, map_size=8, obstacles=2)
+  first, _ = v.reset(seed=5)
+  other, _ = v.reset(seed=6)
+  assert not np.array_equal(first, other)
+
+
+def test_vector_env_waiting_slots_and_same_step_autoreset():
+  # Worlds of 4 robots in a 5 m circle driven by the shipped policy: robots arrive one by one and wait,
+  # inactive, until the last one arrives; then the world starts its next episode in the same step.
+  v = swarmnav.vector_env(num_worlds=2, robots=4, map_size=5)
+  policy = swarmnav.Policy.load(POLICY)
+  obs, info = v.reset(seed=3)
+  waited = ended = 0
+  for _ in range(400):
+    act = np.zeros((v.num_envs, 2), np.float32)
+    live = np.flatnonzero(info["active"])
+    act[live] = policy.mean(obs[live])
+    obs, r, term, trunc, info = v.step(act)
+    waiting = ~info["active"]
+    if waiting.any():
+      waited += 1
+      assert (obs[waiting] == 0).all() and (r[waiting & ~term & ~trunc] == 0).all()
+    before = getattr(v, "_episodes_seen", 0)
+    if "_final_obs" in info:
+      done = info["_final_obs"]
+      assert (info["final_obs"][done] != 0).any(axis=1).all()  # they ended on a real observation
+    if v.episodes > before:  # a world's episode ended: its next one runs, all four robots active again
+      ended += v.episodes - before
+      v._episodes_seen = v.episodes
+      assert any(info["active"][4 * w:4 * w + 4].all() and done[4 * w:4 * w + 4].any() for w in range(2))
+    if ended >= 2:
+      break
+  assert waited > 0 and ended >= 2 and v.episodes >= 2
+
+
+def test_vector_env_bad_arguments_raise():
+  with pytest.raises(ValueError, match="num_worlds"):
+    swarmnav.vector_env(num_worlds=0)
+  with pytest.raises(ValueError, match="robots"):
+    swarmnav.vector_env(robots=1.5)
+  v = swarmnav.vector_env(num_worlds=2, robots=3, map_size=5)
+  v.reset(seed=1)
+  with pytest.raises(ValueError, match="expected shape"):
+    v.step(np.zeros((5, 2), np.float32))
+  with pytest.raises(ValueError, match="not finite"):
+    v.step(np.full((6, 2), np.inf, np.float32))
