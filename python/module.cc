@@ -3,6 +3,7 @@
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
 
 #include <cmath>
 #include <cstring>
@@ -14,6 +15,13 @@
 #include "policy/checkpoint.h"
 #include "policy/fast_policy.h"
 #include "policy/parallel_env.h"
+#include "policy/policy_config.h"
+#ifdef SWARMNAV_PYTHON_MUJOCO
+#include "plugin/engine_plugin.h"
+#include "plugin/mujoco_host.h"
+#include "plugin/mujoco_vec_env.h"
+#include "plugin/policy_factory.h"
+#endif
 
 namespace nb = nanobind;
 using namespace nb::literals;
@@ -70,6 +78,65 @@ class Policy {
   std::unique_ptr<FastPolicy> policy_;
   int obs_dim_ = 0;
 };
+
+#ifdef SWARMNAV_PYTHON_MUJOCO
+// One MuJoCo scene as a multi-agent environment: the trainer's MuJoCo back-end (plugin/mujoco_vec_env.h)
+// with one world and one episode per reset. Every car an agent: its observation is the policy's, built
+// from the plugin's LiDAR perception; its action (Δv, eq. 6) drives the car through the onboard pipeline
+// and the Ackermann controller; one step is one control period.
+class MujocoScene {
+ public:
+  MujocoScene(const std::string& scene, const std::string& options, const std::string& config)
+      : scene_(scene), options_(options) {
+    pc_ = LoadPolicyConfig(ResolveDataPath(config));
+    if (pc_.stages.empty()) throw InputError(config + ": no stages");
+    stage_ = pc_.stages.front();
+    stage_.backend = "mujoco";
+    stage_.scenes = {scene};
+    stage_.scene_options = options;
+    stage_.friction_min = stage_.friction_max = stage_.mass_min = stage_.mass_max = 1.0;
+    Reset(0);
+  }
+  void Reset(uint64_t seed) {
+    env_ = std::make_unique<MujocoVecEnv>(pc_, stage_, EnvRequest{1, seed, 1, 1});
+    rewards_.assign(env_->slots(), 0.0f);
+    dones_.assign(env_->slots(), 0);
+  }
+  void Step(std::span<const float> actions) { env_->Step(actions, rewards_, dones_); }
+  int slots() const { return env_->slots(); }
+  int obs_dim() const { return env_->obs_dim(); }
+  const MujocoVecEnv& env() const { return *env_; }
+  const std::vector<float>& rewards() const { return rewards_; }
+  const std::vector<uint8_t>& dones() const { return dones_; }
+  // Per car: 1 when it has touched anything but the ground in this episode, 1 when its chassis is within
+  // the goal radius of its goal.
+  std::vector<uint8_t> Collided() const {
+    const std::vector<char>& c = env_->host(0).collided();
+    return std::vector<uint8_t>(c.begin(), c.end());
+  }
+  std::vector<uint8_t> AtGoal() const {
+    const MujocoHost& h = env_->host(0);
+    std::vector<uint8_t> out;
+    for (int i = 0; i < h.brain().size(); ++i)
+      out.push_back(Norm(h.TruePose(i).position - h.config().agents[i].goal) <= h.config().goal_radius);
+    return out;
+  }
+  std::vector<std::string> Names() const {
+    std::vector<std::string> out;
+    for (const AgentConfig& a : env_->host(0).config().agents) out.push_back(a.name);
+    return out;
+  }
+  double Time() const { return env_->host(0).time(); }
+
+ private:
+  std::string scene_, options_;
+  PolicyConfig pc_;
+  StageParams stage_;
+  std::unique_ptr<MujocoVecEnv> env_;
+  std::vector<float> rewards_;
+  std::vector<uint8_t> dones_;
+};
+#endif
 
 }  // namespace
 }  // namespace swarmnav
@@ -217,6 +284,39 @@ NB_MODULE(_swarmnav, m) {
       .def_prop_ro("rewards", [](const BatchWorldEnv& e) { return ToNumpy(e.rewards(), e.slots(), 1); }, nb::rv_policy::move)
       .def_prop_ro("terminated", [](const BatchWorldEnv& e) { return ToNumpy(e.terminated()); }, nb::rv_policy::move)
       .def_prop_ro("truncated", [](const BatchWorldEnv& e) { return ToNumpy(e.truncated()); }, nb::rv_policy::move);
+
+#ifdef SWARMNAV_PYTHON_MUJOCO
+  // Importing swarmnav registers the engine plugin (with the learned policy's planners), as loading
+  // libswarmnav_mujoco.so does: the mujoco bindings then load the shipped scenes.
+  RegisterEnginePlugin(MakePolicyOrDefaultPlanner);
+  nb::class_<MujocoScene>(m, "MujocoScene", "One MuJoCo scene, every car an agent (the trainer's MuJoCo back-end).")
+      .def(nb::init<const std::string&, const std::string&, const std::string&>(), "scene"_a, "options"_a = "",
+           "config"_a = "models/configs/swarmnav_mujoco.yaml")
+      .def("reset", &MujocoScene::Reset, "seed"_a)
+      .def(
+          "step",
+          [](MujocoScene& e, nb::ndarray<const float, nb::ndim<2>, nb::c_contig, nb::device::cpu> actions) {
+            if (static_cast<int>(actions.shape(0)) != e.slots() || actions.shape(1) != 2)
+              throw InputError("actions: expected shape (" + std::to_string(e.slots()) + ", 2)");
+            for (size_t k = 0; k < actions.size(); ++k)
+              if (!std::isfinite(actions.data()[k])) throw InputError("actions: not finite");
+            std::span<const float> a(actions.data(), actions.size());
+            nb::gil_scoped_release release;
+            e.Step(a);
+          },
+          "actions"_a)
+      .def_prop_ro("cars", &MujocoScene::slots)
+      .def_prop_ro("obs_dim", &MujocoScene::obs_dim)
+      .def_prop_ro("names", &MujocoScene::Names)
+      .def_prop_ro("time", &MujocoScene::Time)
+      .def_prop_ro("obs", [](const MujocoScene& e) { return ToNumpy(e.env().obs(), e.slots(), e.obs_dim()); },
+                   nb::rv_policy::move)
+      .def_prop_ro("active", [](const MujocoScene& e) { return ToNumpy(e.env().active()); }, nb::rv_policy::move)
+      .def_prop_ro("rewards", [](const MujocoScene& e) { return ToNumpy(e.rewards(), e.slots(), 1); }, nb::rv_policy::move)
+      .def_prop_ro("dones", [](const MujocoScene& e) { return ToNumpy(e.dones()); }, nb::rv_policy::move)
+      .def_prop_ro("collided", [](const MujocoScene& e) { return ToNumpy(e.Collided()); }, nb::rv_policy::move)
+      .def_prop_ro("at_goal", [](const MujocoScene& e) { return ToNumpy(e.AtGoal()); }, nb::rv_policy::move);
+#endif
 
   nb::class_<Policy>(m, "Policy", "A SwarmNav policy checkpoint, run torch-free as swarmnav eval runs it.")
       .def(nb::init<const std::string&>(), "path"_a)

@@ -16,5 +16,10 @@ from swarmnav.policy import Policy
 from swarmnav.single import SingleRobotEnv
 from swarmnav.vector import SwarmNavVectorEnv, vector_env
 
-__all__ = ["SwarmNavParallelEnv", "SingleRobotEnv", "SwarmNavVectorEnv", "parallel_env", "vector_env", "Policy",
-           "World2D"]
+try:  # the MuJoCo scenes (a build with the MuJoCo plugin)
+  from swarmnav.mujoco_env import SwarmNavMujocoParallelEnv, mujoco_parallel_env
+except ImportError:  # pragma: no cover
+  pass
+
+__all__ = ["SwarmNavParallelEnv", "SingleRobotEnv", "SwarmNavVectorEnv", "SwarmNavMujocoParallelEnv", "parallel_env",
+           "vector_env", "mujoco_parallel_env", "Policy", "World2D"]

@@ -209,3 +209,40 @@ def test_vector_env_bad_arguments_raise():
     v.step(np.zeros((5, 2), np.float32))
   with pytest.raises(ValueError, match="not finite"):
     v.step(np.full((6, 2), np.inf, np.float32))
+
+
+MUJOCO_SCENES = ["models/scenes/real_random.xml", "models/scenes/real_circle_pedestrians.xml"]
+
+
+@pytest.mark.parametrize("scene", MUJOCO_SCENES)
+def test_mujoco_env_pettingzoo_api(scene):
+  parallel_api_test(swarmnav.mujoco_parallel_env(scene), num_cycles=60)
+
+
+@pytest.mark.parametrize("scene", MUJOCO_SCENES)
+def test_mujoco_env_seed(scene):
+  parallel_seed_test(lambda: swarmnav.mujoco_parallel_env(scene))
+
+
+def test_mujoco_env_drives_the_cars_to_their_goals_with_the_policy():
+  env = swarmnav.mujoco_parallel_env("models/scenes/real_random.xml")
+  policy = swarmnav.Policy.load("models/policies/swarmnav_statics.pt")  # the scene's policy
+  obs, _ = env.reset(seed=3)
+  arrived = set()
+  while env.agents:
+    obs, rewards, term, trunc, _ = env.step(policy.act(obs, env.agents))
+    arrived |= {a for a, t in term.items() if t}
+    assert not any(trunc.values())
+  assert arrived == {"car0", "car1", "car2", "car3"}
+  assert env.time < 20.0  # the scene's time limit is 33.8 s
+
+
+def test_mujoco_env_bad_arguments_raise():
+  with pytest.raises(ValueError, match="nosuch.xml"):
+    swarmnav.mujoco_parallel_env("nosuch.xml")
+  with pytest.raises(ValueError, match="alpha"):
+    swarmnav.mujoco_parallel_env("models/scenes/real_random.xml", options="perception/alpha=5")
+  env = swarmnav.mujoco_parallel_env("models/scenes/real_random.xml")
+  env.reset(seed=1)
+  with pytest.raises(ValueError, match="not finite"):
+    env.step({a: np.array([np.nan, 0.0]) for a in env.agents})
