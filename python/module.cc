@@ -45,6 +45,31 @@ nb::ndarray<nb::numpy, uint8_t> ToNumpy(const std::vector<uint8_t>& v) {
   return nb::ndarray<nb::numpy, uint8_t>(data->data(), 1, shape, owner);
 }
 
+// The (rows x 2) action array a step takes, checked: its shape and finite values.
+using ActionArray = nb::ndarray<const float, nb::ndim<2>, nb::c_contig, nb::device::cpu>;
+std::span<const float> CheckedActions(const ActionArray& actions, int rows) {
+  if (static_cast<int>(actions.shape(0)) != rows || actions.shape(1) != 2)
+    throw InputError("actions: expected shape (" + std::to_string(rows) + ", 2)");
+  for (size_t k = 0; k < actions.size(); ++k)
+    if (!std::isfinite(actions.data()[k])) throw InputError("actions: not finite");
+  return std::span<const float>(actions.data(), actions.size());
+}
+
+// The environment spec from the Python arguments (swarmnav eval's options).
+ParallelEnvSpec MakeSpec(const std::string& layout, double map_size, int robots, int obstacles, int static_obstacles,
+                         double start_jitter, const std::string& config, double action_clip) {
+  ParallelEnvSpec spec;
+  spec.scenario.layout = layout;
+  spec.scenario.map_size = map_size;
+  spec.scenario.robots = robots;
+  spec.scenario.dynamic_obstacles = obstacles;
+  spec.scenario.static_obstacles = static_obstacles;
+  spec.scenario.start_jitter = start_jitter;
+  spec.config = LoadConfig(ResolveDataPath(config));
+  spec.action_clip = action_clip;
+  return spec;
+}
+
 // A policy checkpoint run torch-free (the project's Eigen forward pass), as `swarmnav eval` runs it.
 class Policy {
  public:
@@ -157,15 +182,8 @@ NB_MODULE(_swarmnav, m) {
       .def("__init__",
            [](ParallelWorldEnv* self, const std::string& layout, double map_size, int robots, int obstacles,
               int static_obstacles, double start_jitter, const std::string& config, double action_clip, bool use_ap) {
-             ParallelEnvSpec spec;
-             spec.scenario.layout = layout;
-             spec.scenario.map_size = map_size;
-             spec.scenario.robots = robots;
-             spec.scenario.dynamic_obstacles = obstacles;
-             spec.scenario.static_obstacles = static_obstacles;
-             spec.scenario.start_jitter = start_jitter;
-             spec.config = LoadConfig(ResolveDataPath(config));
-             spec.action_clip = action_clip;
+             ParallelEnvSpec spec =
+                 MakeSpec(layout, map_size, robots, obstacles, static_obstacles, start_jitter, config, action_clip);
              spec.use_ap = use_ap;
              new (self) ParallelWorldEnv(std::move(spec));
            },
@@ -174,10 +192,8 @@ NB_MODULE(_swarmnav, m) {
       .def("reset", &ParallelWorldEnv::Reset, "seed"_a, "A new episode: trial 0 of `swarmnav eval --seed seed`.")
       .def(
           "step",
-          [](ParallelWorldEnv& e, nb::ndarray<const float, nb::ndim<2>, nb::c_contig, nb::device::cpu> actions) {
-            if (static_cast<int>(actions.shape(0)) != e.robots() || actions.shape(1) != 2)
-              throw InputError("actions: expected shape (" + std::to_string(e.robots()) + ", 2)");
-            std::span<const float> a(actions.data(), actions.size());
+          [](ParallelWorldEnv& e, const ActionArray& actions) {
+            const std::span<const float> a = CheckedActions(actions, e.robots());
             nb::gil_scoped_release release;
             e.Step(a);
           },
@@ -240,15 +256,8 @@ NB_MODULE(_swarmnav, m) {
            [](BatchWorldEnv* self, int worlds, const std::string& layout, double map_size, int robots, int obstacles,
               int static_obstacles, double start_jitter, const std::string& config, double action_clip, uint64_t seed,
               int threads) {
-             ParallelEnvSpec spec;
-             spec.scenario.layout = layout;
-             spec.scenario.map_size = map_size;
-             spec.scenario.robots = robots;
-             spec.scenario.dynamic_obstacles = obstacles;
-             spec.scenario.static_obstacles = static_obstacles;
-             spec.scenario.start_jitter = start_jitter;
-             spec.config = LoadConfig(ResolveDataPath(config));
-             spec.action_clip = action_clip;
+             ParallelEnvSpec spec =
+                 MakeSpec(layout, map_size, robots, obstacles, static_obstacles, start_jitter, config, action_clip);
              new (self) BatchWorldEnv(spec, worlds, seed, threads);
            },
            "worlds"_a, "layout"_a = "circle", "map_size"_a = 10.0, "robots"_a = 10, "obstacles"_a = 0,
@@ -257,12 +266,8 @@ NB_MODULE(_swarmnav, m) {
       .def("reset", &BatchWorldEnv::Reset, "seed"_a)
       .def(
           "step",
-          [](BatchWorldEnv& e, nb::ndarray<const float, nb::ndim<2>, nb::c_contig, nb::device::cpu> actions) {
-            if (static_cast<int>(actions.shape(0)) != e.slots() || actions.shape(1) != 2)
-              throw InputError("actions: expected shape (" + std::to_string(e.slots()) + ", 2)");
-            for (size_t k = 0; k < actions.size(); ++k)
-              if (!std::isfinite(actions.data()[k])) throw InputError("actions: not finite");
-            std::span<const float> a(actions.data(), actions.size());
+          [](BatchWorldEnv& e, const ActionArray& actions) {
+            const std::span<const float> a = CheckedActions(actions, e.slots());
             nb::gil_scoped_release release;
             e.Step(a);
           },
@@ -295,12 +300,8 @@ NB_MODULE(_swarmnav, m) {
       .def("reset", &MujocoScene::Reset, "seed"_a)
       .def(
           "step",
-          [](MujocoScene& e, nb::ndarray<const float, nb::ndim<2>, nb::c_contig, nb::device::cpu> actions) {
-            if (static_cast<int>(actions.shape(0)) != e.slots() || actions.shape(1) != 2)
-              throw InputError("actions: expected shape (" + std::to_string(e.slots()) + ", 2)");
-            for (size_t k = 0; k < actions.size(); ++k)
-              if (!std::isfinite(actions.data()[k])) throw InputError("actions: not finite");
-            std::span<const float> a(actions.data(), actions.size());
+          [](MujocoScene& e, const ActionArray& actions) {
+            const std::span<const float> a = CheckedActions(actions, e.slots());
             nb::gil_scoped_release release;
             e.Step(a);
           },

@@ -5,6 +5,7 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
+from swarmnav import _actions
 from swarmnav._swarmnav import World2D
 
 LAYOUTS = ("circle", "random", "corridor")
@@ -54,30 +55,14 @@ class SwarmNavParallelEnv(ParallelEnv):
     return {a: obs[self._index[a]].copy() for a in self.agents}
 
   def reset(self, seed=None, options=None):
-    if seed is None:
-      seed = int(np.random.SeedSequence().entropy % (2**63))
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-      raise ValueError(f"seed: must be a non-negative integer, got {seed!r}")
-    self._world.reset(int(seed))
+    self._world.reset(_actions.seed_of(seed))
     self.agents = list(self.possible_agents)
     return self._observations(), {a: {} for a in self.agents}
 
   def step(self, actions):
     if not self.agents:
       raise ValueError("step: the episode is over (call reset)")
-    a = np.zeros((len(self.possible_agents), 2), dtype=np.float32)
-    for agent in self.agents:
-      if agent not in actions:
-        raise ValueError(f"actions: no action for {agent}")
-      act = np.asarray(actions[agent], dtype=np.float32)
-      if act.shape != (2,):
-        raise ValueError(f"actions[{agent!r}]: expected shape (2,), got {act.shape}")
-      if not np.all(np.isfinite(act)):
-        raise ValueError(f"actions[{agent!r}]: not finite: {act}")
-      a[self._index[agent]] = act
-    for agent in actions:
-      if agent not in self._index:
-        raise ValueError(f"actions: unknown agent {agent!r}")
+    a = _actions.gather(actions, self.agents, self._index, len(self.possible_agents))
     self._world.step(a)
     rewards_all, term_all, truncated = self._world.rewards, self._world.terminated, self._world.truncated
     obs = self._world.last_obs  # each agent's observation at the step's end (its final one if it left)

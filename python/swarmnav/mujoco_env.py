@@ -5,7 +5,7 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from swarmnav import _swarmnav
+from swarmnav import _actions, _swarmnav
 
 
 class SwarmNavMujocoParallelEnv(ParallelEnv):
@@ -42,11 +42,7 @@ class SwarmNavMujocoParallelEnv(ParallelEnv):
     return spaces.Box(-self._clip, self._clip, shape=(2,), dtype=np.float32)
 
   def reset(self, seed=None, options=None):
-    if seed is None:
-      seed = int(np.random.SeedSequence().entropy % (2**63))
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-      raise ValueError(f"seed: must be a non-negative integer, got {seed!r}")
-    self._core.reset(int(seed))
+    self._core.reset(_actions.seed_of(seed))
     self.agents = list(self.possible_agents)
     obs = self._core.obs
     return {a: obs[self._index[a]].copy() for a in self.agents}, {a: {} for a in self.agents}
@@ -54,19 +50,7 @@ class SwarmNavMujocoParallelEnv(ParallelEnv):
   def step(self, actions):
     if not self.agents:
       raise ValueError("step: the episode is over (call reset)")
-    a = np.zeros((len(self.possible_agents), 2), dtype=np.float32)
-    for agent in actions:
-      if agent not in self._index:
-        raise ValueError(f"actions: unknown agent {agent!r}")
-    for agent in self.agents:
-      if agent not in actions:
-        raise ValueError(f"actions: no action for {agent}")
-      act = np.asarray(actions[agent], dtype=np.float32)
-      if act.shape != (2,):
-        raise ValueError(f"actions[{agent!r}]: expected shape (2,), got {act.shape}")
-      if not np.all(np.isfinite(act)):
-        raise ValueError(f"actions[{agent!r}]: not finite: {act}")
-      a[self._index[agent]] = np.clip(act, -self._clip, self._clip)
+    a = np.clip(_actions.gather(actions, self.agents, self._index, len(self.possible_agents)), -self._clip, self._clip)
     self._core.step(a)
     obs, rewards, dones = self._core.obs, self._core.rewards, self._core.dones
     at_goal, collided = self._core.at_goal, self._core.collided

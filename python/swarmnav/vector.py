@@ -4,6 +4,7 @@ from gymnasium import spaces
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
+from swarmnav import _actions
 from swarmnav._swarmnav import BatchWorld
 
 
@@ -37,11 +38,7 @@ class SwarmNavVectorEnv(VectorEnv):
     self.action_space = batch_space(self.single_action_space, self.num_envs)
 
   def reset(self, *, seed=None, options=None):
-    if seed is None:
-      seed = int(np.random.SeedSequence().entropy % (2**63))
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-      raise ValueError(f"seed: must be a non-negative integer, got {seed!r}")
-    self._core.reset(int(seed))
+    self._core.reset(_actions.seed_of(seed))
     return self._core.obs, {"active": self._core.active.astype(bool)}
 
   def step(self, actions):
