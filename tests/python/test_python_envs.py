@@ -40,18 +40,28 @@ def trace_of(tmp_path, seed, kwargs):
   subprocess.run(args, check=True, capture_output=True, cwd=ROOT, env=dict(os.environ, OPENBLAS_NUM_THREADS="1"))
   import json
   trial = json.load(open(out / "e.json"))["per_trial"][0]
-  last = {}
+  last, rows = {}, {}
   with open(out / "t.csv") as f:
     for r in csv.DictReader(l for l in f if not l.startswith("#")):
       if r["kind"] == "robot":
-        last[int(r["agent"][len("robot"):])] = (float(r["time"]), float(r["x"]), float(r["y"]))
-  return trial, last
+        i = int(r["agent"][len("robot"):])
+        last[i] = (float(r["time"]), float(r["x"]), float(r["y"]))
+        rows.setdefault(i, []).append((r["x"], r["y"]))
+  # A robot that arrived stays at rest on its goal: its arrival step is the first row from which its
+  # position no longer changes (the trace's rows are steps 0, 1, ...).
+  arrival = {}
+  for i, path in rows.items():
+    k = len(path) - 1
+    while k > 0 and path[k - 1] == path[-1]:
+      k -= 1
+    arrival[i] = k
+  return trial, last, arrival
 
 
 @pytest.mark.parametrize("seed", [1000, 7])
 @pytest.mark.parametrize("kwargs", LAYOUTS[:2], ids=lambda k: k["layout"])
 def test_a_policy_episode_equals_swarmnav_eval(tmp_path, seed, kwargs):
-  trial, last = trace_of(tmp_path, seed, kwargs)
+  trial, last, arrival = trace_of(tmp_path, seed, kwargs)
   env = swarmnav.parallel_env(**kwargs)
   policy = swarmnav.Policy.load(POLICY)
   obs, _ = env.reset(seed=seed)
@@ -62,6 +72,9 @@ def test_a_policy_episode_equals_swarmnav_eval(tmp_path, seed, kwargs):
   assert w.steps * w.dt == pytest.approx(trial["time"], abs=1e-9)
   arrived = [s for s in w.arrival_steps if s is not None]
   assert len(arrived) == trial["arrived"]
+  for i, step in enumerate(w.arrival_steps):
+    if step is not None:
+      assert step == arrival[i], (i, step, arrival[i])
   for i, (x, y) in enumerate(w.positions64):
     _, tx, ty = last[i]
     assert abs(x - tx) <= 5e-7 + 1e-12 and abs(y - ty) <= 5e-7 + 1e-12, (i, (x, y), (tx, ty))  # the trace's 6 decimals
