@@ -85,7 +85,11 @@ if(SWARMNAV_WITH_MUJOCO)
   add_subdirectory(src/gap)  # above the plugin: swarmnav gap
 endif()
 add_subdirectory(src/cli)  # last: it links every layer, the plugin included
-set(SWARMNAV_PYTHON ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH "the project's Python (.venv/)")
+if(SKBUILD)  # `pip install .` (pyproject.toml): the build environment's Python has MuJoCo and nanobind
+  set(SWARMNAV_PYTHON ${Python_EXECUTABLE} CACHE FILEPATH "the Python the package is built for")
+else()
+  set(SWARMNAV_PYTHON ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH "the project's Python (.venv/)")
+endif()
 if(TARGET swarmnav_policy AND EXISTS ${SWARMNAV_PYTHON})
   add_subdirectory(python)  # the Python package swarmnav (policy layer and below)
 endif()

@@ -24,3 +24,10 @@ foreach(f ${sources})
   configure_file(${f} ${pkg}/${name} COPYONLY)
 endforeach()
 set(SWARMNAV_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
+# `pip install .`: the module and the Python files into site-packages/swarmnav; the module finds the
+# mujoco package's libmujoco beside it (site-packages/mujoco).
+install(TARGETS swarmnav_python LIBRARY DESTINATION swarmnav COMPONENT python)
+install(FILES ${sources} DESTINATION swarmnav COMPONENT python)
+if(SKBUILD)
+  set_target_properties(swarmnav_python PROPERTIES INSTALL_RPATH "$ORIGIN/../mujoco")
+endif()

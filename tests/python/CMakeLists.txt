@@ -23,3 +23,8 @@ if(TARGET swarmnav_python)
     PASS_REGULAR_EXPRESSION "policy: success after 107 steps, 10/10 arrived"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;OPENBLAS_NUM_THREADS=1")
 endif()
+if(TARGET swarmnav_python)
+  # `pip install .` into a fresh virtual environment (pyproject.toml) gives a working package.
+  add_test(NAME python.pip_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pip_install.sh ${SWARMNAV_TEST_PYTHON} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.pip_install PROPERTIES LABELS python TIMEOUT 900)
+endif()
