@@ -275,6 +275,8 @@ void MujocoVecEnv::Step(std::span<const float> actions, std::vector<float>& rewa
 MujocoVecEnv::~MujocoVecEnv() = default;
 
 const MujocoHost& MujocoVecEnv::host(int world) const { return *worlds_[world]->host; }
+const mjModel* MujocoVecEnv::model(int world) const { return worlds_[world]->model.get(); }
+mjData* MujocoVecEnv::data(int world) const { return worlds_[world]->data.get(); }
 uint64_t MujocoVecEnv::episode_seed(int world) const { return worlds_[world]->seed; }
 
 std::unique_ptr<RolloutEnv> MakeMujocoVecEnv(const PolicyConfig& config, const StageParams& stage, const EnvRequest& request) {

@@ -24,6 +24,8 @@
 #include <span>
 #include <vector>
 
+#include <mujoco/mujoco.h>
+
 #include "policy/rollout_env.h"
 
 namespace swarmnav {
@@ -51,6 +53,9 @@ class MujocoVecEnv final : public RolloutEnv {
   // seed of its current episode (MujocoHost::Reset's).
   const MujocoHost& host(int world) const;
   uint64_t episode_seed(int world) const;
+  // World `world`'s model and data (for a renderer; the environment steps them).
+  const mjModel* model(int world) const;
+  mjData* data(int world) const;
 
  private:
   struct World;

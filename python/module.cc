@@ -21,6 +21,7 @@
 #include "plugin/mujoco_host.h"
 #include "plugin/mujoco_vec_env.h"
 #include "plugin/policy_factory.h"
+#include "render/renderer.h"
 #endif
 
 namespace nb = nanobind;
@@ -123,6 +124,7 @@ class MujocoScene {
     Reset(0);
   }
   void Reset(uint64_t seed) {
+    renderer_.reset();  // drawn the old world's model
     env_ = std::make_unique<MujocoVecEnv>(pc_, stage_, EnvRequest{1, seed, 1, 1});
     rewards_.assign(env_->slots(), 0.0f);
     dones_.assign(env_->slots(), 0);
@@ -152,12 +154,29 @@ class MujocoScene {
     return out;
   }
   double Time() const { return env_->host(0).time(); }
+  // An RGB frame (height x width x 3) of the scene now, drawn headless (OSMesa) from `camera` (swarmnav
+  // render's --camera: "top", "track:car0", an MJCF camera's name).
+  const render::Frame& Render(int width, int height, const std::string& camera) {
+    if (!renderer_ || width != width_ || height != height_ || camera != camera_) {
+      render::RenderOptions o;
+      o.width = width;
+      o.height = height;
+      o.camera = render::ParseCameraSpec(camera);
+      renderer_.reset();
+      renderer_ = render::Renderer::Create(env_->model(0), o);
+      width_ = width, height_ = height, camera_ = camera;
+    }
+    return renderer_->Render(env_->data(0));
+  }
 
  private:
   std::string scene_, options_;
   PolicyConfig pc_;
   StageParams stage_;
   std::unique_ptr<MujocoVecEnv> env_;
+  std::unique_ptr<render::Renderer> renderer_;  // made by the first Render (its model: the env's world 0)
+  int width_ = 0, height_ = 0;
+  std::string camera_;
   std::vector<float> rewards_;
   std::vector<uint8_t> dones_;
 };
@@ -316,7 +335,17 @@ NB_MODULE(_swarmnav, m) {
       .def_prop_ro("rewards", [](const MujocoScene& e) { return ToNumpy(e.rewards(), e.slots(), 1); }, nb::rv_policy::move)
       .def_prop_ro("dones", [](const MujocoScene& e) { return ToNumpy(e.dones()); }, nb::rv_policy::move)
       .def_prop_ro("collided", [](const MujocoScene& e) { return ToNumpy(e.Collided()); }, nb::rv_policy::move)
-      .def_prop_ro("at_goal", [](const MujocoScene& e) { return ToNumpy(e.AtGoal()); }, nb::rv_policy::move);
+      .def_prop_ro("at_goal", [](const MujocoScene& e) { return ToNumpy(e.AtGoal()); }, nb::rv_policy::move)
+      .def(
+          "render",
+          [](MujocoScene& e, int width, int height, const std::string& camera) {
+            const render::Frame& f = e.Render(width, height, camera);
+            auto* data = new std::vector<uint8_t>(f.rgb);
+            nb::capsule owner(data, [](void* p) noexcept { delete static_cast<std::vector<uint8_t>*>(p); });
+            const size_t shape[3] = {static_cast<size_t>(f.height), static_cast<size_t>(f.width), 3};
+            return nb::ndarray<nb::numpy, uint8_t>(data->data(), 3, shape, owner);
+          },
+          "width"_a = 640, "height"_a = 480, "camera"_a = "top", nb::rv_policy::move);
 #endif
 
   nb::class_<Policy>(m, "Policy", "A SwarmNav policy checkpoint, run torch-free as swarmnav eval runs it.")

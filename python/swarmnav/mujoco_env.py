@@ -17,17 +17,21 @@ class SwarmNavMujocoParallelEnv(ParallelEnv):
   them off) in place of the learned policy. Reward: eq. (15) on the next observation. A car terminates
   when its chassis reaches its goal or it touches anything but the ground, and is truncated at the
   scene's time limit. Seeding: reset(seed) starts the scene's seeded run (start jitter, sensor noise,
-  pedestrian walks)."""
+  pedestrian walks). render_mode="rgb_array": render() draws the scene headless (OSMesa)."""
 
-  metadata = {"name": "swarmnav_mujoco_v0", "render_modes": [], "is_parallelizable": True}
+  metadata = {"name": "swarmnav_mujoco_v0", "render_modes": ["rgb_array"], "is_parallelizable": True}
 
-  def __init__(self, scene, options="", config="models/configs/swarmnav_mujoco.yaml", action_clip=1.5):
+  def __init__(self, scene, options="", config="models/configs/swarmnav_mujoco.yaml", action_clip=1.5,
+               render_mode=None, width=640, height=480, camera="top"):
+    if render_mode not in (None, "rgb_array"):
+      raise ValueError(f"render_mode: must be None or 'rgb_array', got {render_mode!r}")
     if not isinstance(scene, str) or not scene:
       raise ValueError(f"scene: must be an MJCF file name, got {scene!r}")
     if not isinstance(options, str):
       raise ValueError(f"options: must be a 'key=value;...' string, got {options!r}")
     self._core = _swarmnav.MujocoScene(scene, options=options, config=config)
-    self.render_mode = None
+    self.render_mode = render_mode
+    self._view = (int(width), int(height), str(camera))
     self._clip = float(action_clip)
     self.possible_agents = list(self._core.names)
     self._index = {a: i for i, a in enumerate(self.possible_agents)}
@@ -68,7 +72,11 @@ class SwarmNavMujocoParallelEnv(ParallelEnv):
     return out
 
   def render(self):
-    return None
+    """An RGB frame (height x width x 3, uint8) of the scene now, drawn headless with OSMesa from `camera`
+    ("top", "track:car0" or an MJCF camera's name, as `swarmnav render --camera`)."""
+    if self.render_mode is None:
+      return None
+    return self._core.render(*self._view)
 
   def close(self):
     pass

@@ -259,3 +259,17 @@ def test_mujoco_env_bad_arguments_raise():
   env.reset(seed=1)
   with pytest.raises(ValueError, match="not finite"):
     env.step({a: np.array([np.nan, 0.0]) for a in env.agents})
+
+
+def test_mujoco_env_renders_the_cars():
+  env = swarmnav.mujoco_parallel_env("models/scenes/real_random.xml", render_mode="rgb_array", width=320, height=240)
+  policy = swarmnav.Policy.load("models/policies/swarmnav_statics.pt")
+  obs, _ = env.reset(seed=3)
+  first = env.render()
+  for _ in range(30):  # 3 s
+    obs, *_ = env.step(policy.act(obs, env.agents))
+  later = env.render()
+  assert first.shape == (240, 320, 3) and first.dtype == np.uint8
+  blue = lambda f: (f[..., 2].astype(int) - f[..., 0] > 50) & (f[..., 2] > 120)  # the car shells
+  assert blue(first).sum() > 20 and blue(later).sum() > 20
+  assert (blue(first) != blue(later)).sum() > 20  # the cars drove
