@@ -446,7 +446,8 @@ int RunBench(const BenchArgs& a) {
   int argc = static_cast<int>(argv.size());
   benchmark::Initialize(&argc, argv.data());
   CollectingReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
+  if (benchmark::RunSpecifiedBenchmarks(&reporter) == 0)
+    throw InputError("--filter: '" + a.filter + "' matches no benchmark (swarmnav bench --filter . runs them all)");
 
   std::printf("\nPer robot-step cost and ratios (baselines measured in this run):\n");
   std::printf("%-10s %7s %14s %16s %14s\n", "method", "robots", "us/robot-step", "x vs 10 robots", "x vs ORCA");

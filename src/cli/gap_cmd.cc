@@ -61,7 +61,12 @@ int Run(const GapArgs& a) {
   o.planner = a.planner;
   o.policy = a.policy;
   o.extra = a.set;
-  if (a.layers_off) o.extra += std::string(o.extra.empty() ? "" : ";") + kLayersOff;
+  if (a.layers_off) {
+    for (const char* key : {"escape/enabled", "keep_right/enabled", "approach/enabled", "safety/enabled"})
+      if (a.set.find(key) != std::string::npos)
+        throw InputError(std::string("--layers-off and --set ") + key + "=... cannot be combined (--layers-off sets " + key + "=0)");
+    o.extra += std::string(o.extra.empty() ? "" : ";") + kLayersOff;
+  }
   o.truth_neighbors = a.truth;
   o.holonomic = a.holonomic;
   o.seconds = a.seconds;

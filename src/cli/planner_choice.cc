@@ -33,6 +33,9 @@ PlannerFactory MakePlannerFactory(const std::string& method, const std::string& 
   }
   if (method != "orca" && method != "rvo" && method != "pca")
     throw InputError(option + ": unknown method '" + method + "' (expected orca, rvo, pca, swarmnav or rl-rvo)");
+  if (!policy_path.empty())
+    throw InputError("--policy and " + option + " " + method +
+                     " cannot be combined: a checkpoint is for the learned methods (swarmnav, rl-rvo)");
   MakeGeometricPlanner(method, config);
   return [method, config] { return MakeGeometricPlanner(method, config); };
 }

@@ -43,6 +43,8 @@ int RunRender(const RenderArgs& a) {
   ro.msaa_samples = a.msaa;
   ro.show_rangefinder_rays = a.rays;
 
+  if (!a.video.empty() && (a.video.size() < 4 || a.video.compare(a.video.size() - 4, 4, ".mp4") != 0))
+    throw InputError("--video: '" + a.video + "' must end in .mp4 (the video is H.264 in an MP4 container)");
   if (!a.replay.empty() && a.video.empty() && a.frames.empty())
     throw InputError("render: --replay needs --video or --frames");
   const auto wall0 = std::chrono::steady_clock::now();

@@ -10,6 +10,7 @@
 #include "cli/command.h"
 #include "cli/planner_choice.h"
 #include "cli/plugin_brain.h"
+#include "planners/factory.h"
 #include "plugin/rollout.h"
 #include "sim/mjcf_text.h"
 #ifdef SWARMNAV_RENDER_LAYER
@@ -33,6 +34,11 @@ struct RolloutArgs {
 int RunRolloutCommand(const RolloutArgs& a) {
   RolloutOptions o = a.options;
   if (!o.policy.empty() && o.planner.empty()) o.planner = "swarmnav";
+  if (!a.video.empty() && (a.video.size() < 4 || a.video.compare(a.video.size() - 4, 4, ".mp4") != 0))
+    throw InputError("--video: '" + a.video + "' must end in .mp4 (the video is H.264 in an MP4 container)");
+  if (!o.policy.empty() && !IsLearnedMethod(o.planner))
+    throw InputError("--policy and --planner " + o.planner +
+                     " cannot be combined: a checkpoint is for the learned planners (swarmnav, rl-rvo)");
   o.stop_when_done = !a.full_time && a.video.empty() && a.frames.empty();
   o.planner_factory = MakePluginBrain;
 #ifdef SWARMNAV_RENDER_LAYER

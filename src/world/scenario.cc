@@ -26,6 +26,8 @@ void ValidateSpec(const ScenarioSpec& spec) {
     throw InputError("--layout: unknown layout '" + spec.layout + "' (expected circle, random or corridor)");
   if (!(spec.start_jitter >= 0.0 && spec.start_jitter <= 1.0))
     throw InputError("--start-jitter: must be in [0, 1] m (got " + std::to_string(spec.start_jitter) + ")");
+  if (spec.start_jitter > 0.0 && spec.layout != "circle")
+    throw InputError("--start-jitter moves the circle's starts; it does not apply to --layout " + spec.layout);
   if (spec.layout == "corridor" && spec.map_size < 2.0)
     throw InputError("--map: the corridor layout needs L >= 2 m (got " + std::to_string(spec.map_size) + ")");
 }

@@ -31,6 +31,27 @@ swarmnav_cli_test(yaml_huge_radius 2 "bad_radius.yaml: world.robot_radius: must 
 swarmnav_cli_test(yaml_unknown_section 2 "reward_section.yaml: reward: unknown section"
                   eval --config tests/cli/data/reward_section.yaml --trials 1)
 swarmnav_cli_test(help 0 "eval" --help)
+# Contradictory or ignored options are refused, naming both (issue #39).
+swarmnav_cli_test(eval_policy_with_orca 2 "--policy and --method orca cannot be combined"
+                  eval --method orca --policy models/policies/swarmnav.pt --trials 1)
+swarmnav_cli_test(eval_jitter_not_circle 2 "--start-jitter moves the circle's starts; it does not apply to --layout random"
+                  eval --layout random --start-jitter 0.05 --trials 1)
+swarmnav_cli_test(bench_filter_matches_nothing 2 "--filter: 'no_such_benchmark' matches no benchmark"
+                  bench --filter no_such_benchmark --no-policy)
+if(SWARMNAV_WITH_MUJOCO)
+  swarmnav_cli_test(rollout_policy_with_orca 2 "--policy and --planner orca cannot be combined"
+                    rollout models/scenes/real_random.xml --policy models/policies/swarmnav.pt --planner orca --out /tmp/sn_cli_pol_orca)
+  swarmnav_cli_test(rollout_set_seed 2 "--set seed=...: the run seed is given by --seed"
+                    rollout models/scenes/real_random.xml --set "seed=5" --out /tmp/sn_cli_set_seed)
+  swarmnav_cli_test(rollout_table_set_seed 2 "--set run_seed=...: the run seed is given by --seed"
+                    rollout-table --seeds 2 --set "run_seed=5" --out /tmp/sn_cli_table_seed)
+  swarmnav_cli_test(gap_layers_off_and_set 2 "--layers-off and --set safety/enabled=... cannot be combined"
+                    gap --layers-off --set "safety/enabled=1" --seeds 1 --out /tmp/sn_cli_gap_layers)
+  if(SWARMNAV_WITH_RENDER)
+    swarmnav_cli_test(rollout_video_not_mp4 2 "--video: '/tmp/sn_cli_v.avi' must end in .mp4"
+                      rollout models/scenes/real_random.xml --video /tmp/sn_cli_v.avi --out /tmp/sn_cli_avi)
+  endif()
+endif()
 # The table commands write under out/tables unless told (never into the repository's media/ by default).
 swarmnav_cli_test(table2_default_out 0 "out/tables" table2 --help)
 if(SWARMNAV_WITH_MUJOCO)

@@ -57,7 +57,7 @@ case_ layout_unknown 's|"swarmnav/layout" data="random"|"swarmnav/layout" data="
 for opt in "safety/range=nan|option \"safety/range\" (--set or the host's options) must be a number, got 'nan'" \
            "safety/sample_time=1e-12|option \"safety/sample_time\" (--set or the host's options) must be in [0.001, 1] s, got 1e-12" \
            "lidar/noise=abc|option \"lidar/noise\" (--set or the host's options) must be a number, got 'abc'" \
-           "seed=abc|option \"seed\" (--set or the host's options) must be a number, got 'abc'" \
+           "seed=abc|--set seed=...: the run seed is given by --seed" \
            "plannr=orca|option \"plannr\" (--set or the host's options): unknown key (known: agents," \
            "lidar/nois=0.1|option \"lidar/nois\" (--set or the host's options): unknown key (known under swarmnav/lidar/: rays, range, noise, height)" \
            "perception/gate=abc|option \"perception/gate\" (--set or the host's options) must be a number, got 'abc'" \
