@@ -188,7 +188,11 @@ CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
                          " states for world_size " + std::to_string(m.world_size));
     }
     field = "files";
-    if (j.contains("files")) {
+    // The weights' SHA-256 ties the sidecar to its .pt: without it a sidecar would vouch for any file.
+    if (!j.contains("files") || !j["files"].is_object() || !j["files"].contains("pt_sha256"))
+      throw InputError(path + ": files.pt_sha256 is missing (the SHA-256 of " + checkpoint_path +
+                       "; re-save the checkpoint, or add it: sha256sum)");
+    {
       m.weights_sha256 = j["files"].at("pt_sha256").get<std::string>();
       m.optimizer_sha256 = j["files"].value("opt_sha256", std::string());
       m.env_sha256 = j["files"].value("env_sha256", std::string());

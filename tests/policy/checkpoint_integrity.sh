@@ -21,6 +21,12 @@ ev=(eval --method swarmnav --robots 2 --map 4 --trials 1)
 grep -q '"pt_sha256"' run/last.pt.json && grep -q '"opt_sha256"' run/last.pt.json || fail "no hashes in the sidecar"
 grep -q '"gru.weight_ih_l0": \[' run/final.pt.json || fail "no tensor shapes in the sidecar"
 expect 0 "method=swarmnav" "${ev[@]}" --policy run/final.pt
+# A sidecar without the weights' hash would vouch for any .pt beside it: refused, naming the field.
+mkdir nohash
+cp run/final.pt nohash/p.pt
+sed '/"files": {/,/}/d' run/final.pt.json > nohash/p.pt.json
+grep -q pt_sha256 nohash/p.pt.json && fail "the edit kept the hash"
+expect 2 "nohash/p.pt.json: files.pt_sha256 is missing" "${ev[@]}" --policy nohash/p.pt
 [ -e run/last.pt.prev ] && [ -e run/last.pt.prev.json ] && [ -e run/last.pt.prev.opt ] || fail "no previous checkpoint kept"
 
 # Mid-stage (--stop-after 1 of a 4-epoch stage) the environment goes with last.pt, hashed; a flipped
@@ -37,14 +43,13 @@ printf '\x55\xaa\x55\xaa' | dd of=flip.pt bs=1 seek=1500 conv=notrunc 2>/dev/nul
 expect 2 "flip.pt: its content does not match files.pt_sha256 in flip.pt.json" "${ev[@]}" --policy flip.pt
 
 cp run/final.pt wide.pt
-sed -e 's/"gru_hidden": 8/"gru_hidden": 16/' run/final.pt.json | grep -v '"pt_sha256"' > wide.pt.json
-sed -i '/"files": {/,/}/d; /"tensors": {/,/^  }/d' wide.pt.json
+sed -e 's/"gru_hidden": 8/"gru_hidden": 16/' run/final.pt.json > wide.pt.json
+sed -i '/"tensors": {/,/^  }/d' wide.pt.json
 expect 2 "wide.pt: parameter gru.weight_ih_l0 has shape [24, 8], but the network section of wide.pt.json implies [48, 8]" \
   "${ev[@]}" --policy wide.pt
 
 cp run/final.pt shape.pt
 sed 's/"a1.bias": \[/"a1.bias": [99, /' run/final.pt.json > shape.pt.json
-sed -i '/"files": {/,/}/d' shape.pt.json
 expect 2 "shape.pt.json: tensors: the recorded parameter shapes differ from shape.pt's" "${ev[@]}" --policy shape.pt
 
 # Sidecar values outside what any trained policy has: refused, naming the field.

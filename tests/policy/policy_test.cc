@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "eval/evaluation.h"
+#include "core/file_hash.h"
 #include "policy/checkpoint.h"
 #include "policy/network.h"
 #include "policy/policy_config.h"
@@ -1103,7 +1104,7 @@ TEST(TorchArchive, ReadsWhatSaveCheckpointWritesAndRefusesDamagedArchives) {
     const std::string bad = dir + "/bad.pt";
     std::ofstream(bad, std::ios::binary) << content;
     CheckpointMeta m = ReadSidecar(path);
-    m.weights_sha256.clear();  // so that the reader itself meets the damage
+    m.weights_sha256 = Sha256File(bad);  // the damaged file's own hash: the reader itself meets the damage
     WriteSidecar(bad, m);
     try {
       LoadPolicyWeights(bad);
