@@ -1,3 +1,4 @@
+#include "core/strict_yaml.h"
 #include "core/config.h"
 
 #include <cmath>
@@ -31,14 +32,7 @@ Config ReadConfig(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(path + ": " + (std::filesystem::exists(path, ec) ? "not a file" : "config file not found"));
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path + ": cannot open the config file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = LoadStrictYamlFile(path);
   if (!root.IsMap()) throw InputError(path + ": expected a YAML mapping at the top level");
   static const std::set<std::string> kSections = {"table_i", "world", "training", "network", "stages", "observation"};
   for (const auto& kv : root) {

@@ -1,3 +1,4 @@
+#include "core/strict_yaml.h"
 #include "policy/policy_config.h"
 
 #include "core/yaml_fields.h"
@@ -83,7 +84,7 @@ namespace {
 PolicyConfig ReadPolicyConfig(const std::string& path) {
   PolicyConfig pc;
   pc.base = LoadConfig(path);  // opens, parses and checks table_i / world
-  const YAML::Node root = YAML::LoadFile(path);
+  const YAML::Node root = LoadStrictYamlFile(path);
   const std::string& file = path;
 
   ObservationParams& o = pc.observation;

@@ -1,3 +1,4 @@
+#include "core/strict_yaml.h"
 #include "regress/compare.h"
 
 #include <yaml-cpp/yaml.h>
@@ -17,12 +18,7 @@ Tolerances LoadTolerances(const std::string& path) {
   namespace yf = yaml_fields;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": tolerance file not found (or not a file)");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ": not valid YAML (" + e.msg + ")");
-  }
+  const YAML::Node root = LoadStrictYamlFile(path);
   Tolerances t;
   if (root.IsNull()) return t;
   if (!root.IsMap()) yf::Fail(path, "(top level)", "expected a mapping of metric: {relative, absolute}");

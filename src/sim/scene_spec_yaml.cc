@@ -1,3 +1,4 @@
+#include "core/strict_yaml.h"
 #include "sim/scene_spec_yaml.h"
 
 #include <algorithm>
@@ -442,12 +443,7 @@ class SpecReader {
 }  // namespace
 
 SceneSpecFile ParseSceneSpec(const std::string& yaml, const std::string& source, const CarSpec& car) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = LoadStrictYaml(yaml, source);
   try {
     return SpecReader(source, car).Read(root);
   } catch (const YAML::Exception& e) {  // a structure the field readers did not foresee

@@ -31,6 +31,11 @@ swarmnav_cli_test(yaml_huge_radius 2 "bad_radius.yaml: world.robot_radius: must 
 swarmnav_cli_test(yaml_unknown_section 2 "reward_section.yaml: reward: unknown section"
                   eval --config tests/cli/data/reward_section.yaml --trials 1)
 swarmnav_cli_test(help 0 "eval" --help)
+# YAML files are read strictly: a key twice in one mapping, a second document (issue #39).
+swarmnav_cli_test(yaml_duplicate_key 2 "duplicate_key.yaml: line 20: key 'table_i.mu' appears twice (first on line 19)"
+                  eval --config tests/cli/data/duplicate_key.yaml --trials 1)
+swarmnav_cli_test(yaml_two_documents 2 "two_documents.yaml: line 337: a second YAML document (one file holds one)"
+                  eval --config tests/cli/data/two_documents.yaml --trials 1)
 # Contradictory or ignored options are refused, naming both (issue #39).
 swarmnav_cli_test(eval_policy_with_orca 2 "--policy and --method orca cannot be combined"
                   eval --method orca --policy models/policies/swarmnav.pt --trials 1)

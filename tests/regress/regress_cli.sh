@@ -57,6 +57,8 @@ expect 1 "drift      arrival_time[car0]" regress check g/scaled.json
 grep -qF "(0 regression, 1 drift only)" <<<"$out" || fail "expected one drift: $out"
 printf 'arrival_time: {relative: 0.6}\n' > loose.yaml
 expect 0 "2 runs, 2 hold" regress check g/scaled.json --tolerance-file loose.yaml
+printf 'arrival_time: {relative: 0.1}\narrival_time: {relative: 0.6}\n' > twice.yaml
+expect 2 "twice.yaml: line 2: key 'arrival_time' appears twice (first on line 1)" regress check g/scaled.json --tolerance-file twice.yaml
 printf 'arrival_tme: {relative: 0.6}\n' > typo.yaml
 expect 2 "typo.yaml: arrival_tme: unknown metric" regress check g/scaled.json --tolerance-file typo.yaml
 ;;

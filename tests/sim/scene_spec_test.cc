@@ -198,7 +198,7 @@ TEST(SceneSpecYaml, RefusesUnknownAndRepeatedFieldsAtEveryLevel) {
                  "obstacles[0].box.yaw: unknown field");
   EXPECT_REFUSED(std::string(kOneCar) + "pedestrians: [{start: [0, 1], mode: random, sped: 1}]\n",
                  "pedestrians[0].sped: unknown field");
-  EXPECT_REFUSED(std::string(kOneCar) + "map: 5\n", "map: given twice");
+  EXPECT_REFUSED(std::string(kOneCar) + "map: 5\n", "line 4: key 'map' appears twice (first on line 1)");
 }
 
 TEST(SceneSpecYaml, RefusesMissingRequiredFields) {
@@ -324,7 +324,7 @@ TEST(SceneSpecYaml, RefusesMalformedKeys) {
   EXPECT_REFUSED(std::string(kOneCar) + "keys: {safety/range: {a: 1}}\n", "keys.safety/range: must be a number, a list of numbers or text");
   EXPECT_REFUSED(std::string(kOneCar) + "keys: {safety/range: .inf}\n", "keys.safety/range: must be a finite number");
   EXPECT_REFUSED(std::string(kOneCar) + "keys: {perception/robot_radius: [0.1, x]}\n", "keys.perception/robot_radius[1]: must be a finite number");
-  EXPECT_REFUSED(std::string(kOneCar) + "keys: {safety/range: 1, safety/range: 2}\n", "keys.safety/range: given twice");
+  EXPECT_REFUSED(std::string(kOneCar) + "keys: {safety/range: 1, safety/range: 2}\n", "line 4: key 'keys.safety/range' appears twice (first on line 4)");
   EXPECT_REFUSED(std::string(kOneCar) + "keys: [safety/range]\n", "keys: must be a mapping");
 }
 

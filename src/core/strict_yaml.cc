@@ -1,0 +1,64 @@
+#include "core/strict_yaml.h"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "core/config.h"
+
+namespace swarmnav {
+namespace {
+
+constexpr std::uintmax_t kMaxYamlBytes = 16u << 20;
+
+std::string Line(const YAML::Mark& m) { return "line " + std::to_string(m.line + 1); }
+
+void CheckKeys(const YAML::Node& node, const std::string& source, const std::string& where) {
+  if (node.IsMap()) {
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : YAML::Dump(kv.first);
+      const std::string at = where.empty() ? key : where + "." + key;
+      const auto [it, fresh] = seen.emplace(key, kv.first.Mark());
+      if (!fresh)
+        throw InputError(source + ": " + Line(kv.first.Mark()) + ": key '" + at + "' appears twice (first on " +
+                         Line(it->second) + ")");
+      CheckKeys(kv.second, source, at);
+    }
+  } else if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) CheckKeys(node[i], source, where + "[" + std::to_string(i) + "]");
+  }
+}
+
+}  // namespace
+
+YAML::Node LoadStrictYaml(const std::string& text, const std::string& source) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ": " + Line(e.mark) + ": " + e.msg);
+  }
+  if (docs.size() > 1)
+    throw InputError(source + ": " + Line(docs[1].Mark()) + ": a second YAML document (one file holds one)");
+  const YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
+  CheckKeys(root, source, "");
+  return root;
+}
+
+YAML::Node LoadStrictYamlFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": " + (std::filesystem::exists(path, ec) ? "not a regular file" : "file not found"));
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || size > kMaxYamlBytes) throw InputError(path + ": larger than 16 MiB (not a SwarmNav YAML file)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return LoadStrictYaml(text.str(), path);
+}
+
+}  // namespace swarmnav
