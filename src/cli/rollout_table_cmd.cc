@@ -42,6 +42,12 @@ int RunTable(const TableArgs& a) {
   std::vector<std::string> scenes;
   for (const std::string& item : SplitList(a.scenes)) scenes.push_back(ResolveDataPath(item));
   if (scenes.empty()) throw InputError("--scenes: empty list");
+  // Rows are named by the file stem: two scenes of one stem would be merged into one row.
+  for (size_t i = 0; i < scenes.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (Stem(scenes[i]) == Stem(scenes[j]))
+        throw InputError("--scenes: " + scenes[j] + " and " + scenes[i] + " have the same name '" + Stem(scenes[i]) +
+                         "' (the table's rows are named by it)");
   struct Job {
     size_t scene;
     uint64_t seed;

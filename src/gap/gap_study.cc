@@ -323,6 +323,12 @@ GapRun RunOne(const GapOptions& o, const std::string& extra, const std::string& 
 
 GapStudy RunGapStudy(const GapOptions& o, const std::function<void(const GapRun&, int, int)>& progress) {
   if (o.scenes.empty()) throw InputError("--scenes: no scene given");
+  // Results are named by the file stem (gap.md sections, overlay files): two scenes of one stem would be merged.
+  for (size_t i = 0; i < o.scenes.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (Stem(o.scenes[i]) == Stem(o.scenes[j]))
+        throw InputError("--scenes: " + o.scenes[j] + " and " + o.scenes[i] + " have the same name '" +
+                         Stem(o.scenes[i]) + "' (the study's results are named by it)");
   if (o.seeds < 1 || o.seeds > 10000) throw InputError("--seeds: must be in [1, 10000]");
   if (!(o.seconds >= 0.0) || !std::isfinite(o.seconds)) throw InputError("--seconds: must be a finite number >= 0");
   if (o.threads < 1 || o.threads > 256) throw InputError("--threads: must be in [1, 256]");

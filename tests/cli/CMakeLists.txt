@@ -50,6 +50,10 @@ if(SWARMNAV_WITH_MUJOCO)
                     rollout models/scenes/real_random.xml --set "seed=5" --out /tmp/sn_cli_set_seed)
   swarmnav_cli_test(rollout_table_set_seed 2 "--set run_seed=...: the run seed is given by --seed"
                     rollout-table --seeds 2 --set "run_seed=5" --out /tmp/sn_cli_table_seed)
+  swarmnav_cli_test(rollout_table_same_stem 2 "have the same name 'real_random' (the table's rows are named by it)"
+                    rollout-table --scenes models/scenes/real_random.xml,models/scenes/examples/../real_random.xml --out /tmp/sn_cli_stem)
+  swarmnav_cli_test(gap_same_stem 2 "have the same name 'real_random' (the study's results are named by it)"
+                    gap --scenes models/scenes/real_random.xml,models/scenes/examples/../real_random.xml --out /tmp/sn_cli_gap_stem)
   swarmnav_cli_test(gap_layers_off_and_set 2 "--layers-off and --set safety/enabled=... cannot be combined"
                     gap --layers-off --set "safety/enabled=1" --seeds 1 --out /tmp/sn_cli_gap_layers)
   if(SWARMNAV_WITH_RENDER)
