@@ -26,5 +26,5 @@ endif()
 if(TARGET swarmnav_python)
   # `pip install .` into a fresh virtual environment (pyproject.toml) gives a working package.
   add_test(NAME python.pip_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pip_install.sh ${SWARMNAV_TEST_PYTHON} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python.pip_install PROPERTIES LABELS python TIMEOUT 900)
+  set_tests_properties(python.pip_install PROPERTIES LABELS python TIMEOUT 900 COST 10000)  # the longest: start it first
 endif()
