@@ -77,10 +77,7 @@ swarmnav_handle* swarmnav_attach(const mjModel* m, mjData* d, const char* option
 
 void swarmnav_reset(swarmnav_handle* h, unsigned long long seed) {
   if (!h || !h->host()) return;
-  for (int i = 0; i < h->m->nplugin; ++i)
-    if (reinterpret_cast<const swarmnav::MujocoHost*>(h->d->plugin_data[i]) == h->host())
-      h->d->plugin_state[h->m->plugin_stateadr[i]] = static_cast<mjtNum>(seed);
-  mj_resetData(h->m, h->d);
+  swarmnav::ResetEngineRun(h->m, h->d, seed);
 }
 
 const char* swarmnav_error(const swarmnav_handle* h) { return h ? h->error.c_str() : "null handle"; }
@@ -124,23 +121,24 @@ int swarmnav_agent_goal(const swarmnav_handle* h, int i, double out[2]) {
 int swarmnav_collided(const swarmnav_handle* h, int i) { return h && h->valid(i) && h->host()->collided()[i] ? 1 : 0; }
 
 const char* swarmnav_metrics_json(swarmnav_handle* h) {
-  if (!h || !h->host()) return "{}";
+  const swarmnav::MujocoHost* host = h ? h->host() : nullptr;  // looked up once
+  if (!host) return "{}";
   nlohmann::json j;
   j["schema"] = "swarmnav.capi.metrics";
   j["schema_version"] = 1;
-  j["time"] = h->host()->time();
-  j["control_steps"] = h->host()->control_steps();
+  j["time"] = host->time();
+  j["control_steps"] = host->control_steps();
   int arrived = 0, collided = 0;
   nlohmann::json agents = nlohmann::json::array();
-  for (int i = 0; i < h->host()->brain().size(); ++i) {
-    const swarmnav::Pose2 p = h->host()->TruePose(i);
-    const swarmnav::Vec2 v = h->host()->TrueVelocity(i), g = h->host()->config().agents[i].goal;
-    const bool at_goal = h->host()->brain().agent(i).at_goal();
+  for (int i = 0; i < host->brain().size(); ++i) {
+    const swarmnav::Pose2 p = host->TruePose(i);
+    const swarmnav::Vec2 v = host->TrueVelocity(i), g = host->config().agents[i].goal;
+    const bool at_goal = host->brain().agent(i).at_goal();
     arrived += at_goal;
-    collided += h->host()->collided()[i] != 0;
-    agents.push_back({{"name", h->host()->config().agents[i].name}, {"x", p.position.x}, {"y", p.position.y},
+    collided += host->collided()[i] != 0;
+    agents.push_back({{"name", host->config().agents[i].name}, {"x", p.position.x}, {"y", p.position.y},
                       {"heading", p.heading}, {"vx", v.x}, {"vy", v.y}, {"goal", {g.x, g.y}},
-                      {"at_goal", at_goal}, {"collided", h->host()->collided()[i] != 0}});
+                      {"at_goal", at_goal}, {"collided", host->collided()[i] != 0}});
   }
   j["arrived"] = arrived;
   j["collided"] = collided;

@@ -39,6 +39,12 @@ std::string InstanceSource(const mjModel* m, int instance) {
 
 int FindInstance(const mjModel* m) { return EnginePluginInstance(m); }
 
+InputError NoInstance(const std::string& source) {
+  return InputError(source + ": the scene has no " + kEnginePluginName + " plugin instance (add <extension><plugin plugin=\"" +
+                    kEnginePluginName + "\"><instance name=\"" + kEnginePluginInstance +
+                    "\"/></plugin></extension>; models/scenes/README.md)");
+}
+
 // The <config> attributes given, as the host's options ("key=value;...").
 std::string ConfigOptions(const mjModel* m, int instance) {
   std::string options;
@@ -160,9 +166,7 @@ auto WithPendingOptions(const HostOptions& options, F f) {
 
 MjDataPtr MakeEngineData(const mjModel* m, const HostOptions& options) {
   if (FindInstance(m) < 0)
-    throw InputError(options.source + ": the scene has no " + kEnginePluginName +
-                     " plugin instance (add <extension><plugin plugin=\"" + kEnginePluginName +
-                     "\"><instance name=\"" + kEnginePluginInstance + "\"/></plugin></extension>; models/scenes/README.md)");
+    throw NoInstance(options.source);
   return WithPendingOptions(options, [&] { return MakeData(m); });
 }
 
@@ -177,9 +181,7 @@ MjModelPtr LoadEngineModelFromString(const std::string& xml, const HostOptions& 
 MujocoHost& ConfigureEngineHost(const mjModel* m, mjData* d, HostOptions options) {
   const int i = FindInstance(m);
   if (i < 0)
-    throw InputError(options.source + ": the scene has no " + kEnginePluginName +
-                     " plugin instance (add <extension><plugin plugin=\"" + kEnginePluginName +
-                     "\"><instance name=\"" + kEnginePluginInstance + "\"/></plugin></extension>; models/scenes/README.md)");
+    throw NoInstance(options.source);
   const std::string config = ConfigOptions(m, i);
   options.options = config + options.options;  // the caller's overrides last
   std::unique_ptr<MujocoHost> host = MujocoHost::Attach(m, d, options);
@@ -193,7 +195,7 @@ MujocoHost& ConfigureEngineHost(const mjModel* m, mjData* d, HostOptions options
 
 void ResetEngineRun(const mjModel* m, mjData* d, uint64_t seed) {
   const int i = FindInstance(m);
-  if (i < 0) throw InputError(std::string("the model has no ") + kEnginePluginName + " plugin instance");
+  if (i < 0) throw NoInstance("the model");
   d->plugin_state[m->plugin_stateadr[i]] = static_cast<mjtNum>(seed);
   mj_resetData(m, d);
 }

@@ -175,8 +175,8 @@ void MujocoHost::Compute() {
   }
   const auto t2 = Clock::now();
   for (PedestrianDriver& p : b_->pedestrians) p.Compute(m_, d_);
-  Contacts(contacts_);  // this step's contacts (mj_collision ran before this stage)
-  for (const ContactRecord& c : contacts_) collided_[c.agent] = 1;
+  // This step's contacts (mj_collision ran before this stage); no names needed here.
+  ForEachCarContact([&](int agent, int) { collided_[agent] = 1; });
   const auto t3 = Clock::now();
   profile_.pedestrians += Seconds(t2, t3);
   profile_.plugin += Seconds(t0, t3);
@@ -346,15 +346,8 @@ Vec2 MujocoHost::PedestrianPosition(int k) const {
 
 const std::string& MujocoHost::PedestrianName(int k) const { return b_->pedestrian_names[k]; }
 
-void MujocoHost::Contacts(std::vector<ContactRecord>& out) const {
-  out.clear();
-  auto describe = [&](int geom) -> std::string {
-    const int root = m_->body_rootid[m_->geom_bodyid[geom]];
-    if (b_->agent_of_root[root] >= 0) return config().agents[b_->agent_of_root[root]].name;
-    if (b_->pedestrian_of_root[root] >= 0) return b_->pedestrian_names[b_->pedestrian_of_root[root]];
-    const char* name = mj_id2name(m_, mjOBJ_GEOM, geom);
-    return name ? name : "geom" + std::to_string(geom);
-  };
+template <class F>
+void MujocoHost::ForEachCarContact(F&& f) const {
   for (int c = 0; c < d_->ncon; ++c) {
     const mjContact& con = d_->contact[c];
     const int g[2] = {con.geom1, con.geom2};
@@ -365,9 +358,21 @@ void MujocoHost::Contacts(std::vector<ContactRecord>& out) const {
       if (m_->geom_type[other] == mjGEOM_PLANE) continue;  // the ground
       const int other_agent = b_->agent_of_root[m_->body_rootid[m_->geom_bodyid[other]]];
       if (other_agent == agent) continue;  // its own parts
-      out.push_back({agent, describe(other)});
+      f(agent, other);
     }
   }
+}
+
+void MujocoHost::Contacts(std::vector<ContactRecord>& out) const {
+  out.clear();
+  auto describe = [&](int geom) -> std::string {
+    const int root = m_->body_rootid[m_->geom_bodyid[geom]];
+    if (b_->agent_of_root[root] >= 0) return config().agents[b_->agent_of_root[root]].name;
+    if (b_->pedestrian_of_root[root] >= 0) return b_->pedestrian_names[b_->pedestrian_of_root[root]];
+    const char* name = mj_id2name(m_, mjOBJ_GEOM, geom);
+    return name ? name : "geom" + std::to_string(geom);
+  };
+  ForEachCarContact([&](int agent, int other) { out.push_back({agent, describe(other)}); });
 }
 
 }  // namespace swarmnav

@@ -124,7 +124,9 @@ class MujocoHost {
   double last_control_seconds_ = 0.0;
   HostProfile profile_;
   std::vector<char> collided_;
-  std::vector<ContactRecord> contacts_;  // Compute's scratch
+  // f(agent, other geom) for every contact of a car with anything but the ground and its own parts.
+  template <class F>
+  void ForEachCarContact(F&& f) const;
 };
 
 }  // namespace swarmnav

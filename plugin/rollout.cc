@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/parallel.h"
+#include "keys/custom_keys.h"
 #include "dist/bytes.h"
 #include "dist/job.h"
 #include "eval/report.h"
@@ -25,33 +26,17 @@
 
 namespace swarmnav {
 
-namespace {
-
-// The keys a "key=value;..." option string sets (spaces around keys dropped).
-std::vector<std::string> OptionKeys(const std::string& options) {
-  std::vector<std::string> keys;
-  size_t start = 0;
-  while (start <= options.size()) {
-    const size_t end = std::min(options.find(';', start), options.size());
-    std::string entry = options.substr(start, end - start);
-    const size_t eq = entry.find('=');
-    std::string key = entry.substr(0, eq);
-    key.erase(0, key.find_first_not_of(" \t"));
-    key.erase(key.find_last_not_of(" \t") + 1);
-    if (!key.empty()) keys.push_back(key);
-    start = end + 1;
-  }
-  return keys;
-}
-
-}  // namespace
-
 RolloutResult RunRollout(const RolloutOptions& o) {
   // The run seed is the command's (--seed, --seeds / --first-seed): a seed in --set would make every run
   // of a multi-seed command the same one under different labels.
-  for (const std::string& key : OptionKeys(o.extra_options))
-    if (key == "seed" || key == "run_seed" || key == "swarmnav/run_seed")
+  {
+    CustomKeys set;  // what --set holds, parsed as the host parses it (ApplyOptions: seed is run_seed)
+    ApplyOptions(o.extra_options, set);
+    if (set.Has("swarmnav/run_seed")) {
+      const std::string key = o.extra_options.find("run_seed") != std::string::npos ? "run_seed" : "seed";
       throw InputError("--set " + key + "=...: the run seed is given by --seed (or --seeds / --first-seed), not by --set");
+    }
+  }
   if (!(o.seconds >= 0.0) || !std::isfinite(o.seconds))
     throw InputError("--seconds must be > 0 (or 0: the scene's swarmnav/time_limit)");
   HostOptions ho;

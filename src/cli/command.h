@@ -35,6 +35,18 @@ inline const CLI::Validator& SeedDigits() {
   return v;
 }
 
+// For every --video: an .mp4 path (the recorder writes H.264 in an MP4 container, whatever the name).
+inline const CLI::Validator& Mp4Path() {
+  static const CLI::Validator v(
+      [](std::string& s) -> std::string {
+        if (s.size() < 4 || s.compare(s.size() - 4, 4, ".mp4") != 0)
+          return "'" + s + "' must end in .mp4 (the video is H.264 in an MP4 container)";
+        return "";
+      },
+      "FILE.mp4");
+  return v;
+}
+
 struct Registrar {
   explicit Registrar(CommandSpec spec) { Registry().push_back(std::move(spec)); }
 };

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cli/command.h"
+#include "keys/custom_keys.h"
 #include "cli/planner_choice.h"
 #include "cli/plugin_brain.h"
 #include "cli/progress.h"
@@ -62,8 +63,10 @@ int Run(const GapArgs& a) {
   o.policy = a.policy;
   o.extra = a.set;
   if (a.layers_off) {
+    CustomKeys set;  // what --set holds, parsed as the host parses it
+    ApplyOptions(a.set, set);
     for (const char* key : {"escape/enabled", "keep_right/enabled", "approach/enabled", "safety/enabled"})
-      if (a.set.find(key) != std::string::npos)
+      if (set.Has(std::string("swarmnav/") + key))
         throw InputError(std::string("--layers-off and --set ") + key + "=... cannot be combined (--layers-off sets " + key + "=0)");
     o.extra += std::string(o.extra.empty() ? "" : ";") + kLayersOff;
   }

@@ -43,8 +43,6 @@ int RunRender(const RenderArgs& a) {
   ro.msaa_samples = a.msaa;
   ro.show_rangefinder_rays = a.rays;
 
-  if (!a.video.empty() && (a.video.size() < 4 || a.video.compare(a.video.size() - 4, 4, ".mp4") != 0))
-    throw InputError("--video: '" + a.video + "' must end in .mp4 (the video is H.264 in an MP4 container)");
   if (!a.replay.empty() && a.video.empty() && a.frames.empty())
     throw InputError("render: --replay needs --video or --frames");
   const auto wall0 = std::chrono::steady_clock::now();
@@ -113,7 +111,7 @@ SWARMNAV_COMMAND("render", "Render a scene headless (OSMesa) to a PNG, an mp4 or
   auto a = std::make_shared<RenderArgs>();
   sub.add_option("scene", a->scene, "MJCF scene")->required();
   sub.add_option("-o,--output", a->png, "write the final state as a PNG");
-  sub.add_option("--video", a->video, "write an H.264 mp4 of the run (needs ffmpeg)");
+  sub.add_option("--video", a->video, "write an H.264 mp4 of the run (needs ffmpeg)")->check(Mp4Path());
   sub.add_option("--frames", a->frames, "write numbered PNG frames into this directory");
   sub.add_option("--seconds", a->seconds, "simulated seconds (passive: no controller); with --replay: at most")
       ->capture_default_str();

@@ -34,8 +34,6 @@ struct RolloutArgs {
 int RunRolloutCommand(const RolloutArgs& a) {
   RolloutOptions o = a.options;
   if (!o.policy.empty() && o.planner.empty()) o.planner = "swarmnav";
-  if (!a.video.empty() && (a.video.size() < 4 || a.video.compare(a.video.size() - 4, 4, ".mp4") != 0))
-    throw InputError("--video: '" + a.video + "' must end in .mp4 (the video is H.264 in an MP4 container)");
   if (!o.policy.empty() && !IsLearnedMethod(o.planner))
     throw InputError("--policy and --planner " + o.planner +
                      " cannot be combined: a checkpoint is for the learned planners (swarmnav, rl-rvo)");
@@ -118,7 +116,7 @@ SWARMNAV_COMMAND("rollout", "Run a MuJoCo scene headless with the plugin; trajec
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
   sub.add_option("--out", a->out, "output directory")->required();
-  sub.add_option("--video", a->video, "record an H.264 mp4 here (runs the full time limit)");
+  sub.add_option("--video", a->video, "record an H.264 mp4 here (runs the full time limit)")->check(Mp4Path());
   sub.add_option("--frames", a->frames, "write PNG frames into this directory");
   sub.add_option("--camera", a->camera, "top | track:car2 | a camera name in the MJCF")->capture_default_str();
   sub.add_option("--size", a->size, "frame size WxH")->capture_default_str();

@@ -31,24 +31,24 @@ void ParallelWorldEnv::Reset(uint64_t seed) {
   Observe();
 }
 
-void ParallelWorldEnv::Observe() {
+SelfState ParallelWorldEnv::ObserveRobot(int i, std::span<float> out) {
   // Sensing as SwarmStepper's default path: the nearest max_neighbors within min(range, r_max).
-  const int n = robots();
   SensingParams sensing = SensingParams::FromTable(spec_.config.table);
   sensing.max_speed = spec_.config.world.MaxSpeed(sensing.max_speed);
-  const double range = std::min(sensing.range, spec_.config.table.r_max);
+  world_->PerceiveNearest(i, sensing.max_neighbors, views_[i].neighbors, std::min(sensing.range, spec_.config.table.r_max));
+  MakeLocalViewSelf(world_->Self(i), sensing, views_[i]);
+  return ViewObservation(views_[i], spec_.config.table, out, features_[i], scaled_, spec_.observation);
+}
+
+void ParallelWorldEnv::Observe() {
+  const int n = robots();
   views_.resize(n);
   features_.resize(n);
-  selves_.resize(n);
   obs_.assign(static_cast<size_t>(n) * obs_dim_, 0.0f);
   for (int i = 0; i < n; ++i) {
     active_[i] = world_->robots()[i].active() && !world_->done();
-    if (!world_->robots()[i].active()) continue;
-    world_->PerceiveNearest(i, sensing.max_neighbors, views_[i].neighbors, range);
-    MakeLocalViewSelf(world_->Self(i), sensing, views_[i]);
-    selves_[i] = ViewObservation(views_[i], spec_.config.table,
-                                 std::span<float>(obs_.data() + static_cast<size_t>(i) * obs_dim_, obs_dim_),
-                                 features_[i], scaled_, spec_.observation);
+    if (world_->robots()[i].active())
+      ObserveRobot(i, std::span<float>(obs_.data() + static_cast<size_t>(i) * obs_dim_, obs_dim_));
   }
 }
 
@@ -78,20 +78,18 @@ void ParallelWorldEnv::Step(std::span<const float> actions) {
     obstacle_pos.push_back(o.position);
     obstacle_radii.push_back(o.radius);
   }
-  // Observations of the robots that were active (an arrived or collided robot's last one too).
-  SensingParams sensing = SensingParams::FromTable(spec_.config.table);
-  sensing.max_speed = spec_.config.world.MaxSpeed(sensing.max_speed);
-  const double range = std::min(sensing.range, spec_.config.table.r_max);
+  // Each robot that was active observes the new state once: its observation (the next step's input
+  // while it stays active, its final one when it left) and the features its reward reads.
   last_obs_.assign(static_cast<size_t>(n) * obs_dim_, 0.0f);
+  obs_.assign(static_cast<size_t>(n) * obs_dim_, 0.0f);
   for (int i = 0; i < n; ++i) {
     rewards_[i] = 0.0f;
     terminated_[i] = 0;
+    const size_t row = static_cast<size_t>(i) * obs_dim_;
+    active_[i] = world_->robots()[i].active() && !world_->done();
     if (!was_active[i]) continue;
-    std::span<float> row(last_obs_.data() + static_cast<size_t>(i) * obs_dim_, obs_dim_);
-    world_->PerceiveNearest(i, sensing.max_neighbors, views_[i].neighbors, range);
-    MakeLocalViewSelf(world_->Self(i), sensing, views_[i]);
     RewardInput in;
-    in.self = ViewObservation(views_[i], spec_.config.table, row, features_[i], scaled_, spec_.observation);
+    in.self = ObserveRobot(i, std::span<float>(last_obs_.data() + row, obs_dim_));
     in.features = features_[i];
     in.dynamic_obstacles = obstacle_pos;
     in.dynamic_radii = obstacle_radii;
@@ -99,9 +97,9 @@ void ParallelWorldEnv::Step(std::span<const float> actions) {
     in.collided = collided[i];
     rewards_[i] = static_cast<float>(ComputeReward(in, spec_.config.table, spec_.use_ap).Total());  // eq. (15)
     terminated_[i] = arrived[i] || collided[i];
+    if (active_[i]) std::copy_n(last_obs_.begin() + row, obs_dim_, obs_.begin() + row);
   }
   truncated_ = world_->done() && world_->status() != TrialStatus::kSuccess;
-  Observe();
 }
 
 namespace {

@@ -58,13 +58,14 @@ class ParallelWorldEnv {
   const ParallelEnvSpec& spec() const { return spec_; }
 
  private:
-  void Observe();  // views, observations (and the features for the reward) of the active robots
+  void Observe();  // views and observations of the active robots (a new episode)
+  // Robot i's view, observation (into out) and features of the current state; its own state returned.
+  SelfState ObserveRobot(int i, std::span<float> out);
   ParallelEnvSpec spec_;
   std::unique_ptr<World> world_;
   int obs_dim_ = 0;
   std::vector<LocalView> views_;
   std::vector<std::vector<NeighborFeature>> features_;
-  std::vector<SelfState> selves_;
   std::vector<Neighbor> scaled_;
   std::vector<float> obs_, last_obs_, rewards_;
   std::vector<uint8_t> active_, terminated_;
