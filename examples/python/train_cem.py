@@ -5,7 +5,8 @@ robots driven by the shipped policy, numpy only: about 40 s on one core.
 
 Writes DIR/cem_log.csv (per iteration: the population's mean return, the elite's, and the mean return of
 the distribution's mean on held-out test seeds) and prints a summary. Each iteration draws its training
-seeds from the run's --seed; the test seeds (10 000 + k) are never used to choose anything.
+seeds from the run's --seed; the test seeds (20 000 + k) were never run while its settings (iterations,
+population, elite, episodes) were chosen, which looked at the training returns and seeds 10 000 + k.
 """
 import argparse
 import csv
@@ -31,7 +32,7 @@ env = swarmnav.SingleRobotEnv(layout="circle", robots=6, obstacles=2, map_size=8
 dim = env.observation_space.shape[0]
 clip = float(env.action_space.high[0])
 rng = np.random.default_rng(args.seed)
-TEST_SEEDS = [10_000 + k for k in range(8)]
+TEST_SEEDS = [20_000 + k for k in range(8)]  # held out: never run while the settings were chosen
 
 
 def episode_return(theta, seed):
