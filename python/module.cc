@@ -32,18 +32,13 @@ namespace {
 
 using FloatArray = nb::ndarray<nb::numpy, float>;
 
-FloatArray ToNumpy(const std::vector<float>& v, size_t rows, size_t cols) {
-  auto* data = new std::vector<float>(v);  // owned by the array
-  nb::capsule owner(data, [](void* p) noexcept { delete static_cast<std::vector<float>*>(p); });
-  const size_t shape[2] = {rows, cols};
-  return FloatArray(data->data(), 2, shape, owner);
-}
-
-nb::ndarray<nb::numpy, uint8_t> ToNumpy(const std::vector<uint8_t>& v) {
-  auto* data = new std::vector<uint8_t>(v);
-  nb::capsule owner(data, [](void* p) noexcept { delete static_cast<std::vector<uint8_t>*>(p); });
-  const size_t shape[1] = {v.size()};
-  return nb::ndarray<nb::numpy, uint8_t>(data->data(), 1, shape, owner);
+// A NumPy copy of `v`: rows x cols, or 1-D when cols is 0.
+template <typename T>
+nb::ndarray<nb::numpy, T> ToNumpy(const std::vector<T>& v, size_t rows = 0, size_t cols = 0) {
+  auto* data = new std::vector<T>(v);  // owned by the array
+  nb::capsule owner(data, [](void* p) noexcept { delete static_cast<std::vector<T>*>(p); });
+  const size_t shape[2] = {cols == 0 ? v.size() : rows, cols};
+  return nb::ndarray<nb::numpy, T>(data->data(), cols == 0 ? 1 : 2, shape, owner);
 }
 
 // The (rows x 2) action array a step takes, checked: its shape and finite values.

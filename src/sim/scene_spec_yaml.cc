@@ -147,7 +147,7 @@ class SpecReader {
   }
 
  private:
-  // The entries of mapping `node` (named `field`), each key once and from `known`.
+  // The entries of mapping `node` (named `field`), each from `known` (LoadStrictYaml refused repeated keys).
   std::map<std::string, YAML::Node> Fields(const YAML::Node& node, const std::string& field,
                                            const std::vector<std::string>& known) {
     if (!node.IsMap()) Fail(src_, field.empty() ? "(top level)" : field, "expected a mapping");
@@ -160,7 +160,7 @@ class SpecReader {
         Fail(src_, Join(field, key), "unknown field (known" + (field.empty() ? std::string() : " in " + field) +
                                          ": " + list + ")");
       }
-      if (!out.emplace(key, kv.second).second) Fail(src_, Join(field, key), "given twice");
+      out.emplace(key, kv.second);
     }
     return out;
   }
@@ -379,11 +379,9 @@ class SpecReader {
   void ReadKeys(const YAML::Node& n) {
     if (!n.IsMap() || n.size() > static_cast<size_t>(kMaxItems))
       Fail(src_, "keys", "must be a mapping of up to " + std::to_string(kMaxItems) + " plugin keys (safety/range: 1.0)");
-    std::set<std::string> seen;
     for (const auto& kv : n) {
       const std::string name = yaml_fields::KeyOf(kv.first, src_, "keys");
       const std::string at = "keys." + name;
-      if (!seen.insert(name).second) Fail(src_, at, "given twice");
       if (name.rfind("swarmnav/", 0) == 0) Fail(src_, at, "write the key without the swarmnav/ prefix");
       bool ok = !name.empty() && name.front() != '/' && name.back() != '/' && name.find("//") == std::string::npos;
       for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/');
