@@ -1,7 +1,7 @@
 # swarmnav CLI: main.cc plus one file per subcommand (each registers itself via SWARMNAV_COMMAND).
 # Each layer that adds subcommands owns src/cli/<layer>_commands.cmake, which appends to
 # SWARMNAV_CLI_SOURCES / SWARMNAV_CLI_LIBS; it is included only when that layer is built.
-set(SWARMNAV_CLI_SOURCES main.cc eval_cmd.cc table2_cmd.cc bench_cmd.cc bench_cases.cc planner_choice.cc schemas_cmd.cc)
+set(SWARMNAV_CLI_SOURCES main.cc eval_cmd.cc table2_cmd.cc generalisation_cmd.cc bench_cmd.cc bench_cases.cc planner_choice.cc schemas_cmd.cc)
 set(SWARMNAV_CLI_LIBS swarmnav_core swarmnav_dist swarmnav_world swarmnav_planners swarmnav_eval CLI11::CLI11
     nlohmann_json::nlohmann_json benchmark::benchmark Threads::Threads)
 set(SWARMNAV_CLI_DEFINES SWARMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SWARMNAV_VERSION="${PROJECT_VERSION}")

@@ -62,7 +62,7 @@ Config ReadConfig(const std::string& path) {
               {{"dt", num(w.dt)}, {"robot_radius", num(w.robot_radius)}, {"obstacle_radius", num(w.obstacle_radius)},
                {"obstacle_speed_min", num(w.obstacle_speed_min)}, {"obstacle_speed_max", num(w.obstacle_speed_max)},
                {"obstacle_turn_mean", num(w.obstacle_turn_mean)}, {"time_limit_factor", num(w.time_limit_factor)},
-               {"time_limit_slack", num(w.time_limit_slack)},
+               {"time_limit_slack", num(w.time_limit_slack)}, {"sensing_noise", num(w.sensing_noise)},
                {"dynamics", [&](const YAML::Node& n, const std::string& f) { w.dynamics = yaml_fields::As<std::string>(n, path, f); }},
                {"car_max_speed", num(w.car_max_speed)}, {"car_max_yaw_rate", num(w.car_max_yaw_rate)},
                {"car_max_accel", num(w.car_max_accel)}, {"car_wheelbase", num(w.car_wheelbase)},
@@ -112,6 +112,7 @@ void ValidateConfig(const Config& c) {
   in(w.obstacle_turn_mean, 0, 1e4, "world.obstacle_turn_mean");
   in(w.time_limit_factor, 0, 100, "world.time_limit_factor");
   in(w.time_limit_slack, 0, 3600, "world.time_limit_slack", false);
+  in(w.sensing_noise, 0, 1, "world.sensing_noise", false);
   if (w.dynamics != "holonomic" && w.dynamics != "ackermann")
     Fail(s, "world.dynamics", "must be holonomic or ackermann (got '" + w.dynamics + "')");
   in(w.car_max_speed, 0, 100, "world.car_max_speed");

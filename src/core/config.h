@@ -37,6 +37,10 @@ struct WorldParams {
   double obstacle_speed_min = 0.1;  // dynamic obstacle speed is drawn from [min, max] [m/s]
   double obstacle_speed_max = 0.3;
   double obstacle_turn_mean = 2.0;  // mean of the exponential time between heading re-draws [s]
+  // Standard deviation [m] of the Gaussian error on every position a robot senses (each neighbour's
+  // centre, a box's closest point), drawn anew per step, observer and object; which neighbours are
+  // seen is decided on the true positions. 0: exact sensing (the paper's world).
+  double sensing_noise = 0.0;
   double time_limit_factor = 4.0;   // step limit = factor × (straight-line time at v_max) + slack
   double time_limit_slack = 10.0;   // [s]
   // true: a collision freezes the robots involved and fails the trial (the paper's metric).

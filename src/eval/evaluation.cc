@@ -290,6 +290,10 @@ std::string EvalResultJson(const EvalResult& r, const Config& c) {
                             {"obstacle_radius", c.world.obstacle_radius},
                             {"obstacle_speed_max", c.world.obstacle_speed_max},
                             {"time_limit_factor", c.world.time_limit_factor}}}};
+  // Recorded only where a run changes them from the paper's world (older outputs are unchanged).
+  if (c.world.obstacle_speed_min != WorldParams{}.obstacle_speed_min)
+    j["config"]["world"]["obstacle_speed_min"] = c.world.obstacle_speed_min;
+  if (c.world.sensing_noise > 0) j["config"]["world"]["sensing_noise"] = c.world.sensing_noise;
   nlohmann::json trials = nlohmann::json::array();
   for (const TrialResult& tr : r.trials) {
     nlohmann::json hits = nlohmann::json::array();

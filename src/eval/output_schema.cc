@@ -54,6 +54,8 @@ std::vector<OutputField> EvalFields() {
       {"config.world.robot_radius", "m", "robot radius"},
       {"config.world.obstacle_radius", "m", "dynamic obstacle radius"},
       {"config.world.obstacle_speed_max", "m/s", "dynamic obstacle speed"},
+      {"config.world.obstacle_speed_min", "m/s", "dynamic obstacle speed, lower end (present when not 0.1)", true},
+      {"config.world.sensing_noise", "m", "std. dev. of sensed positions (present when > 0)", true},
       {"config.world.time_limit_factor", "", "time limit = factor x straight-line time at v_max + slack"},
       {"per_trial[].seed", "", "the trial's seed"},
       {"per_trial[].status", "", "success, collision or timeout"},
@@ -80,7 +82,7 @@ std::vector<OutputField> EvalFields() {
 // A table's JSON: the schema members and its results, each a swarmnav.eval object.
 std::vector<OutputField> TableFields() {
   std::vector<OutputField> f = SchemaMembers();
-  for (const OutputField& e : EvalFields()) f.push_back({"results[]." + e.path, e.unit, e.doc});
+  for (const OutputField& e : EvalFields()) f.push_back({"results[]." + e.path, e.unit, e.doc, e.optional});
   return f;
 }
 
@@ -147,6 +149,21 @@ std::vector<OutputSchema> MakeSchemas() {
         {"method", "", "the method"},
         {"ours", "", "our value (unit of the metric: -, m/s, m, ms)"},
         {"paper", "", "the paper's value (empty where the paper has none)"}}},
+      {"swarmnav.generalisation", 1, "json",
+       "`generalisation.json` of `swarmnav generalisation` (one swarmnav.eval result per row and method, with "
+       "`results[].row`, the row's name)",
+       [] {
+         std::vector<OutputField> f = TableFields();
+         f.push_back({"results[].row", "", "the row's name (--rows file)"});
+         return f;
+       }()},
+      {"swarmnav.generalisation.csv", 1, "csv", "`generalisation.csv` of `swarmnav generalisation`",
+       {{"row", "", "the row's name (--rows file)"},
+        {"method", "", "the method"},
+        {"success_rate", "", "share of trials with every robot at its goal and no collision"},
+        {"collision_rate", "", "share of trials ended by a collision"},
+        {"timeout_rate", "", "share of trials ended by the time limit"},
+        {"avg_speed", "m/s", "mean speed over successful trials (empty: none)"}}},
       {"swarmnav.table3", 1, "json", "`<name>.json` of `swarmnav table3` (one swarmnav.eval result per cell)",
        TableFields()},
       {"swarmnav.eval.trace.csv", 1, "csv", "`swarmnav eval --trace FILE` (one row per body and step of the traced trial)",
@@ -326,7 +343,7 @@ std::vector<std::string> CheckOutputFile(const std::string& text, const std::str
       const bool unchecked = std::any_of(empty_arrays.begin(), empty_arrays.end(), [&](const std::string& a) {
         return f.path.rfind(a, 0) == 0;
       });
-      if (!have.count(f.path) && !unchecked) problems.push_back("missing " + f.path);
+      if (!have.count(f.path) && !unchecked && !f.optional) problems.push_back("missing " + f.path);
     }
     for (const std::string& p : have)
       if (!declared.count(p)) problems.push_back("undeclared " + p);

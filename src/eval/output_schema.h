@@ -15,6 +15,7 @@ struct OutputField {
   std::string path;  // JSON: "failures.robot", "per_trial[].status"; CSV: the column name
   std::string unit;  // "m", "s", "m/s", "" (dimensionless, a count, a name)
   std::string doc;
+  bool optional = false;  // JSON: a member present only in some files (its doc says when)
 };
 
 struct OutputSchema {

@@ -32,6 +32,7 @@ std::string ConfigJson(const PolicyConfig& pc) {
                 {"obstacle_speed_min", w.obstacle_speed_min}, {"obstacle_speed_max", w.obstacle_speed_max},
                 {"obstacle_turn_mean", w.obstacle_turn_mean}, {"time_limit_factor", w.time_limit_factor},
                 {"time_limit_slack", w.time_limit_slack}, {"dynamics", w.dynamics}};
+  if (w.sensing_noise > 0) j["world"]["sensing_noise"] = w.sensing_noise;  // recorded only when set
   if (w.ackermann())
     j["world"].update({{"car_max_speed", w.car_max_speed}, {"car_max_yaw_rate", w.car_max_yaw_rate},
                        {"car_max_accel", w.car_max_accel}, {"car_wheelbase", w.car_wheelbase},
@@ -67,6 +68,7 @@ std::string ConfigJson(const PolicyConfig& pc) {
     if (!s.reward.empty()) j["stages"].back()["reward"] = s.reward;
     if (s.obstacle_speed_min) j["stages"].back()["obstacle_speed"] = {*s.obstacle_speed_min, *s.obstacle_speed_max};
     if (s.obstacle_turn_mean) j["stages"].back()["obstacle_turn_mean"] = *s.obstacle_turn_mean;
+    if (s.sensing_noise) j["stages"].back()["sensing_noise"] = *s.sensing_noise;
     if (s.mujoco())  // recorded only for MuJoCo stages (2-D sidecars are unchanged)
       j["stages"].back().update({{"backend", s.backend}, {"scenes", s.scenes}, {"scene_options", s.scene_options},
                                  {"friction", {s.friction_min, s.friction_max}}, {"mass", {s.mass_min, s.mass_max}}});

@@ -46,6 +46,7 @@ Config PolicyConfig::stage_world(const StageParams& s) const {
   if (s.obstacle_speed_min) c.world.obstacle_speed_min = *s.obstacle_speed_min;
   if (s.obstacle_speed_max) c.world.obstacle_speed_max = *s.obstacle_speed_max;
   if (s.obstacle_turn_mean) c.world.obstacle_turn_mean = *s.obstacle_turn_mean;
+  if (s.sensing_noise) c.world.sensing_noise = *s.sensing_noise;
   return c;
 }
 
@@ -251,6 +252,11 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
                   const double x = As<double>(v, file, f);
                   Check(std::isfinite(x) && x > 0 && x <= 1e4, file, f, "must be in (0, 1e4] s");
                   s.obstacle_turn_mean = x;
+                }},
+               {"sensing_noise", [&](const YAML::Node& v, const std::string& f) {
+                  const double x = As<double>(v, file, f);
+                  Check(std::isfinite(x) && x >= 0 && x <= 1, file, f, "must be in [0, 1] m");
+                  s.sensing_noise = x;
                 }},
                {"anneal_lr", [&](const YAML::Node& v, const std::string& f) { s.anneal_lr = As<bool>(v, file, f); }},
                {"eval_layout", Into(file, s.eval_layout)},

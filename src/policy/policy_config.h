@@ -102,6 +102,7 @@ struct StageParams {
   // and the dynamic obstacles' speed range and mean time between turns.
   std::map<std::string, double> reward;
   std::optional<double> obstacle_speed_min, obstacle_speed_max, obstacle_turn_mean;
+  std::optional<double> sensing_noise;  // world.sensing_noise in the stage's training worlds [m]
   // Where the stage's episodes run: "2d" (VecEnv: the ranges above) or "mujoco" (MujocoVecEnv: the
   // Ackermann cars, LiDAR perception and 10 Hz control of MuJoCo scenes through the plugin; the ranges
   // above are unused, world e runs scenes[e % scenes.size()] with a new seed per episode).

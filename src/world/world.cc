@@ -35,7 +35,7 @@ double StaticObstacle::Distance(Vec2 p) const { return Norm(p - ClosestPoint(p))
 World::World(Scenario scenario, Config config, uint64_t seed)
     // Cells of half the sensing range: a k-nearest query in a crowd stops within a few cells, a radius
     // query over r_max visits at most 5 x 5 (measured on the ORCA classic circle and 60-robot rows).
-    : s_(std::move(scenario)), config_(std::move(config)), rng_(seed), grid_(std::max(config_.table.r_max / 2.0, 0.5)) {
+    : s_(std::move(scenario)), config_(std::move(config)), rng_(seed), noise_key_(seed ^ 0x6e6f697365ULL), grid_(std::max(config_.table.r_max / 2.0, 0.5)) {
   if (config_.world.ackermann()) cars_.assign(s_.robots.size(), MakeCar());
   robot_pos_.resize(s_.robots.size());
   for (size_t i = 0; i < s_.robots.size(); ++i) robot_pos_[i] = s_.robots[i].position;
@@ -167,6 +167,7 @@ void World::SaveState(dist::ByteWriter& out) const {
   for (const CollisionRecord& c : collisions_) PutRecord(out, c);
   out.Put(static_cast<unsigned long long>(cars_.size()));
   for (const AckermannController& c : cars_) PutCar(out, c.state());
+  if (config_.world.sensing_noise > 0) out.Put(static_cast<unsigned long long>(noise_key_));  // only then
 }
 
 void World::LoadState(dist::ByteReader& in) {
@@ -213,6 +214,7 @@ void World::LoadState(dist::ByteReader& in) {
   for (CollisionRecord& c : collisions) c = GetRecord(in);
   std::vector<AckermannControllerState> cars(GetCount(in, limit, "car"));
   for (AckermannControllerState& c : cars) c = GetCar(in);
+  const uint64_t noise_key = config_.world.sensing_noise > 0 ? in.Get<unsigned long long>() : noise_key_;
   if (!std::isfinite(time) || !(time >= 0.0) || steps < 0 || overlap_steps < 0 || std::isnan(min_separation) ||
       !std::isfinite(s.time_limit))
     throw std::runtime_error("world state: clock or counters out of range");
@@ -225,6 +227,7 @@ void World::LoadState(dist::ByteReader& in) {
   // Everything read: now replace this world's state.
   s_ = std::move(s);
   rng_ = engine;
+  noise_key_ = noise_key;
   time_ = time;
   steps_ = steps;
   any_collision_ = any_collision;
@@ -271,15 +274,45 @@ void World::Perceive(int i, std::vector<Neighbor>& out, double range) const {
   query_.clear();
   grid_.Query(p, range, query_);
   std::sort(query_.begin(), query_.end());  // deterministic order whatever the grid layout
+  const bool noisy = config_.world.sensing_noise > 0;
+  const int n = static_cast<int>(s_.robots.size()), n_dyn = static_cast<int>(s_.dynamic_obstacles.size());
   for (int j : query_)
-    if (j != i) out.push_back(RobotNeighbor(j));
+    if (j != i) {
+      out.push_back(RobotNeighbor(j));
+      if (noisy) AddSensingNoise(i, j, out.back());
+    }
   const double r2 = range * range;
-  for (int d = 0; d < static_cast<int>(s_.dynamic_obstacles.size()); ++d)
-    if (NormSq(s_.dynamic_obstacles[d].position - p) <= r2) out.push_back(DynamicNeighbor(d));
+  for (int d = 0; d < n_dyn; ++d)
+    if (NormSq(s_.dynamic_obstacles[d].position - p) <= r2) {
+      out.push_back(DynamicNeighbor(d));
+      if (noisy) AddSensingNoise(i, n + d, out.back());
+    }
   for (int s = 0; s < static_cast<int>(s_.static_obstacles.size()); ++s) {
     const Neighbor nb = StaticNeighbor(s, p);
-    if (NormSq(nb.position - p) <= r2) out.push_back(nb);
+    if (NormSq(nb.position - p) <= r2) {
+      out.push_back(nb);
+      if (noisy) AddSensingNoise(i, n + n_dyn + s, out.back());
+    }
   }
+}
+
+namespace {
+uint64_t SplitMix64(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+}  // namespace
+
+void World::AddSensingNoise(int i, int key, Neighbor& nb) const {
+  uint64_t h = SplitMix64(noise_key_ ^ SplitMix64(static_cast<uint64_t>(steps_) ^
+                                                  SplitMix64((static_cast<uint64_t>(i) << 32) | static_cast<uint32_t>(key))));
+  const uint64_t h2 = SplitMix64(h);
+  // Box-Muller on two uniforms in (0, 1].
+  const double u1 = (static_cast<double>(h >> 11) + 1.0) * 0x1.0p-53, u2 = static_cast<double>(h2 >> 11) * 0x1.0p-53;
+  const double r = config_.world.sensing_noise * std::sqrt(-2.0 * std::log(u1));
+  nb.position += Vec2{r * std::cos(2.0 * M_PI * u2), r * std::sin(2.0 * M_PI * u2)};
 }
 
 void World::PerceiveNearest(int i, int k, std::vector<Neighbor>& out, double range) const {
@@ -318,8 +351,10 @@ void World::PerceiveNearest(int i, int k, std::vector<Neighbor>& out, double ran
     std::partial_sort(nearest_.begin(), nearest_.begin() + keep, nearest_.end());
     nearest_.resize(keep);
   }
-  for (const auto& [d2, key] : nearest_)
+  for (const auto& [d2, key] : nearest_) {
     out.push_back(key < n ? RobotNeighbor(key) : key < n + n_dyn ? DynamicNeighbor(key - n) : StaticNeighbor(key - n - n_dyn, p));
+    if (config_.world.sensing_noise > 0) AddSensingNoise(i, key, out.back());
+  }
 }
 
 void World::Respawn(int i) {

@@ -116,10 +116,15 @@ class World {
   Neighbor RobotNeighbor(int j) const;
   Neighbor DynamicNeighbor(int d) const;
   Neighbor StaticNeighbor(int s, Vec2 p) const;
+  // world.sensing_noise > 0: adds robot i's sensing error for the object with Perceive key `key` (robot
+  // j: j, dynamic obstacle d: n + d, static s: n + D + s) to `nb`, a function of (noise key, step, i, key)
+  // only, so it needs no state of its own and is the same whichever Perceive path asked.
+  void AddSensingNoise(int i, int key, Neighbor& nb) const;
 
   Scenario s_;
   Config config_;
   std::mt19937_64 rng_;
+  uint64_t noise_key_ = 0;  // world.sensing_noise: from the seed (SaveState keeps it when noise is on)
   double time_ = 0.0;
   int steps_ = 0;
   bool any_collision_ = false;

@@ -157,6 +157,10 @@ if(SWARMNAV_WITH_MUJOCO)
 endif()
 add_test(NAME cli.one_custom_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_custom_reader.sh ${PROJECT_SOURCE_DIR})
 # Every output file carries its schema and exactly the declared fields (README.md "Output files").
+swarmnav_cli_test(yaml_sensing_noise 2 "bad_sensing_noise.yaml: world.sensing_noise: must be in [0, 1]"
+                  eval --config tests/cli/data/bad_sensing_noise.yaml --trials 1)
+add_test(NAME cli.generalisation COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generalisation.sh ${SN} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.generalisation PROPERTIES TIMEOUT 300)
 add_test(NAME cli.output_schemas COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_schemas.sh ${SN} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.output_schemas PROPERTIES TIMEOUT 300 ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 if(SWARMNAV_WITH_MUJOCO)

@@ -460,5 +460,78 @@ TEST(World, DamagedStateIsRefusedAndNamed) {
   EXPECT_THROW(w.LoadState(plain), std::runtime_error);
 }
 
+// world.sensing_noise: every sensed position off by a Gaussian error of that standard deviation, per
+// step, observer and object; which objects are seen and the true state are unchanged.
+TEST(World, SensingNoiseIsGaussianPerStepAndObserverAndLeavesTheTruthAlone) {
+  Config exact;
+  Config noisy;
+  noisy.world.sensing_noise = 0.05;
+  const Scenario s = TwoRobots({0, 0}, {3, 0}, {1, 0}, {-2, 0});
+  World a(s, exact, 7), b(s, noisy, 7), b2(s, noisy, 7), c(s, noisy, 8);
+  std::vector<Neighbor> na, nb, nb2, nc, near;
+  a.Perceive(0, na);
+  b.Perceive(0, nb);
+  b2.Perceive(0, nb2);
+  c.Perceive(0, nc);
+  ASSERT_EQ(na.size(), 1u);
+  ASSERT_EQ(nb.size(), 1u);
+  EXPECT_EQ(na[0].position, (Vec2{1, 0}));          // exact sensing: the true centre
+  EXPECT_NE(nb[0].position, na[0].position);         // noisy: off it
+  EXPECT_EQ(nb[0].position, nb2[0].position);        // the same world seed: the same error
+  EXPECT_NE(nb[0].position, nc[0].position);         // another seed: another error
+  b.PerceiveNearest(0, 5, near);
+  ASSERT_EQ(near.size(), 1u);
+  EXPECT_EQ(near[0].position, nb[0].position);       // both Perceive paths see the same error
+  EXPECT_EQ(nb[0].velocity, na[0].velocity);         // velocities and radii are not perturbed
+  EXPECT_EQ(nb[0].radius, na[0].radius);
+  // Over 4000 steps (robots held still: zero commands), the error of each axis has mean ≈ 0 and standard
+  // deviation ≈ 0.05 m: with n = 4000 the sample mean's s.d. is 0.05/√4000 ≈ 0.0008 and the sample
+  // s.d.'s about 0.05/√8000 ≈ 0.0006, so the bounds below are about 5 of those.
+  double sx = 0, sy = 0, sxx = 0, syy = 0;
+  const int n = 4000;
+  Scenario still = s;
+  still.time_limit = 1e4;
+  World w(still, noisy, 11);
+  const std::vector<Vec2> zero(2);
+  Vec2 previous{};
+  int repeats = 0;
+  for (int t = 0; t < n; ++t) {
+    w.Perceive(1, nb);
+    ASSERT_EQ(nb.size(), 1u);
+    const Vec2 e = nb[0].position - w.robots()[0].position;
+    if (t > 0 && e == previous) ++repeats;
+    previous = e;
+    sx += e.x; sy += e.y; sxx += e.x * e.x; syy += e.y * e.y;
+    w.Step(zero);
+  }
+  EXPECT_EQ(repeats, 0);  // a new error each step
+  EXPECT_NEAR(sx / n, 0.0, 0.004);
+  EXPECT_NEAR(sy / n, 0.0, 0.004);
+  EXPECT_NEAR(std::sqrt(sxx / n), 0.05, 0.003);
+  EXPECT_NEAR(std::sqrt(syy / n), 0.05, 0.003);
+  EXPECT_EQ(w.robots()[0].position, (Vec2{0, 0}));  // the truth does not move
+}
+
+TEST(World, SensingNoiseSurvivesSaveAndLoad) {
+  Config noisy;
+  noisy.world.sensing_noise = 0.1;
+  const Scenario s = TwoRobots({0, 0}, {3, 0}, {1, 0}, {-2, 0});
+  World a(s, noisy, 21);
+  const std::vector<Vec2> v = {{0.1, 0.0}, {-0.1, 0.0}};
+  for (int t = 0; t < 3; ++t) a.Step(v);
+  dist::ByteWriter saved;
+  a.SaveState(saved);
+  World b(s, noisy, 999);  // another seed: its own errors until the state is loaded
+  dist::ByteReader in(saved.bytes());
+  b.LoadState(in);
+  EXPECT_TRUE(in.done());
+  std::vector<Neighbor> na, nb;
+  a.Perceive(0, na);
+  b.Perceive(0, nb);
+  ASSERT_EQ(na.size(), 1u);
+  ASSERT_EQ(nb.size(), 1u);
+  EXPECT_EQ(na[0].position, nb[0].position);
+}
+
 }  // namespace
 }  // namespace swarmnav

@@ -1,0 +1,2 @@
+world:
+  sensing_noise: 2

@@ -1,0 +1,2 @@
+rows:
+  - {name: a, layout: circle, map: 8, robots: 6, obstacle: 2}
