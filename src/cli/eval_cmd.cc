@@ -45,6 +45,7 @@ int RunEval(const EvalArgs& a) {
   };
   if (!a.plot.empty() && !ends_with(a.plot, ".png") && !ends_with(a.plot, ".svg"))
     throw InputError("--plot: '" + a.plot + "' must end in .png or .svg");
+  const auto lock = LockOutput(!a.json.empty() ? a.json : a.trace, !a.json.empty() ? "--json" : "--trace");
   const Config config = LoadCliConfig(a.config);
   const PlannerFactory factory = MakePlannerFactory(a.method, a.policy, config);
   EvalSpec spec = a.spec;

@@ -55,6 +55,7 @@ std::string Command(const GapArgs& a) {
 }
 
 int Run(const GapArgs& a) {
+  const auto lock = LockOutput(a.out, "--out", false);
   GapOptions o;
   for (const std::string& s : SplitList(a.scenes)) o.scenes.push_back(ResolveDataPath(s));
   o.seeds = a.seeds;

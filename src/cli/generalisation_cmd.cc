@@ -106,7 +106,9 @@ std::string Cell(const EvalResult& e) {
 
 int RunGeneralisation(const GeneralisationArgs& a) {
   const std::string md_path = a.out + "/generalisation.md";
+  const auto lock = LockOutput(md_path, "--out", false);
   RecoverCommit(md_path);
+  for (const char* f : {"/generalisation.md", "/generalisation.csv", "/generalisation.json"}) ResolveOutput(a.out + f, "--out");
   const Config config = LoadCliConfig(a.config);
   const std::string rows_path = ResolveDataPath(a.rows);
   const std::vector<GenRow> rows = ReadRows(rows_path);

@@ -1,4 +1,5 @@
 // swarmnav: the command-line entry point. Subcommands register themselves (see command.h).
+#include <filesystem>
 #include <algorithm>
 #include <exception>
 #include <iostream>
@@ -106,6 +107,12 @@ int main(int argc, char** argv) {
       if (sub->parsed()) return Exit(action());
   } catch (const swarmnav::InputError& e) {
     std::cerr << "swarmnav: error" << RankTag() << ": " << e.what() << "\n";
+    return Exit(2);
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that the file system refuses (a symlink loop, an over-long name, a directory
+    // where a file is read): the path and the reason, as for any bad input.
+    std::cerr << "swarmnav: error" << RankTag() << ": " << (e.path1().empty() ? "" : e.path1().string() + ": ")
+              << e.code().message() << "\n";
     return Exit(2);
   } catch (const std::exception& e) {
     std::cerr << "swarmnav: error" << RankTag() << ": " << e.what() << "\n";  // environment or runtime failure

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/command.h"
+#include "core/output_file.h"
 #include "cli/planner_choice.h"
 #include "cli/plugin_brain.h"
 #include "cli/progress.h"
@@ -36,6 +37,10 @@ std::string Quote(const std::string& s) {
 int RunRecord(const RecordArgs& a) {
   regress::RecordOptions o;
   o.scenes = SplitList(a.scenes);
+  std::vector<std::pair<std::string, std::string>> inputs = {{"--policy", a.policy}};
+  for (const std::string& s : o.scenes) inputs.emplace_back("--scenes", s);
+  RefuseInputAsOutput(a.out, "-o", inputs);
+  const auto lock = LockOutput(a.out, "-o");
   o.seeds = a.seeds;
   o.first_seed = a.first_seed;
   o.settings = {a.planner, a.policy, a.set, a.seconds};
@@ -58,6 +63,7 @@ int RunRecord(const RecordArgs& a) {
 }
 
 int RunCheck(const CheckArgs& a) {
+  if (!a.junit.empty()) RefuseInputAsOutput(a.junit, "--junit", {{"golden", a.golden}, {"--tolerance-file", a.tolerance_file}});
   const regress::GoldenFile golden = regress::ReadGolden(a.golden);
   regress::CheckOptions o;
   if (!a.tolerance_file.empty()) o.tolerances = regress::LoadTolerances(a.tolerance_file);

@@ -32,6 +32,7 @@ struct RolloutArgs {
 
 
 int RunRolloutCommand(const RolloutArgs& a) {
+  const auto lock = LockOutput(a.out, "--out", false);
   RolloutOptions o = a.options;
   if (!o.policy.empty() && o.planner.empty()) o.planner = "swarmnav";
   if (!o.policy.empty() && !IsLearnedMethod(o.planner))

@@ -36,7 +36,9 @@ struct TableArgs {
 std::string Stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
 int RunTable(const TableArgs& a) {
+  const auto lock = LockOutput(a.out + "/" + a.name + ".md", "--out", false);
   RecoverCommit(a.out + "/" + a.name + ".md");  // a killed earlier run: complete its set of files first
+  for (const char* f : {".md", ".csv"}) ResolveOutput(a.out + "/" + a.name + f, "--out");
   if (a.seeds < 1) throw InputError("--seeds: must be >= 1");
   if (a.threads < 1) throw InputError("--threads: must be >= 1");
   std::vector<std::string> scenes;

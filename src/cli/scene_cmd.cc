@@ -9,6 +9,7 @@
 
 #include "cli/command.h"
 #include "core/config.h"
+#include "core/output_file.h"
 #include "plugin/engine_plugin.h"
 #include "sim/car_spec.h"
 #include "sim/mj_model.h"
@@ -63,6 +64,7 @@ std::function<int()> SetupScene(CLI::App& sub) {
                  "scene\"); it sets the whole scene, so only -o and --car go with it");
   sub.add_option("-o,--output", a->output, "MJCF file to write")->required();
   return [a, &sub]() {
+    swarmnav::RefuseInputAsOutput(a->output, "-o", {{"--spec", a->spec_file}, {"--car", a->urdf}});
     std::string xml, source = a->output;
     if (sub.count("--spec") > 0) {
       // The spec file is the scene's one source: an option that would also shape it is refused.

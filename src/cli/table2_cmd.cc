@@ -22,7 +22,9 @@ struct Table2Args {
 };
 
 int RunTable2(const Table2Args& a) {
+  const auto lock = LockOutput(a.out + "/table2.md", "--out", false);
   RecoverCommit(a.out + "/table2.md");  // a killed earlier run: complete its set of files first
+  for (const char* f : {"/table2.md", "/table2.csv", "/table2.json"}) ResolveOutput(a.out + f, "--out");  // before hours of trials
   const Config config = LoadCliConfig(a.config);
   const PaperTable2 paper = LoadPaperTable2(ResolveDataPath(a.paper));
   std::string notes;  // read first: a bad path must fail before hours of trials, not after

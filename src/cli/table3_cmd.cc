@@ -63,7 +63,9 @@ std::string Cell(double ours, const std::map<std::string, std::pair<double, doub
 }
 
 int RunTable3(const Table3Args& a) {
+  const auto lock = LockOutput(a.out + "/" + a.name + ".md", "--out", false);
   RecoverCommit(a.out + "/" + a.name + ".md");  // a killed earlier run: complete its set of files first
+  for (const char* f : {".md", ".json"}) ResolveOutput(a.out + "/" + a.name + f, "--out");
   const Config config = LoadCliConfig(a.config);
   const auto paper = LoadPaperTable3(ResolveDataPath(a.paper));
   const std::vector<std::string> methods = SplitList(a.methods);

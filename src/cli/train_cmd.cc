@@ -47,6 +47,7 @@ SWARMNAV_COMMAND("train", "Train the SwarmNav (or RL-RVO) policy with PPO and th
       ->excludes(resume);
   return [o] {
     TrainOptions opt = *o;
+    const auto lock = LockOutput(opt.out_dir, "--out", false);  // one run per --out at a time
     // A finished or killed run is not silently trained over (issue #19): continue it or say so.
     if (!opt.resume && !opt.force && std::filesystem::exists(std::filesystem::path(opt.out_dir) / "last.pt"))
       throw InputError(opt.out_dir + ": already holds a training run (last.pt): --resume continues it, --force starts over");

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command.h"
+#include "core/output_file.h"
 #include "sim/car_mjcf.h"
 #include "sim/car_spec.h"
 #include "sim/mj_model.h"
@@ -25,6 +26,7 @@ SWARMNAV_COMMAND("urdf2mjcf", "Generate the MJCF Ackermann car from its URDF", [
   sub.add_option("--range", args->range, "LiDAR range r_max [m]")->capture_default_str();
   sub.add_option("--noise", args->noise, "LiDAR range noise std [m] (swarmnav/lidar/noise)")->capture_default_str();
   return [args]() {
+    swarmnav::RefuseInputAsOutput(args->output, "-o", {{"urdf", args->urdf}});
     swarmnav::CarSpec spec = swarmnav::CarSpecFromUrdf(args->urdf);
     spec.lidar_rays = args->rays;
     spec.lidar_range = args->range;

@@ -3,10 +3,15 @@
 #include "eval/output_schema.h"
 
 #include "core/crash_point.h"
+#include "core/output_file.h"
 #include "dist/job.h"
 
 #include <cmath>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -187,25 +192,7 @@ std::string TraceCsv(const TrialTrace& t) {
 
 void WriteFileAtomic(const std::string& path, const std::string& content) {
   if (!dist::IsRoot()) return;  // in an MPI job every rank holds the same gathered results; rank 0 writes
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (target.has_parent_path()) {
-    std::error_code ec;
-    fs::create_directories(target.parent_path(), ec);
-  }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write the output file");
-    out << content;
-    if (!out) throw InputError(path + ": write failed");
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(path + ": cannot rename the temporary file into place");
-  }
+  WriteOutput(ResolveOutput(path), content);
 }
 
 namespace {
@@ -222,57 +209,115 @@ void RecoverCommit(const std::string& first_path) {
   namespace fs = std::filesystem;
   const fs::path journal = JournalFor(first_path);
   std::error_code ec;
-  if (!fs::exists(journal, ec)) return;
+  if (!fs::is_regular_file(journal, ec)) return;
   std::ifstream in(journal);
-  std::vector<std::string> paths;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) paths.push_back(line);
+  // One line per file: "<target>\t<its temporary>" (older journals: "<target>", temporary "<target>.tmp").
+  std::vector<std::pair<std::string, std::string>> paths;
+  for (std::string line; paths.size() < 64 && std::getline(in, line);) {
+    if (line.empty()) continue;
+    const size_t tab = line.find('\t');
+    if (tab == std::string::npos) paths.emplace_back(line, line + ".tmp");
+    else paths.emplace_back(line.substr(0, tab), line.substr(tab + 1));
+  }
   in.close();
-  int done = 0;
-  for (const std::string& p : paths)
-    if (fs::exists(p + ".tmp", ec)) {
-      fs::rename(p + ".tmp", p, ec);
-      if (ec) throw InputError(p + ": cannot complete an interrupted write (" + ec.message() + ")");
-      ++done;
+  // Each listed file whose temporary is still there is renamed into place; one that cannot be (its
+  // path became a directory, say) is dropped with a message: the journal never outlives this call.
+  int done = 0, dropped = 0;
+  for (const auto& [p, tmp] : paths)
+    if (fs::is_regular_file(tmp, ec)) {
+      fs::rename(tmp, p, ec);
+      if (!ec) {
+        ++done;
+        continue;
+      }
+      std::fprintf(stderr, "swarmnav: %s: could not complete an interrupted write (%s); its temporary is removed\n",
+                   p.c_str(), ec.message().c_str());
+      fs::remove(tmp, ec);
+      ++dropped;
     }
   fs::remove(journal, ec);
-  std::fprintf(stderr, "swarmnav: completed an interrupted write of %zu files (%d renamed), journal %s\n",
-               paths.size(), done, journal.string().c_str());
+  std::fprintf(stderr, "swarmnav: completed an interrupted write of %zu files (%d renamed, %d dropped), journal %s\n",
+               paths.size(), done, dropped, journal.string().c_str());
 }
 
 void WriteFilesAtomic(const std::vector<std::pair<std::string, std::string>>& files) {
   if (!dist::IsRoot() || files.empty()) return;
   namespace fs = std::filesystem;
   RecoverCommit(files.front().first);
-  for (const auto& [path, content] : files) {
-    const fs::path target(path);
+  // Every path is checked before anything is written: a refusal commits nothing and creates nothing.
+  std::vector<OutputPath> outs;
+  for (const auto& f : files) {
+    outs.push_back(ResolveOutput(f.first));
+    for (size_t k = 0; k + 1 < outs.size(); ++k)
+      if (outs[k].target == outs.back().target && !outs.back().direct)
+        throw InputError(f.first + ": given for two outputs of one command (" + files[k].first + ")");
+  }
+  std::vector<size_t> regular;
+  for (size_t i = 0; i < outs.size(); ++i)
+    if (!outs[i].direct) regular.push_back(i);
+  // The temporaries, next to their targets; on any failure they go again (and directories this call made).
+  std::vector<fs::path> made_dirs;
+  std::vector<std::string> temps;
+  auto undo = [&] {
     std::error_code ec;
-    if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-    std::ofstream out(path + ".tmp", std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write the output file");
-    out << content;
-    out.close();
-    if (!out) throw InputError(path + ": write failed");
+    for (const std::string& t : temps) fs::remove(t, ec);
+    for (auto it = made_dirs.rbegin(); it != made_dirs.rend(); ++it) fs::remove(*it, ec);  // only if empty
+  };
+  try {
+    for (size_t i : regular) {
+      const fs::path target(outs[i].target);
+      std::vector<fs::path> missing;
+      std::error_code ec;
+      for (fs::path d = target.parent_path(); !d.empty() && !fs::exists(d, ec); d = d.parent_path()) {
+        missing.push_back(d);
+        if (d == d.parent_path()) break;
+      }
+      if (!missing.empty()) {
+        fs::create_directories(target.parent_path(), ec);
+        if (ec) throw InputError(files[i].first + ": cannot create its directory (" + ec.message() + ")");
+        made_dirs.insert(made_dirs.end(), missing.rbegin(), missing.rend());
+      }
+      const std::string tmp = TemporaryFor(outs[i]);
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      if (!out) throw InputError(files[i].first + ": cannot write the output file (" + std::strerror(errno) + ")");
+      temps.push_back(tmp);
+      out << files[i].second;
+      out.close();
+      if (!out) throw InputError(files[i].first + ": write failed");
+    }
+  } catch (...) {
+    undo();
+    throw;
   }
   CrashPoint("commit.temporaries");
-  const fs::path journal = JournalFor(files.front().first);
-  {
-    const std::string tmp = journal.string() + ".tmp";
+  if (regular.size() > 1) {
+    const fs::path journal = JournalFor(files[regular.front()].first);
+    const std::string tmp = journal.string() + ".tmp-" + std::to_string(static_cast<long>(getpid()));
     std::ofstream j(tmp, std::ios::trunc);
-    for (const auto& f : files) j << f.first << "\n";
+    for (size_t k = 0; k < regular.size(); ++k) j << outs[regular[k]].target << "\t" << temps[k] << "\n";
     j.close();
-    if (!j) throw InputError(journal.string() + ": cannot write the commit journal");
-    fs::rename(tmp, journal);  // from here on the new set is committed
+    std::error_code ec;
+    if (j) fs::rename(tmp, journal, ec);  // from here on the new set is committed
+    if (!j || ec) {
+      fs::remove(tmp, ec);
+      undo();
+      throw InputError(journal.string() + ": cannot write the commit journal");
+    }
   }
   CrashPoint("commit.journal");
-  for (const auto& f : files) {
+  for (size_t k = 0; k < regular.size(); ++k) {
+    const size_t i = regular[k];
     std::error_code ec;
-    fs::rename(f.first + ".tmp", f.first, ec);
-    if (ec) throw InputError(f.first + ": cannot rename the temporary file into place");
+    fs::rename(temps[k], outs[i].target, ec);
+    if (ec) throw InputError(files[i].first + ": cannot rename the temporary file into place (" + ec.message() + ")");
     CrashPoint("commit.rename");
   }
-  std::error_code ec;
-  fs::remove(journal, ec);
+  if (regular.size() > 1) {
+    std::error_code ec;
+    fs::remove(JournalFor(files[regular.front()].first), ec);
+  }
+  for (size_t i = 0; i < outs.size(); ++i)
+    if (outs[i].direct) WriteOutput(outs[i], files[i].second);
 }
 
 }  // namespace swarmnav

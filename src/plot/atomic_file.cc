@@ -1,5 +1,7 @@
 #include "plot/atomic_file.h"
 
+#include "core/output_file.h"
+
 #include <signal.h>
 #include <unistd.h>
 
@@ -7,6 +9,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 namespace swarmnav::plot {
@@ -38,12 +42,32 @@ void RemoveStalePartials(const std::string& path) {
 }  // namespace
 
 std::string TempPathFor(const std::string& path) {
-  RemoveStalePartials(path);
-  return path + ".partial-" + std::to_string(static_cast<long>(getpid()));
+  // Where the file really goes (core/output_file.h): a link's target; a device's bytes are gathered in
+  // the system's temporary directory and copied into it at the commit.
+  const OutputPath out = ResolveOutput(path);
+  const std::string pid = std::to_string(static_cast<long>(getpid()));
+  if (out.direct) {
+    std::error_code ec;
+    const std::filesystem::path dir = std::filesystem::temp_directory_path(ec);
+    return ((ec ? std::filesystem::path("/tmp") : dir) /
+            ("swarmnav-" + std::filesystem::path(out.target).filename().string() + ".partial-" + pid))
+        .string();
+  }
+  RemoveStalePartials(out.target);
+  return out.target + ".partial-" + pid;
 }
 
 void CommitTempFile(const std::string& tmp, const std::string& path) {
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  const OutputPath out = ResolveOutput(path);
+  if (out.direct) {
+    std::ifstream in(tmp, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    std::remove(tmp.c_str());
+    WriteOutput(out, bytes);
+    return;
+  }
+  if (std::rename(tmp.c_str(), out.target.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
     throw std::runtime_error("cannot write " + path + ": " + why);

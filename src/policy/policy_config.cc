@@ -276,6 +276,11 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
       if (!have_eval_robots) s.eval_robots = s.robots_max;
       if (!have_eval_obstacles) s.eval_obstacles = s.obstacles_max;
       Check(s.epochs >= 1 && s.epochs <= 1000000, file, sec + ".epochs", "must be in [1, 1000000]");
+      // The name becomes file names in --out (<name>.pt, best-<name>.pt): letters, digits, '_', '-', '.'.
+      Check(!s.name.empty() && s.name.size() <= 64 && s.name.front() != '.' &&
+                s.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") ==
+                    std::string::npos,
+            file, sec + ".name", "must be 1-64 letters, digits, '_', '-' or '.', not starting with '.' (got '" + s.name + "')");
       Check(s.lr_scale > 0 && s.lr_scale <= 100, file, sec + ".lr_scale", "must be in (0, 100]");
       Check(s.envs >= 0 && s.envs <= 256, file, sec + ".envs", "must be in [1, 256] (or absent)");
       Check(s.update_epochs >= 0 && s.update_epochs <= 1000, file, sec + ".update_epochs",

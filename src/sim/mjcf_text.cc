@@ -41,24 +41,12 @@ std::string XmlEscape(const std::string& s) {
 #include <fstream>
 
 #include "core/config.h"
+#include "core/output_file.h"
 
 namespace swarmnav {
 
 void WriteTextFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot open for writing");
-    out << text;
-    out.close();
-    if (!out) throw InputError(path + ": write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path + ": cannot rename the temporary file into place");
-  }
+  WriteOutput(ResolveOutput(path), text);  // core/output_file.h: links followed, devices written in place
 }
 
 }  // namespace swarmnav

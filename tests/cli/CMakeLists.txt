@@ -130,7 +130,7 @@ endif()
 if(TARGET swarmnav_policy)
   swarmnav_cli_test(train_huge_radius 2 "bad_radius.yaml: world.robot_radius: must be in (0, 5]"
                     train --config tests/cli/data/bad_radius.yaml --out /tmp/sn_cli_bad_radius)
-  swarmnav_cli_test(train_out_not_creatable 2 "--out /proc/sn_run: cannot create the directory"
+  swarmnav_cli_test(train_out_not_creatable 2 "--out: /proc/sn_run: cannot create its lock"
                     train --config tests/mpi/tiny_train.yaml --out /proc/sn_run)
 endif()
 if(SWARMNAV_WITH_RENDER)
@@ -159,6 +159,10 @@ add_test(NAME cli.one_custom_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one
 # Every output file carries its schema and exactly the declared fields (README.md "Output files").
 swarmnav_cli_test(yaml_sensing_noise 2 "bad_sensing_noise.yaml: world.sensing_noise: must be in [0, 1]"
                   eval --config tests/cli/data/bad_sensing_noise.yaml --trials 1)
+swarmnav_cli_test(train_stage_name_path 2 "bad_stage_name.yaml: stages[0].name: must be 1-64 letters, digits"
+                  train --config tests/cli/data/bad_stage_name.yaml --out /tmp/sn_cli_stage_name)
+add_test(NAME cli.output_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_paths.sh ${SN} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.output_paths PROPERTIES TIMEOUT 300)
 add_test(NAME cli.generalisation COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generalisation.sh ${SN} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.generalisation PROPERTIES TIMEOUT 300)
 add_test(NAME cli.output_schemas COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_schemas.sh ${SN} ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,3 @@
+stages:
+  - name: ../x
+    epochs: 1
