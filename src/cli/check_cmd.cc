@@ -25,7 +25,7 @@ struct CheckArgs {
 SWARMNAV_COMMAND("check", "Load MJCF models and step them, reporting MuJoCo warnings", [](CLI::App& sub) {
   auto a = std::make_shared<CheckArgs>();
   sub.add_option("files", a->files, "MJCF files")->required();
-  sub.add_option("--seconds", a->options.seconds, "simulated time per model [s]")->capture_default_str();
+  sub.add_option("--seconds", a->options.seconds, "simulated time per model [s]")->capture_default_str()->check(::swarmnav::cli::SimulatedSeconds());
   sub.add_option("--drive", a->options.drive_speed, "drive every car straight at this speed [m/s]")
       ->capture_default_str();
   sub.add_option("--sensor-rate", a->options.sensor_rate, "sensor evaluation rate [Hz]")->capture_default_str();

@@ -2,6 +2,9 @@
 // with a static SWARMNAV_COMMAND(...) object, so adding one touches only its file and CMakeLists.txt.
 #pragma once
 
+#include <cmath>
+#include <cstdlib>
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -44,6 +47,22 @@ inline const CLI::Validator& Mp4Path() {
         return "";
       },
       "FILE.mp4");
+  return v;
+}
+
+// For every --seconds (simulated time): a finite number in [0, 1e6] s, the bound of the scenes'
+// swarmnav/time_limit; 0 where a command reads it as "each scene's own time limit".
+inline constexpr double kMaxSimulatedSeconds = 1e6;
+inline const CLI::Validator& SimulatedSeconds() {
+  static const CLI::Validator v(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(s.c_str(), &end);
+        if (end == s.c_str() || *end != '\0' || !std::isfinite(x) || x < 0 || x > kMaxSimulatedSeconds)
+          return "must be a finite number of simulated seconds in [0, 1e6] (got '" + s + "')";
+        return "";
+      },
+      "SECONDS");
   return v;
 }
 

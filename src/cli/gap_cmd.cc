@@ -120,7 +120,7 @@ SWARMNAV_COMMAND("gap", "Dynamics-gap study: the same episodes in the 2-D world 
                    sub.add_flag("--layers-off", a->layers_off,
                                 "MuJoCo: stuck escape, keep-right, goal approach and safety filter off");
                    sub.add_option("--seconds", a->seconds, "run length [s] (0: each scene's time limit)")
-                       ->capture_default_str();
+                       ->capture_default_str()->check(::swarmnav::cli::SimulatedSeconds());
                    sub.add_option("--threads", a->threads, "runs in parallel (results do not depend on it)")
                        ->capture_default_str();
                    return [a] { return Run(*a); };

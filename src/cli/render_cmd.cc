@@ -114,7 +114,7 @@ SWARMNAV_COMMAND("render", "Render a scene headless (OSMesa) to a PNG, an mp4 or
   sub.add_option("--video", a->video, "write an H.264 mp4 of the run (needs ffmpeg)")->check(Mp4Path());
   sub.add_option("--frames", a->frames, "write numbered PNG frames into this directory");
   sub.add_option("--seconds", a->seconds, "simulated seconds (passive: no controller); with --replay: at most")
-      ->capture_default_str();
+      ->capture_default_str()->check(::swarmnav::cli::SimulatedSeconds());
   sub.add_option("--replay", a->replay, "replay a rollout's trajectories.csv (car poses) instead of simulating");
   sub.add_option("--camera", a->camera, "top | track:BODY | an MJCF camera name")->capture_default_str();
   sub.add_option("--size", a->size, "WIDTHxHEIGHT (default: the scene's <visual><global offwidth offheight>)");

@@ -170,7 +170,7 @@ SWARMNAV_COMMAND("rollout-table", "Seeded MuJoCo rollouts of several scenes → 
   sub.add_option("--policy", a->policy, "checkpoint for swarmnav / rl-rvo (default: each scene's swarmnav/policy key, else models/policies/<method>.pt)");
   sub.add_option("--seeds", a->seeds, "number of seeds per scene")->capture_default_str();
   sub.add_option("--first-seed", a->first_seed, "first seed")->capture_default_str();
-  sub.add_option("--seconds", a->seconds, "simulated seconds per run (default: each scene's swarmnav/time_limit)");
+  sub.add_option("--seconds", a->seconds, "simulated seconds per run (default: each scene's swarmnav/time_limit)")->check(::swarmnav::cli::SimulatedSeconds());
   sub.add_option("--set", a->extra, "plugin options key=value;...");
   sub.add_option("--threads", a->threads, "rollouts in parallel")->capture_default_str();
   sub.add_option("--out", a->out, "output directory")->capture_default_str();

@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/input_file.h"
 #include "cli/command.h"
 #include "core/config.h"
 #include "eval/output_schema.h"
@@ -28,11 +29,7 @@ std::function<int()> SetupSchemas(CLI::App& sub) {
     // Read every file first: an unreadable one is refused before anything is reported.
     std::vector<std::string> texts;
     for (const std::string& f : a->check) {
-      std::ifstream in(f, std::ios::binary);
-      if (!in) throw swarmnav::InputError(f + ": cannot read");
-      std::ostringstream ss;
-      ss << in.rdbuf();
-      texts.push_back(ss.str());
+      texts.push_back(swarmnav::ReadInputFile(f, "output file to check"));
     }
     int bad = 0;
     for (size_t i = 0; i < texts.size(); ++i) {

@@ -5,6 +5,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "core/input_file.h"
 #include "cli/command.h"
 #include "cli/planner_choice.h"
 #include "cli/progress.h"
@@ -29,9 +30,7 @@ int RunTable2(const Table2Args& a) {
   const PaperTable2 paper = LoadPaperTable2(ResolveDataPath(a.paper));
   std::string notes;  // read first: a bad path must fail before hours of trials, not after
   if (!a.notes.empty()) {
-    std::ifstream in(ResolveDataPath(a.notes));
-    if (!in) throw InputError(a.notes + ": cannot read the notes file (--notes)");
-    notes.assign(std::istreambuf_iterator<char>(in), {});
+    notes = ReadInputFile(ResolveDataPath(a.notes), "notes file (--notes)");
   }
   const std::vector<std::string> methods = SplitList(a.methods);
   if (methods.empty()) throw InputError("--methods: empty list");

@@ -89,10 +89,12 @@ void ValidateConfig(const Config& c) {
                                 {t.c_1, "table_i.c_1"}, {t.c_2, "table_i.c_2"}, {t.g, "table_i.g"},
                                 {t.h, "table_i.h"}, {t.l_a, "table_i.l_a"}, {t.l_v, "table_i.l_v"}})
     if (!std::isfinite(v) || std::abs(v) > 1e6) Fail(s, name, "must be a finite number with |value| <= 1e6");
+  // Sizes, speeds and times have positive minimums, not just > 0: a 1e-9 m/s robot or a 1e-9 s step
+  // would make a trial's step count (time limit / dt, with the limit ∝ 1 / v_max) unbounded.
   in(t.R_c, 0, 10, "table_i.R_c");
-  in(t.R_goal, 0, 10, "table_i.R_goal");
-  in(t.r_max, 0, 100, "table_i.r_max");
-  in(t.v_max, 0, 100, "table_i.v_max");
+  in(t.R_goal, 0.01, 10, "table_i.R_goal", false);
+  in(t.r_max, 0.1, 100, "table_i.r_max", false);
+  in(t.v_max, 0.01, 100, "table_i.v_max", false);
   in(t.mu, 0, 10, "table_i.mu");
   in(t.K, 0, 1000, "table_i.K");
   in(t.D, 0, 100, "table_i.D", false);
@@ -103,24 +105,24 @@ void ValidateConfig(const Config& c) {
                                 {t.n_2, "table_i.n_2"}, {t.n_3, "table_i.n_3"}})
     if (v < 0 || v > 1000000) Fail(s, name, "must be in [0, 1000000]");
   const WorldParams& w = c.world;
-  in(w.dt, 0, 1, "world.dt");
-  in(w.robot_radius, 0, 5, "world.robot_radius");
-  in(w.obstacle_radius, 0, 5, "world.obstacle_radius");
+  in(w.dt, 1e-3, 1, "world.dt", false);
+  in(w.robot_radius, 0.01, 5, "world.robot_radius", false);
+  in(w.obstacle_radius, 0.01, 5, "world.obstacle_radius", false);
   in(w.obstacle_speed_max, 0, 100, "world.obstacle_speed_max", false);
   if (!(std::isfinite(w.obstacle_speed_min) && w.obstacle_speed_min >= 0.0 && w.obstacle_speed_min <= w.obstacle_speed_max))
     Fail(s, "world.obstacle_speed_min", "must be in [0, obstacle_speed_max]");
-  in(w.obstacle_turn_mean, 0, 1e4, "world.obstacle_turn_mean");
+  in(w.obstacle_turn_mean, 0.01, 1e4, "world.obstacle_turn_mean", false);
   in(w.time_limit_factor, 0, 100, "world.time_limit_factor");
   in(w.time_limit_slack, 0, 3600, "world.time_limit_slack", false);
   in(w.sensing_noise, 0, 1, "world.sensing_noise", false);
   if (w.dynamics != "holonomic" && w.dynamics != "ackermann")
     Fail(s, "world.dynamics", "must be holonomic or ackermann (got '" + w.dynamics + "')");
-  in(w.car_max_speed, 0, 100, "world.car_max_speed");
-  in(w.car_max_yaw_rate, 0, 100, "world.car_max_yaw_rate");
-  in(w.car_max_accel, 0, 1000, "world.car_max_accel");
-  in(w.car_wheelbase, 0, 10, "world.car_wheelbase");
+  in(w.car_max_speed, 0.01, 100, "world.car_max_speed", false);
+  in(w.car_max_yaw_rate, 0.01, 100, "world.car_max_yaw_rate", false);
+  in(w.car_max_accel, 0.01, 1000, "world.car_max_accel", false);
+  in(w.car_wheelbase, 0.01, 10, "world.car_wheelbase", false);
   if (!(w.car_max_steer > 0.0 && w.car_max_steer < M_PI / 2)) Fail(s, "world.car_max_steer", "must be in (0, pi/2)");
-  in(w.car_max_steer_rate, 0, 1000, "world.car_max_steer_rate");
+  in(w.car_max_steer_rate, 0.01, 1000, "world.car_max_steer_rate", false);
 }
 
 }  // namespace swarmnav

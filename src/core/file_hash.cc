@@ -1,5 +1,7 @@
 #include "core/file_hash.h"
 
+#include "core/input_file.h"
+
 #include <openssl/evp.h>
 
 #include <fstream>
@@ -29,10 +31,7 @@ std::string Sha256Hex(const std::string& bytes) {
 }
 
 std::string Sha256File(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream bytes;
-  if (!in || !(bytes << in.rdbuf())) throw InputError(path + ": cannot read");
-  return Sha256Hex(bytes.str());
+  return Sha256Hex(ReadInputFile(path, "file to hash", std::size_t{1} << 31));
 }
 
 }  // namespace swarmnav

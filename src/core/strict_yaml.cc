@@ -1,5 +1,7 @@
 #include "core/strict_yaml.h"
 
+#include "core/input_file.h"
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -49,16 +51,7 @@ YAML::Node LoadStrictYaml(const std::string& text, const std::string& source) {
 }
 
 YAML::Node LoadStrictYamlFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path + ": " + (std::filesystem::exists(path, ec) ? "not a regular file" : "file not found"));
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec || size > kMaxYamlBytes) throw InputError(path + ": larger than 16 MiB (not a SwarmNav YAML file)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return LoadStrictYaml(text.str(), path);
+  return LoadStrictYaml(ReadInputFile(path, "YAML file", kMaxYamlBytes), path);
 }
 
 }  // namespace swarmnav

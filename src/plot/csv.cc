@@ -1,5 +1,7 @@
 #include "plot/csv.h"
 
+#include "core/input_file.h"
+
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
@@ -33,11 +35,7 @@ std::vector<std::string> Split(const std::string& line) {
 }  // namespace
 
 CsvTable CsvTable::Read(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the CSV file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return Parse(ss.str(), path);
+  return Parse(ReadInputFile(path, "CSV file"), path);
 }
 
 CsvTable CsvTable::Parse(const std::string& text, const std::string& source) {

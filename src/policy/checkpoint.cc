@@ -1,5 +1,7 @@
 #include "policy/checkpoint.h"
 
+#include "core/input_file.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -111,13 +113,12 @@ void WriteSidecar(const std::string& checkpoint_path, const CheckpointMeta& m) {
 }
 
 CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
-  if (!std::filesystem::exists(checkpoint_path)) throw InputError(checkpoint_path + ": checkpoint file not found");
+  CheckInputFile(checkpoint_path, "checkpoint file", std::size_t{1} << 30);  // not a FIFO, a directory, ...
   const std::string path = SidecarPath(checkpoint_path);
-  std::ifstream f(path);
-  if (!f) throw InputError(path + ": cannot open the checkpoint sidecar");
+  const std::string text = ReadInputFile(path, "checkpoint sidecar");
   json j;
   try {
-    f >> j;
+    j = json::parse(text);  // the whole file: trailing data is an error
   } catch (const json::exception& e) {
     throw InputError(path + ": not valid JSON: " + e.what());
   }

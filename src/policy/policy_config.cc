@@ -237,7 +237,7 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
                         Check(std::isfinite(x) && std::abs(x) <= 1e6, file, wf, "must be a finite number with |value| <= 1e6");
                       s.reward[key] = x;
                     };
-                  if (!v.IsMap()) Fail(file, f, "expected a mapping of Table I reward constants (a_1, b, a_2, c_1, c_2, f, h)");
+                  if (!v.IsMap()) Fail(file, f, "expected a mapping of Table I reward constants (a_1, b, a_2, c_1, c_2, f, h, g)");
                   ReadMap(v, file, f, weights);
                 }},
                {"obstacle_speed", [&](const YAML::Node& v, const std::string& f) {

@@ -121,16 +121,18 @@ struct StageParams {
   int eval_robots = 4, eval_obstacles = 0, eval_static_obstacles = 0;
 };
 
-// The Table I constants a stage's `reward:` may override, by name: the weights of eq. (10) and eq. (12).
+// The Table I constants a stage's `reward:` may override, by name: the weights of eq. (10) and eq. (12) and
+// the goal reward g of eq. (13).
 // Declared once: the parser reads these keys and stage_world writes these fields.
 struct StageRewardKey {
   const char* name;
   double TableI::*field;
 };
-inline constexpr std::array<StageRewardKey, 7> kStageRewardKeys = {{{"a_1", &TableI::a_1}, {"b", &TableI::b},
+// g is eq. (13)'s goal reward here (a stage's collision_penalty, when set, replaces eq. (14)'s).
+inline constexpr std::array<StageRewardKey, 8> kStageRewardKeys = {{{"a_1", &TableI::a_1}, {"b", &TableI::b},
                                                                      {"a_2", &TableI::a_2}, {"c_1", &TableI::c_1},
                                                                      {"c_2", &TableI::c_2}, {"f", &TableI::f},
-                                                                     {"h", &TableI::h}}};
+                                                                     {"h", &TableI::h}, {"g", &TableI::g}}};
 
 struct PolicyConfig {
   Config base;  // table_i + world, from core's LoadConfig

@@ -1,5 +1,7 @@
 #include "policy/torch_archive.h"
 
+#include "core/input_file.h"
+
 #include <bit>
 #include <cstring>
 #include <fstream>
@@ -321,9 +323,7 @@ PyPtr Unpickle(const std::string& b) {
 }  // namespace
 
 std::map<std::string, ArchiveTensor> ReadTorchArchive(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw Error("cannot open the file");
-  const std::string b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::string b = ReadInputFile(path, "checkpoint file", std::size_t{1} << 30);
   const auto entries = ZipEntries(b);
   // The one <dir>/data.pkl of the archive (dir: the name the file was saved under).
   std::string dir;

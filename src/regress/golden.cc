@@ -1,5 +1,7 @@
 #include "regress/golden.h"
 
+#include "core/input_file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -146,14 +148,10 @@ RunMetrics ReadMetrics(const Reader& rd, const json& j, const std::string& f) {
 }  // namespace
 
 GoldenFile ReadGolden(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError(path + ": golden file not found (or not a file)");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  if (!in || !(text << in.rdbuf())) throw InputError(path + ": cannot read");
+  const std::string text = ReadInputFile(path, "golden file");
   json j;
   try {
-    j = json::parse(text.str());
+    j = json::parse(text);
   } catch (const json::exception& e) {
     throw InputError(path + ": not JSON (" + std::string(e.what()) + ")");
   }

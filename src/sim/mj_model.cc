@@ -27,8 +27,9 @@ void CheckNumbers(const mjModel* m, const std::string& name) {
   auto fail = [&](const std::string& where, const std::string& what) {
     throw InputError(name + ": " + where + ": " + what);
   };
-  if (!std::isfinite(m->opt.timestep) || m->opt.timestep <= 0 || m->opt.timestep > 0.1)
-    fail("<option timestep>", "must be a finite number in (0, 0.1] s (got " + std::to_string(m->opt.timestep) + ")");
+  // A positive minimum, not just > 0: 1e-9 s would take 1e10 steps for ten simulated seconds.
+  if (!std::isfinite(m->opt.timestep) || m->opt.timestep < 1e-5 || m->opt.timestep > 0.1)
+    fail("<option timestep>", "must be a finite number in [1e-5, 0.1] s (got " + std::to_string(m->opt.timestep) + ")");
   for (int k = 0; k < 3; ++k)
     if (bad(m->opt.gravity[k], 1e3)) fail("<option gravity>", "must be finite, |g| <= 1000 m/s^2");
   for (int b = 0; b < m->nbody; ++b) {

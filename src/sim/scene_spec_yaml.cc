@@ -1,3 +1,4 @@
+#include "core/input_file.h"
 #include "core/strict_yaml.h"
 #include "sim/scene_spec_yaml.h"
 
@@ -450,15 +451,7 @@ SceneSpecFile ParseSceneSpec(const std::string& yaml, const std::string& source,
 }
 
 SceneSpecFile ReadSceneSpecFile(const std::string& path, const CarSpec& car) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path + ": " + (std::filesystem::exists(path, ec) ? "not a file" : "scene spec file not found"));
-  std::ifstream in(path, std::ios::binary);
-  if (!in.is_open()) throw InputError(path + ": cannot open the scene spec file");
-  std::ostringstream text;
-  if (in.peek() != std::ifstream::traits_type::eof()) text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read the scene spec file");
-  return ParseSceneSpec(text.str(), path, car);
+  return ParseSceneSpec(ReadInputFile(path, "scene spec file"), path, car);
 }
 
 }  // namespace swarmnav

@@ -25,8 +25,8 @@ swarmnav_cli_test(too_many_trials 2 "--trials: must be in [1, 1000000]" eval --t
 swarmnav_cli_test(negative_seed 2 "--seed" eval --seed -1 --trials 1)
 swarmnav_cli_test(yaml_infinite_vmax 2 "bad_inf_vmax.yaml: table_i.v_max: must be a finite number"
                   eval --config tests/cli/data/bad_inf_vmax.yaml --trials 1)
-swarmnav_cli_test(yaml_huge_dt 2 "bad_dt.yaml: world.dt: must be in (0, 1]" eval --config tests/cli/data/bad_dt.yaml --trials 1)
-swarmnav_cli_test(yaml_huge_radius 2 "bad_radius.yaml: world.robot_radius: must be in (0, 5]"
+swarmnav_cli_test(yaml_huge_dt 2 "bad_dt.yaml: world.dt: must be in [0.001, 1]" eval --config tests/cli/data/bad_dt.yaml --trials 1)
+swarmnav_cli_test(yaml_huge_radius 2 "bad_radius.yaml: world.robot_radius: must be in [0.01, 5]"
                   eval --config tests/cli/data/bad_radius.yaml --trials 1)
 swarmnav_cli_test(yaml_unknown_section 2 "reward_section.yaml: reward: unknown section"
                   eval --config tests/cli/data/reward_section.yaml --trials 1)
@@ -128,7 +128,7 @@ if(SWARMNAV_WITH_MUJOCO)
   set_tests_properties(cli.hostile_mjcf PROPERTIES TIMEOUT 120)
 endif()
 if(TARGET swarmnav_policy)
-  swarmnav_cli_test(train_huge_radius 2 "bad_radius.yaml: world.robot_radius: must be in (0, 5]"
+  swarmnav_cli_test(train_huge_radius 2 "bad_radius.yaml: world.robot_radius: must be in [0.01, 5]"
                     train --config tests/cli/data/bad_radius.yaml --out /tmp/sn_cli_bad_radius)
   swarmnav_cli_test(train_out_not_creatable 2 "--out: /proc/sn_run: cannot create its lock"
                     train --config tests/mpi/tiny_train.yaml --out /proc/sn_run)
@@ -157,6 +157,17 @@ if(SWARMNAV_WITH_MUJOCO)
 endif()
 add_test(NAME cli.one_custom_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_custom_reader.sh ${PROJECT_SOURCE_DIR})
 # Every output file carries its schema and exactly the declared fields (README.md "Output files").
+# Degenerate numbers and unbounded inputs (issue #39): refused at once, nothing run.
+swarmnav_cli_test(bench_min_time_nan 2 "--min-time: must be a finite number of seconds in [0.001, 3600]" bench --min-time nan --no-policy)
+swarmnav_cli_test(notes_from_dev_zero 2 "/dev/zero: not a regular file" table2 --rows 5x5/0 --trials 1 --methods orca --notes /dev/zero --out /tmp/sn_cli_notes)
+swarmnav_cli_test(schemas_check_dev_zero 2 "/dev/zero: not a regular file" schemas --check /dev/zero)
+swarmnav_cli_test(yaml_tiny_dt 2 "world.dt: must be in [0.001, 1]" eval --config tests/cli/data/tiny_dt.yaml --trials 1)
+if(SWARMNAV_WITH_MUJOCO)
+  swarmnav_cli_test(rollout_seconds_huge 2 "--seconds: must be a finite number of simulated seconds in [0, 1e6]"
+                    rollout models/scenes/real_random.xml --seconds 1e308 --out /tmp/sn_cli_secs)
+  swarmnav_cli_test(gap_seconds_nan 2 "--seconds: must be a finite number of simulated seconds"
+                    gap --seconds nan --seeds 1 --out /tmp/sn_cli_gap_secs)
+endif()
 swarmnav_cli_test(yaml_sensing_noise 2 "bad_sensing_noise.yaml: world.sensing_noise: must be in [0, 1]"
                   eval --config tests/cli/data/bad_sensing_noise.yaml --trials 1)
 swarmnav_cli_test(train_stage_name_path 2 "bad_stage_name.yaml: stages[0].name: must be 1-64 letters, digits"

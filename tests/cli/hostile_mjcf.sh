@@ -24,8 +24,9 @@ case_() {  # case_ NAME SED-EXPRESSION EXPECTED-MESSAGE
   [ -e "$d/out_$name" ] && fail "$name: rollout wrote its output folder"
   n=$((n + 1))
 }
-case_ timestep_zero 's/timestep="0.004"/timestep="0"/' '<option timestep>: must be a finite number in (0, 0.1] s'
+case_ timestep_zero 's/timestep="0.004"/timestep="0"/' '<option timestep>: must be a finite number in [1e-5, 0.1] s'
 case_ timestep_negative 's/timestep="0.004"/timestep="-0.01"/' '<option timestep>: must be a finite number'
+case_ timestep_tiny 's/timestep="0.004"/timestep="1e-9"/' '<option timestep>: must be a finite number in [1e-5, 0.1] s'
 case_ timestep_nan 's/timestep="0.004"/timestep="nan"/' '<option timestep>: must be a finite number'
 case_ position_inf '0,/<body name="car0_chassis" pos="[^"]*"/s//<body name="car0_chassis" pos="inf 0 0"/' '<body name="car0_chassis">: pos must be finite'
 case_ mass_huge '0,/mass="1.5"/s//mass="1e300"/' '<body name="car0_chassis">: mass must be a finite number in [0, 1e6] kg'

@@ -49,8 +49,15 @@ TEST(Config, RejectsBadInputNamingFileAndField) {
   // Numbers must be finite and within a range that keeps runs bounded (issue #19).
   ExpectError(WriteTemp("sn_inf.yaml", "table_i:\n  v_max: .inf\n"), "table_i.v_max: must be a finite number");
   ExpectError(WriteTemp("sn_nan.yaml", "table_i:\n  a_1: .nan\n"), "table_i.a_1: must be a finite number");
-  ExpectError(WriteTemp("sn_dt.yaml", "world:\n  dt: 1e308\n"), "world.dt: must be in (0, 1]");
-  ExpectError(WriteTemp("sn_radius.yaml", "world:\n  robot_radius: 1e6\n"), "world.robot_radius: must be in (0, 5]");
+  ExpectError(WriteTemp("sn_dt.yaml", "world:\n  dt: 1e308\n"), "world.dt: must be in [0.001, 1]");
+  ExpectError(WriteTemp("sn_radius.yaml", "world:\n  robot_radius: 1e6\n"), "world.robot_radius: must be in [0.01, 5]");
+  // Degenerate but "positive" numbers: positive minimums (issue #39), or a trial would never end.
+  ExpectError(WriteTemp("sn_dt_tiny.yaml", "world:\n  dt: 1e-9\n"), "world.dt: must be in [0.001, 1]");
+  ExpectError(WriteTemp("sn_dt_denormal.yaml", "world:\n  dt: 5e-324\n"), "world.dt: must be in [0.001, 1]");
+  ExpectError(WriteTemp("sn_vmax_tiny.yaml", "table_i:\n  v_max: 1e-9\n"), "table_i.v_max: must be in [0.01, 100]");
+  ExpectError(WriteTemp("sn_turn_tiny.yaml", "world:\n  obstacle_turn_mean: 1e-12\n"),
+              "world.obstacle_turn_mean: must be in [0.01, 10000]");
+  ExpectError(WriteTemp("sn_noise.yaml", "world:\n  sensing_noise: 2\n"), "world.sensing_noise: must be in [0, 1]");
   ExpectError(WriteTemp("sn_slack.yaml", "world:\n  time_limit_slack: -1\n"), "world.time_limit_slack: must be in [0, 3600]");
   ExpectError(WriteTemp("sn_reward.yaml", "reward:\n  g: 3\n"), "reward: unknown section");
 }

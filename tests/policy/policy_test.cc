@@ -322,14 +322,17 @@ TEST(PolicyConfig, StageTrainingWorldOverrides) {
   const PolicyConfig pc = LoadPolicyConfig(WriteFile(
       dir, "w.yaml",
       "table_i:\n  b: 1.0\n  c_2: 3.0\nworld:\n  obstacle_speed_min: 0.1\n  obstacle_speed_max: 0.3\n"
-      "  obstacle_turn_mean: 2.0\nstages:\n  - epochs: 3\n  - epochs: 2\n    reward: {b: 0.5, c_2: 4}\n"
-      "    obstacle_speed: [0.2, 0.6]\n    obstacle_turn_mean: 1\n"));
+      "  obstacle_turn_mean: 2.0\nstages:\n  - epochs: 3\n  - epochs: 2\n    reward: {b: 0.5, c_2: 4, g: 30}\n"
+      "    obstacle_speed: [0.2, 0.6]\n    obstacle_turn_mean: 1\n    sensing_noise: 0.05\n"));
   const Config plain = pc.stage_world(pc.stages[0]);
   EXPECT_EQ(plain.table.b, 1.0);
   EXPECT_EQ(plain.world.obstacle_speed_max, 0.3);
   const Config over = pc.stage_world(pc.stages[1]);
   EXPECT_EQ(over.table.b, 0.5);
   EXPECT_EQ(over.table.c_2, 4.0);
+  EXPECT_EQ(over.table.g, 30.0);  // eq. (13)'s goal reward in this stage's worlds
+  EXPECT_EQ(over.world.sensing_noise, 0.05);
+  EXPECT_EQ(plain.world.sensing_noise, 0.0);
   EXPECT_EQ(over.table.a_1, pc.base.table.a_1);  // keys not named stay the config's
   EXPECT_EQ(over.world.obstacle_speed_min, 0.2);
   EXPECT_EQ(over.world.obstacle_speed_max, 0.6);
@@ -346,7 +349,7 @@ TEST(PolicyConfig, StageTrainingWorldOverrides) {
   VecEnv(over, one, 1, 3, VecEnvOptions{}).Step(actions, r_over, dones);
   EXPECT_NEAR(r_over[0] - r_plain[0], 0.75, 1e-6);
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"stages:\n  - epochs: 2\n    reward: {g: 3}\n", "stages[0].reward.g"},  // g is eq. 14's, not a weight here
+      {"stages:\n  - epochs: 2\n    reward: {D: 3}\n", "stages[0].reward.D"},  // eq. (5)'s distance, not a reward
       {"stages:\n  - epochs: 2\n    reward: {b: .nan}\n", "stages[0].reward.b"},
       {"stages:\n  - epochs: 2\n    reward: {f: 0}\n", "stages[0].reward.f"},
       {"stages:\n  - epochs: 2\n    reward: 0.5\n", "stages[0].reward"},
