@@ -1,6 +1,7 @@
 #include "policy/checkpoint.h"
 
 #include "core/input_file.h"
+#include "core/strict_json.h"
 
 #include <algorithm>
 #include <cmath>
@@ -116,12 +117,7 @@ CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
   CheckInputFile(checkpoint_path, "checkpoint file", std::size_t{1} << 30);  // not a FIFO, a directory, ...
   const std::string path = SidecarPath(checkpoint_path);
   const std::string text = ReadInputFile(path, "checkpoint sidecar");
-  json j;
-  try {
-    j = json::parse(text);  // the whole file: trailing data is an error
-  } catch (const json::exception& e) {
-    throw InputError(path + ": not valid JSON: " + e.what());
-  }
+  const json j = ParseStrictJson(text, path);  // no trailing data, no key twice
   CheckpointMeta m;
   std::string field;
   try {

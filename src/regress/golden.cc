@@ -1,6 +1,7 @@
 #include "regress/golden.h"
 
 #include "core/input_file.h"
+#include "core/strict_json.h"
 
 #include <algorithm>
 #include <cmath>
@@ -149,12 +150,7 @@ RunMetrics ReadMetrics(const Reader& rd, const json& j, const std::string& f) {
 
 GoldenFile ReadGolden(const std::string& path) {
   const std::string text = ReadInputFile(path, "golden file");
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {
-    throw InputError(path + ": not JSON (" + std::string(e.what()) + ")");
-  }
+  const json j = ParseStrictJson(text, path);  // no trailing data, no key twice
   const Reader rd(path);
   if (rd.Str(j, "schema", "") != kGoldenSchema)
     rd.Fail("schema", std::string("expected \"") + kGoldenSchema + "\" (a golden file of swarmnav regress record)");

@@ -79,7 +79,7 @@ expect 2 "not found" regress check g/golden.json --junit none.xml
 [ -e none.xml ] && fail "JUnit written for bad input"
 mv scene.gone scene.xml
 echo '{' > g/broken.json
-expect 2 "g/broken.json: not JSON" regress check g/broken.json
+expect 2 "g/broken.json: not valid JSON" regress check g/broken.json
 sed 's/"schema_version": 1/"schema_version": 7/' g/golden.json > g/v7.json
 expect 2 "g/v7.json: schema_version: 7 is not supported" regress check g/v7.json
 expect 2 "nosuch.json: golden file not found" regress check nosuch.json

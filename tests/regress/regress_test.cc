@@ -176,14 +176,16 @@ TEST(RegressGolden, BadFilesNameTheField) {
     return s.replace(at, from.size(), to);
   };
   const std::pair<std::string, std::string> cases[] = {
-      {"{", "not JSON"},
+      {"{", "not valid JSON"},
+      {edited("\"settings\": {", "\"settings\": {\"a\": 1, \"a\": 2, "), "key 'a' appears twice"},
+      {good + " {}", "not valid JSON"},
       {edited("\"swarmnav-regress-golden\"", "\"x\""), "schema: expected"},
       {edited("\"schema_version\": 1", "\"schema_version\": 9"), "schema_version: 9 is not supported"},
       {edited("\"seed\":7", "\"seed\":-7"), "runs[0].seed: must be in"},
       {edited("\"collisions\":0", "\"collisions\":\"0\""), "runs[0].metrics.collisions: expected an integer"},
       {edited("\"scene\":\"s\"", "\"scene\":\"t\""), "runs[0].scene: 't' is not one of the file's scenes"},
       {edited("10.1235,20.0]", "10.1235]"), "runs[0].metrics.arrival_time_s: expected an array of 2"},
-      {edited("\"min_separation_m\":0.5", "\"min_separation_m\":1e999"), "not JSON"},
+      {edited("\"min_separation_m\":0.5", "\"min_separation_m\":1e999"), "not valid JSON"},
       {edited("\"min_separation_m\":0.5", "\"min_separation_m\":-3"), "runs[0].metrics.min_separation_m: must be"},
       {edited("\"arrived\":2", "\"arrived\":1"), "runs[0].metrics.success: true with arrived < agents"},
       {edited("\"settings\": {", "\"settingz\": {"), "settings: missing"},
