@@ -26,7 +26,7 @@ struct RecordArgs {
 
 struct CheckArgs {
   std::string golden, tolerance_file, junit, set;
-  bool update = false;
+  bool update = false, allow_changed = false;
   int threads = 2;
 };
 
@@ -68,6 +68,7 @@ int RunCheck(const CheckArgs& a) {
   regress::CheckOptions o;
   if (!a.tolerance_file.empty()) o.tolerances = regress::LoadTolerances(a.tolerance_file);
   o.update = a.update;
+  o.allow_changed = a.allow_changed;
   o.set = a.set;
   o.threads = a.threads;
   o.planner_factory = MakePluginBrain;
@@ -122,7 +123,12 @@ std::function<int()> Setup(CLI::App& sub) {
   chk->add_option("--tolerance-file", c->tolerance_file, "YAML: per-metric {relative, absolute} tolerances");
   chk->add_option("--junit", c->junit, "write JUnit XML here (one testcase per scene x seed)");
   chk->add_option("--set", c->set, "plugin options key=value;... added after the golden file's (e.g. a new controller setting)");
-  chk->add_flag("--update", c->update, "re-record the golden file after a deliberate change (exit 0)");
+  CLI::Option* update =
+      chk->add_flag("--update", c->update, "re-record the golden file after a deliberate change (exit 0)");
+  chk->add_flag("--allow-changed", c->allow_changed,
+                "compare the recorded runs against the scenes and checkpoints as they are now (an edited scene: "
+                "what does the change do?); the golden file is not rewritten")
+      ->excludes(update);
   chk->add_option("--threads", c->threads, "rollouts in parallel")->capture_default_str();
   return [r, c, rec, chk] {
     if (rec->parsed()) return RunRecord(*r);

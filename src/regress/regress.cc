@@ -6,6 +6,8 @@
 
 #include "core/data_path.h"
 #include "core/file_hash.h"
+
+#include <cstdio>
 #include "plugin/rollout.h"
 
 namespace swarmnav::regress {
@@ -111,15 +113,21 @@ CheckReport Check(const GoldenFile& golden, const std::string& golden_path, cons
     if (!fs::is_regular_file(path, ec))
       throw InputError(golden_path + ": scene " + sc.name + ": " + sc.path + " not found (looked for " + path + ")");
     const std::string sha = Sha256File(path);
-    if (sha != sc.sha256 && !o.update)
+    if (sha != sc.sha256 && o.allow_changed)
+      std::fprintf(stderr, "[regress check] scene %s (%s) changed since recording: its runs are compared as it is now\n",
+                   sc.name.c_str(), path.c_str());
+    if (sha != sc.sha256 && !o.update && !o.allow_changed)
       throw InputError(golden_path + ": scene " + sc.name + " (" + path + ") changed since recording (sha256 " +
                        sc.sha256.substr(0, 12) + "... recorded, " + sha.substr(0, 12) +
                        "... now); after a deliberate change re-record with: swarmnav regress check " + golden_path +
-                       " --update");
+                       " --update, or compare against the edited scene with --allow-changed");
     sc.sha256 = sha;
     const auto [named, loaded] = Preflight(Options(path, settings, policy, 0, o.planner_factory));
     const std::string policy_sha = loaded.empty() ? "" : Sha256File(loaded);
-    if (policy_sha != sc.policy_sha256 && !o.update)
+    if (policy_sha != sc.policy_sha256 && o.allow_changed)
+      std::fprintf(stderr, "[regress check] scene %s: checkpoint %s changed since recording: compared as it is now\n",
+                   sc.name.c_str(), loaded.empty() ? "(none)" : loaded.c_str());
+    if (policy_sha != sc.policy_sha256 && !o.update && !o.allow_changed)
       throw InputError(golden_path + ": scene " + sc.name + ": checkpoint " +
                        (loaded.empty() ? std::string("(none)") : loaded) +
                        " changed since recording (sha256 " + (sc.policy_sha256.empty() ? "none" : sc.policy_sha256.substr(0, 12) + "...") +

@@ -40,6 +40,9 @@ struct CheckOptions {
   Tolerances tolerances;
   std::string set;      // plugin options added after the golden file's ("does this setting break a scene?")
   bool update = false;  // inputs may have changed: re-record instead of refusing
+  // Inputs may have changed: compare the recorded runs against the scenes and checkpoints as they are
+  // now ("what does my edit do to the goldens?"), each change named on stderr; the file is not rewritten.
+  bool allow_changed = false;
   int threads = 2;
   PluginPlannerFactory planner_factory = MakeDefaultPlanner;
   Progress progress;

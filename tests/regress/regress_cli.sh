@@ -69,6 +69,14 @@ cmp -s scene.xml scene.orig && fail "the scene edit did not change the file"
 expect 2 "scene scene (" regress check g/golden.json
 grep -qF "changed since recording" <<<"$out" || fail "no hash message: $out"
 cp g/golden.json g/before.json
+# The explicit way to ask what the edit does to the goldens: the runs against the edited scene, named on
+# stderr; the golden file stays as it was. A larger goal radius makes the cars arrive earlier: a finding.
+out=$("$sn" regress check g/golden.json --allow-changed 2>&1); rc=$?
+[ "$rc" -eq 0 ] || [ "$rc" -eq 1 ] || fail "--allow-changed: exit $rc: $out"
+grep -qF "changed since recording: its runs are compared as it is now" <<<"$out" || fail "--allow-changed: no note: $out"
+grep -qF "2 runs," <<<"$out" || fail "--allow-changed: no summary: $out"
+cmp -s g/golden.json g/before.json || fail "--allow-changed rewrote the golden file"
+expect 2 "excludes" regress check g/golden.json --allow-changed --update
 expect 0 "updated g/golden.json: 2 runs re-recorded" regress check g/golden.json --update
 cmp -s g/golden.json g/before.json && fail "--update did not rewrite the golden file"
 expect 0 "2 runs, 2 hold, 0 failed" regress check g/golden.json
