@@ -8,13 +8,14 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 dir=${SWARMNAV_FUZZ_DIR:-$root/build-fuzz}
+"$root/scripts/setup.sh" --fuzz  # clang + libFuzzer, and the rest
 flags="-fsanitize=address,fuzzer-no-link -g -O1"
 CC=clang CXX=clang++ cmake -S "$root" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DSWARMNAV_BUILD_FUZZ=ON -DSWARMNAV_BUILD_TESTS=OFF \
   -DSWARMNAV_WITH_TORCH=OFF -DSWARMNAV_WITH_MUJOCO=OFF -DSWARMNAV_WITH_RENDER=OFF -DSWARMNAV_WITH_MPI=OFF >/dev/null
-cmake --build "$dir" -j "$(nproc)" --target fuzz_config fuzz_sidecar fuzz_torch_archive fuzz_custom_keys
+cmake --build "$dir" -j "$(nproc)" --target fuzz_config fuzz_sidecar fuzz_torch_archive fuzz_custom_keys fuzz_golden
 status=0
-for name in config sidecar torch_archive custom_keys; do
+for name in config sidecar torch_archive custom_keys golden; do
   max_len=8192
   [ "$name" = torch_archive ] && max_len=65536  # a small checkpoint is ~40 kB
   corpus=$root/tests/fuzz/corpus/$name

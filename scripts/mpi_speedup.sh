@@ -27,7 +27,7 @@ echo "[mpi_speedup] train, 1 rank" >&2
 echo "[mpi_speedup] train, 2 ranks" >&2
 "${mpi[@]}" "$sn" "${train_args[@]}" --out "$t/r2" > /dev/null 2> "$t/r2.err"
 rate() {  # robot-steps/s over the run, and the rollout and update seconds summed (train.csv)
-  awk -F, 'NR > 1 { steps = $5; wall = $6; roll += $19; upd += $20 } END { printf "%.0f %.1f %.1f %.1f %d", steps / wall, wall, roll, upd, steps }' "$1"
+  awk -F, '/^#/ { next } !header { header = 1; next } { steps = $5; wall = $6; roll += $19; upd += $20 } END { printf "%.0f %.1f %.1f %.1f %d", steps / wall, wall, roll, upd, steps }' "$1"
 }
 read -r r1 w1 ro1 up1 s1 <<<"$(rate "$t/r1/train.csv")"
 read -r r2 w2 ro2 up2 s2 <<<"$(rate "$t/r2/train.csv")"

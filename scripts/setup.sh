@@ -12,6 +12,8 @@ PKGS=(
   libssl-dev libxml2-utils
   libopenmpi-dev openmpi-bin
 )
+# scripts/fuzz.sh needs clang and its libFuzzer runtime; nothing else does (CI stays without them).
+[ "${1:-}" = --fuzz ] && PKGS+=(clang libclang-rt-14-dev)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -36,6 +36,9 @@ std::string ResultsJson(const std::string& id, const std::vector<std::string>& r
 // The CSV schema line, "# schema swarmnav.rollout.events 1\n".
 std::string CsvSchemaLine(const std::string& id);
 
+// The CSV header line of a csv schema, its declared columns in order: "time,agent,event\n".
+std::string CsvHeader(const std::string& id);
+
 // The reference as Markdown: one section per schema, a table of its fields.
 std::string OutputSchemasMarkdown();
 

@@ -243,7 +243,8 @@ void CheckWeightsHash(const std::string& path, const CheckpointMeta& meta) {
 void CheckParameterShapes(const std::string& path, const CheckpointMeta& meta, const ParameterShapes& expected,
                           const ParameterShapes& loaded) {
   for (const auto& [name, shape] : expected) {
-    const auto it = std::find_if(loaded.begin(), loaded.end(), [&](const auto& p) { return p.first == name; });
+    const std::string& wanted = name;  // clang 14 cannot capture a structured binding
+    const auto it = std::find_if(loaded.begin(), loaded.end(), [&](const auto& p) { return p.first == wanted; });
     if (it == loaded.end() || it->second != shape)
       throw InputError(path + ": parameter " + name + " has shape " +
                        (it == loaded.end() ? "(missing)" : ShapeText(it->second)) + ", but the network section of " +

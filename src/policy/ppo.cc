@@ -21,6 +21,7 @@
 #include "eval/evaluation.h"
 #include "core/file_hash.h"
 #include "dist/job.h"
+#include "eval/output_schema.h"
 #include "policy/checkpoint.h"
 #include "policy/network.h"
 #include "policy/policy_config.h"
@@ -47,11 +48,15 @@ void LimitBlasThreads() {
   if (auto f = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) f(1);
 }
 
-// Keeps the header and the first `epochs` rows of train.csv (through a temporary file and a rename).
+// Keeps the schema line (logs written before it had none), the header and the first `epochs` rows of
+// train.csv (through a temporary file and a rename).
 void TruncateLog(const std::string& path, int epochs) {
   std::ifstream in(path);
   std::string text, line;
-  for (int k = 0; k <= epochs && std::getline(in, line); ++k) text += line + "\n";
+  for (int k = 0; k <= epochs && std::getline(in, line);) {
+    text += line + "\n";
+    if (line.empty() || line[0] != '#') ++k;
+  }
   in.close();
   const std::string tmp = path + ".tmp";
   {
@@ -201,10 +206,8 @@ std::unique_ptr<RolloutEnv> MakeEnv(const PolicyConfig& pc, const StageParams& s
                                   VecEnvOptions::FromConfig(pc, stage, kCollectorThreads));
 }
 
-const char* kCsvHeader =
-    "stage,stage_name,epoch,total_epochs,env_steps,wall_s,mean_reward,episode_return,episodes,train_success,"
-    "arrive_frac,collide_frac,pg_loss,v_loss,entropy,approx_kl,clip_frac,explained_var,rollout_s,update_s,"
-    "eval_success\n";
+// train.csv's columns are declared once, with their meaning, in eval/output_schema.cc.
+constexpr const char* kTrainCsv = "swarmnav.train.csv";
 
 }  // namespace
 
@@ -306,7 +309,7 @@ TrainResult RunTraining(const TrainOptions& opt) {
     if (!new_csv) TruncateLog(csv_path, total_epochs);
     csv.open(csv_path, new_csv ? std::ios::trunc : std::ios::app);
     if (!csv) throw InputError(csv_path + ": cannot write");
-    if (new_csv) csv << kCsvHeader;
+    if (new_csv) csv << CsvSchemaLine(kTrainCsv) << CsvHeader(kTrainCsv);
   }
 
   TrainResult result;

@@ -15,6 +15,11 @@ grep -q '"hit"' e.json || fail "eval: no collision recorded, collisions[] unchec
 "$sn" table2 --rows 5x5/0 --trials 1 --methods orca --out t2 >/dev/null 2>&1 || fail "table2"
 "$sn" table3 --methods orca --robots 40 --map 20 --trials 1 --out t3 >/dev/null 2>&1 || fail "table3"
 files=(e.json t.csv t2/table2.json t2/table2.csv t3/table3.json)
+if "$sn" train --help >/dev/null 2>&1; then
+  printf 'stages:\n  - epochs: 2\n    robots: 2\n' > tiny.yaml
+  "$sn" train --config tiny.yaml --out tr --seed 1 --threads 1 --quiet >/dev/null 2>&1 || fail "train"
+  files+=(tr/train.csv)
+fi
 if [ -e "$root/models/scenes/real_circle_pedestrians.xml" ] && "$sn" rollout --help >/dev/null 2>&1; then
   "$sn" rollout "$root/models/scenes/real_circle_pedestrians.xml" --planner orca --seconds 3 --out ro >/dev/null 2>&1 \
     || fail "rollout"

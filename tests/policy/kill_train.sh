@@ -16,7 +16,7 @@ RANDOM=7
 kills=0
 args=(train --config "$cfg" --out "$d/run" --seed 3 --threads 1)
 "$sn" train --config "$cfg" --out "$d/clean" --seed 3 --threads 1 >/dev/null 2>&1 || fail "the uninterrupted run failed"
-untimed() { tail -n +2 "$1" | cut -d, -f1-5,7-18; }   # every epoch row without wall_s, rollout_s, update_s
+untimed() { tail -n +3 "$1" | cut -d, -f1-5,7-18; }   # every epoch row without wall_s, rollout_s, update_s
 weights() { grep -o '"pt_sha256": *"[0-9a-f]*"' "$1.json"; }
 same_as_clean() {
   [ "$(untimed "$d/run/train.csv")" = "$(untimed "$d/clean/train.csv")" ] || fail "$1: train.csv differs from the uninterrupted run's"
@@ -43,9 +43,9 @@ if [ ! -e "$d/run/final.pt" ]; then
 fi
 [ "$kills" -ge 3 ] || fail "only $kills kills landed (the run is too short for the test)"
 loads "$d/run/final.pt" || fail "final.pt does not load"
-rows=$(($(wc -l < "$d/run/train.csv") - 1))
+rows=$(($(wc -l < "$d/run/train.csv") - 2))  # schema line, header
 [ "$rows" -eq 120 ] || fail "train.csv has $rows epoch rows, expected 120"
-awk -F, 'NR > 1 && $4 != NR - 1 { bad = 1 } END { exit bad }' "$d/run/train.csv" || fail "train.csv epochs out of order"
+awk -F, 'NR > 2 && $4 != NR - 2 { bad = 1 } END { exit bad }' "$d/run/train.csv" || fail "train.csv epochs out of order"
 same_as_clean "after $kills random kills"
 # Then at every instant of a checkpoint write (core/crash_point.h), deterministically, each in a process
 # resumed from the run before: between the hard links that keep last.pt.prev, after them, after the
@@ -63,9 +63,9 @@ for point in checkpoint.prev_link:1 checkpoint.prev_link:2 checkpoint.prev_link:
   loads "$d/run/last.pt" || loads "$d/run/last.pt.prev" || fail "$point: no whole checkpoint"
 done
 "$sn" "${args[@]}" --resume >/dev/null 2>"$d/err" || fail "resume after the crash points: $(tail -3 "$d/err")"
-rows=$(($(wc -l < "$d/run/train.csv") - 1))
+rows=$(($(wc -l < "$d/run/train.csv") - 2))  # schema line, header
 [ "$rows" -eq 120 ] || fail "after the crash points train.csv has $rows epoch rows, expected 120"
-awk -F, 'NR > 1 && $4 != NR - 1 { bad = 1 } END { exit bad }' "$d/run/train.csv" || fail "train.csv epochs out of order after the crash points"
+awk -F, 'NR > 2 && $4 != NR - 2 { bad = 1 } END { exit bad }' "$d/run/train.csv" || fail "train.csv epochs out of order after the crash points"
 same_as_clean "after the crash points"
 echo "ok: $kills kills"
 exit 0

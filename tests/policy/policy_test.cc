@@ -866,7 +866,8 @@ TEST(Training, StoppedMidStageAndResumedEqualsOneRun) {
     return out;
   };
   const auto ra = rows(dir + "/whole/train.csv"), rb = rows(opt.out_dir + "/train.csv");
-  EXPECT_EQ(ra.size(), 7u);  // header + 6 epochs
+  EXPECT_EQ(ra.size(), 8u);  // schema line, header, 6 epochs
+  EXPECT_EQ(ra[0], "# schema swarmnav.train.csv 1,");
   EXPECT_EQ(ra, rb);
 }
 

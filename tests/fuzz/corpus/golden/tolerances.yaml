@@ -1,0 +1,2 @@
+arrival_time: {relative: 0.6}
+min_separation: {absolute: 0.05}
