@@ -12,6 +12,7 @@ target_link_libraries(fuzz_config PRIVATE swarmnav_core yaml-cpp)
 add_executable(fuzz_sidecar fuzz_sidecar.cc ${root}/src/policy/checkpoint.cc ${root}/src/policy/policy_config.cc)
 target_link_libraries(fuzz_sidecar PRIVATE swarmnav_eval swarmnav_core yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)
 add_executable(fuzz_torch_archive fuzz_torch_archive.cc ${root}/src/policy/torch_archive.cc)
+target_link_libraries(fuzz_torch_archive PRIVATE swarmnav_core)
 add_executable(fuzz_custom_keys fuzz_custom_keys.cc ${root}/plugin/plugin_config.cc)
 target_link_libraries(fuzz_custom_keys PRIVATE swarmnav_keys swarmnav_onboard swarmnav_perception swarmnav_control swarmnav_planners swarmnav_core)
 # The golden and tolerance readers need MuJoCo's headers only (plugin/rollout.h's types), not its library.
