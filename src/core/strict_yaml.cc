@@ -17,7 +17,13 @@ constexpr std::uintmax_t kMaxYamlBytes = 16u << 20;
 
 std::string Line(const YAML::Mark& m) { return "line " + std::to_string(m.line + 1); }
 
-void CheckKeys(const YAML::Node& node, const std::string& source, const std::string& where) {
+// Nodes CheckKeys may visit, aliases counted each time they are used: a "billion laughs" file (anchors
+// nesting aliases of each other) would otherwise take hours to walk, here and in every reader after.
+constexpr long kMaxYamlNodes = 1000000;
+
+void CheckKeys(const YAML::Node& node, const std::string& source, const std::string& where, long& budget) {
+  if (--budget < 0)
+    throw InputError(source + ": more than 1000000 YAML nodes once aliases are expanded (not a SwarmNav YAML file)");
   if (node.IsMap()) {
     std::map<std::string, YAML::Mark> seen;
     for (const auto& kv : node) {
@@ -27,10 +33,11 @@ void CheckKeys(const YAML::Node& node, const std::string& source, const std::str
       if (!fresh)
         throw InputError(source + ": " + Line(kv.first.Mark()) + ": key '" + at + "' appears twice (first on " +
                          Line(it->second) + ")");
-      CheckKeys(kv.second, source, at);
+      CheckKeys(kv.second, source, at, budget);
     }
   } else if (node.IsSequence()) {
-    for (size_t i = 0; i < node.size(); ++i) CheckKeys(node[i], source, where + "[" + std::to_string(i) + "]");
+    size_t i = 0;
+    for (const auto& item : node) CheckKeys(item, source, where + "[" + std::to_string(i++) + "]", budget);
   }
 }
 
@@ -46,7 +53,8 @@ YAML::Node LoadStrictYaml(const std::string& text, const std::string& source) {
   if (docs.size() > 1)
     throw InputError(source + ": " + Line(docs[1].Mark()) + ": a second YAML document (one file holds one)");
   const YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
-  CheckKeys(root, source, "");
+  long budget = kMaxYamlNodes;
+  CheckKeys(root, source, "", budget);
   return root;
 }
 
