@@ -1,5 +1,7 @@
 // swarmnav train: PPO over the staged curriculum of Sec. IV-F (PPO and libtorch are in the module
-// libswarmnav_train.so, loaded here: policy/training_module.h).
+// libswarmnav_train.so, loaded here: policy/training_module.h). swarmnav import-rl-rvo: RL-RVO's
+// authors' published policy as our checkpoint (policy/import_rl_rvo.h; also in the module, as it writes
+// the checkpoint with libtorch).
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -62,6 +64,28 @@ SWARMNAV_COMMAND("train", "Train the SwarmNav (or RL-RVO) policy with PPO and th
                 r.best_success, r.stopped_early ? " stopped_early=1" : "");
     if (last) std::printf(" wall_s=%.1f env_steps=%lld", last->wall_s, last->env_steps);
     std::printf("\n");
+    return 0;
+  };
+});
+
+SWARMNAV_COMMAND("import-rl-rvo", "Convert RL-RVO's authors' published policy (their torch.save .pt) into a SwarmNav checkpoint",
+                 [](CLI::App& sub) {
+  auto o = std::make_shared<ImportRlRvoOptions>();
+  o->config_path = "models/configs/rl_rvo_authors.yaml";
+  sub.add_option("input", o->input, "their checkpoint (rl_rvo_nav/pre_trained_model/pre_trained/pre_train.pt)")->required();
+  sub.add_option("-o,--out", o->output, "our checkpoint to write (and its sidecar <out>.json)")->required();
+  sub.add_option("--config", o->config_path, "config describing their setup (observation, network, table_i)")
+      ->capture_default_str();
+  sub.add_option("--source", o->imported_from, "where the input came from (repository, commit, path), recorded in the sidecar");
+  return [o] {
+    ImportRlRvoOptions opt = *o;
+    if (!std::filesystem::is_regular_file(opt.input)) throw InputError(opt.input + ": checkpoint file not found");
+    opt.config_path = ResolveDataPath(opt.config_path);
+    opt.commit = GitCommit();
+    opt.imported_from = (o->imported_from.empty() ? opt.input : o->imported_from) + "; converted by: swarmnav import-rl-rvo " +
+                        opt.input + " -o " + opt.output + " --config " + o->config_path;
+    ImportRlRvoModule(opt);
+    std::printf("checkpoint=%s\n", opt.output.c_str());
     return 0;
   };
 });

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 namespace swarmnav {
 
@@ -15,10 +16,47 @@ const char* NeighborSelectionName(NeighborSelection s) {
   return s == NeighborSelection::kHighestRisk ? "highest_risk" : "nearest";
 }
 
+const char* ObservationFeaturesName(ObservationFeatures f) {
+  return f == ObservationFeatures::kRlRvoCode ? "rl_rvo_code" : "swarmnav";
+}
+
+bool ParseObservationFeatures(const std::string& name, ObservationFeatures* out) {
+  for (ObservationFeatures f : {ObservationFeatures::kSwarmNav, ObservationFeatures::kRlRvoCode})
+    if (name == ObservationFeaturesName(f)) {
+      *out = f;
+      return true;
+    }
+  return false;
+}
+
+double RoundToHundredths(double x) { return std::nearbyint(x * 100.0) / 100.0; }
+
 namespace {
+
+// RL-RVO's authors' neighbour row (rvo_inter.config_vo_circle2 in test mode, the command being the
+// robot's velocity): the cone (a VO for anything at rest), d_j from the robot's centre, ξ_j only for a
+// velocity inside the cone.
+NeighborFeature MakeRlRvoCodeFeature(const SelfState& self, const Neighbor& n, double d2, int index,
+                                     const TableI& table, const ObservationParams& params) {
+  const double combined = table.R_c + n.radius;  // their r + mr (r: the robot's radius_collision)
+  const bool rvo = n.reciprocal() && NormSq(n.velocity) > 0.0;
+  NeighborFeature f;
+  f.cone = rvo ? ReciprocalVelocityObstacle(self.position, self.velocity, n.position, n.velocity, combined)
+               : VelocityObstacle(self.position, n.position, n.velocity, combined);
+  f.distance = std::sqrt(d2) - n.radius;  // their min_dis = real_dis_mr − mr
+  // Their relative velocity 2v − v_j − v (RVO) or v − v_j (VO) is v − v_j either way when the command is v.
+  f.ttc = InsideCone(f.cone, self.velocity)
+              ? TimeToCollision(n.position - self.position, n.velocity - self.velocity, combined)
+              : kInfinity;
+  if (f.ttc >= params.risk_horizon) f.ttc = kInfinity;
+  f.risk = CollisionRisk(f.ttc, table.D);  // their input_exp_time = 1 / (exp_time + 0.2)
+  f.index = index;
+  return f;
+}
 
 NeighborFeature MakeFeature(const SelfState& self, const Neighbor& n, double d2, int index, const TableI& table,
                             const ObservationParams& params) {
+  if (params.features == ObservationFeatures::kRlRvoCode) return MakeRlRvoCodeFeature(self, n, d2, index, table, params);
   const double combined = table.R_c + n.radius;
   NeighborFeature f;
   f.cone = n.reciprocal()
@@ -68,7 +106,8 @@ std::vector<NeighborFeature> NeighborFeatures(const SelfState& self, std::span<c
   return out;
 }
 
-Observation BuildObservation(const SelfState& self, std::span<const NeighborFeature> features, const TableI& table) {
+Observation BuildObservation(const SelfState& self, std::span<const NeighborFeature> features, const TableI& table,
+                             const ObservationParams& params) {
   Observation obs;
   const Vec2 v_des = DesiredVelocity(self.position, self.goal, table.v_max, self.at_goal);
   obs.self = {self.velocity.x, self.velocity.y, self.heading, v_des.x, v_des.y, table.R_c};  // o_self, eq. (4)
@@ -79,6 +118,11 @@ Observation BuildObservation(const SelfState& self, std::span<const NeighborFeat
     const NeighborFeature& f = features[features.size() - obs.count + j];
     obs.sur[pad + j] = {f.cone.apex.x,  f.cone.apex.y,  f.cone.left.x, f.cone.left.y,
                         f.cone.right.x, f.cone.right.y, f.distance,    f.risk};  // o_sur,j = [c_j, d_j, r_j]
+  }
+  if (params.features == ObservationFeatures::kRlRvoCode) {  // their np.round(observation, 2)
+    for (double& v : obs.self) v = RoundToHundredths(v);
+    for (int j = pad; j < table.m; ++j)
+      for (double& v : obs.sur[j]) v = RoundToHundredths(v);
   }
   return obs;
 }

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "core/config.h"
@@ -48,11 +49,26 @@ Vec2 DesiredVelocity(Vec2 position, Vec2 goal, double v_max, bool at_goal);
 // (eq. 4: the m nearest); RL-RVO's authors' code keeps the m of highest risk and zeroes the risk of an
 // object whose time to collision is at least 5 s (models/configs/rl_rvo.yaml, src/policy/README.md).
 enum class NeighborSelection { kNearest, kHighestRisk };
+// How the features are computed. kSwarmNav: eq. (4)-(5) as below. kRlRvoCode: as RL-RVO's authors'
+// code builds them (gym_env rvo_inter.config_vo_circle2 and ir_gym.observation, test mode):
+//   - a robot at rest (v_j = 0) gets a VO, not an RVO (their `if mvx == 0 and mvy == 0: mode = 'vo'`);
+//   - d_j = |p_j − p| − radius_j, from the robot's centre (their min_dis = real_dis_mr − mr);
+//   - ξ_j is computed only when the robot's velocity lies in the cone c_j (their vo_out_jud_vector on
+//     the commanded velocity, which in our world is the velocity the robot then has), else +∞;
+//   - every observation value is rounded to 2 decimals (their np.round(observation, 2)).
+enum class ObservationFeatures { kSwarmNav, kRlRvoCode };
 struct ObservationParams {
   NeighborSelection selection = NeighborSelection::kNearest;
   double risk_horizon = kInfinity;  // ξ_j ≥ this → r_j = 0 (and ξ_j = +∞) [s]
+  ObservationFeatures features = ObservationFeatures::kSwarmNav;
 };
 const char* NeighborSelectionName(NeighborSelection s);  // "nearest" | "highest_risk"
+const char* ObservationFeaturesName(ObservationFeatures f);  // "swarmnav" | "rl_rvo_code"
+// The value named `name` ("swarmnav" | "rl_rvo_code"); false when there is none.
+bool ParseObservationFeatures(const std::string& name, ObservationFeatures* out);
+
+// np.round(x, 2) as NumPy computes it: rint(x · 100) / 100 (halves to even).
+double RoundToHundredths(double x);
 
 // Chooses (at most) m candidates whose centre lies within r_max and computes their features, returned in
 // the order the network reads them (Sec. IV-C): ascending risk r_j, ties in descending distance d_j, so
@@ -71,7 +87,9 @@ struct Observation {
 };
 
 // o_self and o_sur of eq. (4).
-Observation BuildObservation(const SelfState& self, std::span<const NeighborFeature> features, const TableI& table);
+// With params.features = kRlRvoCode every value is rounded to 2 decimals (RoundToHundredths).
+Observation BuildObservation(const SelfState& self, std::span<const NeighborFeature> features, const TableI& table,
+                             const ObservationParams& params = {});
 
 // Writes the observation as kSelfDim + m·kSurDim floats (self first), the layout the policy consumes.
 void FlattenObservation(const Observation& obs, std::span<float> out);

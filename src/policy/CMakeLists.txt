@@ -11,7 +11,7 @@ target_link_libraries(swarmnav_policy
   PUBLIC swarmnav_eval swarmnav_planners swarmnav_world swarmnav_core Eigen3::Eigen
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
-add_library(swarmnav_train_objects OBJECT network.cc ppo.cc)
+add_library(swarmnav_train_objects OBJECT network.cc ppo.cc import_rl_rvo.cc)
 target_link_libraries(swarmnav_train_objects PUBLIC swarmnav_policy PRIVATE ${TORCH_LIBRARIES} yaml-cpp
                       nlohmann_json::nlohmann_json)
 target_include_directories(swarmnav_train_objects PRIVATE ${TORCH_INCLUDE_DIRS})

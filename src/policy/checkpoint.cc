@@ -83,14 +83,19 @@ void WriteSidecar(const std::string& checkpoint_path, const CheckpointMeta& m) {
   if (m.observation.selection != NeighborSelection::kNearest)
     j["layout"]["selection"] = NeighborSelectionName(m.observation.selection);
   if (std::isfinite(m.observation.risk_horizon)) j["layout"]["risk_horizon"] = m.observation.risk_horizon;
+  if (m.observation.features != ObservationFeatures::kSwarmNav)
+    j["layout"]["features"] = ObservationFeaturesName(m.observation.features);
   j["network"] = {{"gru_hidden", m.network.gru_hidden}, {"actor_hidden", m.network.actor_hidden},
                   {"critic_hidden", m.network.critic_hidden}, {"log_std_init", m.network.log_std_init}};
-  if (m.network.tanh_mean()) j["network"]["mean_activation"] = m.network.mean_activation;
+  for (const NetworkChoice& c : kNetworkChoices)  // only where they differ from the default (older sidecars unchanged)
+    if (m.network.*c.field != c.values[0]) j["network"][c.key] = m.network.*c.field;
   j["action"] = {{"clip", m.action_clip}, {"mu", m.mu}};
+  if (m.action_decimals >= 0) j["action"]["decimals"] = m.action_decimals;
   j["seed"] = m.seed;
   j["commit"] = m.commit;
   j["config_source"] = m.config_source;
   if (!m.init_from.empty()) j["init_from"] = m.init_from;
+  if (!m.imported_from.empty()) j["imported_from"] = m.imported_from;
   j["config"] = json::parse(m.config_json);
   j["trainer"] = {{"stage", m.stage}, {"stage_epoch", m.stage_epoch}, {"total_epochs", m.total_epochs},
                   {"env_steps", m.env_steps}, {"best_success", m.best_success}, {"rng_state", m.rng_state}};
@@ -143,10 +148,15 @@ CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
       if (!std::isfinite(m.observation.risk_horizon) || m.observation.risk_horizon <= 0)
         throw InputError(path + ": layout.risk_horizon: must be a finite number > 0");
     }
-    field = "network.mean_activation";
-    m.network.mean_activation = j.at("network").value("mean_activation", std::string("linear"));
-    if (m.network.mean_activation != "linear" && m.network.mean_activation != "tanh")
-      throw InputError(path + ": network.mean_activation: expected linear or tanh");
+    field = "layout.features";
+    if (!ParseObservationFeatures(j.at("layout").value("features", std::string("swarmnav")), &m.observation.features))
+      throw InputError(path + ": layout.features: expected swarmnav or rl_rvo_code");
+    for (const NetworkChoice& c : kNetworkChoices) {
+      field = std::string("network.") + c.key;
+      m.network.*c.field = j.at("network").value(c.key, std::string(c.values[0]));
+      const std::string error = NetworkChoiceError(c, m.network.*c.field);
+      if (!error.empty()) throw InputError(path + ": " + field + ": " + error);
+    }
     field = "network";
     m.network.gru_hidden = j.at("network").at("gru_hidden").get<int>();
     m.network.actor_hidden = j.at("network").at("actor_hidden").get<int>();
@@ -158,12 +168,18 @@ CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
     if (!std::isfinite(m.action_clip) || m.action_clip <= 0 || m.action_clip > 100)
       throw InputError(path + ": action.clip: must be a finite number in (0, 100]");
     if (!std::isfinite(m.mu) || m.mu <= 0 || m.mu > 100) throw InputError(path + ": action.mu: must be a finite number in (0, 100]");
+    field = "action.decimals";
+    m.action_decimals = j.at("action").value("decimals", -1);
+    if (m.action_decimals != -1 && m.action_decimals != 2)
+      throw InputError(path + ": action.decimals: expected 2 (RL-RVO's authors' np.round(a, 2)), or leave it out");
     field = "seed";
     m.seed = j.at("seed").get<uint64_t>();
     field = "commit";
     m.commit = j.value("commit", "unknown");
     m.config_source = j.value("config_source", "");
     m.init_from = j.value("init_from", "");
+    field = "imported_from";
+    m.imported_from = j.value("imported_from", "");
     field = "config";
     m.config_json = j.value("config", json::object()).dump();
     field = "config.table_i.v_max";

@@ -23,10 +23,16 @@ struct CheckpointMeta {
   NetworkParams network;
   double action_clip = 1.5;
   double mu = 1.0;
+  // 2: the mean action is rounded to 2 decimals before eq. (6) (RL-RVO's authors' np.round(a, 2));
+  // -1 (absent in the sidecar): not rounded.
+  int action_decimals = -1;
   uint64_t seed = 0;
   std::string commit = "unknown";
   std::string config_source;
   std::string init_from;            // checkpoint the run started from (train --init), "" if none
+  // Where an imported checkpoint's weights came from (swarmnav import-rl-rvo: repository, path, command);
+  // "" for a checkpoint SwarmNav trained.
+  std::string imported_from;
   std::string config_json = "{}";  // table_i, world, training and stages as trained (JSON text)
   double trained_v_max = 0.0;       // config.table_i.v_max as trained: the policy's speed frame (0 = absent)
   // Trainer counters (for --resume).

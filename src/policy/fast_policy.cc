@@ -24,7 +24,13 @@ void FastPolicy::Gru(const GruWeights& g, bool reverse, int batch) {
     rz_ = (((0.5f * rz_.array()).tanh() + 1.0f) * 0.5f).matrix();
     n_ = (gi_.bottomRows(H).array() + rz_.topRows(H).array() * gh_.bottomRows(H).array()).tanh().matrix();
     // h' = (1 − z) ⊙ n + z ⊙ h = n + z ⊙ (h − n)
+    if (w_.packed) h_prev_ = h_;
     h_ = (n_.array() + rz_.bottomRows(H).array() * (h_.array() - n_.array())).matrix();
+    if (w_.packed) {  // a row before a robot's start is not read: its state stays as it was
+      const int row = reverse ? w_.m - 1 - k : k;
+      for (int b = 0; b < batch; ++b)
+        if (row < start_[b]) h_.col(b) = h_prev_.col(b);
+    }
   }
 }
 
@@ -38,14 +44,25 @@ void FastPolicy::Mean(std::span<const float> obs, int batch, std::span<float> ou
     for (int b = 0; b < batch; ++b)
       for (int c = 0; c < w_.sur_dim; ++c) seq_[k](c, b) = obs[b * D + S + k * w_.sur_dim + c];
   }
-  const int F = 2 * H + S;
+  if (w_.packed) {
+    // Each robot's first row that is not all zero (the padding comes first), else its last (zero) row.
+    start_.assign(batch, w_.m - 1);
+    for (int b = 0; b < batch; ++b)
+      for (int k = 0; k < w_.m; ++k)
+        if (!seq_[k].col(b).isZero(0.0f)) {
+          start_[b] = k;
+          break;
+        }
+  }
+  const int G = w_.sum_merge ? H : 2 * H, F = G + S;  // GRU part of the feature, then o_self
   feat_.resize(F, batch);
   Gru(w_.forward, false, batch);
   feat_.topRows(H) = h_;
   Gru(w_.backward, true, batch);
-  feat_.middleRows(H, H) = h_;
+  if (w_.sum_merge) feat_.topRows(H) += h_;
+  else feat_.middleRows(H, H) = h_;
   for (int b = 0; b < batch; ++b)
-    for (int c = 0; c < S; ++c) feat_(2 * H + c, b) = obs[b * D + c];
+    for (int c = 0; c < S; ++c) feat_(G + c, b) = obs[b * D + c];
   // LayerNorm: (x − mean) / sqrt(var + 1e-5) · weight + bias, biased variance, per robot.
   for (int b = 0; b < batch; ++b) {
     auto col = feat_.col(b);
@@ -55,10 +72,12 @@ void FastPolicy::Mean(std::span<const float> obs, int batch, std::span<float> ou
   }
   a1_.noalias() = w_.w1 * feat_;
   a1_.colwise() += w_.b1;
-  a1_ = a1_.array().tanh();
+  if (w_.relu_actor) a1_ = a1_.array().max(0.0f);
+  else a1_ = a1_.array().tanh();
   a2_.noalias() = w_.w2 * a1_;
   a2_.colwise() += w_.b2;
-  a2_ = a2_.array().tanh();
+  if (w_.relu_actor) a2_ = a2_.array().max(0.0f);
+  else a2_ = a2_.array().tanh();
   mean_.noalias() = w_.w3 * a2_;
   mean_.colwise() += w_.b3;
   if (w_.tanh_mean) mean_ = mean_.array().tanh();

@@ -1,5 +1,7 @@
 // The trained actor's forward pass in plain Eigen (no torch): BiGRU -> concat o_self -> LayerNorm ->
-// 2 tanh layers -> mean Δv (optionally squashed by tanh). Exactly the math of ActorCritic::Forward (network.h), checked against it to
+// 2 tanh layers -> mean Δv (optionally squashed by tanh). RL-RVO's authors' network (NetworkParams:
+// actor_activation relu, gru_merge sum, sequence packed) is the same with ReLU layers, the two GRU
+// directions summed and each robot's GRU reading only its real rows. Exactly the math of ActorCritic::Forward (network.h), checked against it to
 // 1e-5 in tests/policy. Used for deterministic inference (the mean action) in the Planner.
 #pragma once
 
@@ -27,6 +29,9 @@ struct PolicyWeights {
   Eigen::VectorXf b1, b2, b3;
   Eigen::Vector2f log_std = Eigen::Vector2f::Zero();
   bool tanh_mean = false;  // network.mean_activation = tanh: mean = tanh(w3 · a2 + b3)
+  bool relu_actor = false;  // network.actor_activation = relu: ReLU hidden layers instead of tanh
+  bool sum_merge = false;   // network.gru_merge = sum: feature [h_fwd + h_bwd, o_self] (H + self_dim)
+  bool packed = false;      // network.sequence = packed: the GRU skips the leading all-zero rows
   int obs_dim() const { return self_dim + m * sur_dim; }
 };
 
@@ -39,6 +44,8 @@ class FastPolicy {
 
  private:
   void Gru(const GruWeights& g, bool reverse, int batch);
+  std::vector<int> start_;  // packed: each robot's first row read (the rows before it are skipped)
+  Eigen::MatrixXf h_prev_;
   PolicyWeights w_;
   // Workspaces (columns = robots), reused across calls.
   Eigen::MatrixXf h_, gi_, gh_, rz_, n_, feat_, a1_, a2_, mean_;

@@ -39,7 +39,7 @@ Eigen::VectorXf ToVector(const torch::Tensor& t) { return ToMatrix(t.reshape({-1
 
 ActorCriticImpl::ActorCriticImpl(const NetworkParams& p, int self_dim_, int sur_dim_, int m_)
     : self_dim(self_dim_), sur_dim(sur_dim_), m(m_), params(p) {
-  const int H = p.gru_hidden, F = 2 * H + self_dim;
+  const int H = p.gru_hidden, F = p.feature_width(self_dim);
   gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions(sur_dim, H).batch_first(true).bidirectional(true)));
   norm = register_module("norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({F}).eps(1e-5)));
   const double s2 = std::sqrt(2.0);
@@ -56,14 +56,40 @@ torch::Tensor ActorCriticImpl::Encode(const torch::Tensor& obs) {
   const int64_t B = obs.size(0);
   torch::Tensor self = obs.slice(1, 0, self_dim);
   torch::Tensor sur = obs.slice(1, self_dim, self_dim + m * sur_dim).reshape({B, m, sur_dim});
-  auto [out, h_n] = gru->forward(sur);  // h_n: [2, B, H] = final forward, final backward
-  (void)out;
-  return norm(torch::cat({h_n[0], h_n[1], self}, 1));
+  torch::Tensor h_fwd, h_bwd;
+  if (params.packed()) {
+    // Each robot's real rows only: from its first row that is not all zero (the padding comes first), or
+    // its last (zero) row when it sees nothing, as RL-RVO's authors feed one zero row then.
+    const torch::Tensor real = (sur != 0).any(2).to(torch::kCPU);  // [B, m]
+    std::vector<torch::Tensor> f(B), b(B);
+    for (int64_t i = 0; i < B; ++i) {
+      int64_t start = m - 1;
+      for (int64_t k = 0; k < m; ++k)
+        if (real[i][k].item<bool>()) {
+          start = k;
+          break;
+        }
+      auto [out, h_n] = gru->forward(sur[i].slice(0, start, m).unsqueeze(0));  // h_n: [2, 1, H]
+      (void)out;
+      f[i] = h_n[0][0];
+      b[i] = h_n[1][0];
+    }
+    h_fwd = torch::stack(f);
+    h_bwd = torch::stack(b);
+  } else {
+    auto [out, h_n] = gru->forward(sur);  // h_n: [2, B, H] = final forward, final backward
+    (void)out;
+    h_fwd = h_n[0];
+    h_bwd = h_n[1];
+  }
+  if (params.sum_merge()) return norm(torch::cat({h_fwd + h_bwd, self}, 1));
+  return norm(torch::cat({h_fwd, h_bwd, self}, 1));
 }
 
 std::pair<torch::Tensor, torch::Tensor> ActorCriticImpl::Forward(const torch::Tensor& obs) {
   torch::Tensor x = Encode(obs);
-  torch::Tensor mean = a3(torch::tanh(a2(torch::tanh(a1(x)))));
+  auto act = [&](const torch::Tensor& t) { return params.relu_actor() ? torch::relu(t) : torch::tanh(t); };
+  torch::Tensor mean = a3(act(a2(act(a1(x)))));
   if (params.tanh_mean()) mean = torch::tanh(mean);
   torch::Tensor value = c3(torch::relu(c2(torch::relu(c1(x))))).squeeze(1);
   return {mean, value};
@@ -99,6 +125,9 @@ PolicyWeights ExportWeights(ActorCritic& net) {
   w.gru_hidden = net->params.gru_hidden;
   w.actor_hidden = net->params.actor_hidden;
   w.tanh_mean = net->params.tanh_mean();
+  w.relu_actor = net->params.relu_actor();
+  w.sum_merge = net->params.sum_merge();
+  w.packed = net->params.packed();
   auto gp = net->gru->named_parameters();
   auto dir = [&](const std::string& suffix) {
     GruWeights g;

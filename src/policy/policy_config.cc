@@ -49,6 +49,12 @@ Config PolicyConfig::stage_world(const StageParams& s) const {
   return c;
 }
 
+std::string NetworkChoiceError(const NetworkChoice& choice, const std::string& value) {
+  for (const char* v : choice.values)
+    if (value == v) return "";
+  return std::string("expected ") + choice.values[0] + " or " + choice.values[1];
+}
+
 std::vector<StageParams> DefaultStages(const TableI& t) {
   StageParams s1;
   s1.name = "stage1";
@@ -88,10 +94,11 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
   const std::string& file = path;
 
   ObservationParams& o = pc.observation;
-  std::string selection = NeighborSelectionName(o.selection);
+  std::string selection = NeighborSelectionName(o.selection), features = ObservationFeaturesName(o.features);
   bool have_horizon = false;
   ReadMap(root["observation"], file, "observation",
           {{"selection", Into(file, selection)},
+           {"features", Into(file, features)},
            {"risk_horizon", [&](const YAML::Node& v, const std::string& f) {
               o.risk_horizon = As<double>(v, file, f);
               have_horizon = true;
@@ -99,6 +106,7 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
   Check(selection == "nearest" || selection == "highest_risk", file, "observation.selection",
         "expected nearest or highest_risk");
   o.selection = selection == "highest_risk" ? NeighborSelection::kHighestRisk : NeighborSelection::kNearest;
+  Check(ParseObservationFeatures(features, &o.features), file, "observation.features", "expected swarmnav or rl_rvo_code");
   if (have_horizon)
     Check(std::isfinite(o.risk_horizon) && o.risk_horizon > 0, file, "observation.risk_horizon",
           "must be a finite number > 0 [s] (leave it out for none)");
@@ -109,9 +117,14 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
            {"actor_hidden", Into(file, n.actor_hidden)},
            {"critic_hidden", Into(file, n.critic_hidden)},
            {"log_std_init", Into(file, n.log_std_init)},
-           {"mean_activation", Into(file, n.mean_activation)}});
-  Check(n.mean_activation == "linear" || n.mean_activation == "tanh", file, "network.mean_activation",
-        "expected linear or tanh");
+           {"mean_activation", Into(file, n.mean_activation)},
+           {"actor_activation", Into(file, n.actor_activation)},
+           {"gru_merge", Into(file, n.gru_merge)},
+           {"sequence", Into(file, n.sequence)}});
+  for (const NetworkChoice& c : kNetworkChoices) {
+    const std::string error = NetworkChoiceError(c, n.*c.field);
+    Check(error.empty(), file, std::string("network.") + c.key, error);
+  }
   Check(std::isfinite(n.log_std_init) && std::abs(n.log_std_init) <= 10, file, "network.log_std_init",
         "must be a finite number in [-10, 10]");
   Check(n.gru_hidden >= 1 && n.gru_hidden <= 1024, file, "network.gru_hidden", "must be in [1, 1024]");

@@ -22,8 +22,40 @@ struct NetworkParams {
   double log_std_init = -0.7; // initial state-independent log-std of the Gaussian action
   // The actor's mean: "linear" (SwarmNav, CleanRL) or "tanh" (RL-RVO's authors' code: a mean in (−1, 1)).
   std::string mean_activation = "linear";
+  // The actor's two hidden layers: "tanh" (SwarmNav) or "relu" (RL-RVO's authors' mlp(ReLU)).
+  std::string actor_activation = "tanh";
+  // How the BiGRU's two final states meet o_self: "concat" (SwarmNav: [h_fwd, h_bwd, o_self]) or "sum"
+  // (RL-RVO's authors' rnn_Reader: torch.sum over the two directions; here [h_fwd + h_bwd, o_self]; their
+  // order [o_self, h] is a fixed permutation that import-rl-rvo folds into the LayerNorm and first layers).
+  std::string gru_merge = "concat";
+  // Which o_sur rows the BiGRU reads: "padded" (all m, the zero padding rows first; SwarmNav) or
+  // "packed" (RL-RVO's authors: only the real rows, i.e. the leading all-zero rows are skipped, and one
+  // zero row when there is none, as their ir_gym.observation builds it).
+  std::string sequence = "padded";
   bool tanh_mean() const { return mean_activation == "tanh"; }
+  bool relu_actor() const { return actor_activation == "relu"; }
+  bool sum_merge() const { return gru_merge == "sum"; }
+  bool packed() const { return sequence == "packed"; }
+  // Width of the LayerNorm'd feature the actor and critic read.
+  int feature_width(int self_dim) const { return (sum_merge() ? 1 : 2) * gru_hidden + self_dim; }
 };
+
+// The network's named choices with their allowed values, the first the default (declared once: the
+// config reader and the sidecar reader check through NetworkChoiceError, the sidecar writes only
+// values that differ from the default).
+struct NetworkChoice {
+  const char* key;
+  std::string NetworkParams::*field;
+  std::array<const char*, 2> values;
+};
+inline const std::array<NetworkChoice, 4> kNetworkChoices = {{
+    {"mean_activation", &NetworkParams::mean_activation, {"linear", "tanh"}},
+    {"actor_activation", &NetworkParams::actor_activation, {"tanh", "relu"}},
+    {"gru_merge", &NetworkParams::gru_merge, {"concat", "sum"}},
+    {"sequence", &NetworkParams::sequence, {"padded", "packed"}},
+}};
+// "" when `value` is one of `choice`'s values, else "expected A or B".
+std::string NetworkChoiceError(const NetworkChoice& choice, const std::string& value);
 
 // PPO hyperparameters, CleanRL names. Learning rates default to Table I (l_a, l_v).
 struct TrainingParams {

@@ -6,12 +6,13 @@
 namespace swarmnav {
 
 PolicyPlanner::PolicyPlanner(std::string name, PolicyWeights weights, const TableI& table, double action_clip,
-                             const ObservationParams& observation)
+                             const ObservationParams& observation, int action_decimals)
     : name_(std::move(name)),
       policy_(std::move(weights)),
       table_(table),
       action_clip_(action_clip),
-      observation_(observation) {}
+      observation_(observation),
+      action_decimals_(action_decimals) {}
 
 SelfState ViewObservation(const LocalView& view, const TableI& table, std::span<float> out,
                           std::vector<NeighborFeature>& features, std::vector<Neighbor>& scaled,
@@ -33,6 +34,8 @@ void PolicyPlanner::Plan(std::span<const LocalView> views, std::span<Vec2> veloc
   for (int i = 0; i < n; ++i)
     ViewObservation(views[i], table_, std::span<float>(obs_.data() + i * D, D), features_, scaled_, observation_);
   if (n > 0) policy_.Mean(obs_, n, mean_);
+  if (action_decimals_ == 2)
+    for (float& a : mean_) a = static_cast<float>(RoundToHundredths(a));
   for (int i = 0; i < n; ++i) velocities[i] = ViewVelocity(views[i], table_, mean_[2 * i], mean_[2 * i + 1], action_clip_);
 }
 
@@ -48,7 +51,8 @@ std::unique_ptr<Planner> LoadPolicyPlanner(const std::string& checkpoint_path, c
     table.v_max = meta.trained_v_max;
     table.v_min = -meta.trained_v_max;
   }
-  return std::make_unique<PolicyPlanner>(meta.method, std::move(w), table, meta.action_clip, meta.observation);
+  return std::make_unique<PolicyPlanner>(meta.method, std::move(w), table, meta.action_clip, meta.observation,
+                                         meta.action_decimals);
 }
 
 }  // namespace swarmnav

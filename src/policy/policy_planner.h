@@ -27,8 +27,9 @@ Vec2 ViewVelocity(const LocalView& view, const TableI& table, float ax, float ay
 class PolicyPlanner : public Planner {
  public:
   // `table.mu` is the μ of eq. (6) the policy was trained with; `observation` its neighbour selection.
+  // `action_decimals` 2: the mean action is rounded to 2 decimals first (CheckpointMeta::action_decimals).
   PolicyPlanner(std::string name, PolicyWeights weights, const TableI& table, double action_clip,
-                const ObservationParams& observation = {});
+                const ObservationParams& observation = {}, int action_decimals = -1);
   std::string name() const override { return name_; }
   void Plan(std::span<const LocalView> views, std::span<Vec2> velocities) override;
 
@@ -38,6 +39,7 @@ class PolicyPlanner : public Planner {
   TableI table_;
   double action_clip_;
   ObservationParams observation_;
+  int action_decimals_;
   std::vector<float> obs_, mean_;
   std::vector<NeighborFeature> features_;
   std::vector<Neighbor> scaled_;    // neighbours in the policy's speed frame

@@ -12,7 +12,7 @@ using Shape = std::vector<int64_t>;
 
 // ActorCriticImpl's parameters (network.cc) in its named_parameters() order, with their shapes.
 ParameterShapes ExpectedShapes(const CheckpointMeta& meta) {
-  const int64_t H = meta.network.gru_hidden, F = 2 * H + meta.self_dim, A = meta.network.actor_hidden,
+  const int64_t H = meta.network.gru_hidden, F = meta.network.feature_width(meta.self_dim), A = meta.network.actor_hidden,
                 C = meta.network.critic_hidden, S = meta.sur_dim;
   ParameterShapes out = {{"log_std", {2}}};
   for (const std::string suffix : {"", "_reverse"}) {
@@ -61,6 +61,9 @@ PolicyWeights LoadPolicyWeights(const std::string& path, CheckpointMeta* meta_ou
   w.gru_hidden = meta.network.gru_hidden;
   w.actor_hidden = meta.network.actor_hidden;
   w.tanh_mean = meta.network.tanh_mean();
+  w.relu_actor = meta.network.relu_actor();
+  w.sum_merge = meta.network.sum_merge();
+  w.packed = meta.network.packed();
   auto dir = [&](const std::string& suffix) {
     GruWeights g;
     g.w_ih = Matrix(tensors.at("gru.weight_ih_l0" + suffix));

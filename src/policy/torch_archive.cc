@@ -1,6 +1,7 @@
 #include "policy/torch_archive.h"
 
 #include <bit>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -101,8 +102,10 @@ std::vector<int64_t> Ints(const PyPtr& t, const char* what) {
   return out;
 }
 
-// Runs the pickle in `b` (protocol 2, the opcodes torch::save writes) and returns its result.
-PyPtr Unpickle(const std::string& b) {
+// Runs the pickle in `b` (protocol 2, the opcodes torch::save writes) and returns its result. `python`:
+// a pickle of Python's torch.save(module), which also rebuilds parameters (_rebuild_parameter), builds
+// empty sets (a module's _non_persistent_buffers_set) and names cuda storages.
+PyPtr Unpickle(const std::string& b, bool python = false) {
   std::vector<PyPtr> stack;
   std::vector<size_t> marks;
   std::map<uint32_t, PyPtr> memo;
@@ -284,7 +287,10 @@ PyPtr Unpickle(const std::string& b) {
         st->i = pid->items[4]->i;
         if (st->i < 0 || st->i > (int64_t{1} << 40)) throw Error("storage " + st->s + ": an impossible element count");
         if (st->type != "torch.FloatStorage") throw Error("storage " + st->s + " is a " + st->type + ", not float32");
-        if (pid->items[3]->s != "cpu") throw Error("storage " + st->s + " is on device " + pid->items[3]->s);
+        const std::string& device = pid->items[3]->s;
+        // Python's torch.save writes a cuda storage's bytes as they are on the host: same layout.
+        if (device != "cpu" && !(python && device.rfind("cuda", 0) == 0))
+          throw Error("storage " + st->s + " is on device " + device);
         stack.push_back(st);
         break;
       }
@@ -293,6 +299,13 @@ PyPtr Unpickle(const std::string& b) {
         if (fn->kind != Py::Kind::kGlobal || args->kind != Py::Kind::kTuple) throw Error("pickle: REDUCE of a non-callable");
         if (fn->s == "collections.OrderedDict") {
           stack.push_back(Make(Py::Kind::kDict));
+        } else if (python && fn->s == "torch._utils._rebuild_parameter") {
+          // (tensor, requires_grad, backward hooks): the parameter is its tensor
+          if (args->items.empty() || args->items[0]->kind != Py::Kind::kTensor)
+            throw Error("pickle: a parameter that is not a tensor");
+          stack.push_back(args->items[0]);
+        } else if (python && (fn->s == "__builtin__.set" || fn->s == "builtins.set")) {
+          stack.push_back(Make(Py::Kind::kList));  // a module's set of non-persistent buffer names: unused
         } else if (fn->s == "torch._utils._rebuild_tensor_v2") {
           // (storage, storage offset, size, stride, requires_grad, backward hooks[, metadata])
           if (args->items.size() < 4 || args->items[0]->kind != Py::Kind::kStorage || args->items[1]->kind != Py::Kind::kInt)
@@ -318,29 +331,77 @@ PyPtr Unpickle(const std::string& b) {
   }
 }
 
-}  // namespace
-
-std::map<std::string, ArchiveTensor> ReadTorchArchive(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw Error("cannot open the file");
-  const std::string b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  const auto entries = ZipEntries(b);
-  // The one <dir>/data.pkl of the archive (dir: the name the file was saved under).
-  std::string dir;
-  for (const auto& [name, where] : entries) {
-    const size_t slash = name.find('/');
-    if (slash != std::string::npos && name.substr(slash) == "/data.pkl") {
-      if (!dir.empty()) throw Error("zip: more than one data.pkl");
-      dir = name.substr(0, slash);
+// The values of tensor `t` (named `name`) from its storage entry, strides applied, bounds checked.
+template <class Entry>
+ArchiveTensor ReadTensor(const Py& t, const std::string& name, Entry&& entry) {
+  const std::string_view data = entry("data/" + t.storage->s);
+  if (static_cast<int64_t>(data.size()) != 4 * t.storage->i)
+    throw Error("storage " + t.storage->s + " of " + name + " holds " + std::to_string(data.size()) +
+                " bytes, not the " + std::to_string(4 * t.storage->i) + " its reference says");
+  ArchiveTensor a;
+  a.shape = t.shape;
+  int64_t count = 1, last = t.i;  // elements; the farthest storage index reached
+  for (size_t d = 0; d < t.shape.size(); ++d) {
+    if (t.shape[d] < 0 || t.stride[d] < 0 || t.shape[d] > (int64_t{1} << 31)) throw Error(name + ": a negative or huge size or stride");
+    count *= t.shape[d];
+    if (count > (int64_t{1} << 31)) throw Error(name + ": too many elements");
+    if (t.shape[d] > 0) last += (t.shape[d] - 1) * t.stride[d];
+  }
+  if (t.i < 0 || (count > 0 && last >= t.storage->i))
+    throw Error(name + ": reaches past the end of its storage " + t.storage->s);
+  // A parameter holds no more elements than its storage (no stride-0 broadcast): the file's size
+  // bounds what is allocated.
+  if (count > t.storage->i) throw Error(name + ": more elements than its storage " + t.storage->s + " holds");
+  a.values.resize(static_cast<size_t>(count));
+  std::vector<int64_t> index(t.shape.size(), 0);
+  for (int64_t k = 0; k < count; ++k) {
+    int64_t at = t.i;
+    for (size_t d = 0; d < index.size(); ++d) at += index[d] * t.stride[d];
+    std::memcpy(&a.values[static_cast<size_t>(k)], data.data() + 4 * at, 4);
+    for (size_t d = index.size(); d-- > 0;) {  // the next index, last dimension fastest (row-major)
+      if (++index[d] < t.shape[d]) break;
+      index[d] = 0;
     }
   }
-  if (dir.empty()) throw Error("zip: no data.pkl (not a torch::save archive)");
-  auto entry = [&](const std::string& name) {
+  return a;
+}
+
+}  // namespace
+
+namespace {
+
+// The zip archive in memory and its one <dir>/data.pkl (dir: the name the file was saved under).
+struct Archive {
+  std::string bytes;
+  std::map<std::string, ZipEntry> entries;
+  std::string dir;
+  explicit Archive(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    if (!f) throw Error("cannot open the file");
+    bytes.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+    entries = ZipEntries(bytes);
+    for (const auto& [name, where] : entries) {
+      const size_t slash = name.find('/');
+      if (slash != std::string::npos && name.substr(slash) == "/data.pkl") {
+        if (!dir.empty()) throw Error("zip: more than one data.pkl");
+        dir = name.substr(0, slash);
+      }
+    }
+    if (dir.empty()) throw Error("zip: no data.pkl (not a torch::save archive)");
+  }
+  std::string_view entry(const std::string& name) const {
     const auto it = entries.find(dir + "/" + name);
     if (it == entries.end()) throw Error("zip: entry " + dir + "/" + name + " is missing");
     if (!it->second.stored) throw Error("zip: entry " + dir + "/" + name + " is compressed (torch::save stores it)");
-    return std::string_view(b).substr(it->second.data, it->second.size);
-  };
+    return std::string_view(bytes).substr(it->second.data, it->second.size);
+  }
+};
+
+}  // namespace
+
+std::map<std::string, ArchiveTensor> ReadTorchArchive(const std::string& path) {
+  const Archive archive(path);
+  auto entry = [&](const std::string& name) { return archive.entry(name); };
   const PyPtr root = Unpickle(std::string(entry("data.pkl")));
   if (!root || root->kind != Py::Kind::kObject) throw Error("pickle: the archive does not hold a module");
   std::map<std::string, ArchiveTensor> out;
@@ -355,37 +416,60 @@ std::map<std::string, ArchiveTensor> ReadTorchArchive(const std::string& path) {
         continue;
       }
       if (value->kind != Py::Kind::kTensor) continue;  // other attributes (flags, ...) are not parameters
-      const Py& t = *value;
-      const std::string_view data = entry("data/" + t.storage->s);
-      if (static_cast<int64_t>(data.size()) != 4 * t.storage->i)
-        throw Error("storage " + t.storage->s + " of " + name + " holds " + std::to_string(data.size()) +
-                    " bytes, not the " + std::to_string(4 * t.storage->i) + " its reference says");
-      ArchiveTensor a;
-      a.shape = t.shape;
-      int64_t count = 1, last = t.i;  // elements; the farthest storage index reached
-      for (size_t d = 0; d < t.shape.size(); ++d) {
-        if (t.shape[d] < 0 || t.stride[d] < 0 || t.shape[d] > (int64_t{1} << 31)) throw Error(name + ": a negative or huge size or stride");
-        count *= t.shape[d];
-        if (count > (int64_t{1} << 31)) throw Error(name + ": too many elements");
-        if (t.shape[d] > 0) last += (t.shape[d] - 1) * t.stride[d];
-      }
-      if (t.i < 0 || (count > 0 && last >= t.storage->i))
-        throw Error(name + ": reaches past the end of its storage " + t.storage->s);
-      // A parameter holds no more elements than its storage (no stride-0 broadcast): the file's size
-      // bounds what is allocated.
-      if (count > t.storage->i) throw Error(name + ": more elements than its storage " + t.storage->s + " holds");
-      a.values.resize(static_cast<size_t>(count));
-      std::vector<int64_t> index(t.shape.size(), 0);
-      for (int64_t k = 0; k < count; ++k) {
-        int64_t at = t.i;
-        for (size_t d = 0; d < index.size(); ++d) at += index[d] * t.stride[d];
-        std::memcpy(&a.values[static_cast<size_t>(k)], data.data() + 4 * at, 4);
-        for (size_t d = index.size(); d-- > 0;) {  // the next index, last dimension fastest (row-major)
-          if (++index[d] < t.shape[d]) break;
-          index[d] = 0;
+      out[name] = ReadTensor(*value, name, entry);
+    }
+  };
+  walk(walk, *root, "", 0);
+  return out;
+}
+
+PythonModuleArchive ReadPythonModuleArchive(const std::string& path) {
+  const Archive archive(path);
+  auto entry = [&](const std::string& name) { return archive.entry(name); };
+  const PyPtr root = Unpickle(std::string(entry("data.pkl")), /*python=*/true);
+  if (!root || root->kind != Py::Kind::kObject) throw Error("pickle: the archive does not hold a module");
+  PythonModuleArchive out;
+  auto dotted = [](const std::string& prefix, const std::string& key) { return prefix.empty() ? key : prefix + "." + key; };
+  // A module's state: _parameters and _buffers (name -> tensor or None), _modules (name -> module), and
+  // plain attributes. A module reached twice (RL-RVO's actor and critic share one rnn_reader) is read
+  // under both names.
+  auto walk = [&](auto&& self, const Py& module, const std::string& prefix, int depth) -> void {
+    if (depth > 64) throw Error("pickle: modules nested too deep");
+    out.classes[prefix] = module.s;
+    for (const auto& [key, value] : module.entries) {
+      if (key->kind != Py::Kind::kStr) throw Error("pickle: a module attribute without a name");
+      const std::string& k = key->s;
+      if (k == "_parameters" || k == "_buffers" || k == "_modules") {
+        if (value->kind != Py::Kind::kDict) throw Error("pickle: " + dotted(prefix, k) + " is not a dict");
+        for (const auto& [name, item] : value->entries) {
+          if (name->kind != Py::Kind::kStr) throw Error("pickle: an entry of " + dotted(prefix, k) + " without a name");
+          const std::string full = dotted(prefix, name->s);
+          if (item->kind == Py::Kind::kNone) continue;  // an unset parameter (a Linear without bias)
+          if (k == "_modules") {
+            if (item->kind != Py::Kind::kObject) throw Error("pickle: " + full + " is not a module");
+            self(self, *item, full, depth + 1);
+          } else {
+            if (item->kind != Py::Kind::kTensor) throw Error("pickle: " + full + " is not a tensor");
+            out.tensors[full] = ReadTensor(*item, full, entry);
+          }
         }
+        continue;
       }
-      out[name] = std::move(a);
+      switch (value->kind) {
+        case Py::Kind::kStr: out.attributes[dotted(prefix, k)] = value->s; break;
+        case Py::Kind::kInt: out.attributes[dotted(prefix, k)] = std::to_string(value->i); break;
+        case Py::Kind::kBool: out.attributes[dotted(prefix, k)] = value->i ? "True" : "False"; break;
+        case Py::Kind::kFloat: {
+          char buf[32];
+          std::snprintf(buf, sizeof buf, "%.17g", value->f);
+          out.attributes[dotted(prefix, k)] = buf;
+          break;
+        }
+        case Py::Kind::kObject:  // a module held as a plain attribute (RL-RVO's rnn_reader): walked too
+          self(self, *value, dotted(prefix, k), depth + 1);
+          break;
+        default: break;  // hooks, weight lists, tuples: not needed
+      }
     }
   };
   walk(walk, *root, "", 0);

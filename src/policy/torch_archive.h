@@ -24,4 +24,17 @@ struct ArchiveTensor {
 // std::runtime_error saying what is wrong (the caller names the file).
 std::map<std::string, ArchiveTensor> ReadTorchArchive(const std::string& path);
 
+// A module tree pickled by Python's torch.save(module) (torch >= 1.6 zip format): what
+// `swarmnav import-rl-rvo` needs from RL-RVO's authors' checkpoint. Python modules pickle their
+// attributes as `_parameters` / `_buffers` / `_modules` dicts; tensors are rebuilt through
+// torch._utils._rebuild_tensor_v2 / _rebuild_parameter from float32 storages (cpu or cuda: the stored
+// bytes are the same). No Python class is run: a class is recorded by name only.
+struct PythonModuleArchive {
+  std::map<std::string, ArchiveTensor> tensors;  // "pi.net_out.0.weight", ... (parameters and buffers)
+  std::map<std::string, std::string> classes;    // "" -> the root's class, "pi" -> "module.GaussianActor", ...
+  // Plain attributes (str, int, float, bool) of every module, as text: "pi.rnn_reader.mode" -> "biGRU".
+  std::map<std::string, std::string> attributes;
+};
+PythonModuleArchive ReadPythonModuleArchive(const std::string& path);
+
 }  // namespace swarmnav

@@ -4,6 +4,7 @@
 // Eigen forward pass, the plugin library and its hosts) starts without libtorch.
 #pragma once
 
+#include "policy/import_rl_rvo.h"
 #include "policy/trainer.h"
 
 namespace swarmnav {
@@ -14,6 +15,9 @@ namespace swarmnav {
 // so both share one copy of every global (the MPI job's rank and size among them). A module that is
 // missing or does not load is an InputError naming the paths tried.
 TrainResult RunTrainingModule(const TrainOptions& options);
+
+// ImportRlRvo (import_rl_rvo.h) in the module: it writes the checkpoint with libtorch.
+void ImportRlRvoModule(const ImportRlRvoOptions& options);
 
 // Loads the module (and with it libtorch) without training; the same errors. Returns its path.
 std::string LoadTrainingModule();

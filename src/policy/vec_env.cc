@@ -15,7 +15,7 @@ namespace swarmnav {
 void PolicyObservation(const SelfState& self, std::span<const Neighbor> candidates, const TableI& table,
                        std::span<float> out, std::vector<NeighborFeature>& features, const ObservationParams& params) {
   features = NeighborFeatures(self, candidates, table, params);
-  const Observation obs = BuildObservation(self, features, table);
+  const Observation obs = BuildObservation(self, features, table, params);
   FlattenObservation(obs, out);
 }
 

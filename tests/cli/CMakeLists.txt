@@ -164,3 +164,9 @@ if(SWARMNAV_WITH_MUJOCO)
   swarmnav_cli_test(gap_bad_set 2 "option \"safety/rnage\" (--set or the host's options): unknown key"
                     gap --seeds 1 --seconds 1 --set "safety/rnage=1" --out /tmp/sn_cli_gap1)
 endif()
+# swarmnav import-rl-rvo (RL-RVO's authors' checkpoint): a file that is not their module, a missing one,
+# and a config whose network is not theirs are each refused with the file and the field named.
+swarmnav_cli_test(import_rl_rvo_not_theirs 2 "models/policies/swarmnav.pt: (root module): expected a .rnn_ac"
+                  import-rl-rvo models/policies/swarmnav.pt -o /tmp/sn_cli_import.pt)
+swarmnav_cli_test(import_rl_rvo_missing 2 "/nonexistent.pt: checkpoint file not found"
+                  import-rl-rvo /nonexistent.pt -o /tmp/sn_cli_import.pt)

@@ -141,5 +141,64 @@ TEST(Observation, RiskHorizonZeroesLaterCollisions) {
   EXPECT_NEAR(NeighborFeatures(slow, one, t, p)[0].risk, 1.0 / 2.7, kEps);
 }
 
+// features: rl_rvo_code, worked out by hand from RL-RVO's authors' rvo_inter.config_vo_circle2 and
+// ir_gym.observation (their test world: radius_collision r = 0.4, here R_c; neighbours' radius mr = 0.2).
+// The robot at (0, 0) moves at (1, 0) towards (10, 0).
+//   A, a robot at (2, 0) coming at (-1, 0): RVO apex ((1 - 1)/2, 0) = (0, 0); half-angle asin(0.6/2) =
+//      0.3046927; left (cos, sin) = (0.9539392, 0.3), right (0.9539392, -0.3); min_dis = 2 - 0.2 = 1.8;
+//      (1, 0) is in the cone, relative velocity 2(1, 0) - (-1, 0) - (1, 0) = (2, 0) from (-2, 0):
+//      4t² - 8t + 3.64 = 0, t = (8 - 2.4)/8 = 0.7 s; 1/(0.7 + 0.2) = 1.1111 -> 1.11.
+//   B, a robot at rest at (0, 1): their VO (mvx = mvy = 0), apex (0, 0), half-angle asin(0.6) = 0.6435011,
+//      left at π/2 + 0.6435 -> (-0.6, 0.8), right at π/2 - 0.6435 -> (0.6, 0.8); (1, 0) lies outside:
+//      exp_time = inf, risk 0; min_dis = 1 - 0.2 = 0.8. (SwarmNav's features: an RVO, apex (0.5, 0).)
+//   C, a static disc at (-0.5, 0), inside r + mr = 0.6: the cone is clamped to the half-plane towards it
+//      (left at -π/2 -> (0, -1), right at π/2 -> (0, 1)); (1, 0) points away: risk 0 (SwarmNav's: ξ = 0,
+//      risk 5); min_dis = 0.5 - 0.2 = 0.3.
+// Order (their sort: ascending risk, then descending min_dis; the last m kept): B, C, A after 2 padding rows.
+TEST(Observation, RlRvoCodeFeaturesAreTheirRvoInterRows) {
+  TableI t;
+  t.R_c = 0.4;
+  ObservationParams p;
+  p.selection = NeighborSelection::kHighestRisk;
+  p.risk_horizon = 5.0;
+  p.features = ObservationFeatures::kRlRvoCode;
+  const std::vector<Neighbor> cand = {{{2, 0}, {-1, 0}, 0.2, Neighbor::Kind::kRobot},
+                                      {{0, 1}, {0, 0}, 0.2, Neighbor::Kind::kRobot},
+                                      {{-0.5, 0}, {0, 0}, 0.2, Neighbor::Kind::kStaticObstacle}};
+  const auto f = NeighborFeatures(MovingRight(), cand, t, p);
+  ASSERT_EQ(f.size(), 3u);
+  EXPECT_EQ(f[0].index, 1);
+  EXPECT_EQ(f[1].index, 2);
+  EXPECT_EQ(f[2].index, 0);
+  EXPECT_NEAR(f[2].ttc, 0.7, kEps);
+  EXPECT_NEAR(f[2].risk, 1.0 / 0.9, kEps);
+  EXPECT_EQ(f[1].ttc, kInfinity);
+  const Observation o = BuildObservation(MovingRight(), f, t, p);
+  const std::array<double, kSelfDim> self = {1, 0, 0, 1.5, 0, 0.4};
+  for (int k = 0; k < kSelfDim; ++k) EXPECT_NEAR(o.self[k], self[k], kEps) << k;
+  const std::vector<std::array<double, kSurDim>> rows = {{0, 0, 0, 0, 0, 0, 0, 0},
+                                                         {0, 0, 0, 0, 0, 0, 0, 0},
+                                                         {0, 0, -0.6, 0.8, 0.6, 0.8, 0.8, 0},
+                                                         {0, 0, 0, -1, 0, 1, 0.3, 0},
+                                                         {0, 0, 0.95, 0.3, 0.95, -0.3, 1.8, 1.11}};
+  ASSERT_EQ(o.sur.size(), rows.size());
+  for (size_t j = 0; j < rows.size(); ++j)
+    for (int k = 0; k < kSurDim; ++k) EXPECT_NEAR(o.sur[j][k], rows[j][k], kEps) << j << "," << k;
+  // SwarmNav's features for B differ where their code does: RVO apex (0.5, 0), d = 1 - 0.4 - 0.2 = 0.4.
+  const std::vector<Neighbor> b(cand.begin() + 1, cand.begin() + 2);
+  const auto ours = NeighborFeatures(MovingRight(), b, t);
+  EXPECT_NEAR(ours[0].cone.apex.x, 0.5, kEps);
+  EXPECT_NEAR(ours[0].distance, 0.4, kEps);
+}
+
+// NumPy's np.round(x, 2): rint(100 x) / 100, halves to even on the scaled value.
+TEST(Observation, RoundToHundredthsIsNumpysRound) {
+  EXPECT_EQ(RoundToHundredths(1.1111), 1.11);
+  EXPECT_EQ(RoundToHundredths(-0.2999), -0.3);
+  EXPECT_EQ(RoundToHundredths(0.125), 0.12);   // 12.5 -> 12 (even)
+  EXPECT_EQ(RoundToHundredths(0.375), 0.38);   // 37.5 -> 38 (even)
+  EXPECT_EQ(RoundToHundredths(6.123e-17), 0.0);
+}
+
 }  // namespace
 }  // namespace swarmnav

@@ -11,6 +11,7 @@
 #include "eval/evaluation.h"
 #include "core/file_hash.h"
 #include "policy/checkpoint.h"
+#include "policy/import_rl_rvo.h"
 #include "policy/network.h"
 #include "policy/policy_config.h"
 #include "policy/policy_planner.h"
@@ -147,6 +148,23 @@ TEST(PolicyConfig, ShippedConfigHasTheTwoStagesOfSecIVF) {
 
 // The shipped RL-RVO config trains as its authors' code: their reward, restarts, step limit, observation,
 // tanh mean, μ = 0.5, λ = 0.97, and their fixed 4-robot then 10-robot circle of radius 4 m.
+// The config that describes RL-RVO's authors' published policy (import-rl-rvo checks their file against it).
+TEST(PolicyConfig, RlRvoAuthorsConfigIsTheirNetworkAndObservation) {
+  const PolicyConfig pc = LoadPolicyConfig(std::string(SWARMNAV_SOURCE_DIR) + "/models/configs/rl_rvo_authors.yaml");
+  EXPECT_EQ(pc.network.gru_hidden, 256);
+  EXPECT_EQ(pc.network.actor_hidden, 256);
+  EXPECT_EQ(pc.network.critic_hidden, 256);
+  EXPECT_TRUE(pc.network.relu_actor());
+  EXPECT_TRUE(pc.network.sum_merge());
+  EXPECT_TRUE(pc.network.packed());
+  EXPECT_TRUE(pc.network.tanh_mean());
+  EXPECT_EQ(pc.network.feature_width(kSelfDim), 262);  // their LayerNorm(state_dim + hidden_dim)
+  EXPECT_EQ(pc.observation.features, ObservationFeatures::kRlRvoCode);
+  EXPECT_EQ(pc.observation.selection, NeighborSelection::kHighestRisk);
+  EXPECT_EQ(pc.base.table.mu, 1.0);   // their test scripts' acceler_vel
+  EXPECT_EQ(pc.base.table.R_c, 0.3);  // their training radius_collision
+}
+
 TEST(PolicyConfig, RlRvoConfigIsTheAuthorsRecipe) {
   const PolicyConfig pc = LoadPolicyConfig(std::string(SWARMNAV_SOURCE_DIR) + "/models/configs/rl_rvo.yaml");
   EXPECT_EQ(pc.training.method, "rl-rvo");
@@ -223,6 +241,10 @@ TEST(PolicyConfig, RlRvoOptionsParseAndBadValuesNameTheField) {
       {"observation:\n  risk_horizon: .inf\n", "observation.risk_horizon"},
       {"observation:\n  radius: 3\n", "observation.radius"},
       {"network:\n  mean_activation: relu\n", "network.mean_activation"},
+      {"network:\n  actor_activation: gelu\n", "network.actor_activation"},
+      {"network:\n  gru_merge: mean\n", "network.gru_merge"},
+      {"network:\n  sequence: masked\n", "network.sequence"},
+      {"observation:\n  features: theirs\n", "observation.features"},
       {"network:\n  log_std_init: .nan\n", "network.log_std_init"},
       {"training:\n  reward: ours\n", "training.reward"},
       {"training:\n  on_collision: bounce\n", "training.on_collision"},
@@ -389,11 +411,24 @@ NetworkParams SmallNetwork(int gru, int actor, int critic) {
 }
 
 TEST(FastPolicy, MatchesTorchForward) {
- for (const char* activation : {"linear", "tanh"}) {
-  SCOPED_TRACE(activation);
+ // SwarmNav's network with a linear and a tanh mean, then RL-RVO's authors' options (ReLU actor, the GRU
+ // directions summed, packed rows), each alone and all together.
+ struct Variant {
+  const char* mean;
+  const char* actor;
+  const char* merge;
+  const char* sequence;
+ };
+ for (const Variant v : {Variant{"linear", "tanh", "concat", "padded"}, Variant{"tanh", "tanh", "concat", "padded"},
+                         Variant{"linear", "relu", "concat", "padded"}, Variant{"linear", "tanh", "sum", "padded"},
+                         Variant{"linear", "tanh", "concat", "packed"}, Variant{"tanh", "relu", "sum", "packed"}}) {
+  SCOPED_TRACE(std::string(v.mean) + " " + v.actor + " " + v.merge + " " + v.sequence);
   torch::manual_seed(3);
   NetworkParams p = SmallNetwork(12, 20, 10);
-  p.mean_activation = activation;
+  p.mean_activation = v.mean;
+  p.actor_activation = v.actor;
+  p.gru_merge = v.merge;
+  p.sequence = v.sequence;
   const int m = 5;
   ActorCritic net(p, kSelfDim, kSurDim, m);
   // Move the LayerNorm and biases off their defaults so every weight matters.
@@ -419,9 +454,104 @@ TEST(FastPolicy, MatchesTorchForward) {
   EXPECT_NEAR(one[0], out[0], 1e-6);
   EXPECT_NEAR(one[1], out[1], 1e-6);
   if (p.tanh_mean()) {
-    for (float v : out) EXPECT_LT(std::abs(v), 1.0f);
+    for (float x : out) EXPECT_LT(std::abs(x), 1.0f);
   }
  }
+}
+
+// sequence: packed reads only the real rows: a robot whose first 2 of 5 rows are padding gets what the
+// same weights give for its 3 rows alone (m = 3), and a robot that sees nothing what one zero row gives
+// (m = 1); padded (SwarmNav) reads the padding too, so its output differs.
+TEST(FastPolicy, PackedSequenceSkipsThePaddingRows) {
+  torch::manual_seed(5);
+  NetworkParams p = SmallNetwork(6, 8, 4);
+  p.sequence = "packed";
+  ActorCritic net(p, kSelfDim, kSurDim, 5);
+  {
+    torch::NoGradGuard ng;
+    for (auto& q : net->parameters()) q.add_(torch::randn_like(q) * 0.3);
+  }
+  PolicyWeights w5 = ExportWeights(net);
+  PolicyWeights w3 = w5, w1 = w5;
+  w3.m = 3;
+  w1.m = 1;
+  const torch::Tensor full = RandomObs(1, 5);  // batch row 0: no padding
+  std::vector<float> o5(full.data_ptr<float>(), full.data_ptr<float>() + full.numel());
+  std::fill(o5.begin() + kSelfDim, o5.begin() + kSelfDim + 2 * kSurDim, 0.0f);  // 2 padding rows
+  std::vector<float> o3(o5.begin(), o5.begin() + kSelfDim);
+  o3.insert(o3.end(), o5.begin() + kSelfDim + 2 * kSurDim, o5.end());
+  std::vector<float> a5(2), a3(2), a1(2);
+  FastPolicy(w5).Mean(o5, 1, a5);
+  FastPolicy(w3).Mean(o3, 1, a3);
+  EXPECT_NEAR(a5[0], a3[0], 1e-6);
+  EXPECT_NEAR(a5[1], a3[1], 1e-6);
+  std::vector<float> none5(o5.begin(), o5.begin() + kSelfDim), none1 = none5;
+  none5.resize(kSelfDim + 5 * kSurDim, 0.0f);
+  none1.resize(kSelfDim + kSurDim, 0.0f);
+  FastPolicy(w5).Mean(none5, 1, a5);
+  FastPolicy(w1).Mean(none1, 1, a1);
+  EXPECT_NEAR(a5[0], a1[0], 1e-6);
+  EXPECT_NEAR(a5[1], a1[1], 1e-6);
+  PolicyWeights padded = w5;
+  padded.packed = false;
+  std::vector<float> b5(2);
+  FastPolicy(padded).Mean(none5, 1, b5);
+  EXPECT_GT(std::abs(b5[0] - a1[0]) + std::abs(b5[1] - a1[1]), 1e-4);
+}
+
+// Their feature order [v_x, v_y, v_des_x, v_des_y, θ, r, h] against ours [h, v_x, v_y, θ, v_des_x, v_des_y, R_c].
+TEST(RlRvoAuthors, FeaturePermutation) {
+  EXPECT_EQ(RlRvoFeatureIndex(0, 256), 6);
+  EXPECT_EQ(RlRvoFeatureIndex(255, 256), 261);
+  const std::vector<int> self = {0, 1, 4, 2, 3, 5};
+  for (int k = 0; k < kSelfDim; ++k) EXPECT_EQ(RlRvoFeatureIndex(256 + k, 256), self[k]) << k;
+}
+
+// The shipped conversion of the authors' policy (models/policies/rl_rvo_authors.pt, swarmnav
+// import-rl-rvo) gives on fixed observations the mean actions of their network definition. The expected
+// values are printed by tests/policy/rl_rvo_authors_oracle.py: their rnn_Reader.obs_rnn + GaussianActor
+// written in NumPy (float64) on the raw tensors of THEIR pre_train.pt, read with Python's pickle (not our
+// reader): `python3 tests/policy/rl_rvo_authors_oracle.py pre_train.pt` (hanruihua/rl_rvo_nav @ 8e4bed3,
+// rl_rvo_nav/pre_trained_model/pre_trained/pre_train.pt). The observations are the script's OBSERVATIONS,
+// here moved into our layout (o_self reordered, their rows after zero padding rows).
+TEST(RlRvoAuthors, ConvertedPolicyGivesTheActionsOfTheirNetwork) {
+  const std::string path = std::string(SWARMNAV_SOURCE_DIR) + "/models/policies/rl_rvo_authors.pt";
+  CheckpointMeta meta;
+  const PolicyWeights w = LoadPolicyWeights(path, &meta);
+  EXPECT_EQ(meta.method, "rl-rvo");
+  EXPECT_EQ(meta.network.gru_hidden, 256);
+  EXPECT_EQ(meta.network.actor_hidden, 256);
+  EXPECT_TRUE(meta.network.relu_actor() && meta.network.sum_merge() && meta.network.packed() && meta.network.tanh_mean());
+  EXPECT_EQ(meta.observation.features, ObservationFeatures::kRlRvoCode);
+  EXPECT_EQ(meta.action_decimals, 2);
+  EXPECT_EQ(meta.mu, 1.0);
+  // Theirs: [v_x, v_y, v_des_x, v_des_y, θ, r, rows...].
+  const std::vector<std::vector<float>> theirs = {
+      {0.0, 0.0, 1.5, 0.0, 0.0, 0.3, 0, 0, 0, 0, 0, 0, 0, 0},
+      {1.0, 0.0, 1.5, 0.0, 0.0, 0.3, 0.0, 0.0, 0.97, 0.25, 0.97, -0.25, 1.8, 1.25},
+      {0.5, 0.5, 1.06, 1.06, 0.79, 0.3, 0.2, 0.6, -0.31, 0.95, -0.8, 0.6, 2.5, 0.0, 0.6, 0.1, 0.92, 0.39, 0.6, -0.8, 0.9, 2.0},
+      {-0.3, 1.2, 0.0, 1.5, 1.82, 0.3,  0.0, 0.0, 0.5, 0.87, -0.5, 0.87, 3.1, 0.0,
+       0.1, -0.2, 0.71, 0.71, 0.97, -0.26, 2.2, 0.0,  -0.4, 0.6, -0.99, 0.14, -0.6, 0.8, 1.4, 0.38,
+       0.3, 0.3, 0.26, 0.97, 0.87, 0.5, 0.8, 1.02,  -0.1, 0.9, 0.0, 1.0, 0.6, 0.8, 0.35, 2.86}};
+  const std::vector<std::array<double, 2>> expected = {{0.9999788, 0.1715833}, {0.1006812, -0.2343808},
+                                                       {-0.5011056, -0.0299741}, {0.5409647, -0.7274272}};
+  ActorCritic net = LoadCheckpoint(path);  // the libtorch path reads the same file
+  for (size_t i = 0; i < theirs.size(); ++i) {
+    const std::vector<float>& t = theirs[i];
+    std::vector<float> ours = {t[0], t[1], t[4], t[2], t[3], t[5]};
+    const int rows = static_cast<int>((t.size() - kSelfDim) / kSurDim);
+    ours.resize(kSelfDim + (meta.m - rows) * kSurDim, 0.0f);
+    ours.insert(ours.end(), t.begin() + kSelfDim, t.end());
+    ASSERT_EQ(ours.size(), static_cast<size_t>(kSelfDim + meta.m * kSurDim));
+    std::vector<float> a(2);
+    FastPolicy(w).Mean(ours, 1, a);
+    EXPECT_NEAR(a[0], expected[i][0], 2e-5) << "observation " << i;
+    EXPECT_NEAR(a[1], expected[i][1], 2e-5) << "observation " << i;
+    torch::NoGradGuard ng;
+    const torch::Tensor mean = net->Forward(torch::tensor(ours).reshape({1, -1})).first;
+    EXPECT_NEAR(mean[0][0].item<float>(), expected[i][0], 2e-5) << "observation " << i << " (libtorch)";
+    EXPECT_NEAR(mean[0][1].item<float>(), expected[i][1], 2e-5) << "observation " << i << " (libtorch)";
+  }
 }
 
 CheckpointMeta TestMeta(const NetworkParams& p, int m) {
@@ -1037,6 +1167,9 @@ void ExpectSameWeights(const PolicyWeights& a, const PolicyWeights& b, const std
   EXPECT_EQ(a.gru_hidden, b.gru_hidden) << what;
   EXPECT_EQ(a.actor_hidden, b.actor_hidden) << what;
   EXPECT_EQ(a.tanh_mean, b.tanh_mean) << what;
+  EXPECT_EQ(a.relu_actor, b.relu_actor) << what;
+  EXPECT_EQ(a.sum_merge, b.sum_merge) << what;
+  EXPECT_EQ(a.packed, b.packed) << what;
   auto same = [&](const auto& x, const auto& y, const char* name) {
     ASSERT_EQ(x.rows(), y.rows()) << what << " " << name;
     ASSERT_EQ(x.cols(), y.cols()) << what << " " << name;
@@ -1071,7 +1204,7 @@ TEST(TorchArchive, EveryShippedCheckpointReadsAsTorchLoadsIt) {
     ExpectSameWeights(LoadPolicyWeights(path), ExportWeights(net), path);
     ++checked;
   }
-  EXPECT_EQ(checked, 8);  // swarmnav, its stages 6, 11, 14 and 16, statics, mujoco, rl_rvo
+  EXPECT_EQ(checked, 9);  // swarmnav, its stages 6, 11, 14 and 16, statics, mujoco, rl_rvo, rl_rvo_authors
 }
 
 // A fresh network saved by SaveCheckpoint with odd sizes (GRU 5, actor 7, critic 3, tanh mean) reads
