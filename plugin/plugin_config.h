@@ -66,7 +66,7 @@ struct PluginConfig {
   // swarmnav/sensing/self_velocity (text): the velocity the planner is told the car has. "measured"
   // (the localiser's estimate) or "command" (the planner's own previous command, as in the 2-D world,
   // where a robot's velocity is its last command; eq. (6) then accumulates Δv even while the car's
-  // steering catches up). Default: "command" for the learned planners (swarmnav, rl-rvo), "measured"
+  // steering catches up). Default: "command" for the learned planners (swarmnav, rl-rvo, rl-rvo-ours), "measured"
   // for the others.
   bool self_velocity_command = false;
   Config planner_config;                 // Table I defaults, world.dt = 1/control_rate

@@ -1,4 +1,4 @@
-// The plugin's planner factory with the learned policy: "swarmnav" and "rl-rvo" load the checkpoint the
+// The plugin's planner factory with the learned policy: "swarmnav", "rl-rvo" and "rl-rvo-ours" load the checkpoint the
 // scene names (swarmnav/policy, or the host option policy=FILE; default models/policies/<method>.pt),
 // every other name goes to MakeDefaultPlanner. Built only with libtorch (target swarmnav_plugin_policy);
 // libswarmnav_mujoco.so and the CLI use it when it exists.

@@ -10,7 +10,7 @@ sn="${SWARMNAV_BUILD_DIR:-$root/build}/bin/swarmnav"
 [ $# -eq 4 ] || { echo "usage: scripts/policy_rows.sh POLICY SEED TRIALS OUT" >&2; exit 2; }
 policy=$1 seed=$2 trials=$3 out=$4
 method=swarmnav
-case "$(basename "$policy")" in rl_rvo*) method=rl-rvo ;; esac
+case "$(basename "$policy")" in rl_rvo_authors*) method=rl-rvo ;; rl_rvo*) method=rl-rvo-ours ;; esac
 cd "$root"
 export OPENBLAS_NUM_THREADS=1
 mkdir -p "$(dirname "$out")"

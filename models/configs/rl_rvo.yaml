@@ -49,7 +49,7 @@ network:
   log_std_init: -1.0
   mean_activation: tanh   # theirs: the mean a ∈ (−1, 1)
 training:
-  method: rl-rvo
+  method: rl-rvo-ours     # our retrained RL-RVO (`rl-rvo` is the authors' published policy, rl_rvo_authors.pt)
   reward: rl-rvo          # their r_rvo only, before the step on the command v' (core/reward.h RlRvoReward)
   on_collision: restart   # their reset_one: a robot that collided starts again from its start
   max_episode_steps: 150  # their max_ep_len (also for a robot waiting at its goal: it starts again)

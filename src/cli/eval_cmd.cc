@@ -82,8 +82,8 @@ int RunEval(const EvalArgs& a) {
 
 SWARMNAV_COMMAND("eval", "Run trials of one method and write metrics (JSON)", [](CLI::App& sub) {
   auto a = std::make_shared<EvalArgs>();
-  sub.add_option("--method", a->method, "orca | rvo | pca | swarmnav | rl-rvo")->capture_default_str();
-  sub.add_option("--policy", a->policy, "checkpoint for swarmnav / rl-rvo (default models/policies/<method>.pt)");
+  sub.add_option("--method", a->method, "orca | rvo | pca | swarmnav | rl-rvo (the authors' policy) | rl-rvo-ours (our retrained one)")->capture_default_str();
+  sub.add_option("--policy", a->policy, "checkpoint for the learned methods (default: swarmnav.pt, rl_rvo_authors.pt, rl_rvo.pt in models/policies)");
   sub.add_option("--config", a->config, "YAML config")->capture_default_str();
   sub.add_option("--layout", a->spec.scenario.layout, "circle | random | corridor")->capture_default_str();
   sub.add_option("--map", a->spec.scenario.map_size, "map side L [m]")->capture_default_str();

@@ -32,10 +32,10 @@ PlannerFactory MakePlannerFactory(const std::string& method, const std::string& 
 #endif
   }
   if (method != "orca" && method != "rvo" && method != "pca")
-    throw InputError(option + ": unknown method '" + method + "' (expected orca, rvo, pca, swarmnav or rl-rvo)");
+    throw InputError(option + ": unknown method '" + method + "' (expected orca, rvo, pca, swarmnav, rl-rvo or rl-rvo-ours)");
   if (!policy_path.empty())
     throw InputError("--policy and " + option + " " + method +
-                     " cannot be combined: a checkpoint is for the learned methods (swarmnav, rl-rvo)");
+                     " cannot be combined: a checkpoint is for the learned methods (swarmnav, rl-rvo, rl-rvo-ours)");
   MakeGeometricPlanner(method, config);
   return [method, config] { return MakeGeometricPlanner(method, config); };
 }

@@ -16,7 +16,7 @@ std::vector<std::string> SplitList(const std::string& s);
 // Loads the YAML config (InputError on bad input).
 Config LoadCliConfig(const std::string& path);
 
-// "orca" | "rvo" | "pca" | "swarmnav" | "rl-rvo" (the last two need the torch build and a checkpoint,
+// "orca" | "rvo" | "pca" | "swarmnav" | "rl-rvo" | "rl-rvo-ours" (the last three need the torch build and a checkpoint,
 // by default models/policies/<method>.pt). Throws InputError for an unknown method or a bad checkpoint;
 // the checkpoint is loaded once here, so errors surface before any trial runs.
 // `option` names the command-line option in messages ("--method", or "--methods" for the tables).

@@ -104,8 +104,8 @@ std::function<int()> Setup(CLI::App& sub) {
   rec->add_option("--scenes", r->scenes, "comma-separated MJCF scenes")->required();
   rec->add_option("--seeds", r->seeds, "seeds per scene")->capture_default_str();
   rec->add_option("--first-seed", r->first_seed, "first seed")->check(SeedDigits())->capture_default_str();
-  rec->add_option("--planner", r->planner, "orca | rvo | pca | swarmnav | rl-rvo (default: each scene's swarmnav/planner)");
-  rec->add_option("--policy", r->policy, "checkpoint for swarmnav / rl-rvo (default: each scene's swarmnav/policy)");
+  rec->add_option("--planner", r->planner, "orca | rvo | pca | swarmnav | rl-rvo | rl-rvo-ours (default: each scene's swarmnav/planner)");
+  rec->add_option("--policy", r->policy, "checkpoint for swarmnav / rl-rvo / rl-rvo-ours (default: each scene's swarmnav/policy)");
   rec->add_option("--set", r->set, "plugin options key=value;...");
   rec->add_option("--seconds", r->seconds, "simulated seconds per run (default: each scene's swarmnav/time_limit)");
   rec->add_option("--threads", r->threads, "rollouts in parallel")->capture_default_str();

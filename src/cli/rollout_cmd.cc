@@ -36,7 +36,7 @@ int RunRolloutCommand(const RolloutArgs& a) {
   if (!o.policy.empty() && o.planner.empty()) o.planner = "swarmnav";
   if (!o.policy.empty() && !IsLearnedMethod(o.planner))
     throw InputError("--policy and --planner " + o.planner +
-                     " cannot be combined: a checkpoint is for the learned planners (swarmnav, rl-rvo)");
+                     " cannot be combined: a checkpoint is for the learned planners (swarmnav, rl-rvo, rl-rvo-ours)");
   o.stop_when_done = !a.full_time && a.video.empty() && a.frames.empty();
   o.planner_factory = MakePluginBrain;
 #ifdef SWARMNAV_RENDER_LAYER
@@ -102,7 +102,7 @@ SWARMNAV_COMMAND("rollout", "Run a MuJoCo scene headless with the plugin; trajec
   auto a = std::make_shared<RolloutArgs>();
   sub.add_option("scene", a->options.scene, "MJCF scene (models/scenes/*.xml)")->required();
   sub.add_option("--planner", a->options.planner,
-                 "orca | rvo | pca | swarmnav | rl-rvo (default: the scene's swarmnav/planner)");
+                 "orca | rvo | pca | swarmnav | rl-rvo | rl-rvo-ours (default: the scene's swarmnav/planner)");
   sub.add_option("--policy", a->options.policy, "learned policy checkpoint (implies --planner swarmnav)");
   sub.add_option("--seconds", a->options.seconds,
                  "simulated time limit [s] (default: the scene's swarmnav/time_limit, 30 s if it has none)");

@@ -164,8 +164,8 @@ int RunTable(const TableArgs& a) {
 SWARMNAV_COMMAND("rollout-table", "Seeded MuJoCo rollouts of several scenes → success/collision table", [](CLI::App& sub) {
   auto a = std::make_shared<TableArgs>();
   sub.add_option("--scenes", a->scenes, "comma-separated MJCF scenes (default: the four real-world scenes)");
-  sub.add_option("--planner", a->planner, "orca | rvo | pca | swarmnav | rl-rvo (default: each scene's swarmnav/planner)");
-  sub.add_option("--policy", a->policy, "checkpoint for swarmnav / rl-rvo (default: each scene's swarmnav/policy key, else models/policies/<method>.pt)");
+  sub.add_option("--planner", a->planner, "orca | rvo | pca | swarmnav | rl-rvo | rl-rvo-ours (default: each scene's swarmnav/planner)");
+  sub.add_option("--policy", a->policy, "checkpoint for swarmnav / rl-rvo / rl-rvo-ours (default: each scene's swarmnav/policy key, else models/policies/<method>.pt)");
   sub.add_option("--seeds", a->seeds, "number of seeds per scene")->capture_default_str();
   sub.add_option("--first-seed", a->first_seed, "first seed")->capture_default_str();
   sub.add_option("--seconds", a->seconds, "simulated seconds per run (default: each scene's swarmnav/time_limit)");

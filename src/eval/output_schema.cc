@@ -19,7 +19,7 @@ std::vector<OutputField> SchemaMembers() {
 std::vector<OutputField> EvalFields() {
   std::vector<OutputField> f = SchemaMembers();
   const std::vector<OutputField> rest = {
-      {"method", "", "orca, rvo, pca, swarmnav or rl-rvo"},
+      {"method", "", "orca, rvo, pca, swarmnav, rl-rvo or rl-rvo-ours"},
       {"layout", "", "circle, random or corridor"},
       {"map", "m", "arena side L"},
       {"robots", "", "robots per trial"},

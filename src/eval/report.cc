@@ -112,6 +112,7 @@ PaperTable2 LoadPaperTable2(const std::string& path) {
 
 std::string PaperMethodName(const std::string& m) {
   if (m == "rl-rvo") return "RL-RVO";
+  if (m == "rl-rvo-ours") return "RL-RVO (ours)";
   if (m == "swarmnav") return "SwarmNav";
   std::string up = m;
   for (char& ch : up) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));

@@ -119,7 +119,7 @@ std::vector<SceneKey> MakeTable() {
       Number("time_limit", "s", std::nullopt, OpenClosed(0, 1e6),
              "a run lasts this long unless `--seconds` says otherwise (absent: 30 s; generated scenes: 4 x longest "
              "start-goal distance / v_max + 10)"),
-      Choice("planner", {"orca", "rvo", "pca", "swarmnav", "rl-rvo"}, "orca",
+      Choice("planner", {"orca", "rvo", "pca", "swarmnav", "rl-rvo", "rl-rvo-ours"}, "orca",
              "what each car runs (generated scenes write `swarmnav`); option `planner=` or `--planner` overrides it"),
       Text("policy", "",
            "checkpoint for a learned planner, relative to the repository root or the installed share/swarmnav "
@@ -262,7 +262,7 @@ std::vector<SceneKey> MakeTable() {
       Derived(Number("sensing/max_speed", "m/s", std::nullopt, Above(0), "the planner's speed limit"), "car/limits v_max"),
       Derived(Choice("sensing/self_velocity", {"measured", "command"}, "",
                      "the car's velocity the planner is told: the localiser's or its own previous command"),
-              "`command` for swarmnav and rl-rvo, `measured` for orca, rvo, pca"),
+              "`command` for swarmnav, rl-rvo and rl-rvo-ours, `measured` for orca, rvo, pca"),
       Number("sensing/pref_perturbation", "m/s", 0.05, AtLeast(0),
              "seeded random offset of v_pref per control step (breaks exact symmetry)"),
       // ORCA.

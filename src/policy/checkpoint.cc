@@ -132,7 +132,8 @@ CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
       throw InputError(path + ": format: expected " + std::string(kCheckpointFormat));
     field = "method";
     m.method = j.at("method").get<std::string>();
-    if (m.method != "swarmnav" && m.method != "rl-rvo") throw InputError(path + ": method: expected swarmnav or rl-rvo, got '" + m.method + "'");
+    if (m.method != "swarmnav" && m.method != "rl-rvo" && m.method != "rl-rvo-ours")
+      throw InputError(path + ": method: expected swarmnav, rl-rvo or rl-rvo-ours, got '" + m.method + "'");
     field = "layout";
     m.self_dim = j.at("layout").at("self_dim").get<int>();
     m.sur_dim = j.at("layout").at("sur_dim").get<int>();

@@ -170,7 +170,8 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
            {"eval_every", Into(file, t.eval_every)},
            {"eval_trials", Into(file, t.eval_trials)},
            {"checkpoint_every", Into(file, t.checkpoint_every)}});
-  Check(t.method == "swarmnav" || t.method == "rl-rvo", file, "training.method", "expected swarmnav or rl-rvo");
+  Check(t.method == "swarmnav" || t.method == "rl-rvo" || t.method == "rl-rvo-ours", file, "training.method",
+        "expected swarmnav, rl-rvo or rl-rvo-ours");
   Check(t.envs >= 1 && t.envs <= 256, file, "training.envs", "must be in [1, 256]");
   Check(t.rollout_steps >= 1 && t.rollout_steps <= 100000, file, "training.rollout_steps", "must be in [1, 100000]");
   Check(t.gamma > 0 && t.gamma <= 1, file, "training.gamma", "must be in (0, 1]");
@@ -322,7 +323,7 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
       Check(!s.mujoco() || (s.reward.empty() && !s.obstacle_speed_min && !s.obstacle_turn_mean), file,
             sec + (s.reward.empty() ? ".obstacle_speed" : ".reward"),
             "reward and obstacle overrides belong to a 2-D stage (a mujoco stage runs its scenes)");
-      if (t.method == "rl-rvo") Check(!s.use_ap, file, sec + ".use_ap", "RL-RVO has no goal-region amplification");
+      if (t.method == "rl-rvo" || t.method == "rl-rvo-ours") Check(!s.use_ap, file, sec + ".use_ap", "RL-RVO has no goal-region amplification");
       if (t.rl_rvo_reward()) {
         Check(!s.use_ap, file, sec + ".use_ap", "RL-RVO's reward (training.reward: rl-rvo) has no r_ap");
         Check(s.collision_penalty < 0, file, sec + ".collision_penalty",

@@ -59,7 +59,8 @@ std::string NetworkChoiceError(const NetworkChoice& choice, const std::string& v
 
 // PPO hyperparameters, CleanRL names. Learning rates default to Table I (l_a, l_v).
 struct TrainingParams {
-  std::string method = "swarmnav";  // "swarmnav" | "rl-rvo": the name the trained planner reports
+  std::string method = "swarmnav";  // "swarmnav" | "rl-rvo" | "rl-rvo-ours": the name the trained planner reports
+                                    // (our retrained RL-RVO reports rl-rvo-ours; rl-rvo is the authors' policy)
   int envs = 8;                     // parallel 2-D worlds
   int rollout_steps = 128;          // steps per world per epoch
   double gamma = 0.99;

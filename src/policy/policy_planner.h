@@ -46,7 +46,7 @@ class PolicyPlanner : public Planner {
 };
 
 // Loads `checkpoint_path` (+ its .json sidecar). name() is the checkpoint's method ("swarmnav" or
-// "rl-rvo"). InputError when the files are missing or the observation layout does not match `config`.
+// "rl-rvo", "rl-rvo-ours"). InputError when the files are missing or the observation layout does not match `config`.
 std::unique_ptr<Planner> LoadPolicyPlanner(const std::string& checkpoint_path, const Config& config);
 
 }  // namespace swarmnav

@@ -115,9 +115,9 @@ class SpecReader {
     if (top.count("time_limit")) s.time_limit = InRange(top["time_limit"], "time_limit", 0, 1e6, "s", true);
     if (top.count("planner")) {
       s.planner = Text(top["planner"], "planner");
-      static const std::set<std::string> kPlanners = {"swarmnav", "rl-rvo", "orca", "rvo", "pca"};
+      static const std::set<std::string> kPlanners = {"swarmnav", "rl-rvo", "rl-rvo-ours", "orca", "rvo", "pca"};
       if (!kPlanners.count(s.planner))
-        Fail(src_, "planner", "must be swarmnav, rl-rvo, orca, rvo or pca, not '" + s.planner + "'");
+        Fail(src_, "planner", "must be swarmnav, rl-rvo, rl-rvo-ours, orca, rvo or pca, not '" + s.planner + "'");
     }
     if (top.count("policy")) {
       s.policy = Text(top["policy"], "policy");

@@ -16,7 +16,7 @@ swarmnav_cli_test(unknown_row 2 "--rows: '7x7/1' is not a Table II row" table2 -
 swarmnav_cli_test(bad_start_jitter 2 "--start-jitter: must be in [0, 1] m" eval --start-jitter -1 --trials 1)
 swarmnav_cli_test(no_subcommand 2 "" )
 swarmnav_cli_test(unknown_command 2 "unknown command 'frobnicate' (commands: " frobnicate)
-swarmnav_cli_test(unknown_method_lists_all 2 "(expected orca, rvo, pca, swarmnav or rl-rvo)" eval --method orcaa)
+swarmnav_cli_test(unknown_method_lists_all 2 "(expected orca, rvo, pca, swarmnav, rl-rvo or rl-rvo-ours)" eval --method orcaa)
 # Hostile numbers (issue #19): each refused at once with the option or the file and field named.
 swarmnav_cli_test(infinite_map 2 "--map: must be a finite size <= 10000 m" eval --map inf --trials 1)
 swarmnav_cli_test(huge_map 2 "--map: must be a finite size <= 10000 m" eval --map 1e300 --trials 1)
@@ -103,7 +103,7 @@ if(TARGET swarmnav_policy)
 endif()
 # More of issue #19's list: options, outputs and scenes refused with exit 2 and the option or key named.
 swarmnav_cli_test(bench_bad_filter 2 "--filter: '([' is not a valid regular expression" bench --filter "([")
-swarmnav_cli_test(table2_methods_named 2 "--methods: unknown method 'foo' (expected orca, rvo, pca, swarmnav or rl-rvo)"
+swarmnav_cli_test(table2_methods_named 2 "--methods: unknown method 'foo' (expected orca, rvo, pca, swarmnav, rl-rvo or rl-rvo-ours)"
                   table2 --methods foo --out /tmp/sn_cli_t2m)
 if(SWARMNAV_WITH_MUJOCO)
   swarmnav_cli_test(check_nan_seconds 2 "--seconds: must be a finite number" check --seconds nan models/scenes/real_random.xml)
@@ -152,7 +152,7 @@ add_test(NAME cli.reference_docs COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/refe
 swarmnav_cli_test(keys_unknown 2 "keys: unknown key 'safety/rang'" keys safety/rang)
 if(SWARMNAV_WITH_MUJOCO)
   # `--planner` lists every planner, the learned ones included (issue #18).
-  swarmnav_cli_test(rollout_unknown_planner 2 "must be orca, rvo, pca, swarmnav or rl-rvo, not 'foo'"
+  swarmnav_cli_test(rollout_unknown_planner 2 "must be orca, rvo, pca, swarmnav, rl-rvo or rl-rvo-ours, not 'foo'"
                     rollout models/scenes/real_random.xml --planner foo --seconds 1 --out /tmp/sn_cli_rollout_pf)
 endif()
 add_test(NAME cli.one_custom_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_custom_reader.sh ${PROJECT_SOURCE_DIR})

@@ -61,7 +61,7 @@ for opt in "safety/range=nan|option \"safety/range\" (--set or the host's option
            "plannr=orca|option \"plannr\" (--set or the host's options): unknown key (known: agents," \
            "lidar/nois=0.1|option \"lidar/nois\" (--set or the host's options): unknown key (known under swarmnav/lidar/: rays, range, noise, height)" \
            "perception/gate=abc|option \"perception/gate\" (--set or the host's options) must be a number, got 'abc'" \
-           "planner=foo|option \"planner\" (--set or the host's options) must be orca, rvo, pca, swarmnav or rl-rvo, not 'foo'"; do
+           "planner=foo|option \"planner\" (--set or the host's options) must be orca, rvo, pca, swarmnav, rl-rvo or rl-rvo-ours, not 'foo'"; do
   set_=${opt%%|*}; message=${opt#*|}
   out=$(timeout 10 "$sn" rollout "$src" --planner orca --seconds 2 --set "$set_" --out "$d/out_set" 2>&1); rc=$?
   [ "$rc" -eq 2 ] && grep -qF -- "$message" <<<"$out" || fail "--set $set_: rc $rc: $out"

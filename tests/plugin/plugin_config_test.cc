@@ -46,7 +46,7 @@ TEST(PluginConfig, SelfVelocityDefaultsByPlanner) {
     k.text["swarmnav/sensing/self_velocity"] = "command";
     EXPECT_TRUE(PluginConfigFromKeys(k).self_velocity_command) << planner;
   }
-  for (const char* planner : {"swarmnav", "rl-rvo"}) {
+  for (const char* planner : {"swarmnav", "rl-rvo", "rl-rvo-ours"}) {
     CustomKeys k = MinimalKeys();
     ApplyOptions(std::string("planner=") + planner, k);
     EXPECT_TRUE(PluginConfigFromKeys(k).self_velocity_command) << planner;

@@ -54,7 +54,7 @@ expect 2 "shape.pt.json: tensors: the recorded parameter shapes differ from shap
 
 # Sidecar values outside what any trained policy has: refused, naming the field.
 cp run/final.pt foo.pt; sed 's/"method": "swarmnav"/"method": "foo"/' run/final.pt.json > foo.pt.json
-expect 2 "foo.pt.json: method: expected swarmnav or rl-rvo, got 'foo'" "${ev[@]}" --policy foo.pt
+expect 2 "foo.pt.json: method: expected swarmnav, rl-rvo or rl-rvo-ours, got 'foo'" "${ev[@]}" --policy foo.pt
 cp run/final.pt clip.pt; sed 's/"clip": 1.5/"clip": -1/' run/final.pt.json > clip.pt.json
 expect 2 "clip.pt.json: action.clip: must be a finite number in (0, 100]" "${ev[@]}" --policy clip.pt
 

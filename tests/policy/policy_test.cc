@@ -167,7 +167,7 @@ TEST(PolicyConfig, RlRvoAuthorsConfigIsTheirNetworkAndObservation) {
 
 TEST(PolicyConfig, RlRvoConfigIsTheAuthorsRecipe) {
   const PolicyConfig pc = LoadPolicyConfig(std::string(SWARMNAV_SOURCE_DIR) + "/models/configs/rl_rvo.yaml");
-  EXPECT_EQ(pc.training.method, "rl-rvo");
+  EXPECT_EQ(pc.training.method, "rl-rvo-ours");  // our retrained one; "rl-rvo" is the authors' policy
   EXPECT_TRUE(pc.training.rl_rvo_reward());
   EXPECT_TRUE(pc.training.restart_on_collision());
   EXPECT_EQ(pc.training.max_episode_steps, 150);
