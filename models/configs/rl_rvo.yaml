@@ -1,7 +1,7 @@
 # RL-RVO baseline (Han et al., RA-L 2022), trained as its authors' public code trains it (rl_rvo_nav with
 # intelligent-robot-simulator v2.5: gym_env/envs/ir_gym.py, rvo_inter.py, policy_train/train_process_s1.py,
 # train_process_s2.py, multi_ppo.py), on our trainer. Every difference is listed in src/policy/README.md
-# ("RL-RVO as its authors train it"); the main ones are the network width (32/64 instead of 256) and the
+# ("RL-RVO as we retrained it with their recipe"); the main ones are the network width (32/64 instead of 256) and the
 # PPO update (ours), both for the CPU budget.
 table_i:
   a_1: 0.3
@@ -80,7 +80,7 @@ training:
 # epochs of the same, brings the run to 54.89 M robot-steps, at least the 54.83 M of the shipped
 # seventeen-stage SwarmNav run (src/policy/README.md), 5.2x the authors' 10.5 M. Stage 3 starts with a
 # fresh optimiser (reset_optimizer): the shipped 51.20 M-step checkpoint has no optimiser state, and this
-# is how the run was continued from it exactly (src/policy/README.md, "RL-RVO as its authors train it").
+# is how the run was continued from it exactly (src/policy/README.md, "RL-RVO as we retrained it with their recipe").
 stages:
   - name: stage1
     epochs: 125
