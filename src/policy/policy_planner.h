@@ -27,8 +27,9 @@ Vec2 ViewVelocity(const LocalView& view, const TableI& table, float ax, float ay
 class PolicyPlanner : public Planner {
  public:
   // `table.mu` is the μ of eq. (6) the policy was trained with; `observation` its neighbour selection.
+  // `action_decimals` 2: the mean action is rounded to 2 decimals first (CheckpointMeta::action_decimals).
   PolicyPlanner(std::string name, PolicyWeights weights, const TableI& table, double action_clip,
-                const ObservationParams& observation = {});
+                const ObservationParams& observation = {}, int action_decimals = -1);
   std::string name() const override { return name_; }
   void Plan(std::span<const LocalView> views, std::span<Vec2> velocities) override;
 
@@ -38,13 +39,14 @@ class PolicyPlanner : public Planner {
   TableI table_;
   double action_clip_;
   ObservationParams observation_;
+  int action_decimals_;
   std::vector<float> obs_, mean_;
   std::vector<NeighborFeature> features_;
   std::vector<Neighbor> scaled_;    // neighbours in the policy's speed frame
 };
 
 // Loads `checkpoint_path` (+ its .json sidecar). name() is the checkpoint's method ("swarmnav" or
-// "rl-rvo"). InputError when the files are missing or the observation layout does not match `config`.
+// "rl-rvo", "rl-rvo-ours"). InputError when the files are missing or the observation layout does not match `config`.
 std::unique_ptr<Planner> LoadPolicyPlanner(const std::string& checkpoint_path, const Config& config);
 
 }  // namespace swarmnav
