@@ -64,7 +64,7 @@ train)
   grep -q "parameters bit-identical on 2 ranks" err || fail "no agreement line: $(tail -3 err)"
   grep -q '"world_size": 2' run/last.pt.json || fail "world_size not in the sidecar"
   [ "$(grep -c '"rank_rng_states"' run/last.pt.json)" -eq 1 ] || fail "rank RNG states not in last.pt.json"
-  [ "$(wc -l < run/train.csv)" -eq 9 ] || fail "train.csv: expected a header and 8 epochs (rank 0 only)"
+  [ "$(wc -l < run/train.csv)" -eq 10 ] || fail "train.csv: expected the schema line, a header and 8 epochs (rank 0 only)"
   "${mpi[@]}" "$sn" train --config first.yaml --out grown --seed 5 --threads 1 >/dev/null 2>&1 || fail "first stage"
   "${mpi[@]}" "$sn" train --config "$cfg" --out grown --seed 5 --threads 1 --resume >/dev/null 2>err || fail "resume: $(tail -3 err)"
   cmp -s run/final.pt grown/final.pt || fail "stage-boundary resume differs from the uninterrupted two-rank run"
