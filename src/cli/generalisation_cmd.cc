@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -17,6 +18,8 @@
 
 namespace swarmnav::cli {
 namespace {
+
+constexpr const char* kCsvSchema = "swarmnav.generalisation.csv";  // columns: eval/output_schema.cc
 
 struct GeneralisationArgs {
   std::string methods = "orca,rvo,pca,rl-rvo,swarmnav", config = "models/configs/swarmnav.yaml";
@@ -145,53 +148,49 @@ int RunGeneralisation(const GeneralisationArgs& a) {
     }
   }
 
-  // Markdown: success rate per row and method, the best baseline marked; collision / timeout rates below.
-  std::ostringstream table, csv;
-  table << "| row |";
-  csv << CsvSchemaLine("swarmnav.generalisation.csv") << "row,method,success_rate,collision_rate,timeout_rate,avg_speed\n";
-  for (const auto& m : methods) table << " " << m << " |";
-  table << "\n|---|";
-  for (size_t i = 0; i < methods.size(); ++i) table << "---|";
-  table << "\n";
-  for (size_t ri = 0; ri < rows.size(); ++ri) {
-    table << "| " << rows[ri].name << " |";
+  // Markdown: success rate per row and method, then collision / timeout rates; CSV: one line per cell.
+  auto table = [&](const std::function<std::string(const EvalResult&)>& cell) {
+    std::ostringstream t;
+    t << "| row |";
+    for (const auto& m : methods) t << " " << m << " |";
+    t << "\n|---|";
+    for (size_t i = 0; i < methods.size(); ++i) t << "---|";
+    t << "\n";
+    for (size_t ri = 0; ri < rows.size(); ++ri) {
+      t << "| " << rows[ri].name << " |";
+      for (const EvalResult& e : results[ri]) t << " " << cell(e) << " |";
+      t << "\n";
+    }
+    return t.str();
+  };
+  const std::string success = table(Cell);
+  const std::string failures = "\nFailed trials by cause (collision / timeout):\n\n" + table([](const EvalResult& e) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.2f / %.2f", e.collision_rate, e.timeout_rate);
+    return std::string(buf);
+  });
+  std::ostringstream csv;
+  csv << CsvSchemaLine(kCsvSchema) << CsvHeader(kCsvSchema);
+  for (size_t ri = 0; ri < rows.size(); ++ri)
     for (size_t mi = 0; mi < methods.size(); ++mi) {
       const EvalResult& e = results[ri][mi];
-      table << " " << Cell(e) << " |";
       char line[256];
       std::snprintf(line, sizeof line, "%s,%s,%.4f,%.4f,%.4f,%s\n", rows[ri].name.c_str(), methods[mi].c_str(),
                     e.success_rate, e.collision_rate, e.timeout_rate,
                     std::isfinite(e.avg_speed) ? std::to_string(e.avg_speed).c_str() : "");
       csv << line;
     }
-    table << "\n";
-  }
-  std::ostringstream failures;
-  failures << "\nFailed trials by cause (collision / timeout):\n\n| row |";
-  for (const auto& m : methods) failures << " " << m << " |";
-  failures << "\n|---|";
-  for (size_t i = 0; i < methods.size(); ++i) failures << "---|";
-  failures << "\n";
-  for (size_t ri = 0; ri < rows.size(); ++ri) {
-    failures << "| " << rows[ri].name << " |";
-    for (const EvalResult& e : results[ri]) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, " %.2f / %.2f |", e.collision_rate, e.timeout_rate);
-      failures << buf;
-    }
-    failures << "\n";
-  }
   std::ostringstream md;
   md << "# Generalisation — outside the paper's circle\n\n"
      << "Success rate (every robot at its goal, no collision, within the time limit), " << a.trials
      << " trials per cell, base seed " << a.seed << ", config `" << a.config << "`, rows `" << a.rows << "`.\n"
      << "Made by `swarmnav generalisation --methods " << a.methods << " --trials " << a.trials << " --seed " << a.seed
      << " --rows " << a.rows << (a.policy.empty() ? "" : " --policy " + a.policy) << " --out " << a.out << "`.\n\n"
-     << table.str() << failures.str();
+     << success << failures;
   WriteFilesAtomic({{md_path, md.str()},
                     {a.out + "/generalisation.csv", csv.str()},
                     {a.out + "/generalisation.json", ResultsJson("swarmnav.generalisation", json)}});
-  std::printf("%s", table.str().c_str());
+  std::printf("%s", success.c_str());
   std::printf("\nwrote %s/generalisation.md, generalisation.csv, generalisation.json\n", a.out.c_str());
   return 0;
 }
