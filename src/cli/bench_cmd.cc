@@ -528,15 +528,7 @@ SWARMNAV_COMMAND("bench", "Benchmark planner/policy step time against swarm size
   auto a = std::make_shared<BenchArgs>();
   sub.add_option("--methods", a->methods, "geometric planners to measure")->capture_default_str();
   sub.add_option("--filter", a->filter, "benchmark name regex")->capture_default_str();
-  sub.add_option("--min-time", a->min_time, "seconds per benchmark")->capture_default_str()->check(CLI::Validator(
-      [](std::string& s) -> std::string {
-        char* end = nullptr;
-        const double x = std::strtod(s.c_str(), &end);
-        return end != s.c_str() && *end == '\0' && std::isfinite(x) && x >= 0.001 && x <= 3600
-                   ? ""
-                   : "must be a finite number of seconds in [0.001, 3600] (got '" + s + "')";
-      },
-      "SECONDS"));
+  sub.add_option("--min-time", a->min_time, "seconds per benchmark")->capture_default_str()->check(FiniteIn(0.001, 3600, "seconds", "[0.001, 3600]"));
   sub.add_option("--ensemble", a->ensemble, "ORCA classic circle: whole runs per sensing path (perturbed starts)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));

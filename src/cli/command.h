@@ -50,19 +50,24 @@ inline const CLI::Validator& Mp4Path() {
   return v;
 }
 
-// For every --seconds (simulated time): a finite number in [0, 1e6] s, the bound of the scenes'
-// swarmnav/time_limit; 0 where a command reads it as "each scene's own time limit".
-inline constexpr double kMaxSimulatedSeconds = 1e6;
-inline const CLI::Validator& SimulatedSeconds() {
-  static const CLI::Validator v(
-      [](std::string& s) -> std::string {
+// A number option that must be finite and in [lo, hi] (CLI::Range lets NaN through); `what` names it in
+// the message: "must be a finite number of <what> in [lo, hi] (got 'x')".
+inline CLI::Validator FiniteIn(double lo, double hi, const std::string& what, const std::string& range) {
+  return CLI::Validator(
+      [=](std::string& s) -> std::string {
         char* end = nullptr;
         const double x = std::strtod(s.c_str(), &end);
-        if (end == s.c_str() || *end != '\0' || !std::isfinite(x) || x < 0 || x > kMaxSimulatedSeconds)
-          return "must be a finite number of simulated seconds in [0, 1e6] (got '" + s + "')";
+        if (end == s.c_str() || *end != '\0' || !std::isfinite(x) || x < lo || x > hi)
+          return "must be a finite number of " + what + " in " + range + " (got '" + s + "')";
         return "";
       },
       "SECONDS");
+}
+
+// For every --seconds (simulated time): a finite number in [0, 1e6] s, the bound of the scenes'
+// swarmnav/time_limit; 0 where a command reads it as "each scene's own time limit".
+inline const CLI::Validator& SimulatedSeconds() {
+  static const CLI::Validator v = FiniteIn(0, 1e6, "simulated seconds", "[0, 1e6]");
   return v;
 }
 

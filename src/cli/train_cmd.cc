@@ -9,6 +9,7 @@
 #include "cli/command.h"
 #include "cli/planner_choice.h"
 #include "core/config.h"
+#include "core/input_file.h"
 #include "policy/training_module.h"
 #if defined(SWARMNAV_ROLLOUT_LAYER)
 #include "plugin/mujoco_vec_env.h"  // stages with backend: mujoco
@@ -80,7 +81,18 @@ SWARMNAV_COMMAND("import-rl-rvo", "Convert RL-RVO's authors' published policy (t
   sub.add_option("--source", o->imported_from, "where the input came from (repository, commit, path), recorded in the sidecar");
   return [o] {
     ImportRlRvoOptions opt = *o;
-    if (!std::filesystem::is_regular_file(opt.input)) throw InputError(opt.input + ": checkpoint file not found");
+    CheckInputFile(opt.input, "checkpoint file", std::size_t{1} << 30);
+    // The output is checked (core/output_file.h) and its directory made before libtorch writes it.
+    RefuseInputAsOutput(opt.output, "-o", {{"input", opt.input}});
+    ResolveOutput(opt.output, "-o");
+    ResolveOutput(opt.output + ".json", "-o");
+    const auto lock = LockOutput(opt.output, "-o");
+    const std::string parent = std::filesystem::path(opt.output).parent_path().string();
+    if (!parent.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(parent, ec);
+      if (ec) throw InputError("-o: " + opt.output + ": cannot create its directory (" + ec.message() + ")");
+    }
     opt.config_path = ResolveDataPath(opt.config_path);
     opt.commit = GitCommit();
     opt.imported_from = (o->imported_from.empty() ? opt.input : o->imported_from) + "; converted by: swarmnav import-rl-rvo " +

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -81,6 +82,16 @@ void RefuseInputAsOutput(const std::string& output, const std::string& output_op
   }
 }
 
+std::vector<std::string> MissingDirectories(const std::string& dir) {
+  std::vector<std::string> missing;
+  std::error_code ec;
+  for (fs::path d = dir; !d.empty() && !fs::exists(d, ec); d = d.parent_path()) {
+    missing.insert(missing.begin(), d.string());
+    if (d == d.parent_path()) break;
+  }
+  return missing;
+}
+
 std::string TemporaryFor(const OutputPath& out) {
   return out.target + ".tmp-" + std::to_string(static_cast<long>(::getpid()));
 }
@@ -91,10 +102,8 @@ OutputLock::OutputLock(const std::string& path, const std::string& option) {
   if (ec || p.filename().empty()) Refuse(option, path, "cannot name a lock for this output");
   const fs::path parent = p.parent_path();
   if (!fs::is_directory(parent, ec)) {
-    for (fs::path d = parent; !d.empty() && !fs::exists(d, ec); d = d.parent_path()) {
-      made_dirs_.push_back(d.string());
-      if (d == d.parent_path()) break;
-    }
+    made_dirs_ = MissingDirectories(parent.string());
+    std::reverse(made_dirs_.begin(), made_dirs_.end());  // removed innermost first
     fs::create_directories(parent, ec);
     if (ec) Refuse(option, path, "cannot create " + parent.string() + " (" + ec.message() + ")");
   }

@@ -53,6 +53,10 @@ class OutputLock {
   std::vector<std::string> made_dirs_;  // directories made for the lock, removed at release if still empty
 };
 
+// `dir` and those of its ancestors that do not exist yet, outermost first: what create_directories(dir)
+// will make, so that a writer that fails can remove exactly those again.
+std::vector<std::string> MissingDirectories(const std::string& dir);
+
 // Writes `content` to a resolved output: in place for a device or FIFO, else through "<target>.tmp"
 // and a rename (the parent directories are created first). Throws InputError naming `given`.
 void WriteOutput(const OutputPath& out, const std::string& content);

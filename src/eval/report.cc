@@ -257,7 +257,7 @@ void WriteFilesAtomic(const std::vector<std::pair<std::string, std::string>>& fi
   for (size_t i = 0; i < outs.size(); ++i)
     if (!outs[i].direct) regular.push_back(i);
   // The temporaries, next to their targets; on any failure they go again (and directories this call made).
-  std::vector<fs::path> made_dirs;
+  std::vector<std::string> made_dirs;  // outermost first
   std::vector<std::string> temps;
   auto undo = [&] {
     std::error_code ec;
@@ -267,16 +267,12 @@ void WriteFilesAtomic(const std::vector<std::pair<std::string, std::string>>& fi
   try {
     for (size_t i : regular) {
       const fs::path target(outs[i].target);
-      std::vector<fs::path> missing;
-      std::error_code ec;
-      for (fs::path d = target.parent_path(); !d.empty() && !fs::exists(d, ec); d = d.parent_path()) {
-        missing.push_back(d);
-        if (d == d.parent_path()) break;
-      }
+      const std::vector<std::string> missing = MissingDirectories(target.parent_path().string());
       if (!missing.empty()) {
+        std::error_code ec;
         fs::create_directories(target.parent_path(), ec);
         if (ec) throw InputError(files[i].first + ": cannot create its directory (" + ec.message() + ")");
-        made_dirs.insert(made_dirs.end(), missing.rbegin(), missing.rend());
+        made_dirs.insert(made_dirs.end(), missing.begin(), missing.end());
       }
       const std::string tmp = TemporaryFor(outs[i]);
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -22,6 +22,19 @@ using nlohmann::json;
 
 std::string SidecarPath(const std::string& checkpoint_path) { return checkpoint_path + ".json"; }
 
+CheckpointMeta MetaFromConfig(const PolicyConfig& pc) {
+  CheckpointMeta m;
+  m.method = pc.training.method;
+  m.self_dim = kSelfDim;
+  m.sur_dim = kSurDim;
+  m.m = pc.base.table.m;
+  m.observation = pc.observation;
+  m.network = pc.network;
+  m.action_clip = pc.training.action_clip;
+  m.mu = pc.base.table.mu;
+  return m;
+}
+
 std::string ConfigJson(const PolicyConfig& pc) {
   const TableI& t = pc.base.table;
   const WorldParams& w = pc.base.world;

@@ -77,6 +77,10 @@ void CheckParameterShapes(const std::string& checkpoint_path, const CheckpointMe
 PolicyWeights LoadPolicyWeights(const std::string& checkpoint_path, CheckpointMeta* meta = nullptr);
 
 // The JSON text of the config as the sidecar records it.
+// The fields every checkpoint of `pc` shares: method, layout (self_dim, sur_dim, m), observation,
+// network, action clip and mu. Trainer and importer fill in the rest.
+CheckpointMeta MetaFromConfig(const PolicyConfig& pc);
+
 std::string ConfigJson(const PolicyConfig& config);
 
 }  // namespace swarmnav

@@ -127,16 +127,8 @@ void ImportRlRvo(const ImportRlRvoOptions& o) {
   if (pc.observation.features != ObservationFeatures::kRlRvoCode)
     throw InputError(o.config_path + ": observation.features: must be rl_rvo_code (their rvo_inter.py rows)");
 
-  CheckpointMeta meta;
-  meta.method = pc.training.method;
-  meta.self_dim = kSelfDim;
-  meta.sur_dim = kSurDim;
-  meta.m = pc.base.table.m;
-  meta.observation = pc.observation;
-  meta.network = n;
+  CheckpointMeta meta = MetaFromConfig(pc);
   meta.network.log_std_init = a.Tensor("pi.log_std", {2}).values[0];
-  meta.action_clip = pc.training.action_clip;
-  meta.mu = pc.base.table.mu;
   meta.action_decimals = 2;  // their np.round(a_inc, 2)
   meta.commit = o.commit;
   meta.config_source = o.config_path;

@@ -130,15 +130,7 @@ std::string RngState(const std::mt19937_64& rng) {
 
 CheckpointMeta MakeMeta(const PolicyConfig& pc, const TrainOptions& opt, int stage, int stage_epoch,
                         int total_epochs, long long env_steps, double best, const std::mt19937_64& rng) {
-  CheckpointMeta m;
-  m.method = pc.training.method;
-  m.self_dim = kSelfDim;
-  m.sur_dim = kSurDim;
-  m.m = pc.base.table.m;
-  m.observation = pc.observation;
-  m.network = pc.network;
-  m.action_clip = pc.training.action_clip;
-  m.mu = pc.base.table.mu;
+  CheckpointMeta m = MetaFromConfig(pc);
   m.seed = opt.seed;
   m.commit = opt.commit;
   m.config_source = pc.base.source;

@@ -172,6 +172,8 @@ if(SWARMNAV_WITH_MUJOCO)
 endif()
 swarmnav_cli_test(yaml_sensing_noise 2 "bad_sensing_noise.yaml: world.sensing_noise: must be in [0, 1]"
                   eval --config tests/cli/data/bad_sensing_noise.yaml --trials 1)
+swarmnav_cli_test(import_rl_rvo_output_dir 2 "-o: /proc/sn_cli_imp/a.pt: cannot create /proc/sn_cli_imp"
+                  import-rl-rvo models/policies/rl_rvo_authors.pt -o /proc/sn_cli_imp/a.pt)
 swarmnav_cli_test(train_stage_name_path 2 "bad_stage_name.yaml: stages[0].name: must be 1-64 letters, digits"
                   train --config tests/cli/data/bad_stage_name.yaml --out /tmp/sn_cli_stage_name)
 add_test(NAME cli.output_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_paths.sh ${SN} ${PROJECT_SOURCE_DIR})
