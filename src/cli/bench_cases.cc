@@ -21,11 +21,10 @@ void Rvo2PrefVelocity(const World& w, SwarmStepper& stepper, double speed) {
   };
 }
 
-// kBefore17's sensing: World::Perceive, SpatialGrid and MakeLocalView as they were at eb8ffb2^ (the
-// commit before k-nearest sensing), so the ORCA circle's speed-up is measured against the code the issue
-// measured. The grid is rebuilt in Prepare (then part of World::Step); today's World::Step still builds
+// kHashGridSort's sensing: World::Perceive, SpatialGrid and MakeLocalView as they were before k-nearest
+// sensing, so the ORCA circle's speed-up is measured against the code the speed issue measured. The grid is rebuilt in Prepare (then part of World::Step); today's World::Step still builds
 // its own dense grid, which this row pays for as well (a few microseconds a step).
-class Before17Sensing final : public SwarmStepper::CustomSensing {
+class HashGridSortSensing final : public SwarmStepper::CustomSensing {
  public:
   void Prepare(const World& world) override {
     cell_ = std::max(world.config().table.r_max, 1.0);  // World's grid then: cells of r_max
@@ -183,7 +182,7 @@ struct ClassicRun {
     }
     world = std::make_unique<World>(std::move(scenario), c, 0);
     planner = OrcaPlanner::Create(params);
-    if (sensing == ClassicSensing::kBefore17) stepper.custom_sensing = &before17;
+    if (sensing == ClassicSensing::kHashGridSort) stepper.custom_sensing = &hash_grid_sort;
     stepper.sensing_path = sensing == ClassicSensing::kGatherAndSort ? SwarmStepper::SensingPath::kGatherAndSort
                                                                     : SwarmStepper::SensingPath::kNearest;
     stepper.measure_cpu = true;
@@ -200,11 +199,11 @@ struct ClassicRun {
   }
   std::unique_ptr<World> world;
   std::unique_ptr<OrcaPlanner> planner;
-  Before17Sensing before17;
+  HashGridSortSensing hash_grid_sort;
   SwarmStepper stepper;
 };
 
-constexpr ClassicSensing kAllSensing[] = {ClassicSensing::kBefore17, ClassicSensing::kGatherAndSort,
+constexpr ClassicSensing kAllSensing[] = {ClassicSensing::kHashGridSort, ClassicSensing::kGatherAndSort,
                                           ClassicSensing::kNearest};
 
 }  // namespace

@@ -37,12 +37,12 @@ class BenchCase {
 // sensing below (same neighbours, so the same run) with this thread's CPU time split into sense / plan /
 // world.
 //
-// The sensing compared: kBefore17, the code that sensed when issue #17 was filed (commit eb8ffb2^, kept
-// here verbatim as the baseline: a hash grid of r_max cells rebuilt every step, everything in range
-// listed, its indices sorted, the nearest m picked by partial_sort on recomputed distances);
+// The sensing compared: kHashGridSort, the sensing the speed issue measured, kept verbatim as the
+// baseline (a hash grid of r_max cells rebuilt every step, everything in range listed, its indices
+// sorted, the nearest m picked by partial_sort on recomputed distances);
 // kGatherAndSort, today's World::Perceive (everything in range, on the dense grid) and MakeLocalView;
 // kNearest, World::PerceiveNearest (the default). Plan and world step are today's code in all three.
-enum class ClassicSensing { kBefore17, kGatherAndSort, kNearest };
+enum class ClassicSensing { kHashGridSort, kGatherAndSort, kNearest };
 
 class OrcaClassicCase {
  public:

@@ -310,7 +310,7 @@ void PrintClassicSummary(const OrcaClassicCase& classic) {
   using S = ClassicSensing;
   const auto& knn = classic.runs(S::kNearest);
   const std::pair<const char*, S> rows[] = {
-      {"before #17", S::kBefore17}, {"gather_and_sort", S::kGatherAndSort}, {"nearest (k-NN)", S::kNearest}};
+      {"hash_grid_sort", S::kHashGridSort}, {"gather_and_sort", S::kGatherAndSort}, {"nearest (k-NN)", S::kNearest}};
   size_t members = 0;
   for (const auto& row : rows) members = std::max(members, classic.runs(row.second).size());
   if (members == 0) return;
@@ -367,43 +367,15 @@ struct BenchArgs {
   bool with_policy = true;
 };
 
-int RunBench(const BenchArgs& a) {
-  const Config config = LoadCliConfig(a.config);
-  const std::vector<std::string> methods = SplitList(a.methods);
+// Per-run state of the benchmark set: the cases stay alive while Google Benchmark runs them, the
+// results objects are filled by the cases and read by the summaries.
+struct BenchSet {
+  std::vector<std::string> methods;
   const std::vector<int> sizes = {10, 100, 1000};
-  std::vector<std::unique_ptr<BenchCase>> cases;  // kept alive while the benchmarks run
-  for (const auto& m : methods) {
-    const PlannerFactory factory = MakePlannerFactory(m, "", config);
-    for (int n : sizes) {
-      cases.push_back(std::make_unique<BenchCase>(m, factory, config, n));
-      BenchCase* c = cases.back().get();
-      benchmark::RegisterBenchmark(("plan/" + m + "/robots:" + std::to_string(n)).c_str(),
-                                   [c](benchmark::State& st) { c->RunPlan(st); })
-          ->Unit(benchmark::kMicrosecond);
-    }
-  }
   const std::vector<int> policy_sizes = {1, 10, 60, 640};
   bool policy = false;
-  if (a.with_policy) {
-    try {
-      const PlannerFactory factory = MakePlannerFactory("swarmnav", "", config);
-      for (int n : policy_sizes) {
-        cases.push_back(std::make_unique<BenchCase>("swarmnav", factory, config, n));
-        BenchCase* c = cases.back().get();
-        benchmark::RegisterBenchmark(("plan/swarmnav/robots:" + std::to_string(n)).c_str(),
-                                     [c](benchmark::State& st) { c->RunPlan(st); })
-            ->Unit(benchmark::kMicrosecond);
-      }
-      policy = true;
-    } catch (const InputError& e) {
-      std::fprintf(stderr, "bench: skipping the learned policy: %s\n", e.what());
-    }
-  }
-  OrcaClassicCase classic(a.ensemble);
-  benchmark::RegisterBenchmark("orca_classic_250/whole_runs", [&classic](benchmark::State& st) { classic.RunEnsemble(st); })
-      ->Iterations(1)
-      ->Unit(benchmark::kSecond);
-
+  std::vector<std::unique_ptr<BenchCase>> cases;
+  std::unique_ptr<OrcaClassicCase> classic;
 #ifdef SWARMNAV_BENCH_VIDEO
   // Repeats: the 4-car row 5 times, the 30-car and the 20-second video rows 3.
   RolloutBench four{"models/scenes/real_circle_pedestrians.xml", 30.0, false, 5};
@@ -411,11 +383,50 @@ int RunBench(const BenchArgs& a) {
   RolloutBench four_video_one{"models/scenes/real_circle_pedestrians.xml", 30.0, true, 3, 2, 1};
   RolloutBench thirty{"", 20.0, false, 3};
   RolloutBench thirty_one{"", 20.0, false, 3, 1};
-  for (auto& [name, b] : {std::pair<const char*, RolloutBench*>{"rollout/4cars_2peds_30s/no_video", &four},
-                          {"rollout/4cars_2peds_30s/video_640x480_30fps", &four_video},
-                          {"rollout/4cars_2peds_30s/video_640x480_30fps_1renderer", &four_video_one},
-                          {"rollout/30cars_4peds_20s/no_video", &thirty},
-                          {"rollout/30cars_4peds_20s/no_video_1thread", &thirty_one}}) {
+#endif
+#ifdef SWARMNAV_WITH_TORCH
+  TrainThroughput train1, train2;
+  StartupBench startup;
+#endif
+};
+
+void RegisterPlanCase(BenchSet& set, const std::string& method, const PlannerFactory& factory,
+                      const Config& config, int robots) {
+  set.cases.push_back(std::make_unique<BenchCase>(method, factory, config, robots));
+  BenchCase* c = set.cases.back().get();
+  benchmark::RegisterBenchmark(("plan/" + method + "/robots:" + std::to_string(robots)).c_str(),
+                               [c](benchmark::State& st) { c->RunPlan(st); })
+      ->Unit(benchmark::kMicrosecond);
+}
+
+// The planners' step per swarm size, the learned policy's when its checkpoint loads.
+void RegisterPlanCases(BenchSet& set, const Config& config, bool with_policy) {
+  for (const auto& m : set.methods) {
+    const PlannerFactory factory = MakePlannerFactory(m, "", config);
+    for (int n : set.sizes) RegisterPlanCase(set, m, factory, config, n);
+  }
+  if (!with_policy) return;
+  try {
+    const PlannerFactory factory = MakePlannerFactory("swarmnav", "", config);
+    for (int n : set.policy_sizes) RegisterPlanCase(set, "swarmnav", factory, config, n);
+    set.policy = true;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "bench: skipping the learned policy: %s\n", e.what());
+  }
+}
+
+void RegisterWholeRunCases(BenchSet& set, int ensemble) {
+  set.classic = std::make_unique<OrcaClassicCase>(ensemble);
+  OrcaClassicCase* classic = set.classic.get();
+  benchmark::RegisterBenchmark("orca_classic_250/whole_runs", [classic](benchmark::State& st) { classic->RunEnsemble(st); })
+      ->Iterations(1)
+      ->Unit(benchmark::kSecond);
+#ifdef SWARMNAV_BENCH_VIDEO
+  for (auto& [name, b] : {std::pair<const char*, RolloutBench*>{"rollout/4cars_2peds_30s/no_video", &set.four},
+                          {"rollout/4cars_2peds_30s/video_640x480_30fps", &set.four_video},
+                          {"rollout/4cars_2peds_30s/video_640x480_30fps_1renderer", &set.four_video_one},
+                          {"rollout/30cars_4peds_20s/no_video", &set.thirty},
+                          {"rollout/30cars_4peds_20s/no_video_1thread", &set.thirty_one}}) {
     RolloutBench* bp = b;
     benchmark::RegisterBenchmark(name, [bp](benchmark::State& st) { RolloutCase(st, *bp); })
         ->Iterations(1)
@@ -423,18 +434,23 @@ int RunBench(const BenchArgs& a) {
   }
 #endif
 #ifdef SWARMNAV_WITH_TORCH
-  TrainThroughput train1, train2;
-  StartupBench startup;
-  benchmark::RegisterBenchmark("startup/help", [&](benchmark::State& st) { StartupCase(st, startup); })
+  StartupBench* startup = &set.startup;
+  TrainThroughput* train1 = &set.train1;
+  TrainThroughput* train2 = &set.train2;
+  benchmark::RegisterBenchmark("startup/help", [startup](benchmark::State& st) { StartupCase(st, *startup); })
       ->Iterations(1)
       ->Unit(benchmark::kSecond);
-  benchmark::RegisterBenchmark("train/dense/threads:1", [&](benchmark::State& st) { TrainBench(st, 1, train1); })
+  benchmark::RegisterBenchmark("train/dense/threads:1", [train1](benchmark::State& st) { TrainBench(st, 1, *train1); })
       ->Iterations(1)
       ->Unit(benchmark::kSecond);
-  benchmark::RegisterBenchmark("train/dense/threads:2", [&](benchmark::State& st) { TrainBench(st, 2, train2); })
+  benchmark::RegisterBenchmark("train/dense/threads:2", [train2](benchmark::State& st) { TrainBench(st, 2, *train2); })
       ->Iterations(1)
       ->Unit(benchmark::kSecond);
 #endif
+}
+
+// Runs the registered benchmarks matching --filter; a bad or empty pattern is refused.
+void RunRegistered(const BenchArgs& a, CollectingReporter& reporter) {
   std::string min_time = "--benchmark_min_time=" + std::to_string(a.min_time);
   try {
     const std::regex check(a.filter);  // Google Benchmark would report a bad pattern and run nothing
@@ -445,28 +461,33 @@ int RunBench(const BenchArgs& a) {
   std::vector<char*> argv = {const_cast<char*>("swarmnav-bench"), min_time.data(), filter.data()};
   int argc = static_cast<int>(argv.size());
   benchmark::Initialize(&argc, argv.data());
-  CollectingReporter reporter;
   if (benchmark::RunSpecifiedBenchmarks(&reporter) == 0)
     throw InputError("--filter: '" + a.filter + "' matches no benchmark (swarmnav bench --filter . runs them all)");
+}
 
+void PrintPlanSummary(const BenchSet& set, const CollectingReporter& reporter) {
   std::printf("\nPer robot-step cost and ratios (baselines measured in this run):\n");
   std::printf("%-10s %7s %14s %16s %14s\n", "method", "robots", "us/robot-step", "x vs 10 robots", "x vs ORCA");
   auto get = [&](const std::string& m, int n) {
     auto it = reporter.seconds.find("plan/" + m + "/robots:" + std::to_string(n));
     return it == reporter.seconds.end() ? std::nan("") : it->second * 1e6 / n;
   };
-  std::vector<std::string> all = methods;
-  if (policy) all.push_back("swarmnav");
+  std::vector<std::string> all = set.methods;
+  if (set.policy) all.push_back("swarmnav");
   for (const auto& m : all) {
-    const auto& ns = m == "swarmnav" ? policy_sizes : sizes;
+    const auto& ns = m == "swarmnav" ? set.policy_sizes : set.sizes;
     for (int n : ns) {
       const double us = get(m, n);
       if (std::isnan(us)) continue;
       std::printf("%-10s %7d %14.3f %16.2f %14.2f\n", m.c_str(), n, us, us / get(m, 10), us / get("orca", n));
     }
   }
-  PrintClassicSummary(classic);
+}
+
 #ifdef SWARMNAV_WITH_TORCH
+void PrintTrainAndStartupSummary(const BenchSet& set) {
+  const TrainThroughput& train1 = set.train1;
+  const TrainThroughput& train2 = set.train2;
   if (!std::isnan(train1.collect) || !std::isnan(train2.collect)) {
     std::printf("\nTraining throughput (4 PPO epochs, 8 worlds of 20-40 robots, robot-steps per wall second):\n");
     std::printf("%-8s %14s %14s\n", "threads", "collection", "PPO update");
@@ -476,50 +497,78 @@ int RunBench(const BenchArgs& a) {
       std::printf("2 threads vs 1: collection %.2fx, update %.2fx\n", train2.collect / train1.collect,
                   train2.update / train1.update);
   }
+  const StartupBench& startup = set.startup;
   if (!std::isnan(startup.plain)) {
     std::printf("\nStart-up (`swarmnav --help`, spawn to exit, median of 9; libtorch is loaded only by training):\n");
     std::printf("  swarmnav                                   %7.3f s\n", startup.plain);
     std::printf("  with libtorch preloaded (as when linked)   %7.3f s   %.1fx the start-up of swarmnav\n",
                 startup.with_torch, startup.with_torch / startup.plain);
   }
+}
+#endif
+
+#ifdef SWARMNAV_BENCH_VIDEO
+void PrintRolloutRow(const char* name, const RolloutBench& b) {
+  std::printf("  %-58s %6.2f s wall  %6.2fx real time", name, b.wall_time, b.sim_time / b.wall_time);
+  if (b.video) std::printf("  %5.1f frames per wall second", b.frames / b.wall_time);
+  if (b.repeats > 1)
+    std::printf("  (median of %d runs; %.2f-%.2fx)", b.repeats, b.sim_time / b.slowest, b.sim_time / b.fastest);
+  std::printf("\n");
+  const RolloutProfile& p = b.profile;
+  const double w = p.wall / 100.0;
+  if (!std::isnan(b.plain) && !std::isnan(b.plugin)) {
+    const double stepping = p.physics + b.plugin;
+    std::printf("    the engine plugin's share of mj_step: %.1f %% (%.3f of %.3f s); plain mj_step of the scene without the "
+                "plugin %.3f s: mj_step with it %.2fx\n",
+                100.0 * b.plugin / stepping, b.plugin, stepping, b.plain, stepping / b.plain);
+  }
+  std::printf("    profile (%% of wall): physics %.1f, LiDAR rays %.1f, readout %.1f, perception %.1f, "
+              "planner %.1f, control+safety %.1f, pedestrians %.1f, bookkeeping %.1f, video %.1f, setup (load, "
+              "attach) %.1f; accounted %.1f\n",
+              p.physics / w, p.sensors / w, p.measure / w, p.perception / w, p.planner / w, p.control / w,
+              p.pedestrians / w, p.bookkeeping / w, p.video / w, b.setup / w, (p.accounted() + b.setup) / w);
+}
+
+void PrintRolloutSummary(const BenchSet& set) {
+  const std::pair<const char*, const RolloutBench*> rows[] = {
+      {"4 cars + 2 pedestrians, 30 s (real_circle_pedestrians)", &set.four},
+      {"  the same with a 640x480 30 fps mp4", &set.four_video},
+      {"  the same mp4 with 1 renderer (--render-threads 1)", &set.four_video_one},
+      {"30 cars + 4 pedestrians, 20 s (generated circle, 12 m)", &set.thirty},
+      {"  the same on 1 thread (--threads 1)", &set.thirty_one}};
+  bool any = false;
+  for (const auto& row : rows) any = any || !std::isnan(row.second->wall_time);
+  if (!any) return;
+  std::printf("\nMuJoCo rollouts (ORCA brain, 72-ray LiDAR, whole control loop; simulated / wall seconds; per-car work\n"
+              "on 2 threads and video frames by 2 renderers as `swarmnav rollout` runs them, physics and planner on one):\n");
+  for (const auto& [name, b] : rows)
+    if (!std::isnan(b->wall_time)) PrintRolloutRow(name, *b);
+  auto ratio = [](const char* what, const RolloutBench& num, const RolloutBench& den) {
+    if (!std::isnan(num.wall_time) && !std::isnan(den.wall_time))
+      std::printf("  %s wall time: %.2fx\n", what, num.wall_time / den.wall_time);
+  };
+  ratio("video / no video", set.four_video, set.four);
+  ratio("video, 1 renderer / 2 renderers", set.four_video_one, set.four_video);
+  ratio("30 cars, 1 thread / 2 threads", set.thirty_one, set.thirty);
+}
+#endif
+
+// bench, top to bottom: register the cases, run those --filter selects, print the ratio summaries.
+int RunBench(const BenchArgs& a) {
+  const Config config = LoadCliConfig(a.config);
+  BenchSet set;
+  set.methods = SplitList(a.methods);
+  RegisterPlanCases(set, config, a.with_policy);
+  RegisterWholeRunCases(set, a.ensemble);
+  CollectingReporter reporter;
+  RunRegistered(a, reporter);
+  PrintPlanSummary(set, reporter);
+  PrintClassicSummary(*set.classic);
+#ifdef SWARMNAV_WITH_TORCH
+  PrintTrainAndStartupSummary(set);
 #endif
 #ifdef SWARMNAV_BENCH_VIDEO
-  if (!std::isnan(four.wall_time) || !std::isnan(thirty.wall_time) || !std::isnan(four_video.wall_time) || !std::isnan(four_video_one.wall_time) ||
-      !std::isnan(thirty_one.wall_time)) {
-    std::printf("\nMuJoCo rollouts (ORCA brain, 72-ray LiDAR, whole control loop; simulated / wall seconds; per-car work\n"
-                "on 2 threads and video frames by 2 renderers as `swarmnav rollout` runs them, physics and planner on one):\n");
-    for (const auto& [name, b] : {std::pair<const char*, const RolloutBench*>{"4 cars + 2 pedestrians, 30 s (real_circle_pedestrians)", &four},
-                                  {"  the same with a 640x480 30 fps mp4", &four_video},
-                                  {"  the same mp4 with 1 renderer (--render-threads 1)", &four_video_one},
-                                  {"30 cars + 4 pedestrians, 20 s (generated circle, 12 m)", &thirty},
-                                  {"  the same on 1 thread (--threads 1)", &thirty_one}}) {
-      if (std::isnan(b->wall_time)) continue;
-      std::printf("  %-58s %6.2f s wall  %6.2fx real time", name, b->wall_time, b->sim_time / b->wall_time);
-      if (b->video) std::printf("  %5.1f frames per wall second", b->frames / b->wall_time);
-      if (b->repeats > 1)
-        std::printf("  (median of %d runs; %.2f-%.2fx)", b->repeats, b->sim_time / b->slowest, b->sim_time / b->fastest);
-      std::printf("\n");
-      const RolloutProfile& p = b->profile;
-      const double w = p.wall / 100.0;
-      if (!std::isnan(b->plain) && !std::isnan(b->plugin)) {
-        const double stepping = p.physics + b->plugin;
-        std::printf("    the engine plugin's share of mj_step: %.1f %% (%.3f of %.3f s); plain mj_step of the scene without the "
-                    "plugin %.3f s: mj_step with it %.2fx\n",
-                    100.0 * b->plugin / stepping, b->plugin, stepping, b->plain, stepping / b->plain);
-      }
-      std::printf("    profile (%% of wall): physics %.1f, LiDAR rays %.1f, readout %.1f, perception %.1f, "
-                  "planner %.1f, control+safety %.1f, pedestrians %.1f, bookkeeping %.1f, video %.1f, setup (load, "
-                  "attach) %.1f; accounted %.1f\n",
-                  p.physics / w, p.sensors / w, p.measure / w, p.perception / w, p.planner / w, p.control / w,
-                  p.pedestrians / w, p.bookkeeping / w, p.video / w, b->setup / w, (p.accounted() + b->setup) / w);
-    }
-    if (!std::isnan(four.wall_time) && !std::isnan(four_video.wall_time))
-      std::printf("  video / no video wall time: %.2fx\n", four_video.wall_time / four.wall_time);
-    if (!std::isnan(four_video.wall_time) && !std::isnan(four_video_one.wall_time))
-      std::printf("  video, 1 renderer / 2 renderers wall time: %.2fx\n", four_video_one.wall_time / four_video.wall_time);
-    if (!std::isnan(thirty.wall_time) && !std::isnan(thirty_one.wall_time))
-      std::printf("  30 cars, 1 thread / 2 threads wall time: %.2fx\n", thirty_one.wall_time / thirty.wall_time);
-  }
+  PrintRolloutSummary(set);
 #endif
   return 0;
 }

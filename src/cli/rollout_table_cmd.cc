@@ -35,84 +35,72 @@ struct TableArgs {
 // The scene's name in the table: its file stem (as regress names scenes).
 std::string Stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
-int RunTable(const TableArgs& a) {
-  const auto lock = LockOutput(a.out + "/" + a.name + ".md", "--out", false);
-  RecoverCommit(a.out + "/" + a.name + ".md");  // a killed earlier run: complete its set of files first
-  for (const char* f : {".md", ".csv"}) ResolveOutput(a.out + "/" + a.name + f, "--out");
-  if (a.seeds < 1) throw InputError("--seeds: must be >= 1");
-  if (a.threads < 1) throw InputError("--threads: must be >= 1");
+// The scenes of --scenes, resolved; refused when empty or when two share a file stem (rows are named by it).
+std::vector<std::string> TableScenes(const TableArgs& a) {
   std::vector<std::string> scenes;
   for (const std::string& item : SplitList(a.scenes)) scenes.push_back(ResolveDataPath(item));
   if (scenes.empty()) throw InputError("--scenes: empty list");
-  // Rows are named by the file stem: two scenes of one stem would be merged into one row.
   for (size_t i = 0; i < scenes.size(); ++i)
     for (size_t j = 0; j < i; ++j)
       if (Stem(scenes[i]) == Stem(scenes[j]))
         throw InputError("--scenes: " + scenes[j] + " and " + scenes[i] + " have the same name '" + Stem(scenes[i]) +
                          "' (the table's rows are named by it)");
-  struct Job {
-    size_t scene;
-    uint64_t seed;
-  };
-  std::vector<Job> jobs;
-  for (size_t s = 0; s < scenes.size(); ++s)
-    for (int k = 0; k < a.seeds; ++k) jobs.push_back({s, static_cast<uint64_t>(a.first_seed + k)});
-  // Fail early on a bad scene or checkpoint: one short rollout per scene on this thread.
-  for (const std::string& scene : scenes) {
-    RolloutOptions o;
-    o.scene = scene;
-    o.planner = a.planner;
-    o.policy = a.policy;
-    o.extra_options = a.extra;
-    o.seconds = 0.1;
-    o.planner_factory = MakePluginBrain;
-    RunRollout(o);
-  }
+  return scenes;
+}
+
+RolloutOptions TableRun(const TableArgs& a, const std::string& scene, double seconds, uint64_t seed) {
+  RolloutOptions o;
+  o.scene = scene;
+  o.planner = a.planner;
+  o.policy = a.policy;
+  o.extra_options = a.extra;
+  o.seconds = seconds;
+  o.seed = seed;
+  o.planner_factory = MakePluginBrain;
+  return o;
+}
+
+// Every scene x seed, scene-major (run j is scene j / seeds, seed first_seed + j % seeds). A bad scene
+// or checkpoint fails early: one short rollout per scene on this thread first.
+std::vector<RolloutOptions> TableRuns(const TableArgs& a, const std::vector<std::string>& scenes) {
+  for (const std::string& scene : scenes) RunRollout(TableRun(a, scene, 0.1, 0));
   std::vector<RolloutOptions> runs;
-  for (const Job& job : jobs) {
-    RolloutOptions o;
-    o.scene = scenes[job.scene];
-    o.planner = a.planner;
-    o.policy = a.policy;
-    o.extra_options = a.extra;
-    o.seconds = a.seconds;
-    o.seed = job.seed;
-    o.planner_factory = MakePluginBrain;
-    runs.push_back(std::move(o));
-  }
+  for (const std::string& scene : scenes)
+    for (int k = 0; k < a.seeds; ++k) runs.push_back(TableRun(a, scene, a.seconds, static_cast<uint64_t>(a.first_seed + k)));
+  return runs;
+}
+
+std::vector<RolloutResult> RunTableRuns(const TableArgs& a, const std::vector<RolloutOptions>& runs, size_t scenes) {
   const std::string label = "[rollout-table " + (a.planner.empty() ? std::string("scene planners") : a.planner) + "]";
   if (dist::IsRoot())
-    std::fprintf(stderr, "%s %zu rollouts (%zu scenes x %d seeds) on %d thread(s)\n", label.c_str(), runs.size(),
-                 scenes.size(), a.seeds, a.threads);
+    std::fprintf(stderr, "%s %zu rollouts (%zu scenes x %d seeds) on %d thread(s)\n", label.c_str(), runs.size(), scenes,
+                 a.seeds, a.threads);
   std::atomic<int> finished{0};
   const auto started = std::chrono::steady_clock::now();
-  std::vector<RolloutResult> results;
-  {
-    const Heartbeat heartbeat([&] {
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      return label + " " + std::to_string(finished.load()) + "/" + std::to_string(runs.size()) + " rollouts done, " +
-             std::to_string(static_cast<int>(s)) + " s";
-    });
-    results = RunRollouts(runs, a.threads, [&](int done, int total) {
-      finished = done;
-      ReportProgress(label + " rollout", done, total);
-    });
-  }
+  const Heartbeat heartbeat([&] {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return label + " " + std::to_string(finished.load()) + "/" + std::to_string(runs.size()) + " rollouts done, " +
+           std::to_string(static_cast<int>(s)) + " s";
+  });
+  return RunRollouts(runs, a.threads, [&](int done, int total) {
+    finished = done;
+    ReportProgress(label + " rollout", done, total);
+  });
+}
 
-  std::ostringstream md, csv;
+// The Markdown rows (one per scene) and the CSV (one row per run) of the results.
+void TableRows(const std::vector<std::string>& scenes, int seeds, const std::vector<RolloutResult>& results,
+               std::ostringstream& md, std::ostringstream& csv) {
   md << "| Scene | Success (all cars at goal, 0 collisions) | Runs with a collision | Collision events | "
         "All arrived | Mean arrival time of the last car [s] | Min car–car centre distance [m] | "
         "Safety-filter interventions per run | Brain ms/step |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
-  csv << swarmnav::CsvSchemaLine("swarmnav.rollout_table.csv")
-      << "scene,seed,success,collisions,arrived,agents,last_arrival_s,min_separation_m,compute_ms_mean,"
-         "safety_interventions\n";
+  csv << CsvSchemaLine("swarmnav.rollout_table.csv") << CsvHeader("swarmnav.rollout_table.csv");
   for (size_t s = 0; s < scenes.size(); ++s) {
     int ok = 0, with_collision = 0, events = 0, all_arrived = 0, n = 0;
     double last_sum = 0.0, min_sep = kInfinity, ms = 0.0;
     long long interventions = 0;
-    for (size_t j = 0; j < jobs.size(); ++j) {
-      if (jobs[j].scene != s) continue;
+    for (size_t j = s * static_cast<size_t>(seeds); j < (s + 1) * static_cast<size_t>(seeds); ++j) {
       const RolloutResult& r = results[j];
       ++n;
       ok += r.success;
@@ -143,6 +131,10 @@ int RunTable(const TableArgs& a) {
                   n, arrival, min_sep, static_cast<double>(interventions) / n, ms / n);
     md << row;
   }
+}
+
+// The Markdown document: what ran, the command that reproduces it, the rows.
+std::string TableDocument(const TableArgs& a, const std::string& rows) {
   std::ostringstream doc;
   const bool default_scenes = a.scenes == TableArgs{}.scenes;
   doc << "# MuJoCo rollouts: " << (a.planner.empty() ? std::string("each scene's planner (swarmnav/planner)") : a.planner)
@@ -157,8 +149,23 @@ int RunTable(const TableArgs& a) {
       << (a.planner.empty() ? "" : " --planner " + a.planner) << (a.policy.empty() ? "" : " --policy " + a.policy) << " --seeds " << a.seeds << " --first-seed "
       << a.first_seed << (a.seconds > 0.0 ? " --seconds " + Num(a.seconds) : "") << (a.extra.empty() ? "" : " --set \"" + a.extra + "\"")
       << " --out " << a.out << " --name " << a.name << "`.\n\n"
-      << md.str();
-  WriteFilesAtomic({{a.out + "/" + a.name + ".md", doc.str()}, {a.out + "/" + a.name + ".csv", csv.str()}});
+      << rows;
+  return doc.str();
+}
+
+// rollout-table, top to bottom: check the outputs and scenes, run every scene x seed, write the table.
+int RunTable(const TableArgs& a) {
+  const auto lock = LockOutput(a.out + "/" + a.name + ".md", "--out", false);
+  RecoverCommit(a.out + "/" + a.name + ".md");  // a killed earlier run: complete its set of files first
+  for (const char* f : {".md", ".csv"}) ResolveOutput(a.out + "/" + a.name + f, "--out");
+  if (a.seeds < 1) throw InputError("--seeds: must be >= 1");
+  if (a.threads < 1) throw InputError("--threads: must be >= 1");
+  const std::vector<std::string> scenes = TableScenes(a);
+  const std::vector<RolloutOptions> runs = TableRuns(a, scenes);
+  const std::vector<RolloutResult> results = RunTableRuns(a, runs, scenes.size());
+  std::ostringstream md, csv;
+  TableRows(scenes, a.seeds, results, md, csv);
+  WriteFilesAtomic({{a.out + "/" + a.name + ".md", TableDocument(a, md.str())}, {a.out + "/" + a.name + ".csv", csv.str()}});
   std::printf("%s\nwrote %s/%s.md and .csv\n", md.str().c_str(), a.out.c_str(), a.name.c_str());
   return 0;
 }

@@ -136,146 +136,166 @@ std::vector<OutputField> GapFields() {
   return f;
 }
 
+std::vector<OutputField> Table2CsvFields() {
+  return {{"map_m", "m", "arena side L"},
+          {"robots", "", "robots"},
+          {"obstacles", "", "dynamic obstacles"},
+          {"metric", "", "success_rate, avg_speed, avg_distance or avg_compute_ms"},
+          {"method", "", "the method"},
+          {"ours", "", "our value (unit of the metric: -, m/s, m, ms)"},
+          {"paper", "", "the paper's value (empty where the paper has none)"}};
+}
+
+std::vector<OutputField> GeneralisationCsvFields() {
+  return {{"row", "", "the row's name (--rows file)"},
+          {"method", "", "the method"},
+          {"success_rate", "", "share of trials with every robot at its goal and no collision"},
+          {"collision_rate", "", "share of trials ended by a collision"},
+          {"timeout_rate", "", "share of trials ended by the time limit"},
+          {"avg_speed", "m/s", "mean speed over successful trials (empty: none)"}};
+}
+
+std::vector<OutputField> EvalTraceCsvFields() {
+  return {{"time", "s", "simulated time"},
+          {"agent", "", "robot<i> or obstacle<j>"},
+          {"kind", "", "robot or obstacle"},
+          {"x", "m", "position"},
+          {"y", "m", ""},
+          {"vx", "m/s", "velocity (robots)"},
+          {"vy", "m/s", ""},
+          {"goal_x", "m", "goal (robots)"},
+          {"goal_y", "m", ""},
+          {"radius", "m", "(empty: the world's radius)"}};
+}
+
+std::vector<OutputField> RolloutTableCsvFields() {
+  return {{"scene", "", "scene file stem"},
+          {"seed", "", "run seed"},
+          {"success", "", "1: every car at its goal with no collision"},
+          {"collisions", "", "collision events"},
+          {"arrived", "", "cars that arrived"},
+          {"agents", "", "cars"},
+          {"last_arrival_s", "s", "arrival time of the last car (-1: not all arrived)"},
+          {"min_separation_m", "m", "smallest car-car centre distance"},
+          {"compute_ms_mean", "ms", "brain time per control step"},
+          {"safety_interventions", "", "control steps (all cars) in which a SafetyFilter adjusted, braked or recovered"}};
+}
+
+std::vector<OutputField> TrajectoriesCsvFields() {
+  return {{"time", "s", "simulated time"},
+          {"agent", "", "car prefix or pedestrian name"},
+          {"x", "m", "position"},
+          {"y", "m", ""},
+          {"heading", "rad", "yaw"},
+          {"cmd_vx", "m/s", "the planner's velocity command (after the onboard stages; 0 for pedestrians)"},
+          {"cmd_vy", "m/s", ""},
+          {"vx", "m/s", "measured velocity"},
+          {"vy", "m/s", ""},
+          {"speed", "m/s", "commanded speed of the rear axle (pedestrians: walking speed)"},
+          {"steering", "rad", "commanded bicycle-model steering angle"},
+          {"kind", "", "car or pedestrian"},
+          {"safety", "", "what the safety filter did: pass, adjusted, braking, recovering (empty for pedestrians)"}};
+}
+
+std::vector<OutputField> TrainCsvFields() {
+  return {{"stage", "", "stage index (0 = the config's first)"},
+          {"stage_name", "", "the stage's name"},
+          {"epoch", "", "epoch within the stage"},
+          {"total_epochs", "", "epochs of the whole run so far"},
+          {"env_steps", "", "robot-steps collected so far"},
+          {"wall_s", "s", "wall time of this process's run so far"},
+          {"mean_reward", "", "mean per-step reward of the batch (before reward_scale)"},
+          {"episode_return", "", "mean return of the episodes that ended in the batch"},
+          {"episodes", "", "episodes that ended in the batch"},
+          {"train_success", "", "share of those episodes' worlds with every robot arrived"},
+          {"arrive_frac", "", "share of ended robot episodes that arrived"},
+          {"collide_frac", "", "share of ended robot episodes that collided"},
+          {"pg_loss", "", "PPO policy loss (last update epoch)"},
+          {"v_loss", "", "value loss"},
+          {"entropy", "", "policy entropy"},
+          {"approx_kl", "", "approximate KL of the update"},
+          {"clip_frac", "", "share of clipped ratios"},
+          {"explained_var", "", "explained variance of the value targets"},
+          {"rollout_s", "s", "wall time collecting the batch"},
+          {"update_s", "s", "wall time of the PPO update"},
+          {"eval_success", "", "success rate of this epoch's evaluation (nan: none this epoch)"}};
+}
+
+std::vector<OutputField> EventsCsvFields() {
+  return {{"time", "s", "simulated time"},
+          {"agent", "", "car prefix"},
+          {"event", "", "goal_reached, collision, ..."},
+          {"other", "", "what it collided with (empty otherwise)"}};
+}
+
+std::vector<OutputField> GeneralisationFields() {
+  std::vector<OutputField> f = TableFields();
+  f.push_back({"results[].row", "", "the row's name (--rows file)"});
+  return f;
+}
+
+std::vector<OutputField> RolloutMetricsFields() {
+  std::vector<OutputField> f = SchemaMembers();
+  const std::vector<OutputField> rest = {
+      {"scene", "", "the scene file"},
+      {"planner", "", "what the cars ran"},
+      {"mujoco_version", "", "the MuJoCo library that ran it (mj_versionString)"},
+      {"seed", "", "run seed"},
+      {"success", "", "every car at its goal, no collision, healthy simulation"},
+      {"collisions", "", "collision events (car-car, car-obstacle, car-pedestrian)"},
+      {"time_limit", "s", "the run's limit"},
+      {"sim_time", "s", "simulated time"},
+      {"wall_time", "s", "wall time of the run"},
+      {"real_time_factor", "", "sim_time / wall_time"},
+      {"min_separation", "m", "smallest car-car centre distance (null: one car)"},
+      {"min_pedestrian_separation", "m", "smallest car-pedestrian centre distance (null: none)"},
+      {"compute_time_per_control_step_ms.mean", "ms", "brain (perception, planner, controller) time per control step"},
+      {"compute_time_per_control_step_ms.max", "ms", "its maximum"},
+      {"control_steps", "", "control steps run"},
+      {"health", "", "ok, or why the simulation was unhealthy (contact buffer full, NaN, reset)"},
+      {"threads", "", "threads for each control step's per-car work (LiDAR rays, perception, control); wall times only"},
+      {"profile.wall_s", "s", "the stepping loop's wall time (= wall_time); the parts below add up to it"},
+      {"profile.physics_s", "s", "mj_step1 + mj_step2 with sensors off: collisions, constraint solver, integration"},
+      {"profile.sensors_s", "s", "rangefinders and pose sensors (mj_sensorPos with the LiDAR rays cast by sim/lidar_caster.h, mj_sensorVel) at the control rate"},
+      {"profile.measure_s", "s", "sensor readout into the cars' measurements, LiDAR noise"},
+      {"profile.perception_s", "s", "localisation, LiDAR perception, stuck escape, keep-right, the planner's view"},
+      {"profile.planner_s", "s", "the planner or policy"},
+      {"profile.control_s", "s", "goal approach, Ackermann controller, safety filter"},
+      {"profile.pedestrians_s", "s", "pedestrian drivers"},
+      {"profile.bookkeeping_s", "s", "health checks, trajectory rows, arrivals, contacts, collision events"},
+      {"profile.video_s", "s", "rendering and encoding (0 without --video / --frames)"},
+      {"profile.unaccounted_s", "s", "wall_s minus the parts (timers, loop overhead)"},
+      {"agents[].name", "", "car prefix"},
+      {"agents[].reached", "", "whether it arrived"},
+      {"agents[].arrival_time", "s", "when (null: it did not)"},
+      {"agents[].path_length", "m", "distance driven"},
+      {"agents[].average_speed", "m/s", "path length / time driven"},
+      {"agents[].collisions", "", "its collision events"},
+      {"agents[].safety_steps.adjusted", "", "control steps in which the safety filter changed the command"},
+      {"agents[].safety_steps.braking", "", "... braked"},
+      {"agents[].safety_steps.recovering", "", "... backed off"},
+  };
+  f.insert(f.end(), rest.begin(), rest.end());
+  return f;
+}
+
 std::vector<OutputSchema> MakeSchemas() {
   return {
       {"swarmnav.eval", 1, "json", "`swarmnav eval --json FILE`", EvalFields()},
-      {"swarmnav.table2", 1, "json", "`table2.json` of `swarmnav table2` (one swarmnav.eval result per row and method)",
-       TableFields()},
-      {"swarmnav.table2.csv", 1, "csv", "`table2.csv` of `swarmnav table2`",
-       {{"map_m", "m", "arena side L"},
-        {"robots", "", "robots"},
-        {"obstacles", "", "dynamic obstacles"},
-        {"metric", "", "success_rate, avg_speed, avg_distance or avg_compute_ms"},
-        {"method", "", "the method"},
-        {"ours", "", "our value (unit of the metric: -, m/s, m, ms)"},
-        {"paper", "", "the paper's value (empty where the paper has none)"}}},
+      {"swarmnav.table2", 1, "json", "`table2.json` of `swarmnav table2` (one swarmnav.eval result per row and method)", TableFields()},
+      {"swarmnav.table2.csv", 1, "csv", "`table2.csv` of `swarmnav table2`", Table2CsvFields()},
       {"swarmnav.generalisation", 1, "json",
        "`generalisation.json` of `swarmnav generalisation` (one swarmnav.eval result per row and method, with "
-       "`results[].row`, the row's name)",
-       [] {
-         std::vector<OutputField> f = TableFields();
-         f.push_back({"results[].row", "", "the row's name (--rows file)"});
-         return f;
-       }()},
-      {"swarmnav.generalisation.csv", 1, "csv", "`generalisation.csv` of `swarmnav generalisation`",
-       {{"row", "", "the row's name (--rows file)"},
-        {"method", "", "the method"},
-        {"success_rate", "", "share of trials with every robot at its goal and no collision"},
-        {"collision_rate", "", "share of trials ended by a collision"},
-        {"timeout_rate", "", "share of trials ended by the time limit"},
-        {"avg_speed", "m/s", "mean speed over successful trials (empty: none)"}}},
-      {"swarmnav.table3", 1, "json", "`<name>.json` of `swarmnav table3` (one swarmnav.eval result per cell)",
-       TableFields()},
-      {"swarmnav.eval.trace.csv", 1, "csv", "`swarmnav eval --trace FILE` (one row per body and step of the traced trial)",
-       {{"time", "s", "simulated time"},
-        {"agent", "", "robot<i> or obstacle<j>"},
-        {"kind", "", "robot or obstacle"},
-        {"x", "m", "position"},
-        {"y", "m", ""},
-        {"vx", "m/s", "velocity (robots)"},
-        {"vy", "m/s", ""},
-        {"goal_x", "m", "goal (robots)"},
-        {"goal_y", "m", ""},
-        {"radius", "m", "(empty: the world's radius)"}}},
-      {"swarmnav.rollout_table.csv", 2, "csv", "`<name>.csv` of `swarmnav rollout-table` (one row per scene and seed)",
-       {{"scene", "", "scene file stem"},
-        {"seed", "", "run seed"},
-        {"success", "", "1: every car at its goal with no collision"},
-        {"collisions", "", "collision events"},
-        {"arrived", "", "cars that arrived"},
-        {"agents", "", "cars"},
-        {"last_arrival_s", "s", "arrival time of the last car (-1: not all arrived)"},
-        {"min_separation_m", "m", "smallest car-car centre distance"},
-        {"compute_ms_mean", "ms", "brain time per control step"},
-        {"safety_interventions", "", "control steps (all cars) in which a SafetyFilter adjusted, braked or recovered"}}},
-      {"swarmnav.rollout.metrics", 1, "json", "`metrics.json` of `swarmnav rollout` (and of each rollout-table run)",
-       [] {
-         std::vector<OutputField> f = SchemaMembers();
-         const std::vector<OutputField> rest = {
-             {"scene", "", "the scene file"},
-             {"planner", "", "what the cars ran"},
-             {"mujoco_version", "", "the MuJoCo library that ran it (mj_versionString)"},
-             {"seed", "", "run seed"},
-             {"success", "", "every car at its goal, no collision, healthy simulation"},
-             {"collisions", "", "collision events (car-car, car-obstacle, car-pedestrian)"},
-             {"time_limit", "s", "the run's limit"},
-             {"sim_time", "s", "simulated time"},
-             {"wall_time", "s", "wall time of the run"},
-             {"real_time_factor", "", "sim_time / wall_time"},
-             {"min_separation", "m", "smallest car-car centre distance (null: one car)"},
-             {"min_pedestrian_separation", "m", "smallest car-pedestrian centre distance (null: none)"},
-             {"compute_time_per_control_step_ms.mean", "ms", "brain (perception, planner, controller) time per control step"},
-             {"compute_time_per_control_step_ms.max", "ms", "its maximum"},
-             {"control_steps", "", "control steps run"},
-             {"health", "", "ok, or why the simulation was unhealthy (contact buffer full, NaN, reset)"},
-             {"threads", "", "threads for each control step's per-car work (LiDAR rays, perception, control); wall times only"},
-             {"profile.wall_s", "s", "the stepping loop's wall time (= wall_time); the parts below add up to it"},
-             {"profile.physics_s", "s", "mj_step1 + mj_step2 with sensors off: collisions, constraint solver, integration"},
-             {"profile.sensors_s", "s", "rangefinders and pose sensors (mj_sensorPos with the LiDAR rays cast by sim/lidar_caster.h, mj_sensorVel) at the control rate"},
-             {"profile.measure_s", "s", "sensor readout into the cars' measurements, LiDAR noise"},
-             {"profile.perception_s", "s", "localisation, LiDAR perception, stuck escape, keep-right, the planner's view"},
-             {"profile.planner_s", "s", "the planner or policy"},
-             {"profile.control_s", "s", "goal approach, Ackermann controller, safety filter"},
-             {"profile.pedestrians_s", "s", "pedestrian drivers"},
-             {"profile.bookkeeping_s", "s", "health checks, trajectory rows, arrivals, contacts, collision events"},
-             {"profile.video_s", "s", "rendering and encoding (0 without --video / --frames)"},
-             {"profile.unaccounted_s", "s", "wall_s minus the parts (timers, loop overhead)"},
-             {"agents[].name", "", "car prefix"},
-             {"agents[].reached", "", "whether it arrived"},
-             {"agents[].arrival_time", "s", "when (null: it did not)"},
-             {"agents[].path_length", "m", "distance driven"},
-             {"agents[].average_speed", "m/s", "path length / time driven"},
-             {"agents[].collisions", "", "its collision events"},
-             {"agents[].safety_steps.adjusted", "", "control steps in which the safety filter changed the command"},
-             {"agents[].safety_steps.braking", "", "... braked"},
-             {"agents[].safety_steps.recovering", "", "... backed off"},
-         };
-         f.insert(f.end(), rest.begin(), rest.end());
-         return f;
-       }()},
-      {"swarmnav.gap", 1, "json", "`gap.json` of `swarmnav gap` (the same episodes in the 2-D world and in MuJoCo)",
-       GapFields()},
-      {"swarmnav.rollout.trajectories.csv", 1, "csv", "`trajectories.csv` of `swarmnav rollout` (one row per body and control step)",
-       {{"time", "s", "simulated time"},
-        {"agent", "", "car prefix or pedestrian name"},
-        {"x", "m", "position"},
-        {"y", "m", ""},
-        {"heading", "rad", "yaw"},
-        {"cmd_vx", "m/s", "the planner's velocity command (after the onboard stages; 0 for pedestrians)"},
-        {"cmd_vy", "m/s", ""},
-        {"vx", "m/s", "measured velocity"},
-        {"vy", "m/s", ""},
-        {"speed", "m/s", "commanded speed of the rear axle (pedestrians: walking speed)"},
-        {"steering", "rad", "commanded bicycle-model steering angle"},
-        {"kind", "", "car or pedestrian"},
-        {"safety", "", "what the safety filter did: pass, adjusted, braking, recovering (empty for pedestrians)"}}},
-      {"swarmnav.train.csv", 1, "csv", "`train.csv` of `swarmnav train` (one row per epoch)",
-       {{"stage", "", "stage index (0 = the config's first)"},
-        {"stage_name", "", "the stage's name"},
-        {"epoch", "", "epoch within the stage"},
-        {"total_epochs", "", "epochs of the whole run so far"},
-        {"env_steps", "", "robot-steps collected so far"},
-        {"wall_s", "s", "wall time of this process's run so far"},
-        {"mean_reward", "", "mean per-step reward of the batch (before reward_scale)"},
-        {"episode_return", "", "mean return of the episodes that ended in the batch"},
-        {"episodes", "", "episodes that ended in the batch"},
-        {"train_success", "", "share of those episodes' worlds with every robot arrived"},
-        {"arrive_frac", "", "share of ended robot episodes that arrived"},
-        {"collide_frac", "", "share of ended robot episodes that collided"},
-        {"pg_loss", "", "PPO policy loss (last update epoch)"},
-        {"v_loss", "", "value loss"},
-        {"entropy", "", "policy entropy"},
-        {"approx_kl", "", "approximate KL of the update"},
-        {"clip_frac", "", "share of clipped ratios"},
-        {"explained_var", "", "explained variance of the value targets"},
-        {"rollout_s", "s", "wall time collecting the batch"},
-        {"update_s", "s", "wall time of the PPO update"},
-        {"eval_success", "", "success rate of this epoch's evaluation (nan: none this epoch)"}}},
-      {"swarmnav.rollout.events.csv", 1, "csv", "`events.csv` of `swarmnav rollout`",
-       {{"time", "s", "simulated time"},
-        {"agent", "", "car prefix"},
-        {"event", "", "goal_reached, collision, ..."},
-        {"other", "", "what it collided with (empty otherwise)"}}},
+       "`results[].row`, the row's name)", GeneralisationFields()},
+      {"swarmnav.generalisation.csv", 1, "csv", "`generalisation.csv` of `swarmnav generalisation`", GeneralisationCsvFields()},
+      {"swarmnav.table3", 1, "json", "`<name>.json` of `swarmnav table3` (one swarmnav.eval result per cell)", TableFields()},
+      {"swarmnav.eval.trace.csv", 1, "csv", "`swarmnav eval --trace FILE` (one row per body and step of the traced trial)", EvalTraceCsvFields()},
+      {"swarmnav.rollout_table.csv", 2, "csv", "`<name>.csv` of `swarmnav rollout-table` (one row per scene and seed)", RolloutTableCsvFields()},
+      {"swarmnav.rollout.metrics", 1, "json", "`metrics.json` of `swarmnav rollout` (and of each rollout-table run)", RolloutMetricsFields()},
+      {"swarmnav.gap", 1, "json", "`gap.json` of `swarmnav gap` (the same episodes in the 2-D world and in MuJoCo)", GapFields()},
+      {"swarmnav.rollout.trajectories.csv", 1, "csv", "`trajectories.csv` of `swarmnav rollout` (one row per body and control step)", TrajectoriesCsvFields()},
+      {"swarmnav.train.csv", 1, "csv", "`train.csv` of `swarmnav train` (one row per epoch)", TrainCsvFields()},
+      {"swarmnav.rollout.events.csv", 1, "csv", "`events.csv` of `swarmnav rollout`", EventsCsvFields()},
   };
 }
 

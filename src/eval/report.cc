@@ -150,7 +150,7 @@ std::string Table2Markdown(const PaperTable2& paper, const std::map<TableRowKey,
 std::string Table2Csv(const PaperTable2& paper, const std::map<TableRowKey, std::map<std::string, EvalResult>>& results,
                       const std::vector<std::string>& methods) {
   std::ostringstream csv;
-  csv << CsvSchemaLine("swarmnav.table2.csv") << "map_m,robots,obstacles,metric,method,ours,paper\n";
+  csv << CsvSchemaLine("swarmnav.table2.csv") << CsvHeader("swarmnav.table2.csv");
   for (const TableRowKey& key : paper.rows) {
     auto rit = results.find(key);
     if (rit == results.end()) continue;
@@ -167,7 +167,7 @@ std::string Table2Csv(const PaperTable2& paper, const std::map<TableRowKey, std:
 std::string TraceCsv(const TrialTrace& t) {
   std::ostringstream csv;
   csv.precision(6);
-  csv << std::fixed << CsvSchemaLine("swarmnav.eval.trace.csv") << "time,agent,kind,x,y,vx,vy,goal_x,goal_y,radius\n";
+  csv << std::fixed << CsvSchemaLine("swarmnav.eval.trace.csv") << CsvHeader("swarmnav.eval.trace.csv");
   const size_t steps = t.robots.empty() ? 0 : t.robots[0].size();
   for (size_t k = 0; k < steps; ++k) {
     const double time = k * t.dt;

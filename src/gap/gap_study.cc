@@ -357,6 +357,121 @@ GapStudy RunGapStudy(const GapOptions& o, const std::function<void(const GapRun&
   return study;
 }
 
+namespace {
+
+nlohmann::json GapRunsJson(const GapStudy& study) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const GapRun& r : study.runs)
+    runs.push_back({{"scene", r.scene},
+                    {"seed", r.seed},
+                    {"two_d", ToJson(r.two_d)},
+                    {"mujoco", ToJson(r.mujoco)},
+                    {"velocity_tracking_error", Num(r.velocity_tracking_error)},
+                    {"perception_position_error", Num(r.perception_position_error)},
+                    {"perception_velocity_error", Num(r.perception_velocity_error)},
+                    {"perception_miss_rate", Num(r.perception_miss_rate)},
+                    {"localization_latency", r.localization_latency},
+                    {"control_period", r.control_period}});
+  return runs;
+}
+
+// The Markdown report's head: what ran against what, and what the metrics mean.
+void GapIntro(const GapOptions& o, const std::string& command, std::ostringstream& md) {
+  md << "# Dynamics gap: the same episodes in the 2-D world and in MuJoCo\n\n"
+     << "Made by `" << command << "`. Seeds " << o.first_seed << "–" << o.first_seed + o.seeds - 1 << " per scene; "
+     << "2-D: " << (o.holonomic ? "holonomic robots" : "the car's kinematic bicycle (world.dynamics = ackermann)")
+     << " as discs of the car's half-length (safety/half_length), the MuJoCo run's starts, the scene's goals and static obstacles, each pedestrian on its recorded MuJoCo "
+        "track; MuJoCo: "
+     << (o.truth_neighbors ? "ground-truth neighbours for the planner" : "LiDAR perception")
+     << (o.extra.empty() ? "" : ", plugin options `" + o.extra + "`")
+     << ". Arrival time, path length and speed are means over the cars that arrived; min separation is the smallest "
+        "car–car centre distance; \"cars collided\" counts cars with a collision per run (2-D: a collision stops the "
+        "car there). Fields: README.md \"Output files\", `swarmnav.gap`.\n\n";
+}
+
+// One scene's means over its seeds: its JSON entry, and its Markdown table into `md`.
+nlohmann::json GapSceneSummary(const std::string& name, const std::vector<const GapRun*>& rs, const GapOptions& o,
+                               std::ostringstream& md) {
+  auto side = [&](bool mujoco) {
+    auto pick = [mujoco](const GapRun& r) -> const GapRunMetrics& { return mujoco ? r.mujoco : r.two_d; };
+    return nlohmann::json{
+        {"success_rate", MeanOf(rs, [&](const GapRun& r) { return pick(r).success ? 1.0 : 0.0; })},
+        {"collided_cars", MeanOf(rs, [&](const GapRun& r) { return static_cast<double>(pick(r).collided); })},
+        {"arrival_time", Num(MeanOf(rs, [&](const GapRun& r) { return pick(r).arrival_time; }))},
+        {"path_length", Num(MeanOf(rs, [&](const GapRun& r) { return pick(r).path_length; }))},
+        {"avg_speed", Num(MeanOf(rs, [&](const GapRun& r) { return pick(r).avg_speed; }))},
+        {"min_separation", Num(MeanOf(rs, [&](const GapRun& r) { return pick(r).min_separation; }))}};
+  };
+  const nlohmann::json two_d = side(false), mujoco = side(true);
+  const double tracking = MeanOf(rs, [](const GapRun& r) { return r.velocity_tracking_error; });
+  const double pos_err = MeanOf(rs, [](const GapRun& r) { return r.perception_position_error; });
+  const double vel_err = MeanOf(rs, [](const GapRun& r) { return r.perception_velocity_error; });
+  const double miss = MeanOf(rs, [](const GapRun& r) { return r.perception_miss_rate; });
+  const nlohmann::json entry = {{"scene", name},
+                                 {"runs", rs.size()},
+                                 {"two_d", two_d},
+                                 {"mujoco", mujoco},
+                                 {"velocity_tracking_error", Num(tracking)},
+                                 {"perception_position_error", Num(pos_err)},
+                                 {"perception_velocity_error", Num(vel_err)},
+                                 {"perception_miss_rate", Num(miss)}};
+  auto val = [](const nlohmann::json& v) { return v.is_null() ? kNaN : v.get<double>(); };
+  md << "## " << name << " (" << rs.size() << " runs)\n\n| Metric | 2-D | MuJoCo | MuJoCo − 2-D |\n|---|---|---|---|\n";
+  for (const auto& [key, label, digits] :
+       {std::tuple<const char*, const char*, int>{"success_rate", "Success rate", 2},
+        {"collided_cars", "Cars collided per run", 2},
+        {"arrival_time", "Arrival time [s]", 2},
+        {"path_length", "Path length [m]", 2},
+        {"avg_speed", "Average speed [m/s]", 3},
+        {"min_separation", "Min separation [m]", 3}}) {
+    const double a = val(two_d[key]), b = val(mujoco[key]);
+    md << "| " << label << " | " << Fmt(a, digits) << " | " << Fmt(b, digits) << " | " << Fmt(b - a, digits) << " |\n";
+  }
+  md << "\nMuJoCo only: velocity-tracking error (commanded vs achieved, driving cars) " << Fmt(tracking, 3)
+     << " m/s; perception (" << (o.truth_neighbors ? "ground truth" : "LiDAR tracks") << " vs true movers within "
+     << kNearMover << " m): position error " << Fmt(pos_err, 3) << " m, velocity error " << Fmt(vel_err, 3)
+     << " m/s, missed " << Fmt(100.0 * miss, 1) << " %; latency: control period " << Fmt(rs[0]->control_period, 2)
+     << " s + localisation " << Fmt(rs[0]->localization_latency, 2) << " s; brain time "
+     << Fmt(MeanOf(rs, [](const GapRun& r) { return r.brain_ms; }), 2) << " ms per control step (timing, this machine).\n\n";
+
+  return entry;
+}
+
+// The overlay of a scene's first seed (MuJoCo and 2-D paths) as <dir>/<name>_overlay.png; returns its file name.
+std::string PlotGapOverlay(const GapRun& first, const std::string& name, const std::string& dir) {
+  namespace fs = std::filesystem;
+  const SceneGeometry geometry = ReadGeometry(first.scene_path);
+  plot::TrajectoryData data;
+  data.map_size = geometry.map_size;
+  for (const StaticObstacle& s : geometry.statics) {
+    if (s.shape == StaticObstacle::Shape::kBox)
+      data.boxes.push_back({s.center, s.half_extents});
+    else
+      data.discs.push_back({s.center, s.radius});
+  }
+  for (const auto& [paths, label] : {std::pair{&first.mujoco.paths, " MuJoCo"}, std::pair{&first.two_d.paths, " 2-D"}})
+    for (size_t i = 0; i < paths->size(); ++i) {
+      plot::RobotPath p;
+      p.name = "car" + std::to_string(i) + label;
+      p.points = (*paths)[i];
+      if (i < first.goals.size()) {
+        p.has_goal = true;
+        p.goal = first.goals[i];
+      }
+      data.robots.push_back(p);
+    }
+  for (size_t k = 0; k < first.pedestrian_paths.size(); ++k)
+    data.obstacles.push_back({"pedestrian " + std::to_string(k), first.pedestrian_paths[k], 0.15});
+  const std::string png = name + "_overlay.png";
+  plot::PlotStyle style;
+  style.title = name + ", seed " + std::to_string(first.seed) + ": MuJoCo and 2-D paths";
+  plot::PlotTrajectories(data, (fs::path(dir) / png).string(), style);
+  return png;
+}
+
+}  // namespace
+
+// gap's outputs: gap.json and gap.md (one section per scene), each scene's overlay PNG beside them.
 void WriteGapStudy(const GapStudy& study, const std::string& dir, const std::string& command) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -371,110 +486,19 @@ void WriteGapStudy(const GapStudy& study, const std::string& dir, const std::str
                   {"planner", o.planner},       {"policy", o.policy},
                   {"extra", o.extra},           {"truth_neighbors", o.truth_neighbors},
                   {"holonomic", o.holonomic},   {"seconds", o.seconds}};
-  nlohmann::json runs = nlohmann::json::array();
-  for (const GapRun& r : study.runs)
-    runs.push_back({{"scene", r.scene},
-                    {"seed", r.seed},
-                    {"two_d", ToJson(r.two_d)},
-                    {"mujoco", ToJson(r.mujoco)},
-                    {"velocity_tracking_error", Num(r.velocity_tracking_error)},
-                    {"perception_position_error", Num(r.perception_position_error)},
-                    {"perception_velocity_error", Num(r.perception_velocity_error)},
-                    {"perception_miss_rate", Num(r.perception_miss_rate)},
-                    {"localization_latency", r.localization_latency},
-                    {"control_period", r.control_period}});
-  j["runs"] = runs;
-
-  // Per scene, means over its seeds.
-  std::vector<std::string> scenes;
+  j["runs"] = GapRunsJson(study);
+  std::vector<std::string> scenes;  // in the order of their first run
   for (const GapRun& r : study.runs)
     if (std::find(scenes.begin(), scenes.end(), r.scene) == scenes.end()) scenes.push_back(r.scene);
   std::ostringstream md;
-  md << "# Dynamics gap: the same episodes in the 2-D world and in MuJoCo\n\n"
-     << "Made by `" << command << "`. Seeds " << o.first_seed << "–" << o.first_seed + o.seeds - 1 << " per scene; "
-     << "2-D: " << (o.holonomic ? "holonomic robots" : "the car's kinematic bicycle (world.dynamics = ackermann)")
-     << " as discs of the car's half-length (safety/half_length), the MuJoCo run's starts, the scene's goals and static obstacles, each pedestrian on its recorded MuJoCo "
-        "track; MuJoCo: "
-     << (o.truth_neighbors ? "ground-truth neighbours for the planner" : "LiDAR perception")
-     << (o.extra.empty() ? "" : ", plugin options `" + o.extra + "`")
-     << ". Arrival time, path length and speed are means over the cars that arrived; min separation is the smallest "
-        "car–car centre distance; \"cars collided\" counts cars with a collision per run (2-D: a collision stops the "
-        "car there). Fields: README.md \"Output files\", `swarmnav.gap`.\n\n";
+  GapIntro(o, command, md);
   nlohmann::json per_scene = nlohmann::json::array();
   for (const std::string& name : scenes) {
     std::vector<const GapRun*> rs;
     for (const GapRun& r : study.runs)
       if (r.scene == name) rs.push_back(&r);
-    auto side = [&](bool mujoco) {
-      auto pick = [mujoco](const GapRun& r) -> const GapRunMetrics& { return mujoco ? r.mujoco : r.two_d; };
-      return nlohmann::json{
-          {"success_rate", MeanOf(rs, [&](const GapRun& r) { return pick(r).success ? 1.0 : 0.0; })},
-          {"collided_cars", MeanOf(rs, [&](const GapRun& r) { return static_cast<double>(pick(r).collided); })},
-          {"arrival_time", Num(MeanOf(rs, [&](const GapRun& r) { return pick(r).arrival_time; }))},
-          {"path_length", Num(MeanOf(rs, [&](const GapRun& r) { return pick(r).path_length; }))},
-          {"avg_speed", Num(MeanOf(rs, [&](const GapRun& r) { return pick(r).avg_speed; }))},
-          {"min_separation", Num(MeanOf(rs, [&](const GapRun& r) { return pick(r).min_separation; }))}};
-    };
-    const nlohmann::json two_d = side(false), mujoco = side(true);
-    const double tracking = MeanOf(rs, [](const GapRun& r) { return r.velocity_tracking_error; });
-    const double pos_err = MeanOf(rs, [](const GapRun& r) { return r.perception_position_error; });
-    const double vel_err = MeanOf(rs, [](const GapRun& r) { return r.perception_velocity_error; });
-    const double miss = MeanOf(rs, [](const GapRun& r) { return r.perception_miss_rate; });
-    per_scene.push_back({{"scene", name},
-                         {"runs", rs.size()},
-                         {"two_d", two_d},
-                         {"mujoco", mujoco},
-                         {"velocity_tracking_error", Num(tracking)},
-                         {"perception_position_error", Num(pos_err)},
-                         {"perception_velocity_error", Num(vel_err)},
-                         {"perception_miss_rate", Num(miss)}});
-    auto val = [](const nlohmann::json& v) { return v.is_null() ? kNaN : v.get<double>(); };
-    md << "## " << name << " (" << rs.size() << " runs)\n\n| Metric | 2-D | MuJoCo | MuJoCo − 2-D |\n|---|---|---|---|\n";
-    for (const auto& [key, label, digits] :
-         {std::tuple<const char*, const char*, int>{"success_rate", "Success rate", 2},
-          {"collided_cars", "Cars collided per run", 2},
-          {"arrival_time", "Arrival time [s]", 2},
-          {"path_length", "Path length [m]", 2},
-          {"avg_speed", "Average speed [m/s]", 3},
-          {"min_separation", "Min separation [m]", 3}}) {
-      const double a = val(two_d[key]), b = val(mujoco[key]);
-      md << "| " << label << " | " << Fmt(a, digits) << " | " << Fmt(b, digits) << " | " << Fmt(b - a, digits) << " |\n";
-    }
-    md << "\nMuJoCo only: velocity-tracking error (commanded vs achieved, driving cars) " << Fmt(tracking, 3)
-       << " m/s; perception (" << (o.truth_neighbors ? "ground truth" : "LiDAR tracks") << " vs true movers within "
-       << kNearMover << " m): position error " << Fmt(pos_err, 3) << " m, velocity error " << Fmt(vel_err, 3)
-       << " m/s, missed " << Fmt(100.0 * miss, 1) << " %; latency: control period " << Fmt(rs[0]->control_period, 2)
-       << " s + localisation " << Fmt(rs[0]->localization_latency, 2) << " s; brain time "
-       << Fmt(MeanOf(rs, [](const GapRun& r) { return r.brain_ms; }), 2) << " ms per control step (timing, this machine).\n\n";
-
-    // The overlay of the first seed.
-    const GapRun& first = *rs[0];
-    const SceneGeometry geometry = ReadGeometry(first.scene_path);
-    plot::TrajectoryData data;
-    data.map_size = geometry.map_size;
-    for (const StaticObstacle& s : geometry.statics) {
-      if (s.shape == StaticObstacle::Shape::kBox)
-        data.boxes.push_back({s.center, s.half_extents});
-      else
-        data.discs.push_back({s.center, s.radius});
-    }
-    for (const auto& [paths, label] : {std::pair{&first.mujoco.paths, " MuJoCo"}, std::pair{&first.two_d.paths, " 2-D"}})
-      for (size_t i = 0; i < paths->size(); ++i) {
-        plot::RobotPath p;
-        p.name = "car" + std::to_string(i) + label;
-        p.points = (*paths)[i];
-        if (i < first.goals.size()) {
-          p.has_goal = true;
-          p.goal = first.goals[i];
-        }
-        data.robots.push_back(p);
-      }
-    for (size_t k = 0; k < first.pedestrian_paths.size(); ++k)
-      data.obstacles.push_back({"pedestrian " + std::to_string(k), first.pedestrian_paths[k], 0.15});
-    const std::string png = name + "_overlay.png";
-    plot::PlotStyle style;
-    style.title = name + ", seed " + std::to_string(first.seed) + ": MuJoCo and 2-D paths";
-    plot::PlotTrajectories(data, (fs::path(dir) / png).string(), style);
+    per_scene.push_back(GapSceneSummary(name, rs, o, md));
+    const std::string png = PlotGapOverlay(*rs[0], name, dir);
     md << "![" << name << " overlay](" << png << ")\n\n";
   }
   j["scenes"] = per_scene;
