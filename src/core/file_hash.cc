@@ -1,5 +1,7 @@
 #include "core/file_hash.h"
 
+#include <array>
+
 #include "core/input_file.h"
 
 #include <openssl/evp.h>
@@ -28,6 +30,21 @@ std::string Sha256Hex(const std::string& bytes) {
     hex += kHex[digest[i] & 15];
   }
   return hex;
+}
+
+uint32_t Crc32(std::string_view bytes) {
+  static const std::array<uint32_t, 256> kTable = [] {
+    std::array<uint32_t, 256> t{};
+    for (uint32_t n = 0; n < 256; ++n) {
+      uint32_t c = n;
+      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[n] = c;
+    }
+    return t;
+  }();
+  uint32_t c = 0xFFFFFFFFu;
+  for (const char ch : bytes) c = kTable[(c ^ static_cast<uint8_t>(ch)) & 0xFFu] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
 }
 
 std::string Sha256File(const std::string& path) {

@@ -1,5 +1,7 @@
 #include "policy/network.h"
 
+#include "core/output_file.h"
+
 #include "core/crash_point.h"
 
 #include <fstream>
@@ -165,38 +167,60 @@ std::vector<std::pair<std::string, std::vector<int64_t>>> Shapes(ActorCritic& ne
 }
 
 
+// Where one file of a checkpoint set is written, by the output rules (core/output_file.h): a symlink's
+// target is replaced and the link kept; a device or FIFO is refused (a checkpoint is a regular file).
+OutputPath CheckpointFile(const std::string& path) {
+  OutputPath out = ResolveOutput(path, "checkpoint");
+  if (out.direct) throw InputError(path + ": a checkpoint is written as a regular file, not into a device or FIFO");
+  return out;
+}
+
+// Renames a fully written temporary over its target; a failure names the checkpoint file.
+void CommitCheckpointFile(const std::string& tmp, const OutputPath& out) {
+  std::error_code ec;
+  std::filesystem::rename(tmp, out.target, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError(out.given + ": cannot write the checkpoint file (" + ec.message() + ")");
+  }
+}
+
 }  // namespace
 
 void SaveCheckpoint(const std::string& path, ActorCritic& net, const CheckpointMeta& meta_in,
                     torch::optim::Optimizer* optimizer, const std::string* env_state) {
   CheckpointMeta meta = meta_in;
+  const OutputPath pt = CheckpointFile(path), opt = CheckpointFile(path + ".opt"), env = CheckpointFile(path + ".env");
+  CheckpointFile(SidecarPath(path));  // refused before anything is written
   if (optimizer) KeepPrevious(path);  // a resumable checkpoint: the previous whole triple stays as <path>.prev
   CrashPoint("checkpoint.prev");
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = TemporaryFor(pt);
   torch::save(net, tmp);
   meta.weights_sha256 = Sha256File(tmp);
   meta.tensor_shapes = Shapes(net);
   if (optimizer) {
-    torch::save(*optimizer, path + ".opt.tmp");
-    meta.optimizer_sha256 = Sha256File(path + ".opt.tmp");
-    std::filesystem::rename(path + ".opt.tmp", path + ".opt");
+    const std::string opt_tmp = TemporaryFor(opt);
+    torch::save(*optimizer, opt_tmp);
+    meta.optimizer_sha256 = Sha256File(opt_tmp);
+    CommitCheckpointFile(opt_tmp, opt);
     CrashPoint("checkpoint.opt");
   }
   if (env_state) {
+    const std::string env_tmp = TemporaryFor(env);
     {
-      std::ofstream f(path + ".env.tmp", std::ios::binary | std::ios::trunc);
+      std::ofstream f(env_tmp, std::ios::binary | std::ios::trunc);
       f.write(env_state->data(), static_cast<std::streamsize>(env_state->size()));
-      if (!f) throw std::runtime_error(path + ".env.tmp: cannot write");
+      if (!f) throw InputError(env.given + ": cannot write the checkpoint file");
     }
-    meta.env_sha256 = Sha256File(path + ".env.tmp");
-    std::filesystem::rename(path + ".env.tmp", path + ".env");
+    meta.env_sha256 = Sha256File(env_tmp);
+    CommitCheckpointFile(env_tmp, env);
     CrashPoint("checkpoint.env");
   } else {
     meta.env_sha256.clear();
     std::error_code ec;
     std::filesystem::remove(path + ".env", ec);  // the new sidecar names none; .prev keeps its own
   }
-  std::filesystem::rename(tmp, path);
+  CommitCheckpointFile(tmp, pt);
   CrashPoint("checkpoint.pt");
   // Last: a sidecar always describes a complete .pt; a kill before it leaves a .pt whose hash the old
   // sidecar does not match, which every loader refuses (--resume then takes <path>.prev, see
@@ -212,7 +236,6 @@ bool CheckpointIsConsistent(const std::string& path, bool with_optimizer) {
   if (with_optimizer && !fs::is_regular_file(path + ".opt", ec)) return false;
   try {
     const CheckpointMeta meta = ReadSidecar(path);
-    if (meta.weights_sha256.empty()) return true;  // written before integrity hashes: trusted as before
     if (Sha256File(path) != meta.weights_sha256) return false;
     if (!meta.env_sha256.empty() && (!fs::is_regular_file(path + ".env", ec) || Sha256File(path + ".env") != meta.env_sha256))
       return false;

@@ -1,5 +1,6 @@
 #include "policy/torch_archive.h"
 
+#include "core/file_hash.h"
 #include "core/input_file.h"
 
 #include <bit>
@@ -32,6 +33,7 @@ uint16_t U16(const std::string& b, size_t at) {
 
 struct ZipEntry {
   size_t data = 0, size = 0;
+  uint32_t crc32 = 0;  // the central directory's check value of the entry's bytes
   bool stored = true;  // not compressed (torch::save stores the pickle and the storages; its code is deflated)
 };
 
@@ -56,7 +58,7 @@ std::map<std::string, ZipEntry> ZipEntries(const std::string& b) {
   for (int k = 0; k < count; ++k) {
     if (U32(b, at) != 0x02014b50) throw Error("zip: damaged central directory");
     const uint16_t method = U16(b, at + 10);
-    const uint32_t packed = U32(b, at + 20), size = U32(b, at + 24);
+    const uint32_t crc = U32(b, at + 16), packed = U32(b, at + 20), size = U32(b, at + 24);
     const uint16_t name_len = U16(b, at + 28), extra_len = U16(b, at + 30), comment_len = U16(b, at + 32);
     const uint32_t local = U32(b, at + 42);
     if (at + 46 + name_len > b.size()) throw Error("zip: damaged central directory");
@@ -66,7 +68,7 @@ std::map<std::string, ZipEntry> ZipEntries(const std::string& b) {
     if (U32(b, local) != 0x04034b50) throw Error("zip: damaged local header of " + name);
     const size_t data = static_cast<size_t>(local) + 30 + U16(b, local + 26) + U16(b, local + 28);
     if (data + packed > b.size()) throw Error("zip: entry " + name + " reaches past the end of the file");
-    out[name] = {data, size, method == 0 && packed == size};
+    out[name] = {data, size, crc, method == 0 && packed == size};
     at += 46 + name_len + extra_len + comment_len;
   }
   return out;
@@ -393,7 +395,10 @@ struct Archive {
     const auto it = entries.find(dir + "/" + name);
     if (it == entries.end()) throw Error("zip: entry " + dir + "/" + name + " is missing");
     if (!it->second.stored) throw Error("zip: entry " + dir + "/" + name + " is compressed (torch::save stores it)");
-    return std::string_view(bytes).substr(it->second.data, it->second.size);
+    const std::string_view data = std::string_view(bytes).substr(it->second.data, it->second.size);
+    if (Crc32(data) != it->second.crc32)
+      throw Error("zip: entry " + dir + "/" + name + " fails its CRC-32 check (the file is damaged)");
+    return data;
   }
 };
 

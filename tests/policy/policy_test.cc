@@ -2,6 +2,7 @@
 // tiny end-to-end training run (loss moves, determinism).
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -1211,6 +1212,52 @@ TEST(TorchArchive, EveryShippedCheckpointReadsAsTorchLoadsIt) {
   EXPECT_EQ(checked, 9);  // swarmnav, its stages 6, 11, 14 and 16, statics, mujoco, rl_rvo, rl_rvo_authors
 }
 
+// `zip` with every entry's CRC-32 (central directory and local header) recomputed from its bytes, so a
+// test can change an entry's content and still hand the reader a consistent archive.
+std::string WithRecomputedCrcs(std::string zip) {
+  auto u16 = [&](size_t at) { uint16_t v; std::memcpy(&v, zip.data() + at, 2); return static_cast<size_t>(v); };
+  auto u32 = [&](size_t at) { uint32_t v; std::memcpy(&v, zip.data() + at, 4); return static_cast<size_t>(v); };
+  const size_t eocd = zip.rfind("PK\x05\x06");
+  size_t at = u32(eocd + 16);
+  for (size_t k = 0, n = u16(eocd + 10); k < n; ++k) {
+    const size_t size = u32(at + 24), local = u32(at + 42);
+    const size_t data = local + 30 + u16(local + 26) + u16(local + 28);
+    const uint32_t crc = Crc32(std::string_view(zip).substr(data, size));
+    std::memcpy(zip.data() + at + 16, &crc, 4);
+    std::memcpy(zip.data() + local + 14, &crc, 4);
+    at += 46 + u16(at + 28) + u16(at + 30) + u16(at + 32);
+  }
+  return zip;
+}
+
+// Checkpoints follow the output rules: a symlinked .pt (and sidecar) has its target replaced and stays a
+// link; a device is refused before anything is written; no temporary is left.
+TEST(Checkpoint, SymlinkedFilesKeepTheirLinksAndDevicesAreRefused) {
+  const std::string dir = TempDir("ckpt_links");
+  const NetworkParams p = SmallNetwork(6, 7, 5);
+  ActorCritic net(p, kSelfDim, kSurDim, 5);
+  fs::create_directories(dir + "/store");
+  std::ofstream(dir + "/store/real.pt") << "old";
+  std::ofstream(dir + "/store/real.pt.json") << "{}";
+  fs::create_symlink("store/real.pt", dir + "/a.pt");
+  fs::create_symlink("store/real.pt.json", dir + "/a.pt.json");
+  SaveCheckpoint(dir + "/a.pt", net, TestMeta(p, 5));
+  EXPECT_TRUE(fs::is_symlink(dir + "/a.pt"));
+  EXPECT_TRUE(fs::is_symlink(dir + "/a.pt.json"));
+  EXPECT_EQ(ReadSidecar(dir + "/a.pt").weights_sha256, Sha256File(dir + "/store/real.pt"));
+  EXPECT_GT(fs::file_size(dir + "/store/real.pt"), 3u);  // the target holds the new archive
+  ExpectSameWeights(LoadPolicyWeights(dir + "/a.pt"), ExportWeights(net), "a.pt");
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  try {
+    SaveCheckpoint("/dev/null", net, TestMeta(p, 5));
+    ADD_FAILURE() << "a checkpoint into /dev/null was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/null: a checkpoint is written as a regular file"), std::string::npos)
+        << e.what();
+  }
+}
+
 // A fresh network saved by SaveCheckpoint with odd sizes (GRU 5, actor 7, critic 3, tanh mean) reads
 // back the same, and damaged archives are refused by name.
 TEST(TorchArchive, ReadsWhatSaveCheckpointWritesAndRefusesDamagedArchives) {
@@ -1258,7 +1305,19 @@ TEST(TorchArchive, ReadsWhatSaveCheckpointWritesAndRefusesDamagedArchives) {
   const size_t data_at = bytes.find("\x80\x02" "c__torch__");
   ASSERT_NE(data_at, std::string::npos);
   other_op[data_at + 2] = 'I';  // INT (text), never written by torch::save
-  refused(other_op, "pickle: unsupported opcode 0x49");
+  refused(other_op, "fails its CRC-32 check (the file is damaged)");  // the entry no longer matches its check value
+  refused(WithRecomputedCrcs(other_op), "pickle: unsupported opcode 0x49");  // a consistent archive reaches the pickle
+  // One bit of a parameter storage flipped: the CRC-32 of that entry catches it (the pickle is intact).
+  std::string flipped = bytes;
+  const size_t storage = bytes.find("/data/0");
+  ASSERT_NE(storage, std::string::npos);
+  const size_t local = bytes.rfind("PK\x03\x04", storage);
+  ASSERT_NE(local, std::string::npos);
+  uint16_t name_len, extra_len;
+  std::memcpy(&name_len, bytes.data() + local + 26, 2);
+  std::memcpy(&extra_len, bytes.data() + local + 28, 2);
+  flipped[local + 30 + name_len + extra_len] ^= 0x01;
+  refused(flipped, "/data/0 fails its CRC-32 check (the file is damaged)");
 }
 
 }  // namespace

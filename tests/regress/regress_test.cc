@@ -231,5 +231,12 @@ TEST(FileHash, Sha256OfKnownBytes) {
   EXPECT_THROW(Sha256File("/nonexistent/file"), InputError);
 }
 
+// The zip check value: the standard check string and the empty input (ISO 3309 CRC-32).
+TEST(FileHash, Crc32OfKnownBytes) {
+  EXPECT_EQ(Crc32("123456789"), 0xCBF43926u);
+  EXPECT_EQ(Crc32(""), 0u);
+  EXPECT_EQ(Crc32("a"), 0xE8B7BE43u);
+}
+
 }  // namespace
 }  // namespace swarmnav::regress
