@@ -1,7 +1,5 @@
-# Layers point one way (README.md, "Layout"):
-#   core <- dist <- control <- world <- planners <- eval <- policy (torch) <- perception <- onboard <- keys <- sim (MuJoCo)
-#   <- plugin
-#   <- render/plot <- cli
+# Layers point one way; which layer links which is the table of README.md, "Layout". Listed here so that
+# each layer comes after the layers it links (perception and onboard do not use policy).
 # A layer directory without a CMakeLists.txt yet is skipped.
 foreach(layer core dist control world planners eval plot policy perception onboard keys sim render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)

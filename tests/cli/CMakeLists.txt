@@ -146,9 +146,11 @@ endif()
 # SIGKILLs at random instants of table2 never leave a mixed table (WriteFilesAtomic + RecoverCommit).
 add_test(NAME cli.kill_table2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_table2.sh ${SN})
 set_tests_properties(cli.kill_table2 PROPERTIES TIMEOUT 180)
-# The key reference in plugin/README.md is `swarmnav keys`, README.md "Output files" `swarmnav schemas`
-# (scripts/reference_docs.sh writes both).
+# The key reference (docs/scene-keys.md, plugin/README.md's attribute table) is `swarmnav keys`, the output
+# files' reference (docs/output-files.md) `swarmnav schemas` (scripts/reference_docs.sh writes them).
 add_test(NAME cli.reference_docs COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/reference_docs.sh --check ${SN})
+# Every relative link of every tracked Markdown file names a file that exists.
+add_test(NAME cli.doc_links COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/doc_links.py)
 swarmnav_cli_test(keys_unknown 2 "keys: unknown key 'safety/rang'" keys safety/rang)
 if(SWARMNAV_WITH_MUJOCO)
   # `--planner` lists every planner, the learned ones included (issue #18).
