@@ -20,10 +20,17 @@ std::string Line(const YAML::Mark& m) { return "line " + std::to_string(m.line +
 // Nodes CheckKeys may visit, aliases counted each time they are used: a "billion laughs" file (anchors
 // nesting aliases of each other) would otherwise take hours to walk, here and in every reader after.
 constexpr long kMaxYamlNodes = 1000000;
+// Nesting levels CheckKeys follows: SwarmNav files nest a few levels; an alias inside its own anchor
+// (`a: &a [*a]`) nests without end, and each level's path string would make the walk quadratic in memory.
+constexpr int kMaxYamlDepth = 64;
 
-void CheckKeys(const YAML::Node& node, const std::string& source, const std::string& where, long& budget) {
+void CheckKeys(const YAML::Node& node, const std::string& source, const std::string& where, long& budget,
+               int depth = 0) {
   if (--budget < 0)
     throw InputError(source + ": more than 1000000 YAML nodes once aliases are expanded (not a SwarmNav YAML file)");
+  if (depth > kMaxYamlDepth)
+    throw InputError(source + ": " + Line(node.Mark()) + ": '" + where.substr(0, 80) + "...' nests deeper than " +
+                     std::to_string(kMaxYamlDepth) + " levels (an alias inside its own anchor?)");
   if (node.IsMap()) {
     std::map<std::string, YAML::Mark> seen;
     for (const auto& kv : node) {
@@ -33,11 +40,11 @@ void CheckKeys(const YAML::Node& node, const std::string& source, const std::str
       if (!fresh)
         throw InputError(source + ": " + Line(kv.first.Mark()) + ": key '" + at + "' appears twice (first on " +
                          Line(it->second) + ")");
-      CheckKeys(kv.second, source, at, budget);
+      CheckKeys(kv.second, source, at, budget, depth + 1);
     }
   } else if (node.IsSequence()) {
     size_t i = 0;
-    for (const auto& item : node) CheckKeys(item, source, where + "[" + std::to_string(i++) + "]", budget);
+    for (const auto& item : node) CheckKeys(item, source, where + "[" + std::to_string(i++) + "]", budget, depth + 1);
   }
 }
 

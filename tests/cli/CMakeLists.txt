@@ -163,6 +163,9 @@ add_test(NAME cli.one_custom_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one
 swarmnav_cli_test(bench_min_time_nan 2 "--min-time: must be a finite number of seconds in [0.001, 3600]" bench --min-time nan --no-policy)
 swarmnav_cli_test(notes_from_dev_zero 2 "/dev/zero: not a regular file" table2 --rows 5x5/0 --trials 1 --methods orca --notes /dev/zero --out /tmp/sn_cli_notes)
 swarmnav_cli_test(schemas_check_dev_zero 2 "/dev/zero: not a regular file" schemas --check /dev/zero)
+# An alias inside its own anchor nests without end: refused at a fixed depth (the walk stays small).
+swarmnav_cli_test(yaml_recursive_alias 2 "recursive_alias.yaml: line 1: 'world.inner[0].inner[0]"
+                  eval --config tests/cli/data/recursive_alias.yaml --trials 1)
 swarmnav_cli_test(yaml_billion_laughs 2 "billion_laughs.yaml: more than 1000000 YAML nodes once aliases are expanded"
                   eval --config tests/cli/data/billion_laughs.yaml --trials 1)
 swarmnav_cli_test(yaml_tiny_dt 2 "world.dt: must be in [0.001, 1]" eval --config tests/cli/data/tiny_dt.yaml --trials 1)

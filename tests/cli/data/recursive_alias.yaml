@@ -1,0 +1,2 @@
+world: &w
+  inner: [*w]
