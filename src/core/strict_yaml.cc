@@ -2,6 +2,8 @@
 
 #include "core/input_file.h"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -48,9 +50,56 @@ void CheckKeys(const YAML::Node& node, const std::string& source, const std::str
   }
 }
 
+// Counts the parser's events and stops it past a bound. Every event of a healthy parse consumes input
+// (aliases are one event each, not expanded), so a parse emits fewer events than the text has bytes
+// plus a few per document; yaml-cpp 0.7 has inputs on which it never stops emitting (a top-level
+// quoted scalar followed by ',': `"",`), allocating nodes until memory runs out.
+class EventBudget final : public YAML::EventHandler {
+ public:
+  explicit EventBudget(size_t limit) : left_(limit) {}
+  struct Runaway {
+    YAML::Mark mark;
+  };
+  void OnDocumentStart(const YAML::Mark& m) override { Spend(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { Spend(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { Spend(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { Spend(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    Spend(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    Spend(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void Spend(const YAML::Mark& m) {
+    if (left_-- == 0) throw Runaway{m};
+  }
+  size_t left_;
+};
+
+// Refuses text on which the parser would not terminate; syntax errors are left to the real parse.
+void CheckParserTerminates(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  EventBudget budget(2 * text.size() + 64);
+  try {
+    while (parser.HandleNextDocument(budget)) {
+    }
+  } catch (const EventBudget::Runaway& r) {
+    throw InputError(source + ": " + Line(r.mark) +
+                     ": the YAML parser does not come to an end on this text (a ',' outside [] or {}?)");
+  } catch (const YAML::Exception&) {
+  }
+}
+
 }  // namespace
 
 YAML::Node LoadStrictYaml(const std::string& text, const std::string& source) {
+  CheckParserTerminates(text, source);
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);

@@ -166,6 +166,10 @@ swarmnav_cli_test(schemas_check_dev_zero 2 "/dev/zero: not a regular file" schem
 # An alias inside its own anchor nests without end: refused at a fixed depth (the walk stays small).
 swarmnav_cli_test(yaml_recursive_alias 2 "recursive_alias.yaml: line 1: 'world.inner[0].inner[0]"
                   eval --config tests/cli/data/recursive_alias.yaml --trials 1)
+# yaml-cpp 0.7 never stops parsing a top-level quoted scalar followed by ',' (it allocates until memory
+# runs out): refused by the parser's event budget, naming the line.
+swarmnav_cli_test(yaml_parser_runaway 2 "yaml_runaway.yaml: line 1: the YAML parser does not come to an end"
+                  eval --config tests/cli/data/yaml_runaway.yaml --trials 1)
 swarmnav_cli_test(yaml_billion_laughs 2 "billion_laughs.yaml: more than 1000000 YAML nodes once aliases are expanded"
                   eval --config tests/cli/data/billion_laughs.yaml --trials 1)
 swarmnav_cli_test(yaml_tiny_dt 2 "world.dt: must be in [0.001, 1]" eval --config tests/cli/data/tiny_dt.yaml --trials 1)
