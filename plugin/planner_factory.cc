@@ -1,21 +1,37 @@
 #include "plugin/planner_factory.h"
 
-#include "planners/factory.h"
-#include "planners/orca_planner.h"
+#include <stdexcept>
+
+#include "core/data_path.h"
 
 namespace swarmnav {
+namespace {
 
-std::unique_ptr<Planner> MakeDefaultPlanner(const PluginConfig& config) {
-  const std::string& p = config.planner;
-  if (p == "orca") {
-    OrcaParams params = OrcaParams::FromConfig(config.planner_config);
-    if (config.orca_time_horizon > 0.0) params.time_horizon = config.orca_time_horizon;
-    if (config.orca_time_horizon_obstacle > 0.0) params.time_horizon_obstacle = config.orca_time_horizon_obstacle;
-    return OrcaPlanner::Create(params);
-  }
-  if (p == "rvo" || p == "pca") return MakeGeometricPlanner(p, config.planner_config);
-  throw InputError(config.source + ": planner '" + p +
-                   "' is not one of orca, rvo, pca, and no learned-policy factory was given to the plugin");
+// A planner key's value as PluginConfig holds it (plugin_config.h): the keys a registered planner's
+// PlannerInfo::keys may name.
+double PlannerKeyValue(const PluginConfig& c, const std::string& key) {
+  if (key == "orca/time_horizon") return c.orca_time_horizon;
+  if (key == "orca/time_horizon_obstacle") return c.orca_time_horizon_obstacle;
+  throw std::logic_error("planner key swarmnav/" + key + " is not read into PluginConfig (plugin/plugin_config.h)");
 }
+
+}  // namespace
+
+std::unique_ptr<Planner> MakePluginPlanner(const PluginConfig& config, const CheckpointLoader& loader) {
+  const PlannerInfo* p = FindPlanner(config.planner);
+  if (!p || (p->learned && !loader))
+    throw InputError(config.source + ": planner '" + config.planner + "' is not one of " +
+                     JoinNames(PlannerNames(false), ", ", ", ") + ", and no learned-policy factory was given to the plugin");
+  PlannerArgs args;
+  args.config = config.planner_config;
+  for (const std::string& key : p->keys) args.keys[key] = PlannerKeyValue(config, key);
+  if (p->learned) {
+    args.checkpoint = ResolveDataPath(config.policy.empty() ? p->default_checkpoint : config.policy);
+    args.load_checkpoint = loader;
+  }
+  return p->make(args);
+}
+
+std::unique_ptr<Planner> MakeDefaultPlanner(const PluginConfig& config) { return MakePluginPlanner(config, {}); }
 
 }  // namespace swarmnav

@@ -1,7 +1,8 @@
-// The plugin's planner factory with the learned policy: "swarmnav", "rl-rvo" and "rl-rvo-ours" load the checkpoint the
-// scene names (swarmnav/policy, or the host option policy=FILE; default models/policies/<method>.pt),
-// every other name goes to MakeDefaultPlanner. Built only with libtorch (target swarmnav_plugin_policy);
-// libswarmnav_mujoco.so and the CLI use it when it exists.
+// The plugin's planner factory with the learned policy: MakePluginPlanner with the policy layer's
+// checkpoint loader, so a learned planner (swarmnav, rl-rvo, rl-rvo-ours) loads the checkpoint the scene
+// names (swarmnav/policy, or the host option policy=FILE; default: the planner's own, planners/registry.h)
+// and every other one is made as MakeDefaultPlanner makes it. Built only with the policy layer (target
+// swarmnav_plugin_policy); libswarmnav_mujoco.so and the CLI use it when it exists.
 #pragma once
 
 #include <memory>

@@ -18,7 +18,7 @@
 #include "dist/bytes.h"
 #include "dist/job.h"
 #include "eval/report.h"
-#include "planners/factory.h"
+#include "planners/registry.h"
 #include "plugin/engine_plugin.h"
 #include "plugin/mujoco_host.h"
 #include "sim/mj_model.h"
@@ -59,7 +59,8 @@ RolloutResult RunRollout(const RolloutOptions& o) {
   r.time_limit = o.seconds > 0.0 ? o.seconds : cfg.time_limit > 0.0 ? cfg.time_limit : kDefaultRolloutSeconds;
   r.scene = o.scene;
   r.planner = host->brain().planner().name();
-  if (IsLearnedMethod(cfg.planner)) r.policy = cfg.policy.empty() ? DefaultPolicyPath(cfg.planner) : cfg.policy;
+  if (const PlannerInfo* p = FindPlanner(cfg.planner); p && p->learned)
+    r.policy = cfg.policy.empty() ? p->default_checkpoint : cfg.policy;
   r.seed = o.seed;
   r.threads = o.threads;
   r.min_separation = kInfinity;

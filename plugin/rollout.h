@@ -80,7 +80,7 @@ struct RolloutProfile {
 struct RolloutResult {
   std::string scene, planner;
   std::string policy;              // the checkpoint a learned planner loaded, as named (swarmnav/policy,
-                                   // policy=, or DefaultPolicyPath); "" for a geometric planner
+                                   // policy=, or the planner's default_checkpoint); "" for the others
   uint64_t seed = 0;
   double time_limit = 0.0;         // the limit the run had [s] (RolloutOptions::seconds resolved)
   double sim_time = 0.0;

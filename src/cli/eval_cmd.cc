@@ -6,6 +6,7 @@
 #include "cli/planner_choice.h"
 #include "cli/progress.h"
 #include "eval/report.h"
+#include "planners/registry.h"
 #ifdef SWARMNAV_WITH_PLOT
 #include "plot/trajectory_plot.h"
 #endif
@@ -83,8 +84,9 @@ int RunEval(const EvalArgs& a) {
 
 SWARMNAV_COMMAND("eval", "Run trials of one method and write metrics (JSON)", [](CLI::App& sub) {
   auto a = std::make_shared<EvalArgs>();
-  sub.add_option("--method", a->method, "orca | rvo | pca | swarmnav | rl-rvo (the authors' policy) | rl-rvo-ours (our retrained one)")->capture_default_str();
-  sub.add_option("--policy", a->policy, "checkpoint for the learned methods (default: swarmnav.pt, rl_rvo_authors.pt, rl_rvo.pt in models/policies)");
+  sub.add_option("--method", a->method, PlannerChoices() + " (listed below)")->capture_default_str();
+  sub.add_option("--policy", a->policy,
+                 "checkpoint for a learned method: " + JoinNames(PlannerNames(true)) + " (default: its own, listed below)");
   sub.add_option("--config", a->config, "YAML config")->capture_default_str();
   sub.add_option("--layout", a->spec.scenario.layout, "circle | random | corridor")->capture_default_str();
   sub.add_option("--map", a->spec.scenario.map_size, "map side L [m]")->capture_default_str();
@@ -103,6 +105,7 @@ SWARMNAV_COMMAND("eval", "Run trials of one method and write metrics (JSON)", []
 #ifdef SWARMNAV_WITH_PLOT
   sub.add_option("--plot", a->plot, "plot trial 0's trajectories here (.png or .svg, Fig. 4 style)");
 #endif
+  sub.footer("Methods:\n" + PlannerHelp());
   return [a] { return RunEval(*a); };
 });
 

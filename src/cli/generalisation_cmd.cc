@@ -199,7 +199,7 @@ SWARMNAV_COMMAND("generalisation",
                  "Run every method on the rows of a YAML list (random, corridor, fast obstacles, noisy sensing)",
                  [](CLI::App& sub) {
                    auto a = std::make_shared<GeneralisationArgs>();
-                   sub.add_option("--methods", a->methods, "comma-separated: orca,rvo,pca,rl-rvo,swarmnav")
+                   sub.add_option("--methods", a->methods, MethodListHelp())
                        ->capture_default_str();
                    sub.add_option("--rows", a->rows, "YAML list of rows (rows: [{name, layout, map, robots, "
                                                      "obstacles, static_obstacles, start_jitter, obstacle_speed, "

@@ -5,6 +5,7 @@
 
 #include "dist/job.h"
 #include "planners/factory.h"
+#include "planners/registry.h"
 #ifdef SWARMNAV_WITH_TORCH
 #include "policy/policy_planner.h"
 #endif
@@ -34,22 +35,14 @@ Config LoadCliConfig(const std::string& path) { return LoadConfig(ResolveDataPat
 
 PlannerFactory MakePlannerFactory(const std::string& method, const std::string& policy_path, const Config& config,
                                   const std::string& option) {
-  if (IsLearnedMethod(method)) {
 #ifdef SWARMNAV_WITH_TORCH
-    const std::string path = ResolveDataPath(policy_path.empty() ? DefaultPolicyPath(method) : policy_path);
-    LoadPolicyPlanner(path, config);  // fail early on a missing or mismatched checkpoint
-    return [path, config] { return LoadPolicyPlanner(path, config); };
+  const CheckpointLoader loader = LoadPolicyPlanner;
 #else
-    throw InputError(option + ": '" + method + "' needs the learned policy, but this build has no libtorch");
+  const CheckpointLoader loader;  // no policy layer: the learned planners are refused
 #endif
-  }
-  if (method != "orca" && method != "rvo" && method != "pca")
-    throw InputError(option + ": unknown method '" + method + "' (expected orca, rvo, pca, swarmnav, rl-rvo or rl-rvo-ours)");
-  if (!policy_path.empty())
-    throw InputError("--policy and " + option + " " + method +
-                     " cannot be combined: a checkpoint is for the learned methods (swarmnav, rl-rvo, rl-rvo-ours)");
-  MakeGeometricPlanner(method, config);
-  return [method, config] { return MakeGeometricPlanner(method, config); };
+  return MakeWorldPlannerFactory(method, policy_path, config, option, loader);
 }
+
+std::string MethodListHelp() { return "comma-separated, each one of " + PlannerChoices(","); }
 
 }  // namespace swarmnav::cli

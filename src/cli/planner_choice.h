@@ -23,11 +23,15 @@ std::unique_ptr<OutputLock> LockOutput(const std::string& path, const std::strin
 // Loads the YAML config (InputError on bad input).
 Config LoadCliConfig(const std::string& path);
 
-// "orca" | "rvo" | "pca" | "swarmnav" | "rl-rvo" | "rl-rvo-ours" (the last three need the torch build and a checkpoint,
-// by default models/policies/<method>.pt). Throws InputError for an unknown method or a bad checkpoint;
-// the checkpoint is loaded once here, so errors surface before any trial runs.
+// The 2-D world's factory of a registered planner (planners/factory.h MakeWorldPlannerFactory) with this
+// build's checkpoint loader: the policy layer's where it is built, else none (the learned planners are
+// then refused). Throws InputError for an unknown method, --policy with a planner that is not learned, or
+// a bad checkpoint; one planner is made here, so errors surface before any trial runs.
 // `option` names the command-line option in messages ("--method", or "--methods" for the tables).
 PlannerFactory MakePlannerFactory(const std::string& method, const std::string& policy_path, const Config& config,
                                   const std::string& option = "--method");
+
+// Help of a --methods option: "comma-separated, each one of orca,rvo,...".
+std::string MethodListHelp();
 
 }  // namespace swarmnav::cli

@@ -8,6 +8,7 @@
 #include "cli/command.h"
 #include "core/output_file.h"
 #include "cli/planner_choice.h"
+#include "planners/registry.h"
 #include "cli/plugin_brain.h"
 #include "cli/progress.h"
 #include "eval/report.h"
@@ -111,12 +112,14 @@ std::function<int()> Setup(CLI::App& sub) {
   rec->add_option("--scenes", r->scenes, "comma-separated MJCF scenes")->required();
   rec->add_option("--seeds", r->seeds, "seeds per scene")->capture_default_str();
   rec->add_option("--first-seed", r->first_seed, "first seed")->check(SeedDigits())->capture_default_str();
-  rec->add_option("--planner", r->planner, "orca | rvo | pca | swarmnav | rl-rvo | rl-rvo-ours (default: each scene's swarmnav/planner)");
-  rec->add_option("--policy", r->policy, "checkpoint for swarmnav / rl-rvo / rl-rvo-ours (default: each scene's swarmnav/policy)");
+  rec->add_option("--planner", r->planner, PlannerChoices() + " (default: each scene's swarmnav/planner; listed below)");
+  rec->add_option("--policy", r->policy,
+                  "checkpoint for " + JoinNames(PlannerNames(true), " / ", " / ") + " (default: each scene's swarmnav/policy)");
   rec->add_option("--set", r->set, "plugin options key=value;...");
   rec->add_option("--seconds", r->seconds, "simulated seconds per run (default: each scene's swarmnav/time_limit)")->check(::swarmnav::cli::SimulatedSeconds());
   rec->add_option("--threads", r->threads, "rollouts in parallel")->capture_default_str();
   rec->add_option("-o,--out", r->out, "golden file to write (JSON)")->required();
+  rec->footer("Planners:\n" + PlannerHelp());
   auto c = std::make_shared<CheckArgs>();
   CLI::App* chk = sub.add_subcommand("check", "Re-run a golden file's runs: exit 0 all hold, 1 a regression, 2 bad input");
   chk->add_option("golden", c->golden, "golden file written by regress record")->required();

@@ -10,7 +10,7 @@
 #include "cli/command.h"
 #include "cli/planner_choice.h"
 #include "cli/plugin_brain.h"
-#include "planners/factory.h"
+#include "planners/registry.h"
 #include "plugin/rollout.h"
 #include "sim/mjcf_text.h"
 #ifdef SWARMNAV_RENDER_LAYER
@@ -35,9 +35,7 @@ int RunRolloutCommand(const RolloutArgs& a) {
   const auto lock = LockOutput(a.out, "--out", false);
   RolloutOptions o = a.options;
   if (!o.policy.empty() && o.planner.empty()) o.planner = "swarmnav";
-  if (!o.policy.empty() && !IsLearnedMethod(o.planner))
-    throw InputError("--policy and --planner " + o.planner +
-                     " cannot be combined: a checkpoint is for the learned planners (swarmnav, rl-rvo, rl-rvo-ours)");
+  if (!o.policy.empty()) RefusePolicyUnlessLearned(o.planner, "--planner", "planners");
   o.stop_when_done = !a.full_time && a.video.empty() && a.frames.empty();
   o.planner_factory = MakePluginBrain;
 #ifdef SWARMNAV_RENDER_LAYER
@@ -103,7 +101,7 @@ SWARMNAV_COMMAND("rollout", "Run a MuJoCo scene headless with the plugin; trajec
   auto a = std::make_shared<RolloutArgs>();
   sub.add_option("scene", a->options.scene, "MJCF scene (models/scenes/*.xml)")->required();
   sub.add_option("--planner", a->options.planner,
-                 "orca | rvo | pca | swarmnav | rl-rvo | rl-rvo-ours (default: the scene's swarmnav/planner)");
+                 PlannerChoices() + " (default: the scene's swarmnav/planner; listed below)");
   sub.add_option("--policy", a->options.policy, "learned policy checkpoint (implies --planner swarmnav)");
   sub.add_option("--seconds", a->options.seconds,
                  "simulated time limit [s] (default: the scene's swarmnav/time_limit, 30 s if it has none)")->check(::swarmnav::cli::SimulatedSeconds());
@@ -126,6 +124,7 @@ SWARMNAV_COMMAND("rollout", "Run a MuJoCo scene headless with the plugin; trajec
                  "renderers drawing alternate frames, each on its own thread (the frames do not depend on it)")
       ->capture_default_str()
       ->check(CLI::Range(1, 8));
+  sub.footer("Planners:\n" + PlannerHelp());
   return [a] { return RunRolloutCommand(*a); };
 });
 

@@ -16,6 +16,7 @@
 #include "eval/report.h"
 #include "cli/plugin_brain.h"
 #include "planners/factory.h"
+#include "planners/registry.h"
 #include "plugin/rollout.h"
 #include "sim/mjcf_text.h"
 
@@ -166,8 +167,10 @@ int RunTable(const TableArgs& a) {
 SWARMNAV_COMMAND("rollout-table", "Seeded MuJoCo rollouts of several scenes → success/collision table", [](CLI::App& sub) {
   auto a = std::make_shared<TableArgs>();
   sub.add_option("--scenes", a->scenes, "comma-separated MJCF scenes (default: the four real-world scenes)");
-  sub.add_option("--planner", a->planner, "orca | rvo | pca | swarmnav | rl-rvo | rl-rvo-ours (default: each scene's swarmnav/planner)");
-  sub.add_option("--policy", a->policy, "checkpoint for swarmnav / rl-rvo / rl-rvo-ours (default: each scene's swarmnav/policy key, else models/policies/<method>.pt)");
+  sub.add_option("--planner", a->planner, PlannerChoices() + " (default: each scene's swarmnav/planner; listed below)");
+  sub.add_option("--policy", a->policy,
+                 "checkpoint for " + JoinNames(PlannerNames(true), " / ", " / ") +
+                     " (default: each scene's swarmnav/policy key, else the planner's own, listed below)");
   sub.add_option("--seeds", a->seeds, "number of seeds per scene")->capture_default_str();
   sub.add_option("--first-seed", a->first_seed, "first seed")->capture_default_str();
   sub.add_option("--seconds", a->seconds, "simulated seconds per run (default: each scene's swarmnav/time_limit)")->check(::swarmnav::cli::SimulatedSeconds());
@@ -175,6 +178,7 @@ SWARMNAV_COMMAND("rollout-table", "Seeded MuJoCo rollouts of several scenes → 
   sub.add_option("--threads", a->threads, "rollouts in parallel")->capture_default_str();
   sub.add_option("--out", a->out, "output directory")->capture_default_str();
   sub.add_option("--name", a->name, "output file stem")->capture_default_str();
+  sub.footer("Planners:\n" + PlannerHelp());
   return [a] { return RunTable(*a); };
 });
 

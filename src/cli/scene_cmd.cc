@@ -10,6 +10,7 @@
 #include "cli/command.h"
 #include "core/config.h"
 #include "core/output_file.h"
+#include "planners/registry.h"
 #include "plugin/engine_plugin.h"
 #include "sim/car_spec.h"
 #include "sim/mj_model.h"
@@ -52,7 +53,7 @@ std::function<int()> SetupScene(CLI::App& sub) {
   sub.add_option("--pedestrian-speed-spread", a->spec.pedestrian_speed_spread,
                  "walking speed spread per run (relative std)")
       ->capture_default_str();
-  sub.add_option("--planner", a->spec.planner, "planner recorded in the scene (swarmnav, rl-rvo, rl-rvo-ours, orca, rvo, pca)")->capture_default_str();
+  sub.add_option("--planner", a->spec.planner, "planner recorded in the scene: " + swarmnav::PlannerChoices())->capture_default_str();
   sub.add_option("--policy", a->spec.policy, "policy file recorded in the scene")->capture_default_str();
   sub.add_option("--car", a->urdf, "car URDF")->capture_default_str();
   sub.add_option("--rays", a->rays, "LiDAR rays over 360 deg")->capture_default_str();

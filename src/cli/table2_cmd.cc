@@ -92,7 +92,7 @@ int RunTable2(const Table2Args& a) {
 
 SWARMNAV_COMMAND("table2", "Run the paper's Table II environments and write table2.md/csv/json", [](CLI::App& sub) {
   auto a = std::make_shared<Table2Args>();
-  sub.add_option("--methods", a->methods, "comma-separated: orca,rvo,pca,rl-rvo,rl-rvo-ours,swarmnav")->capture_default_str();
+  sub.add_option("--methods", a->methods, MethodListHelp())->capture_default_str();
   sub.add_option("--trials", a->trials, "trials per cell")->capture_default_str();
   sub.add_option("--seed", a->seed, "base seed")->capture_default_str()->check(::swarmnav::cli::SeedDigits());
   sub.add_option("--threads", a->threads, "worker threads")->capture_default_str();

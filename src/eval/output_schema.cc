@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/config.h"
+#include "planners/registry.h"
 
 namespace swarmnav {
 namespace {
@@ -19,7 +20,7 @@ std::vector<OutputField> SchemaMembers() {
 std::vector<OutputField> EvalFields() {
   std::vector<OutputField> f = SchemaMembers();
   const std::vector<OutputField> rest = {
-      {"method", "", "orca, rvo, pca, swarmnav, rl-rvo or rl-rvo-ours"},
+      {"method", "", JoinNames(PlannerNames())},
       {"layout", "", "circle, random or corridor"},
       {"map", "m", "arena side L"},
       {"robots", "", "robots per trial"},

@@ -5,6 +5,7 @@
 #include "core/crash_point.h"
 #include "core/output_file.h"
 #include "dist/job.h"
+#include "planners/registry.h"
 
 #include <cmath>
 #include <unistd.h>
@@ -116,9 +117,7 @@ PaperTable2 LoadPaperTable2(const std::string& path) {
 }
 
 std::string PaperMethodName(const std::string& m) {
-  if (m == "rl-rvo") return "RL-RVO";
-  if (m == "rl-rvo-ours") return "RL-RVO (ours)";
-  if (m == "swarmnav") return "SwarmNav";
+  if (const PlannerInfo* p = FindPlanner(m)) return p->title;
   std::string up = m;
   for (char& ch : up) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   return up;

@@ -15,6 +15,7 @@
 #include "onboard/stuck_escape.h"
 #include "perception/localization.h"
 #include "perception/perception_params.h"
+#include "planners/registry.h"
 #include "onboard/keep_right.h"
 #include "onboard/stuck_escape.h"
 
@@ -119,7 +120,7 @@ std::vector<SceneKey> MakeTable() {
       Number("time_limit", "s", std::nullopt, OpenClosed(0, 1e6),
              "a run lasts this long unless `--seconds` says otherwise (absent: 30 s; generated scenes: 4 x longest "
              "start-goal distance / v_max + 10)"),
-      Choice("planner", {"orca", "rvo", "pca", "swarmnav", "rl-rvo", "rl-rvo-ours"}, "orca",
+      Choice("planner", PlannerNames(), "orca",
              "what each car runs (generated scenes write `swarmnav`); option `planner=` or `--planner` overrides it"),
       Text("policy", "",
            "checkpoint for a learned planner, relative to the repository root or the installed share/swarmnav "

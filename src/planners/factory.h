@@ -1,31 +1,29 @@
-// Creates a planner by method name: "orca", "rvo", "pca" (and "swarmnav", "rl-rvo", "rl-rvo-ours" via the
-// policy layer).
+// Making planners by name, through the registry (planners/registry.h).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
 #include "planners/planner.h"
+#include "planners/registry.h"
 
 namespace swarmnav {
 
-// The learned methods, which the policy layer loads from a checkpoint rather than MakeGeometricPlanner:
-// SwarmNav, RL-RVO as its authors published it (their trained policy, converted by swarmnav
-// import-rl-rvo), and RL-RVO as we retrained it with their recipe (models/configs/rl_rvo.yaml).
-inline bool IsLearnedMethod(const std::string& method) {
-  return method == "swarmnav" || method == "rl-rvo" || method == "rl-rvo-ours";
-}
+// `method` is a registered learned planner (false for an unknown name).
+bool IsLearnedMethod(const std::string& method);
 
-// Default checkpoint of a learned method (relative to the data root, core/data_path.h):
-// models/policies/rl_rvo_authors.pt for "rl-rvo", models/policies/rl_rvo.pt for "rl-rvo-ours", else
-// models/policies/swarmnav.pt.
-inline std::string DefaultPolicyPath(const std::string& method) {
-  if (method == "rl-rvo") return "models/policies/rl_rvo_authors.pt";
-  if (method == "rl-rvo-ours") return "models/policies/rl_rvo.pt";
-  return "models/policies/swarmnav.pt";
-}
-
-// Throws InputError for an unknown method name. dt is the control period.
+// A registered planner that is not learned, with its defaults from `config` (no scene keys). InputError
+// for any other name, listing the ones it can make.
 std::unique_ptr<Planner> MakeGeometricPlanner(const std::string& method, const Config& config);
+
+// The 2-D world's factory of `method` (eval, the tables, bench). Checks the name, and that `policy` goes
+// with a learned planner only; a learned planner loads `policy`, else its default checkpoint (both
+// through ResolveDataPath, core/data_path.h), with `loader`: without one (a build without the policy
+// layer) it is refused. One planner is made here, so a bad name, config or checkpoint surfaces before any
+// trial runs. `option` names the command-line option in messages ("--method", "--methods").
+std::function<std::unique_ptr<Planner>()> MakeWorldPlannerFactory(const std::string& method, const std::string& policy,
+                                                                  const Config& config, const std::string& option,
+                                                                  const CheckpointLoader& loader);
 
 }  // namespace swarmnav

@@ -9,6 +9,7 @@
 
 #include "core/config.h"
 #include "core/vec2.h"
+#include "planners/registry.h"
 #include "sim/car_mjcf.h"
 #include "sim/car_names.h"
 #include "sim/mjcf_text.h"
@@ -214,8 +215,7 @@ void ValidateSceneSpec(const SceneSpec& s) {
   if (!(s.map_size > 0.0)) throw InputError("--map: must be > 0");
   if (s.layout != "circle" && s.layout != "random" && s.layout != "corridor")
     throw InputError("--layout: unknown layout '" + s.layout + "' (expected circle, random or corridor)");
-  if (s.planner != "swarmnav" && s.planner != "rl-rvo" && s.planner != "rl-rvo-ours" && s.planner != "orca" && s.planner != "rvo" && s.planner != "pca")
-    throw InputError("--planner: unknown planner '" + s.planner + "' (expected swarmnav, rl-rvo, rl-rvo-ours, orca, rvo or pca)");
+  RequirePlanner(s.planner, "--planner");
   if (s.walk != "random" && s.walk != "waypoints")
     throw InputError("--walk: unknown mode '" + s.walk + "' (expected random or waypoints)");
   auto in = [](double v, double hi) { return std::isfinite(v) && v >= 0.0 && v <= hi; };

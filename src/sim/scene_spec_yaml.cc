@@ -11,7 +11,6 @@
 #include <fstream>
 #include <functional>
 #include <map>
-#include <set>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -20,6 +19,7 @@
 #include "core/config.h"
 #include "core/yaml_fields.h"
 #include "keys/scene_keys.h"
+#include "planners/registry.h"
 #include "sim/mjcf_text.h"
 
 namespace swarmnav {
@@ -116,9 +116,8 @@ class SpecReader {
     if (top.count("time_limit")) s.time_limit = InRange(top["time_limit"], "time_limit", 0, 1e6, "s", true);
     if (top.count("planner")) {
       s.planner = Text(top["planner"], "planner");
-      static const std::set<std::string> kPlanners = {"swarmnav", "rl-rvo", "rl-rvo-ours", "orca", "rvo", "pca"};
-      if (!kPlanners.count(s.planner))
-        Fail(src_, "planner", "must be swarmnav, rl-rvo, rl-rvo-ours, orca, rvo or pca, not '" + s.planner + "'");
+      if (!FindPlanner(s.planner))
+        Fail(src_, "planner", "must be " + JoinNames(PlannerNames()) + ", not '" + s.planner + "'");
     }
     if (top.count("policy")) {
       s.policy = Text(top["policy"], "policy");

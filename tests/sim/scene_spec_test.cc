@@ -230,7 +230,7 @@ TEST(SceneSpecYaml, RefusesBadNumbers) {
 
 TEST(SceneSpecYaml, RefusesUnknownNames) {
   EXPECT_REFUSED(std::string(kOneCar) + "layout: spiral\n", "layout: must be circle, random, corridor or custom, not 'spiral'");
-  EXPECT_REFUSED(std::string(kOneCar) + "planner: orcaa\n", "planner: must be swarmnav, rl-rvo, rl-rvo-ours, orca, rvo or pca, not 'orcaa'");
+  EXPECT_REFUSED(std::string(kOneCar) + "planner: orcaa\n", "planner: must be orca, rvo, pca, swarmnav, rl-rvo or rl-rvo-ours, not 'orcaa'");
   EXPECT_REFUSED(std::string(kOneCar) + "pedestrians: [{start: [0, 1], mode: dance}]\n",
                  "pedestrians[0].mode: must be random or waypoints, not 'dance'");
 }
