@@ -41,6 +41,7 @@ int RunRecord(const RecordArgs& a) {
   std::vector<std::pair<std::string, std::string>> inputs = {{"--policy", a.policy}};
   for (const std::string& s : o.scenes) inputs.emplace_back("--scenes", s);
   RefuseInputAsOutput(a.out, "-o", inputs);
+  if (!a.policy.empty() && !a.planner.empty()) RefusePolicyUnlessLearned(a.planner, "--planner", "planners");
   const auto lock = LockOutput(a.out, "-o");
   o.seeds = a.seeds;
   o.first_seed = a.first_seed;

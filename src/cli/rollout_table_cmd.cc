@@ -161,6 +161,7 @@ int RunTable(const TableArgs& a) {
   for (const char* f : {".md", ".csv"}) ResolveOutput(a.out + "/" + a.name + f, "--out");
   if (a.seeds < 1) throw InputError("--seeds: must be >= 1");
   if (a.threads < 1) throw InputError("--threads: must be >= 1");
+  if (!a.policy.empty() && !a.planner.empty()) RefusePolicyUnlessLearned(a.planner, "--planner", "planners");
   const std::vector<std::string> scenes = TableScenes(a);
   const std::vector<RolloutOptions> runs = TableRuns(a, scenes);
   const std::vector<RolloutResult> results = RunTableRuns(a, runs, scenes.size());

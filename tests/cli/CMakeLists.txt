@@ -46,6 +46,10 @@ swarmnav_cli_test(bench_filter_matches_nothing 2 "--filter: 'no_such_benchmark' 
 if(SWARMNAV_WITH_MUJOCO)
   swarmnav_cli_test(rollout_policy_with_orca 2 "--policy and --planner orca cannot be combined"
                     rollout models/scenes/real_random.xml --policy models/policies/swarmnav.pt --planner orca --out /tmp/sn_cli_pol_orca)
+  swarmnav_cli_test(rollout_table_policy_with_orca 2 "--policy and --planner orca cannot be combined"
+                    rollout-table --policy models/policies/swarmnav.pt --planner orca --seeds 1 --out /tmp/sn_cli_rt_pol_orca)
+  swarmnav_cli_test(regress_record_policy_with_rvo 2 "--policy and --planner rvo cannot be combined"
+                    regress record --scenes models/scenes/real_random.xml --policy models/policies/swarmnav.pt --planner rvo -o /tmp/sn_cli_rr_pol_rvo.json)
   swarmnav_cli_test(rollout_set_seed 2 "--set seed=...: the run seed is given by --seed"
                     rollout models/scenes/real_random.xml --set "seed=5" --out /tmp/sn_cli_set_seed)
   swarmnav_cli_test(rollout_table_set_seed 2 "--set run_seed=...: the run seed is given by --seed"
