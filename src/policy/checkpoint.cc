@@ -206,6 +206,13 @@ CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
       m.total_epochs = t.value("total_epochs", 0);
       m.env_steps = t.value("env_steps", 0LL);
       m.best_success = t.value("best_success", -1.0);
+      // Resume counters: a negative count or a success outside [0, 1] (-1: none yet) is a damaged sidecar,
+      // which a resume would otherwise act on (e.g. cut train.csv back to a negative epoch).
+      for (const auto& [name, value] : {std::pair<const char*, long long>{"stage", m.stage}, {"stage_epoch", m.stage_epoch},
+                                        {"total_epochs", m.total_epochs}, {"env_steps", m.env_steps}})
+        if (value < 0) throw InputError(path + ": trainer." + name + ": must be >= 0, got " + std::to_string(value));
+      if (!(m.best_success == -1.0 || (m.best_success >= 0.0 && m.best_success <= 1.0)))
+        throw InputError(path + ": trainer.best_success: must be -1 (none yet) or in [0, 1], got " + std::to_string(m.best_success));
       m.rng_state = t.value("rng_state", "");
       field = "trainer.world_size";
       m.world_size = t.value("world_size", 1);

@@ -665,6 +665,36 @@ TEST(Checkpoint, SidecarVmaxSetsTheSpeedFrame) {
   EXPECT_NEAR(b.y, a.y / 2.5, 1e-9);
 }
 
+// A sidecar's resume counters are checked where they are read: a negative count or a success outside
+// [0, 1] names the field (a resume would act on them: cut train.csv back, skip or repeat epochs).
+TEST(Checkpoint, DamagedResumeCountersAreRefused) {
+  const std::string dir = TempDir("counters");
+  const NetworkParams p = SmallNetwork(4, 4, 4);
+  ActorCritic net(p, kSelfDim, kSurDim, 5);
+  const std::string path = dir + "/c.pt";
+  SaveCheckpoint(path, net, TestMeta(p, 5));
+  std::ifstream in(SidecarPath(path));
+  const nlohmann::json good = nlohmann::json::parse(in);
+  for (const auto& [field, value, message] :
+       {std::tuple<const char*, double, const char*>{"stage_epoch", -5, "trainer.stage_epoch: must be >= 0, got -5"},
+        {"stage", -1, "trainer.stage: must be >= 0, got -1"},
+        {"env_steps", -100, "trainer.env_steps: must be >= 0, got -100"},
+        {"best_success", 1.5, "trainer.best_success: must be -1 (none yet) or in [0, 1]"}}) {
+    nlohmann::json bad = good;
+    if (std::string(field) == "best_success")
+      bad["trainer"][field] = value;
+    else
+      bad["trainer"][field] = static_cast<long long>(value);
+    std::ofstream(SidecarPath(path), std::ios::trunc) << bad.dump(2);
+    try {
+      ReadSidecar(path);
+      ADD_FAILURE() << "accepted " << field << " = " << value;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Checkpoint, LayoutMismatchIsRejected) {
   const std::string dir = TempDir("layout");
   const NetworkParams p = SmallNetwork(4, 4, 4);
