@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "sim/car_names.h"
-#include "sim/custom_keys.h"
+#include "sim/custom_section.h"
 #include "sim/lidar.h"
 #include "sim/lidar_caster.h"
 #include "sim/mj_model.h"
@@ -112,7 +112,7 @@ std::unique_ptr<MujocoHost> MujocoHost::Attach(const mjModel* m, mjData* d, cons
       config.perception.sensor_offset = {m->site_pos[3 * site], m->site_pos[3 * site + 1]};
   }
   b.ring_angles = RingAngles(config.lidar_rays);
-  if (config.truth_neighbors) b.statics = StaticObstaclesOfScene(m, reader.Names("static_obstacles"), src);
+  if (config.truth_neighbors) b.statics = StaticObstaclesOfScene(m, config.static_obstacles, src);
   if (options.drive_pedestrians && !config.pedestrians.empty()) b.pedestrians = PedestrianDriversFromModel(m, reader);
   b.agent_of_root.assign(m->nbody, -1);
   b.pedestrian_of_root.assign(m->nbody, -1);

@@ -14,7 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/parallel.h"
-#include "keys/custom_keys.h"
+#include "keys/key_reader.h"
+#include "keys/scene_settings.h"
 #include "dist/bytes.h"
 #include "dist/job.h"
 #include "eval/report.h"
@@ -26,19 +27,27 @@
 
 namespace swarmnav {
 
-RolloutResult RunRollout(const RolloutOptions& o) {
-  // The run seed is the command's (--seed, --seeds / --first-seed): a seed in --set would make every run
-  // of a multi-seed command the same one under different labels.
-  {
-    CustomKeys set;  // what --set holds, parsed as the host parses it (ApplyOptions: seed is run_seed)
-    ApplyOptions(o.extra_options, set);
-    if (set.Has("swarmnav/run_seed")) {
-      const std::string key = o.extra_options.find("run_seed") != std::string::npos ? "run_seed" : "seed";
-      throw InputError("--set " + key + "=...: the run seed is given by --seed (or --seeds / --first-seed), not by --set");
-    }
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+// The run seed is the command's (--seed, --seeds / --first-seed): a seed in --set would make every run
+// of a multi-seed command the same one under different labels.
+void CheckRolloutOptions(const RolloutOptions& o) {
+  const SceneKey& run_seed = KeyOf(&SceneSettings::seed);
+  CustomKeys set;  // what --set holds, parsed as the host parses it (ApplyOptions: seed is run_seed)
+  ApplyOptions(o.extra_options, set);
+  if (set.Has(run_seed.Full())) {
+    const std::string key = o.extra_options.find(run_seed.name) != std::string::npos ? run_seed.name : run_seed.PluginAttribute();
+    throw InputError("--set " + key + "=...: the run seed is given by --seed (or --seeds / --first-seed), not by --set");
   }
   if (!(o.seconds >= 0.0) || !std::isfinite(o.seconds))
-    throw InputError("--seconds must be > 0 (or 0: the scene's swarmnav/time_limit)");
+    throw InputError("--seconds must be > 0 (or 0: the scene's " + KeyOf(&SceneSettings::time_limit).Full() + ")");
+}
+
+// The run's options for the scene's own swarmnav.swarm instance: seed, planner, policy, --set.
+HostOptions RolloutHostOptions(const RolloutOptions& o) {
   HostOptions ho;
   ho.source = o.scene;
   ho.planner_factory = o.planner_factory;
@@ -47,100 +56,71 @@ RolloutResult RunRollout(const RolloutOptions& o) {
   if (!o.planner.empty()) ho.options += ";planner=" + o.planner;
   if (!o.policy.empty()) ho.options += ";policy=" + o.policy;
   if (!o.extra_options.empty()) ho.options += ";" + o.extra_options;
-  // The scene's own swarmnav.swarm instance runs the cars inside mj_step; this host of it gives the
-  // run's options (seed, planner, --set) as MuJoCo creates the plugin's host, and reads what happened.
-  MjModelPtr model = LoadEngineModel(o.scene, ho);
-  MjDataPtr data = MakeEngineData(model.get(), ho);
-  MujocoHost* host = EnginePluginHost(model.get(), data.get());
-  const PluginConfig& cfg = host->config();
-  const int n = static_cast<int>(cfg.agents.size());
+  return ho;
+}
 
-  RolloutResult r;
-  r.time_limit = o.seconds > 0.0 ? o.seconds : cfg.time_limit > 0.0 ? cfg.time_limit : kDefaultRolloutSeconds;
-  r.scene = o.scene;
-  r.planner = host->brain().planner().name();
-  if (const PlannerInfo* p = FindPlanner(cfg.planner); p && p->learned)
-    r.policy = cfg.policy.empty() ? p->default_checkpoint : cfg.policy;
-  r.seed = o.seed;
-  r.threads = o.threads;
-  r.min_separation = kInfinity;
-  r.min_pedestrian_separation = kInfinity;
-  r.agents.resize(n);
-  for (int i = 0; i < n; ++i) r.agents[i].name = cfg.agents[i].name;
-  std::vector<Vec2> last(n);
-  std::vector<Vec2> positions(n), pedestrian_positions(host->pedestrians());  // this step's, read once
-  std::map<std::pair<std::string, std::string>, double> last_touch;  // contact pair → last time touching
-  constexpr double kRetouch = 0.5;  // [s]
-  std::map<std::string, int> agent_index;
-  for (int i = 0; i < n; ++i) agent_index[cfg.agents[i].name] = i;
-  std::vector<ContactRecord> contacts;
-  StepMonitor monitor;
-  monitor.Reset(data.get());
-  double compute_sum = 0.0;
-  const double goal2 = cfg.goal_radius * cfg.goal_radius;
-  const double t0 = data->time;
-
-  const auto wall_start = std::chrono::steady_clock::now();
-  int reached = 0;
-  for (int k = 0; k < host->pedestrians(); ++k) r.pedestrians.push_back(host->PedestrianName(k));
-  std::vector<Vec2> last_pedestrian(host->pedestrians());
-  std::vector<double> last_heading(host->pedestrians(), 0.0);
-  using Clock = std::chrono::steady_clock;
-  const auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
-  double video = 0.0, bookkeeping = 0.0, stepping = 0.0;  // stepping: all of mj_step, the plugin's work in it too
-  if (o.on_step) {
-    const auto v0 = Clock::now();
-    mj_forward(model.get(), data.get());  // body poses of the initial state for the first frame
-    o.on_step(model.get(), data.get());
-    video += seconds(v0, Clock::now());
+// One rollout's bookkeeping between physics steps: the result so far and what the next step's
+// records depend on (last positions, contacts seen, goals reached).
+class RolloutRecord {
+ public:
+  RolloutRecord(const RolloutOptions& o, const MujocoHost& host, double t0)
+      : host_(host), cfg_(host.config()), n_(static_cast<int>(cfg_.agents.size())), t0_(t0),
+        goal2_(cfg_.goal_radius * cfg_.goal_radius), last_(n_), positions_(n_),
+        pedestrian_positions_(host.pedestrians()), last_pedestrian_(host.pedestrians()),
+        last_heading_(host.pedestrians(), 0.0) {
+    r_.time_limit = o.seconds > 0.0 ? o.seconds : cfg_.time_limit > 0.0 ? cfg_.time_limit : kDefaultRolloutSeconds;
+    r_.scene = o.scene;
+    r_.planner = host.brain().planner().name();
+    if (const PlannerInfo* p = FindPlanner(cfg_.planner); p && p->learned)
+      r_.policy = cfg_.policy.empty() ? p->default_checkpoint : cfg_.policy;
+    r_.seed = o.seed;
+    r_.threads = o.threads;
+    r_.min_separation = kInfinity;
+    r_.min_pedestrian_separation = kInfinity;
+    r_.agents.resize(n_);
+    for (int i = 0; i < n_; ++i) r_.agents[i].name = cfg_.agents[i].name;
+    for (int i = 0; i < n_; ++i) agent_index_[cfg_.agents[i].name] = i;
+    for (int k = 0; k < host.pedestrians(); ++k) r_.pedestrians.push_back(host.PedestrianName(k));
   }
-  while (data->time - t0 < r.time_limit - 1e-9) {
-    const auto s0 = Clock::now();
-    mj_step(model.get(), data.get());
-    auto after_video = Clock::now();
-    stepping += seconds(s0, after_video);
-    if (o.on_step) {
-      const auto after_step = after_video;
-      o.on_step(model.get(), data.get());
-      after_video = Clock::now();
-      video += seconds(after_step, after_video);
-    }
-    const std::string problem = monitor.Check(model.get(), data.get());
-    if (!problem.empty() && r.health.empty()) r.health = problem;
-    const double t = data->time;
-    if (host->controlled_last_step()) {
-      if (o.on_control) o.on_control(data->time - t0);
-      if (o.observe) o.observe(*host);
-      compute_sum += host->last_control_seconds();
-      r.compute_ms_max = std::max(r.compute_ms_max, 1e3 * host->last_control_seconds());
-      ++r.control_steps;
-      const auto& cm = host->measurements();
-      for (int i = 0; i < n; ++i) {
-        switch (host->brain().agent(i).safety().action()) {
-          case SafetyAction::kPass: break;
-          case SafetyAction::kAdjusted: ++r.agents[i].safety_adjusted; break;
-          case SafetyAction::kBraking: ++r.agents[i].safety_braking; break;
-          case SafetyAction::kRecovering: ++r.agents[i].safety_recovering; break;
-        }
-        const Vec2 cmd = host->brain().velocity_command(i);
-        const AckermannCommand& ack = host->commands()[i];
-        // The state the controller saw (sensor time, before this step's integration).
-        r.trajectory.push_back({cm[i].time, i, cm[i].pose.position.x, cm[i].pose.position.y, cm[i].pose.heading,
-                                cmd.x, cmd.y, cm[i].velocity.x, cm[i].velocity.y, ack.speed, ack.steering, false,
-                                host->brain().agent(i).safety().action()});
+
+  RolloutResult& result() { return r_; }
+  bool all_reached() const { return reached_ == n_; }
+
+  // After a control step: its compute time, each car's safety action and state, each pedestrian's.
+  void RecordControlStep(double t) {
+    compute_sum_ += host_.last_control_seconds();
+    r_.compute_ms_max = std::max(r_.compute_ms_max, 1e3 * host_.last_control_seconds());
+    ++r_.control_steps;
+    const auto& cm = host_.measurements();
+    for (int i = 0; i < n_; ++i) {
+      switch (host_.brain().agent(i).safety().action()) {
+        case SafetyAction::kPass: break;
+        case SafetyAction::kAdjusted: ++r_.agents[i].safety_adjusted; break;
+        case SafetyAction::kBraking: ++r_.agents[i].safety_braking; break;
+        case SafetyAction::kRecovering: ++r_.agents[i].safety_recovering; break;
       }
-      const double period = 1.0 / cfg.control_rate;
-      for (int k = 0; k < host->pedestrians(); ++k) {
-        const Vec2 p = host->PedestrianPosition(k);
-        const Vec2 v = r.control_steps > 1 ? (p - last_pedestrian[k]) / period : Vec2{};
-        const double heading = Norm(v) > 1e-6 ? Angle(v) : (r.control_steps > 1 ? last_heading[k] : 0.0);
-        r.trajectory.push_back({cm.empty() ? t : cm[0].time, k, p.x, p.y, heading, 0, 0, v.x, v.y, 0, 0, true});
-        last_pedestrian[k] = p;
-        last_heading[k] = heading;
-      }
+      const Vec2 cmd = host_.brain().velocity_command(i);
+      const AckermannCommand& ack = host_.commands()[i];
+      // The state the controller saw (sensor time, before this step's integration).
+      r_.trajectory.push_back({cm[i].time, i, cm[i].pose.position.x, cm[i].pose.position.y, cm[i].pose.heading,
+                               cmd.x, cmd.y, cm[i].velocity.x, cm[i].velocity.y, ack.speed, ack.steering, false,
+                               host_.brain().agent(i).safety().action()});
     }
-    for (int i = 0; i < n; ++i) positions[i] = host->TruePose(i).position;
-    for (int k = 0; k < host->pedestrians(); ++k) pedestrian_positions[k] = host->PedestrianPosition(k);
+    const double period = 1.0 / cfg_.control_rate;
+    for (int k = 0; k < host_.pedestrians(); ++k) {
+      const Vec2 p = host_.PedestrianPosition(k);
+      const Vec2 v = r_.control_steps > 1 ? (p - last_pedestrian_[k]) / period : Vec2{};
+      const double heading = Norm(v) > 1e-6 ? Angle(v) : (r_.control_steps > 1 ? last_heading_[k] : 0.0);
+      r_.trajectory.push_back({cm.empty() ? t : cm[0].time, k, p.x, p.y, heading, 0, 0, v.x, v.y, 0, 0, true});
+      last_pedestrian_[k] = p;
+      last_heading_[k] = heading;
+    }
+  }
+
+  // After every step: path lengths, goals reached, the smallest separations.
+  void TrackCars(double t) {
+    for (int i = 0; i < n_; ++i) positions_[i] = host_.TruePose(i).position;
+    for (int k = 0; k < host_.pedestrians(); ++k) pedestrian_positions_[k] = host_.PedestrianPosition(k);
     // The smallest distance, a square root only where it can be below the smallest so far (the slack
     // keeps the squared test below the one that decides): the same minimum.
     auto closer = [](double& best, Vec2 d) {
@@ -148,61 +128,136 @@ RolloutResult RunRollout(const RolloutOptions& o) {
       if (std::isfinite(best) && d2 > best * best * (1.0 + 1e-9) + 1e-300) return;
       best = std::min(best, Norm(d));
     };
-    for (int i = 0; i < n; ++i) {
-      const Vec2 p = positions[i];
+    for (int i = 0; i < n_; ++i) {
+      const Vec2 p = positions_[i];
       // Path length sampled at the control rate: per physics step, the chassis' mm-scale vibration on
       // its wheels would add up to more than the distance travelled.
       // The path ends at the goal: a parked car's braking and settling are not part of it.
-      if (host->controlled_last_step() && !r.agents[i].reached) {
-        if (r.control_steps > 1) r.agents[i].path_length += Norm(p - last[i]);  // xpos is valid after step 1
-        last[i] = p;
+      if (host_.controlled_last_step() && !r_.agents[i].reached) {
+        if (r_.control_steps > 1) r_.agents[i].path_length += Norm(p - last_[i]);  // xpos is valid after step 1
+        last_[i] = p;
       }
-      if (!r.agents[i].reached && NormSq(p - cfg.agents[i].goal) <= goal2) {
-        r.agents[i].reached = true;
-        r.agents[i].path_length += Norm(p - last[i]);
-        last[i] = p;
-        r.agents[i].arrival_time = t - t0;
-        r.events.push_back({t - t0, cfg.agents[i].name, "goal_reached", ""});
-        ++reached;
+      if (!r_.agents[i].reached && NormSq(p - cfg_.agents[i].goal) <= goal2_) {
+        r_.agents[i].reached = true;
+        r_.agents[i].path_length += Norm(p - last_[i]);
+        last_[i] = p;
+        r_.agents[i].arrival_time = t - t0_;
+        r_.events.push_back({t - t0_, cfg_.agents[i].name, "goal_reached", ""});
+        ++reached_;
       }
-      for (int j = i + 1; j < n; ++j) closer(r.min_separation, p - positions[j]);
-      for (int k = 0; k < host->pedestrians(); ++k) closer(r.min_pedestrian_separation, p - pedestrian_positions[k]);
+      for (int j = i + 1; j < n_; ++j) closer(r_.min_separation, p - positions_[j]);
+      for (int k = 0; k < host_.pedestrians(); ++k) closer(r_.min_pedestrian_separation, p - pedestrian_positions_[k]);
     }
-    // A collision is a contact pair that starts touching after at least kRetouch s apart (contact
-    // points flicker while two bodies press on each other). A car-car pair counts once.
-    host->Contacts(contacts);
-    for (const ContactRecord& c : contacts) {
-      std::string a = cfg.agents[c.agent].name, b = c.other;
-      if (a > b && agent_index.count(b)) std::swap(a, b);
-      const auto key = std::make_pair(a, b);
-      auto it = last_touch.find(key);
-      const bool fresh = it == last_touch.end() || t - it->second > kRetouch;
-      last_touch[key] = t;
-      if (!fresh) continue;
-      r.events.push_back({t - t0, cfg.agents[c.agent].name, "collision", c.other});
-      ++r.agents[c.agent].collisions;
-      if (agent_index.count(c.other)) ++r.agents[agent_index.at(c.other)].collisions;
-      ++r.collisions;
-    }
-    bookkeeping += seconds(after_video, Clock::now());  // health check, trajectory rows, goals, contacts
-    if (o.stop_when_done && reached == n) break;
   }
-  r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  // A collision is a contact pair that starts touching after at least kRetouch s apart (contact points
+  // flicker while two bodies press on each other). A car-car pair counts once.
+  void TrackContacts(double t) {
+    constexpr double kRetouch = 0.5;  // [s]
+    host_.Contacts(contacts_);
+    for (const ContactRecord& c : contacts_) {
+      std::string a = cfg_.agents[c.agent].name, b = c.other;
+      if (a > b && agent_index_.count(b)) std::swap(a, b);
+      const auto key = std::make_pair(a, b);
+      auto it = last_touch_.find(key);
+      const bool fresh = it == last_touch_.end() || t - it->second > kRetouch;
+      last_touch_[key] = t;
+      if (!fresh) continue;
+      r_.events.push_back({t - t0_, cfg_.agents[c.agent].name, "collision", c.other});
+      ++r_.agents[c.agent].collisions;
+      if (agent_index_.count(c.other)) ++r_.agents[agent_index_.at(c.other)].collisions;
+      ++r_.collisions;
+    }
+  }
+
+  // The totals, once the run has ended at simulated time `t`.
+  RolloutResult Finish(double wall_time, const RolloutProfile& profile, double plugin_seconds, double t) {
+    r_.wall_time = wall_time;
+    r_.profile = profile;
+    r_.plugin_seconds = plugin_seconds;
+    r_.sim_time = t - t0_;
+    r_.real_time_factor = r_.wall_time > 0.0 ? r_.sim_time / r_.wall_time : 0.0;
+    r_.compute_ms_mean = r_.control_steps > 0 ? 1e3 * compute_sum_ / r_.control_steps : 0.0;
+    for (AgentResult& a : r_.agents) {
+      const double duration = a.reached ? a.arrival_time : r_.sim_time;
+      a.average_speed = duration > 0.0 ? a.path_length / duration : 0.0;
+    }
+    r_.success = reached_ == n_ && r_.collisions == 0;
+    return r_;
+  }
+
+ private:
+  const MujocoHost& host_;
+  const PluginConfig& cfg_;
+  const int n_;
+  const double t0_, goal2_;
+  RolloutResult r_;
+  int reached_ = 0;
+  double compute_sum_ = 0.0;
+  std::vector<Vec2> last_, positions_, pedestrian_positions_;  // this step's positions, read once
+  std::vector<Vec2> last_pedestrian_;
+  std::vector<double> last_heading_;
+  std::map<std::pair<std::string, std::string>, double> last_touch_;  // contact pair → last time touching
+  std::map<std::string, int> agent_index_;
+  std::vector<ContactRecord> contacts_;
+};
+
+}  // namespace
+
+RolloutResult RunRollout(const RolloutOptions& o) {
+  CheckRolloutOptions(o);
+  // The scene's own swarmnav.swarm instance runs the cars inside mj_step; this host of it gives the
+  // run's options (seed, planner, --set) as MuJoCo creates the plugin's host, and reads what happened.
+  const HostOptions ho = RolloutHostOptions(o);
+  MjModelPtr model = LoadEngineModel(o.scene, ho);
+  MjDataPtr data = MakeEngineData(model.get(), ho);
+  MujocoHost* host = EnginePluginHost(model.get(), data.get());
+  const double t0 = data->time;
+  RolloutRecord record(o, *host, t0);
+  const double time_limit = record.result().time_limit;
+  StepMonitor monitor;
+  monitor.Reset(data.get());
+
+  const auto wall_start = Clock::now();
+  double video = 0.0, bookkeeping = 0.0, stepping = 0.0;  // stepping: all of mj_step, the plugin's work in it too
+  if (o.on_step) {
+    const auto v0 = Clock::now();
+    mj_forward(model.get(), data.get());  // body poses of the initial state for the first frame
+    o.on_step(model.get(), data.get());
+    video += Seconds(v0, Clock::now());
+  }
+  while (data->time - t0 < time_limit - 1e-9) {
+    const auto s0 = Clock::now();
+    mj_step(model.get(), data.get());
+    auto after_video = Clock::now();
+    stepping += Seconds(s0, after_video);
+    if (o.on_step) {
+      const auto after_step = after_video;
+      o.on_step(model.get(), data.get());
+      after_video = Clock::now();
+      video += Seconds(after_step, after_video);
+    }
+    const std::string problem = monitor.Check(model.get(), data.get());
+    RolloutResult& r = record.result();
+    if (!problem.empty() && r.health.empty()) r.health = problem;
+    const double t = data->time;
+    if (host->controlled_last_step()) {
+      if (o.on_control) o.on_control(data->time - t0);
+      if (o.observe) o.observe(*host);
+      record.RecordControlStep(t);
+    }
+    record.TrackCars(t);
+    record.TrackContacts(t);
+    bookkeeping += Seconds(after_video, Clock::now());  // health check, trajectory rows, goals, contacts
+    if (o.stop_when_done && record.all_reached()) break;
+  }
+  const double wall_time = Seconds(wall_start, Clock::now());
   const HostProfile& hp = host->profile();
   const BrainProfile& bp = host->brain().profile();
   // MuJoCo's own physics: mj_step's time less the plugin's work inside it.
-  r.profile = {r.wall_time, std::max(0.0, stepping - hp.plugin), hp.sensors, hp.measure, bp.perception, bp.planner,
-               bp.control, hp.pedestrians, bookkeeping, video};
-  r.plugin_seconds = hp.plugin;
-  r.sim_time = data->time - t0;
-  r.real_time_factor = r.wall_time > 0.0 ? r.sim_time / r.wall_time : 0.0;
-  r.compute_ms_mean = r.control_steps > 0 ? 1e3 * compute_sum / r.control_steps : 0.0;
-  for (AgentResult& a : r.agents) {
-    const double duration = a.reached ? a.arrival_time : r.sim_time;
-    a.average_speed = duration > 0.0 ? a.path_length / duration : 0.0;
-  }
-  r.success = reached == n && r.collisions == 0;
-  return r;
+  const RolloutProfile profile = {wall_time, std::max(0.0, stepping - hp.plugin), hp.sensors, hp.measure, bp.perception,
+                                  bp.planner, bp.control, hp.pedestrians, bookkeeping, video};
+  return record.Finish(wall_time, profile, hp.plugin, data->time);
 }
 
 namespace {

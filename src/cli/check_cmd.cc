@@ -11,7 +11,7 @@
 #include "core/config.h"
 #include "cli/plugin_brain.h"
 #include "plugin/engine_plugin.h"
-#include "sim/custom_keys.h"
+#include "sim/custom_section.h"
 #include "sim/mj_model.h"
 #include "sim/step_check.h"
 

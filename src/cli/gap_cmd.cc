@@ -9,7 +9,8 @@
 #include <memory>
 
 #include "cli/command.h"
-#include "keys/custom_keys.h"
+#include "keys/key_reader.h"
+#include "keys/scene_settings.h"
 #include "cli/planner_choice.h"
 #include "cli/plugin_brain.h"
 #include "cli/progress.h"
@@ -23,8 +24,13 @@ namespace {
 const char* kDefaultScenes =
     "models/scenes/real_random.xml,models/scenes/real_corridor.xml,models/scenes/real_circle_static.xml,"
     "models/scenes/real_circle_pedestrians.xml";
-// The hand-written layers around the planner, all off (--layers-off).
-const char* kLayersOff = "escape/enabled=0;keep_right/enabled=0;approach/enabled=0;safety/enabled=0";
+// The switches of the hand-written layers around the planner (--layers-off sets each to 0).
+std::vector<std::string> LayerKeys() {
+  using Stages = OnboardStages;
+  return {KeyOf(&SceneSettings::stages, &Stages::stuck_escape).name, KeyOf(&SceneSettings::stages, &Stages::keep_right).name,
+          KeyOf(&SceneSettings::stages, &Stages::goal_approach).name,
+          KeyOf(&SceneSettings::stages, &Stages::safety_filter).name};
+}
 
 struct GapArgs {
   std::string scenes = kDefaultScenes;
@@ -66,10 +72,11 @@ int Run(const GapArgs& a) {
   if (a.layers_off) {
     CustomKeys set;  // what --set holds, parsed as the host parses it
     ApplyOptions(a.set, set);
-    for (const char* key : {"escape/enabled", "keep_right/enabled", "approach/enabled", "safety/enabled"})
-      if (set.Has(std::string("swarmnav/") + key))
-        throw InputError(std::string("--layers-off and --set ") + key + "=... cannot be combined (--layers-off sets " + key + "=0)");
-    o.extra += std::string(o.extra.empty() ? "" : ";") + kLayersOff;
+    for (const std::string& key : LayerKeys()) {
+      if (set.Has(DeclaredKey(key).Full()))
+        throw InputError("--layers-off and --set " + key + "=... cannot be combined (--layers-off sets " + key + "=0)");
+      o.extra += (o.extra.empty() ? "" : ";") + key + "=0";
+    }
   }
   o.truth_neighbors = a.truth;
   o.holonomic = a.holonomic;

@@ -25,40 +25,51 @@ struct SceneArgs {
   std::string urdf = std::string(SWARMNAV_SOURCE_DIR) + "/models/cars/ackermann_car.urdf";
   std::string output;
   std::string spec_file;  // --spec
-  int rays = 72;
-  double range = 4.0, noise = swarmnav::CarSpec{}.lidar_noise;
+  int rays = swarmnav::CarSpec{}.lidar_rays;
+  double range = swarmnav::CarSpec{}.lidar_range, noise = swarmnav::CarSpec{}.lidar_noise;
   bool pedestrian_model = false;
 };
 
+// Options that set a scene key are named by the key's row (keys/scene_keys.cc).
 std::function<int()> SetupScene(CLI::App& sub) {
+  using swarmnav::KeyOf;
+  using S = swarmnav::SceneSettings;
+  using Localization = swarmnav::LocalizationParams;
   auto a = std::make_shared<SceneArgs>();
-  sub.add_option("--layout", a->spec.layout, "circle | random | corridor")->capture_default_str();
+  sub.add_option(KeyOf(&S::layout).flag, a->spec.layout, "circle | random | corridor")->capture_default_str();
   sub.add_option("--cars", a->spec.cars, "number of cars")->capture_default_str();
   sub.add_option("--pedestrians", a->spec.pedestrians, "number of pedestrians")->capture_default_str();
   sub.add_option("--static-obstacles", a->spec.static_obstacles, "number of static obstacles")->capture_default_str();
-  sub.add_option("--map", a->spec.map_size, "arena side L [m]")->capture_default_str();
-  sub.add_option("--seed", a->spec.seed, "layout seed")->capture_default_str()->check(::swarmnav::cli::SeedDigits());
+  sub.add_option(KeyOf(&S::map_size).flag, a->spec.map_size, "arena side L [m]")->capture_default_str();
+  sub.add_option(KeyOf(&S::layout_seed).flag, a->spec.seed, "layout seed")
+      ->capture_default_str()
+      ->check(::swarmnav::cli::SeedDigits());
   sub.add_option("--walk", a->spec.walk, "pedestrian mode: random | waypoints")->capture_default_str();
   sub.add_option("--pedestrian-speed", a->spec.pedestrian_speed, "[m/s]")->capture_default_str();
   sub.add_option("--pedestrian-radius", a->spec.pedestrian_radius, "[m]")->capture_default_str();
-  sub.add_option("--control-rate", a->spec.control_rate, "policy/sensor rate [Hz]")->capture_default_str();
-  sub.add_option("--position-noise", a->spec.localization_position_sigma, "localisation position noise std [m]")
+  sub.add_option(KeyOf(&S::control_rate).flag, a->spec.control_rate, "policy/sensor rate [Hz]")->capture_default_str();
+  sub.add_option(KeyOf(&S::localization, &Localization::position_sigma).flag, a->spec.localization_position_sigma,
+                 "localisation position noise std [m]")
       ->capture_default_str();
-  sub.add_option("--heading-noise", a->spec.localization_heading_sigma, "localisation heading noise std [rad]")
+  sub.add_option(KeyOf(&S::localization, &Localization::heading_sigma).flag, a->spec.localization_heading_sigma,
+                 "localisation heading noise std [rad]")
       ->capture_default_str();
-  sub.add_option("--start-jitter", a->spec.start_position_sigma, "start position jitter std per run [m]")
+  sub.add_option(KeyOf(&S::start_position_sigma).flag, a->spec.start_position_sigma,
+                 "start position jitter std per run [m]")
       ->capture_default_str();
-  sub.add_option("--start-heading-jitter", a->spec.start_heading_sigma, "start heading jitter std per run [rad]")
+  sub.add_option(KeyOf(&S::start_heading_sigma).flag, a->spec.start_heading_sigma,
+                 "start heading jitter std per run [rad]")
       ->capture_default_str();
-  sub.add_option("--pedestrian-speed-spread", a->spec.pedestrian_speed_spread,
+  sub.add_option(KeyOf(&swarmnav::PedestrianKeys::speed_spread).flag, a->spec.pedestrian_speed_spread,
                  "walking speed spread per run (relative std)")
       ->capture_default_str();
-  sub.add_option("--planner", a->spec.planner, "planner recorded in the scene: " + swarmnav::PlannerChoices())->capture_default_str();
-  sub.add_option("--policy", a->spec.policy, "policy file recorded in the scene")->capture_default_str();
+  sub.add_option(KeyOf(&S::planner).flag, a->spec.planner, "planner recorded in the scene: " + swarmnav::PlannerChoices())
+      ->capture_default_str();
+  sub.add_option(KeyOf(&S::policy).flag, a->spec.policy, "policy file recorded in the scene")->capture_default_str();
   sub.add_option("--car", a->urdf, "car URDF")->capture_default_str();
-  sub.add_option("--rays", a->rays, "LiDAR rays over 360 deg")->capture_default_str();
-  sub.add_option("--range", a->range, "LiDAR range r_max [m]")->capture_default_str();
-  sub.add_option("--noise", a->noise, "LiDAR range noise std [m]")->capture_default_str();
+  sub.add_option(KeyOf(&S::lidar_rays).flag, a->rays, "LiDAR rays over 360 deg")->capture_default_str();
+  sub.add_option(KeyOf(&S::lidar_range).flag, a->range, "LiDAR range r_max [m]")->capture_default_str();
+  sub.add_option(KeyOf(&S::lidar_noise).flag, a->noise, "LiDAR range noise std [m]")->capture_default_str();
   sub.add_flag("--pedestrian-model", a->pedestrian_model, "write the standalone pedestrian model instead");
   sub.add_option("--spec", a->spec_file,
                  "YAML scene spec (map, cars, obstacles, pedestrians, keys: models/scenes/README.md, \"Writing a "
@@ -90,10 +101,14 @@ std::function<int()> SetupScene(CLI::App& sub) {
       swarmnav::ValidateCarSpec(car);
       // The header comment records the options that shape the scene (not -o or --car).
       std::string cmd = swarmnav::SceneCommand(a->spec);
-      for (const char* opt : {"--pedestrian-speed", "--pedestrian-radius", "--control-rate", "--planner", "--policy", "--rays",
-                              "--range", "--noise", "--position-noise", "--heading-noise", "--start-jitter",
-                              "--start-heading-jitter", "--pedestrian-speed-spread"})
-        if (sub.count(opt) > 0) cmd += std::string(" ") + opt + " " + sub.get_option(opt)->as<std::string>();
+      for (const std::string& opt :
+           {std::string("--pedestrian-speed"), std::string("--pedestrian-radius"), KeyOf(&S::control_rate).flag,
+            KeyOf(&S::planner).flag, KeyOf(&S::policy).flag, KeyOf(&S::lidar_rays).flag,
+            KeyOf(&S::lidar_range).flag, KeyOf(&S::lidar_noise).flag,
+            KeyOf(&S::localization, &Localization::position_sigma).flag,
+            KeyOf(&S::localization, &Localization::heading_sigma).flag, KeyOf(&S::start_position_sigma).flag,
+            KeyOf(&S::start_heading_sigma).flag, KeyOf(&swarmnav::PedestrianKeys::speed_spread).flag})
+        if (sub.count(opt) > 0) cmd += " " + opt + " " + sub.get_option(opt)->as<std::string>();
       a->spec.command = cmd;
       xml = swarmnav::SceneXml(a->spec, car);
     }

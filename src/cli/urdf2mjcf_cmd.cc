@@ -14,17 +14,19 @@ namespace {
 
 struct Urdf2MjcfArgs {
   std::string urdf, output;
-  int rays = 72;
-  double range = 4.0, noise = swarmnav::CarSpec{}.lidar_noise;
+  int rays = swarmnav::CarSpec{}.lidar_rays;
+  double range = swarmnav::CarSpec{}.lidar_range, noise = swarmnav::CarSpec{}.lidar_noise;
 };
 
 SWARMNAV_COMMAND("urdf2mjcf", "Generate the MJCF Ackermann car from its URDF", [](CLI::App& sub) {
   auto args = std::make_shared<Urdf2MjcfArgs>();
   sub.add_option("urdf", args->urdf, "car URDF (e.g. models/cars/ackermann_car.urdf)")->required();
   sub.add_option("-o,--output", args->output, "MJCF file to write")->required();
-  sub.add_option("--rays", args->rays, "LiDAR rays over 360 deg")->capture_default_str();
-  sub.add_option("--range", args->range, "LiDAR range r_max [m]")->capture_default_str();
-  sub.add_option("--noise", args->noise, "LiDAR range noise std [m] (swarmnav/lidar/noise)")->capture_default_str();
+  using S = swarmnav::SceneSettings;
+  const swarmnav::SceneKey& noise = swarmnav::KeyOf(&S::lidar_noise);
+  sub.add_option(swarmnav::KeyOf(&S::lidar_rays).flag, args->rays, "LiDAR rays over 360 deg")->capture_default_str();
+  sub.add_option(swarmnav::KeyOf(&S::lidar_range).flag, args->range, "LiDAR range r_max [m]")->capture_default_str();
+  sub.add_option(noise.flag, args->noise, "LiDAR range noise std [m] (" + noise.Full() + ")")->capture_default_str();
   return [args]() {
     swarmnav::RefuseInputAsOutput(args->output, "-o", {{"urdf", args->urdf}});
     swarmnav::CarSpec spec = swarmnav::CarSpecFromUrdf(args->urdf);

@@ -12,6 +12,7 @@
 
 #include "core/config.h"
 #include "core/parallel.h"
+#include "keys/scene_settings.h"
 #include "eval/evaluation.h"
 #include "eval/output_schema.h"
 #include "eval/report.h"
@@ -19,7 +20,7 @@
 #include "plugin/mujoco_host.h"
 #include "plugin/plugin_config.h"
 #include "plugin/rollout.h"
-#include "sim/custom_keys.h"
+#include "sim/custom_section.h"
 #include "sim/mj_model.h"
 #include "sim/scene_config.h"
 #include "world/world.h"
@@ -333,7 +334,7 @@ GapStudy RunGapStudy(const GapOptions& o, const std::function<void(const GapRun&
   if (!(o.seconds >= 0.0) || !std::isfinite(o.seconds)) throw InputError("--seconds: must be a finite number >= 0");
   if (o.threads < 1 || o.threads > 256) throw InputError("--threads: must be in [1, 256]");
   std::string extra = o.extra;
-  if (o.truth_neighbors) extra += std::string(extra.empty() ? "" : ";") + "perception/source=truth";
+  if (o.truth_neighbors) extra += (extra.empty() ? "" : ";") + KeyOf(&SceneSettings::truth_neighbors).name + "=truth";
   std::vector<SceneGeometry> geometry;  // one per scene; a bad scene fails before any run
   for (const std::string& scene : o.scenes) geometry.push_back(ReadGeometry(scene));
   GapStudy study;

@@ -1,4 +1,5 @@
-# The scene-key table (every swarmnav/ key declared once) and the one typed reader of a scene's keys.
-# MuJoCo-free; the defaults it shows come from the parameter structs of control, onboard and perception.
-add_library(swarmnav_keys STATIC scene_keys.cc custom_keys.cc)
-target_link_libraries(swarmnav_keys PUBLIC swarmnav_core PRIVATE swarmnav_onboard)
+# The scene-key table (every swarmnav/ key declared once, bound to its member of SceneSettings), the
+# settings it reads into and the one typed reader of a scene's keys. MuJoCo-free; the settings hold the
+# parameter structs of control, onboard and perception, whose defaults the table shows.
+add_library(swarmnav_keys STATIC scene_keys.cc key_reader.cc scene_settings.cc)
+target_link_libraries(swarmnav_keys PUBLIC swarmnav_core swarmnav_onboard)

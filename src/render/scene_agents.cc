@@ -1,7 +1,7 @@
 #include "render/scene_agents.h"
 
 #include "sim/car_names.h"
-#include "sim/custom_keys.h"
+#include "sim/custom_section.h"
 #include "sim/scene_config.h"
 
 namespace swarmnav::render {

@@ -1,7 +1,7 @@
 #include "render/scene_plot_data.h"
 
 #include "core/config.h"
-#include "sim/custom_keys.h"
+#include "sim/custom_section.h"
 #include "sim/mj_model.h"
 #include "sim/scene_config.h"
 

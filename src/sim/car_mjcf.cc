@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "sim/car_names.h"
 #include "sim/mjcf_text.h"
@@ -154,21 +155,22 @@ void WriteCarSensors(std::ostream& os, const CarSpec& s, const std::string& pref
 }
 
 void WriteCarCustom(std::ostream& os, const CarSpec& s) {
-  auto numeric = [&](const char* key, const std::string& data) {
-    os << "    <numeric name=\"swarmnav/" << key << "\" data=\"" << data << "\"/>\n";
-  };
-  numeric("car/wheelbase", Num(s.wheelbase));
-  numeric("car/track", Num(s.track));
-  numeric("car/wheel_radius", Num(s.wheel_radius));
-  numeric("car/rear_axle_x", Num(s.axle_x_rear));
-  numeric("car/steer_limit", Num(s.steer_limit));
-  numeric("car/steer_rate", Num(s.steer_rate));
-  numeric("car/wheel_speed_limit", Num(s.wheel_speed_limit));
-  numeric("car/limits", Nums({s.v_max, s.omega_max, s.a_max}));
-  numeric("lidar/rays", Num(s.lidar_rays));
-  numeric("lidar/range", Num(s.lidar_range));
-  numeric("lidar/noise", Num(s.lidar_noise));
-  numeric("lidar/height", Num(s.lidar_height));
+  using S = SceneSettings;
+  using Car = AckermannParams;
+  for (const auto& [key, data] : std::initializer_list<std::pair<const SceneKey&, std::string>>{
+           {KeyOf(&S::car, &Car::wheelbase), Num(s.wheelbase)},
+           {KeyOf(&S::car, &Car::track), Num(s.track)},
+           {KeyOf(&S::car, &Car::wheel_radius), Num(s.wheel_radius)},
+           {KeyOf(&S::rear_axle_x), Num(s.axle_x_rear)},
+           {KeyOf(&S::steer_limit), Num(s.steer_limit)},
+           {KeyOf(&S::car, &Car::max_steer_rate), Num(s.steer_rate)},
+           {KeyOf(&S::wheel_speed_limit), Num(s.wheel_speed_limit)},
+           {KeyOf(&S::car, &Car::max_speed), Nums({s.v_max, s.omega_max, s.a_max})},  // car/limits
+           {KeyOf(&S::lidar_rays), Num(s.lidar_rays)},
+           {KeyOf(&S::lidar_range), Num(s.lidar_range)},
+           {KeyOf(&S::lidar_noise), Num(s.lidar_noise)},
+           {KeyOf(&S::lidar_height), Num(s.lidar_height)}})
+    WriteCustomKey(os, key, data);
 }
 
 void WriteArenaAssets(std::ostream& os) {
@@ -208,8 +210,8 @@ std::string CarModelXml(const CarSpec& s, const std::string& source_name) {
   WriteArenaAssets(os);
   os << "  <default>\n";
   WriteCarDefaults(os, s);
-  os << "  </default>\n  <custom>\n"
-     << "    <text name=\"swarmnav/agents\" data=\"car0\"/>\n";
+  os << "  </default>\n  <custom>\n";
+  WriteCustomKey(os, AgentsKey(), "car0");
   WriteCarCustom(os, s);
   os << "  </custom>\n  <worldbody>\n";
   WriteFloor(os, 10.0);

@@ -1,6 +1,7 @@
 #include "sim/car_spec.h"
 
 #include "keys/scene_keys.h"
+#include "keys/scene_settings.h"
 
 #include <console_bridge/console.h>
 
@@ -76,9 +77,12 @@ struct Reader {
 void ValidateCarSpec(const CarSpec& s) {
   auto fail = [&](const std::string& what) { throw InputError(s.source + ": " + what); };
   // The ranges of the scene keys these become (keys/scene_keys.cc).
-  CheckKeyValue("lidar/rays", s.lidar_rays, s.source + ": lidar rays (--rays)");
-  CheckKeyValue("lidar/range", s.lidar_range, s.source + ": lidar range (--range)");
-  CheckKeyValue("lidar/noise", s.lidar_noise, s.source + ": lidar noise (--noise)");
+  auto check = [&](const SceneKey& key, double value, const char* what) {
+    CheckKeyValue(key.name, value, s.source + ": " + what + " (" + key.flag + ")");
+  };
+  check(KeyOf(&SceneSettings::lidar_rays), s.lidar_rays, "lidar rays");
+  check(KeyOf(&SceneSettings::lidar_range), s.lidar_range, "lidar range");
+  check(KeyOf(&SceneSettings::lidar_noise), s.lidar_noise, "lidar noise");
   if (!(s.v_max > 0.0 && s.omega_max > 0.0 && s.a_max > 0.0)) fail("v_max, omega_max, a_max must be > 0");
   if (!(s.wheelbase > 0.0)) fail("wheelbase (front axle x - rear axle x) must be > 0");
   if (!(s.track > 0.0)) fail("track (left wheel y - right wheel y) must be > 0");

@@ -5,6 +5,8 @@
 #include <array>
 #include <string>
 
+#include "keys/scene_settings.h"
+
 namespace swarmnav {
 
 // A rigid link's inertial: mass [kg], centre of mass in the link frame [m], principal moments [kg m^2]
@@ -39,9 +41,10 @@ struct CarSpec {
   double v_max = 0.6;          // [m/s]
   double omega_max = 1.1;      // [rad/s]
   double a_max = 0.5;          // [m/s^2]
-  // LiDAR ring (a horizontal slice of the Mid-360): rays evenly spaced over 360 deg from +x, CCW.
-  int lidar_rays = 72;
-  double lidar_range = 4.0;    // r_max [m]; a farther hit reads as -1 (see sim/lidar.h)
+  // LiDAR ring (a horizontal slice of the Mid-360): rays evenly spaced over 360 deg from +x, CCW. The
+  // ray count and range default to the scene keys' (swarmnav/lidar/*, keys/scene_settings.h).
+  int lidar_rays = SettingsProbe().lidar_rays;
+  double lidar_range = SettingsProbe().lidar_range;  // r_max [m]; a farther hit reads as -1 (see sim/lidar.h)
   double lidar_noise = 0.02;   // Gaussian range noise std [m]: the Livox Mid-360's 1-2 cm (models/scenes/README.md); 0 = off
 };
 
@@ -52,7 +55,8 @@ struct CarSpec {
 // missing or inconsistent (asymmetric wheels, non-box chassis, non-cylinder wheels, ...).
 CarSpec CarSpecFromUrdf(const std::string& path);
 
-// Range checks on the LiDAR and limit fields (rays >= 1, range > 0, noise >= 0, ...); throws InputError.
+// Range checks on the LiDAR and limit fields (the ranges of the scene keys they become, each message
+// naming the `swarmnav scene` option that sets it; v_max > 0, ...); throws InputError.
 void ValidateCarSpec(const CarSpec& spec);
 
 }  // namespace swarmnav

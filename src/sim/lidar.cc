@@ -4,7 +4,8 @@
 
 #include "core/config.h"
 #include "sim/car_names.h"
-#include "sim/custom_keys.h"
+#include "keys/scene_settings.h"
+#include "sim/custom_section.h"
 
 namespace swarmnav {
 
@@ -15,11 +16,12 @@ LidarRing::Config LidarRing::Config::FromModel(const mjModel* m, const std::stri
 
 LidarRing::Config LidarRing::Config::FromModel(const mjModel* m, const std::string& prefix, const KeyReader& r) {
   const std::string& source = r.keys().source;
+  const SceneKey& rays_key = KeyOf(&SceneSettings::lidar_rays);
   Config c;
   c.prefix = prefix;
-  const int rays = r.Integer("lidar/rays");
-  c.range = r.Number("lidar/range");
-  c.noise = r.Number("lidar/noise");
+  const int rays = r.Integer(rays_key.name);
+  c.range = r.Number(KeyOf(&SceneSettings::lidar_range).name);
+  c.noise = r.Number(KeyOf(&SceneSettings::lidar_noise).name);
   const CarNames names{prefix};
   for (int k = 0; k < rays; ++k) {
     const std::string name = names.Ray(k);
@@ -30,7 +32,7 @@ LidarRing::Config LidarRing::Config::FromModel(const mjModel* m, const std::stri
   // Every ray site of the ring is cast: a ray count below the sites there would leave some unread.
   const std::string extra = names.Ray(rays);
   if (mj_name2id(m, mjOBJ_SITE, extra.c_str()) >= 0)
-    throw InputError(r.Where("lidar/rays") + " is " + std::to_string(rays) +
+    throw InputError(r.Where(rays_key.name) + " is " + std::to_string(rays) +
                      ", but car '" + prefix + "' has more LiDAR ray sites (" + extra + " exists)");
   return c;
 }

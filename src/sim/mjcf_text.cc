@@ -35,6 +35,29 @@ std::string XmlEscape(const std::string& s) {
   return out;
 }
 
+void WriteCustomElement(std::ostream& os, bool numeric, const std::string& name, const std::string& data) {
+  os << "    <" << (numeric ? "numeric" : "text") << " name=\"" << XmlEscape(name) << "\" data=\""
+     << (numeric ? data : XmlEscape(data)) << "\"/>\n";
+}
+
+void WriteCustomKey(std::ostream& os, const SceneKey& key, const std::string& data, const std::string& entity) {
+  WriteCustomElement(os, key.numeric(), key.Full(entity), data);
+}
+
+void WriteCustomKey(std::ostream& os, const SceneKey& key, const KeyValue& value, const std::string& entity) {
+  std::string data = value.text;
+  if (key.numeric()) {
+    data.clear();
+    for (double v : value.numbers) data += (data.empty() ? "" : " ") + Num(v);
+  }
+  WriteCustomKey(os, key, data, entity);
+}
+
+void WritePedestrianKeys(std::ostream& os, const PedestrianKeys& keys, const std::string& name) {
+  for (const SceneKey& k : SceneKeyTable())
+    if (k.pedestrian) WriteCustomKey(os, k, ValueOf(k, keys), name);
+}
+
 }  // namespace swarmnav
 
 #include <filesystem>

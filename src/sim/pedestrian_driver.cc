@@ -4,7 +4,8 @@
 #include <cmath>
 
 #include "core/config.h"
-#include "sim/custom_keys.h"
+#include "keys/scene_settings.h"
+#include "sim/custom_section.h"
 #include "sim/scene_config.h"
 
 namespace swarmnav {
@@ -29,16 +30,18 @@ PedestrianDriver::Config PedestrianDriver::Config::FromModel(const mjModel* m, c
   const std::string& source = r.keys().source;
   Config c;
   c.name = name;
-  const std::string key = "ped/" + name + "/";
-  c.mode = r.RequireText(key + "mode") == "waypoints" ? Mode::kWaypoints : Mode::kRandom;  // a choice (key table)
-  c.speed = r.RequireNumber(key + "speed");
-  if (c.mode == Mode::kWaypoints || r.Has(key + "waypoints")) {
-    const std::vector<double> wp = r.RequireNumbers(key + "waypoints");
+  RequireKeys(r, kRequiredByPedestrian, name);  // mode and speed
+  const PedestrianKeys k = ReadPedestrianKeys(r, name);
+  c.mode = k.mode == "waypoints" ? Mode::kWaypoints : Mode::kRandom;  // a choice (key table)
+  c.speed = k.speed;
+  const std::string waypoints = KeyOf(&PedestrianKeys::waypoints).Instance(name);
+  if (c.mode == Mode::kWaypoints || r.Has(waypoints)) {
+    const std::vector<double> wp = r.RequireNumbers(waypoints);
     for (size_t i = 0; i < wp.size(); i += 2) c.waypoints.push_back({wp[i], wp[i + 1]});
   }
-  c.turn_mean = r.Number(key + "turn_mean");
-  c.speed_spread = r.Number(key + "speed_spread");
-  if (c.mode == Mode::kRandom) c.half_extent = r.RequireNumber("map_size") / 2;
+  c.turn_mean = k.turn_mean;
+  c.speed_spread = k.speed_spread;
+  if (c.mode == Mode::kRandom) c.half_extent = r.RequireNumber(KeyOf(&SceneSettings::map_size).name) / 2;
   const int body = Find(m, mjOBJ_BODY, name, "body", source);
   const int jx = Find(m, mjOBJ_JOINT, name + "_x", "joint", source);
   const int jy = Find(m, mjOBJ_JOINT, name + "_y", "joint", source);
@@ -125,7 +128,7 @@ std::vector<PedestrianDriver> PedestrianDriversFromModel(const mjModel* m, const
 
 std::vector<PedestrianDriver> PedestrianDriversFromModel(const mjModel* m, const KeyReader& keys) {
   std::vector<PedestrianDriver> out;
-  for (const std::string& name : keys.Names("pedestrians"))
+  for (const std::string& name : keys.Names(KeyOf(&SceneSettings::pedestrians).name))
     out.push_back(PedestrianDriver::Create(PedestrianDriver::Config::FromModel(m, name, keys)));
   return out;
 }

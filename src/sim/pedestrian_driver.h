@@ -12,7 +12,7 @@
 #include <mujoco/mujoco.h>
 
 #include "core/vec2.h"
-#include "keys/custom_keys.h"
+#include "keys/key_reader.h"
 
 namespace swarmnav {
 

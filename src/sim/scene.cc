@@ -180,17 +180,18 @@ void WritePedestrianSensors(std::ostream& os, const std::string& name) {
 
 void WritePedestrianCustom(std::ostream& os, const std::string& name, const std::string& mode, double speed,
                            double speed_spread, const std::vector<Vec2>& waypoints) {
-  std::string wp;
-  for (Vec2 w : waypoints) {
-    if (!wp.empty()) wp += ' ';
-    wp += Nums({w.x, w.y});
-  }
-  os << "    <text name=\"swarmnav/ped/" << name << "/mode\" data=\"" << mode << "\"/>\n"
-     << "    <numeric name=\"swarmnav/ped/" << name << "/speed\" data=\"" << Num(speed) << "\"/>\n"
-     << "    <numeric name=\"swarmnav/ped/" << name << "/waypoints\" data=\"" << wp << "\"/>\n"
-     << "    <numeric name=\"swarmnav/ped/" << name << "/turn_mean\" data=\"" << Num(Config{}.world.obstacle_turn_mean)
-     << "\"/>\n"
-     << "    <numeric name=\"swarmnav/ped/" << name << "/speed_spread\" data=\"" << Num(speed_spread) << "\"/>\n";
+  PedestrianKeys keys;  // turn_mean: the key's default (the 2-D world's)
+  keys.mode = mode;
+  keys.speed = speed;
+  for (Vec2 w : waypoints) keys.waypoints.insert(keys.waypoints.end(), {w.x, w.y});
+  keys.speed_spread = speed_spread;
+  WritePedestrianKeys(os, keys, name);
+}
+
+std::string JoinNums(const std::vector<double>& values) {
+  std::string out;
+  for (double v : values) out += (out.empty() ? "" : " ") + Num(v);
+  return out;
 }
 
 std::string Join(const std::vector<std::string>& words) {
@@ -200,6 +201,43 @@ std::string Join(const std::vector<std::string>& words) {
     out += w;
   }
   return out;
+}
+
+// The <custom> run configuration of a generated scene: the settings, the cars and their goals, the car's
+// keys, the obstacles and pedestrians, the noise, then the spec's extra keys.
+void WriteSceneCustom(std::ostream& os, const SceneSpec& spec, const SceneLayout& lay, const CarSpec& car,
+                      double time_limit) {
+  using S = SceneSettings;
+  std::vector<std::string> cars, peds, obstacles;
+  for (const SceneCar& c : lay.cars) cars.push_back(c.name);
+  for (const ScenePedestrian& p : lay.pedestrians) peds.push_back(p.name);
+  for (size_t i = 0; i < lay.obstacles.size(); ++i) obstacles.push_back("obstacle" + std::to_string(i));
+  WriteCustomKey(os, KeyOf(&S::layout), spec.layout);
+  WriteCustomKey(os, KeyOf(&S::map_size), Num(spec.map_size));
+  WriteCustomKey(os, KeyOf(&S::layout_seed), std::to_string(spec.seed));
+  WriteCustomKey(os, KeyOf(&S::control_rate), Num(spec.control_rate));
+  WriteCustomKey(os, KeyOf(&S::time_limit), Num(time_limit));
+  WriteCustomKey(os, KeyOf(&S::goal_radius), Num(kGoalRadius));
+  WriteCustomKey(os, KeyOf(&S::planner), spec.planner);
+  WriteCustomKey(os, KeyOf(&S::policy), spec.policy);
+  WriteCustomKey(os, AgentsKey(), Join(cars));
+  for (const SceneCar& c : lay.cars) WriteCustomKey(os, GoalKey(), Nums({c.goal.x, c.goal.y}), c.name);
+  WriteCarCustom(os, car);
+  if (!obstacles.empty()) WriteCustomKey(os, KeyOf(&S::static_obstacles), Join(obstacles));
+  if (!peds.empty()) {
+    WriteCustomKey(os, KeyOf(&S::pedestrians), Join(peds));
+    for (const ScenePedestrian& p : lay.pedestrians)
+      WritePedestrianCustom(os, p.name, p.mode, p.speed, spec.pedestrian_speed_spread, p.waypoints);
+  }
+  WriteCustomKey(os, KeyOf(&S::localization, &LocalizationParams::position_sigma), Num(spec.localization_position_sigma));
+  WriteCustomKey(os, KeyOf(&S::localization, &LocalizationParams::heading_sigma), Num(spec.localization_heading_sigma));
+  WriteCustomKey(os, KeyOf(&S::start_position_sigma), Num(spec.start_position_sigma));
+  WriteCustomKey(os, KeyOf(&S::start_heading_sigma), Num(spec.start_heading_sigma));
+  for (const ExtraKey& k : spec.keys) {
+    std::string data = k.text;
+    if (!k.is_text) data = JoinNums(k.numbers);
+    WriteCustomElement(os, !k.is_text, "swarmnav/" + k.name, data);
+  }
 }
 
 }  // namespace
@@ -215,15 +253,21 @@ void ValidateSceneSpec(const SceneSpec& s) {
   if (!(s.map_size > 0.0)) throw InputError("--map: must be > 0");
   if (s.layout != "circle" && s.layout != "random" && s.layout != "corridor")
     throw InputError("--layout: unknown layout '" + s.layout + "' (expected circle, random or corridor)");
-  RequirePlanner(s.planner, "--planner");
+  using S = SceneSettings;
+  RequirePlanner(s.planner, KeyOf(&S::planner).flag);
   if (s.walk != "random" && s.walk != "waypoints")
     throw InputError("--walk: unknown mode '" + s.walk + "' (expected random or waypoints)");
-  auto in = [](double v, double hi) { return std::isfinite(v) && v >= 0.0 && v <= hi; };
-  if (!in(s.localization_position_sigma, 0.5)) throw InputError("--position-noise: must be in [0, 0.5] m");
-  if (!in(s.localization_heading_sigma, 0.5)) throw InputError("--heading-noise: must be in [0, 0.5] rad");
-  if (!in(s.start_position_sigma, 0.2)) throw InputError("--start-jitter: must be in [0, 0.2] m");
-  if (!in(s.start_heading_sigma, 0.3)) throw InputError("--start-heading-jitter: must be in [0, 0.3] rad");
-  if (!in(s.pedestrian_speed_spread, 0.5)) throw InputError("--pedestrian-speed-spread: must be in [0, 0.5]");
+  // The noise settings: each within its key's range (below the generator's bound, where it has one).
+  for (const auto& [value, key] : std::initializer_list<std::pair<double, const SceneKey&>>{
+           {s.localization_position_sigma, KeyOf(&S::localization, &LocalizationParams::position_sigma)},
+           {s.localization_heading_sigma, KeyOf(&S::localization, &LocalizationParams::heading_sigma)},
+           {s.start_position_sigma, KeyOf(&S::start_position_sigma)},
+           {s.start_heading_sigma, KeyOf(&S::start_heading_sigma)},
+           {s.pedestrian_speed_spread, KeyOf(&PedestrianKeys::speed_spread)}}) {
+    const KeyRange range = key.GeneratorRange();
+    if (!(std::isfinite(value) && range.Contains(value)))
+      throw InputError(key.flag + ": must be " + range.Requirement(key.unit));
+  }
   if (!(s.pedestrian_speed > 0.0)) throw InputError("--pedestrian-speed: must be > 0");
   if (!(s.pedestrian_radius > 0.0 && s.pedestrian_radius < kPedestrianHeight / 2))
     throw InputError("--pedestrian-radius: must be in (0, 0.85)");
@@ -292,43 +336,8 @@ std::string SceneXml(const SceneSpec& spec, const SceneLayout& lay, const CarSpe
   os << "  <default>\n";
   WriteCarDefaults(os, car);
   WritePedestrianDefaults(os);
-  os << "  </default>\n  <custom>\n"
-     << "    <text name=\"swarmnav/layout\" data=\"" << spec.layout << "\"/>\n"
-     << "    <numeric name=\"swarmnav/map_size\" data=\"" << Num(spec.map_size) << "\"/>\n"
-     << "    <numeric name=\"swarmnav/seed\" data=\"" << spec.seed << "\"/>\n"
-     << "    <numeric name=\"swarmnav/control_rate\" data=\"" << Num(spec.control_rate) << "\"/>\n"
-     << "    <numeric name=\"swarmnav/time_limit\" data=\"" << Num(time_limit) << "\"/>\n"
-     << "    <numeric name=\"swarmnav/goal_radius\" data=\"" << Num(kGoalRadius) << "\"/>\n"
-     << "    <text name=\"swarmnav/planner\" data=\"" << XmlEscape(spec.planner) << "\"/>\n"
-     << "    <text name=\"swarmnav/policy\" data=\"" << XmlEscape(spec.policy) << "\"/>\n"
-     << "    <text name=\"swarmnav/agents\" data=\"" << Join(cars) << "\"/>\n";
-  for (const SceneCar& c : lay.cars)
-    os << "    <numeric name=\"swarmnav/goal/" << c.name << "\" data=\"" << Nums({c.goal.x, c.goal.y}) << "\"/>\n";
-  WriteCarCustom(os, car);
-  if (!obstacles.empty()) os << "    <text name=\"swarmnav/static_obstacles\" data=\"" << Join(obstacles) << "\"/>\n";
-  if (!peds.empty()) {
-    os << "    <text name=\"swarmnav/pedestrians\" data=\"" << Join(peds) << "\"/>\n";
-    for (const ScenePedestrian& p : lay.pedestrians)
-      WritePedestrianCustom(os, p.name, p.mode, p.speed, spec.pedestrian_speed_spread, p.waypoints);
-  }
-  os << "    <numeric name=\"swarmnav/localization/position_sigma\" data=\"" << Num(spec.localization_position_sigma)
-     << "\"/>\n"
-     << "    <numeric name=\"swarmnav/localization/heading_sigma\" data=\"" << Num(spec.localization_heading_sigma)
-     << "\"/>\n"
-     << "    <numeric name=\"swarmnav/start/position_sigma\" data=\"" << Num(spec.start_position_sigma) << "\"/>\n"
-     << "    <numeric name=\"swarmnav/start/heading_sigma\" data=\"" << Num(spec.start_heading_sigma) << "\"/>\n";
-  for (const ExtraKey& k : spec.keys) {
-    if (k.is_text) {
-      os << "    <text name=\"swarmnav/" << XmlEscape(k.name) << "\" data=\"" << XmlEscape(k.text) << "\"/>\n";
-    } else {
-      std::string data;
-      for (double v : k.numbers) {
-        if (!data.empty()) data += ' ';
-        data += Num(v);
-      }
-      os << "    <numeric name=\"swarmnav/" << XmlEscape(k.name) << "\" data=\"" << data << "\"/>\n";
-    }
-  }
+  os << "  </default>\n  <custom>\n";
+  WriteSceneCustom(os, spec, lay, car, time_limit);
   os << "  </custom>\n  <worldbody>\n";
   WriteFloor(os, spec.map_size);
   // Arena border: flat visual strips on the floor, below every scan plane (no contacts, no ray hits).
@@ -365,9 +374,11 @@ std::string SceneXml(const SceneSpec& spec, const SceneLayout& lay, const CarSpe
 }
 
 std::string SceneCommand(const SceneSpec& s) {
-  std::string cmd = "swarmnav scene --layout " + s.layout + " --cars " + std::to_string(s.cars) + " --pedestrians " +
-                    std::to_string(s.pedestrians) + " --static-obstacles " + std::to_string(s.static_obstacles) +
-                    " --map " + Num(s.map_size) + " --seed " + std::to_string(s.seed);
+  using S = SceneSettings;
+  std::string cmd = "swarmnav scene " + KeyOf(&S::layout).flag + " " + s.layout + " --cars " + std::to_string(s.cars) +
+                    " --pedestrians " + std::to_string(s.pedestrians) + " --static-obstacles " +
+                    std::to_string(s.static_obstacles) + " " + KeyOf(&S::map_size).flag + " " + Num(s.map_size) + " " +
+                    KeyOf(&S::layout_seed).flag + " " + std::to_string(s.seed);
   if (s.pedestrians > 0) cmd += " --walk " + s.walk;
   return cmd;
 }
@@ -383,9 +394,9 @@ std::string PedestrianModelXml(double radius, double speed) {
   WriteArenaAssets(os);
   os << "  <default>\n";
   WritePedestrianDefaults(os);
-  os << "  </default>\n  <custom>\n"
-     << "    <numeric name=\"swarmnav/map_size\" data=\"10\"/>\n"
-     << "    <text name=\"swarmnav/pedestrians\" data=\"ped0\"/>\n";
+  os << "  </default>\n  <custom>\n";
+  WriteCustomKey(os, KeyOf(&SceneSettings::map_size), "10");
+  WriteCustomKey(os, KeyOf(&SceneSettings::pedestrians), "ped0");
   WritePedestrianCustom(os, "ped0", "waypoints", speed, 0.0, {{0, 0}, {1, 0}});
   os << "  </custom>\n  <worldbody>\n";
   WriteFloor(os, 10.0);

@@ -2,7 +2,7 @@
 
 #include "core/config.h"
 #include "sim/car_names.h"
-#include "sim/custom_keys.h"
+#include "sim/custom_section.h"
 #include "sim/mj_model.h"
 
 #include <algorithm>
@@ -13,22 +13,14 @@ SceneConfig SceneConfig::FromModel(const mjModel* m, const std::string& source) 
   const CustomKeys keys = ReadCustomKeys(m, source);
   const KeyReader r(keys);
   SceneConfig c;
-  c.layout = r.Text("layout");
-  c.map_size = r.FindNumber("map_size").value_or(0.0);
-  c.control_rate = r.Number("control_rate");
-  c.time_limit = r.FindNumber("time_limit").value_or(0.0);
-  c.goal_radius = r.Number("goal_radius");
-  c.agents = r.RequireNames("agents");
-  for (const std::string& a : c.agents) {
-    const std::vector<double> g = r.RequireNumbers("goal/" + a);
-    c.goals.push_back({g[0], g[1]});
-    if (mj_name2id(m, mjOBJ_BODY, CarNames{a}.Chassis().c_str()) < 0)
-      throw InputError(source + ": agent '" + a + "' has no body '" + CarNames{a}.Chassis() + "'");
+  static_cast<SceneSettings&>(c) = ReadSceneSettings(r);
+  for (const AgentKeys& a : ReadAgents(r, [&](const AgentKeys& a) {
+         if (mj_name2id(m, mjOBJ_BODY, CarNames{a.name}.Chassis().c_str()) < 0)
+           throw InputError(source + ": agent '" + a.name + "' has no body '" + CarNames{a.name}.Chassis() + "'");
+       })) {
+    c.agents.push_back(a.name);
+    c.goals.push_back(a.goal);
   }
-  c.pedestrians = r.Names("pedestrians");
-  c.static_obstacles = r.Names("static_obstacles");
-  c.lidar_rays = r.Integer("lidar/rays");
-  c.lidar_range = r.Number("lidar/range");
   return c;
 }
 
@@ -40,7 +32,7 @@ std::vector<StaticObstacle> StaticObstaclesOfScene(const mjModel* m, const std::
   mj_forward(m, d.get());
   for (const std::string& name : names) {
     const int g = mj_name2id(m, mjOBJ_GEOM, name.c_str());
-    if (g < 0) throw InputError(source + ": swarmnav/static_obstacles: no geom named '" + name + "'");
+    if (g < 0) throw InputError(source + ": " + KeyOf(&SceneSettings::static_obstacles).Full() + ": no geom named '" + name + "'");
     StaticObstacle o;
     o.center = {d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1]};
     if (m->geom_type[g] == mjGEOM_BOX) {

@@ -1,6 +1,6 @@
 // The run configuration a scene carries in its <custom> section (models/scenes/README.md): agents and
 // their goals, rates, arena, obstacles and LiDAR, as the renderer and plots need them. Read once after
-// loading the model; the plugin reads the full run configuration (plugin/plugin_config.h).
+// loading the model; the plugin makes the full run configuration of them (plugin/plugin_config.h).
 #pragma once
 
 #include <string>
@@ -9,22 +9,16 @@
 #include <mujoco/mujoco.h>
 
 #include "core/vec2.h"
+#include "keys/scene_settings.h"
 #include "world/entities.h"
 
 namespace swarmnav {
 
-struct SceneConfig {
-  std::string layout;                // swarmnav/layout ("" when absent)
-  double map_size = 0.0;             // swarmnav/map_size [m] (0 when absent)
-  double control_rate = 10.0;        // swarmnav/control_rate [Hz]
-  double time_limit = 0.0;           // swarmnav/time_limit [s] (0 when absent)
-  double goal_radius = 0.2;          // swarmnav/goal_radius [m]
-  std::vector<std::string> agents;   // swarmnav/agents: car prefixes
-  std::vector<Vec2> goals;           // swarmnav/goal/<agent>, same order as agents
-  std::vector<std::string> pedestrians;       // swarmnav/pedestrians
-  std::vector<std::string> static_obstacles;  // swarmnav/static_obstacles: geom names
-  int lidar_rays = 72;               // swarmnav/lidar/rays
-  double lidar_range = 4.0;          // swarmnav/lidar/range [m]
+// The scene's settings (keys/scene_settings.h: layout, map_size (0 when absent), rates, time limit (0
+// when absent), goal radius, pedestrians, static obstacles, LiDAR, ...) and its cars with their goals.
+struct SceneConfig : SceneSettings {
+  std::vector<std::string> agents;  // swarmnav/agents: car prefixes
+  std::vector<Vec2> goals;          // swarmnav/goal/<agent>, same order as agents
 
   // Reads a SwarmNav scene's keys (through the key table: defaults, ranges, unknown keys refused).
   // Required: swarmnav/agents and each agent's goal; every agent's chassis body must exist. Throws

@@ -12,14 +12,12 @@
 #include <functional>
 #include <map>
 #include <sstream>
-#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "core/config.h"
 #include "core/yaml_fields.h"
 #include "keys/scene_keys.h"
-#include "planners/registry.h"
 #include "sim/mjcf_text.h"
 
 namespace swarmnav {
@@ -48,48 +46,36 @@ double Distance(Vec2 p, const SceneObstacle& o) {
   return std::hypot(dx, dy);
 }
 
-// For a `keys:` name the generator writes itself: how a spec sets it ("" for a key the generator does
-// not write).
-std::string HowTheSpecSets(const std::string& key) {
-  const std::string urdf = "it is the car's, from its URDF (swarmnav scene --car), not a spec field";
-  static const std::map<std::string, std::string> kExact = {
-      {"layout", "layout"},
-      {"map_size", "map"},
-      {"seed", "seed"},
-      {"control_rate", "control_rate"},
-      {"time_limit", "time_limit"},
-      {"goal_radius", "every scene has R_goal = 0.2 m (Table I), not a spec field"},
-      {"planner", "planner"},
-      {"policy", "policy"},
-      {"agents", "cars"},
-      {"static_obstacles", "obstacles"},
-      {"pedestrians", "pedestrians"},
-      {"lidar/rays", "lidar.rays"},
-      {"lidar/range", "lidar.range"},
-      {"lidar/noise", "lidar.noise"},
-      {"lidar/height", ""},
-      {"localization/position_sigma", "noise.position"},
-      {"localization/heading_sigma", "noise.heading"},
-      {"start/position_sigma", "noise.start_position"},
-      {"start/heading_sigma", "noise.start_heading"}};
-  auto field = [](const std::string& f) { return "set it with the spec field " + f; };
-  if (auto it = kExact.find(key); it != kExact.end()) {
-    if (it->second.empty()) return urdf;
-    return it->second.find(' ') == std::string::npos ? field(it->second) : it->second;
-  }
-  auto starts = [&](const char* prefix) { return key.rfind(prefix, 0) == 0; };
-  if (starts("goal/")) return field("cars[].goal");
-  if (starts("car/")) return urdf;
-  if (starts("ped/")) {
-    const std::string last = key.substr(key.rfind('/') + 1);
-    if (last == "speed_spread") return field("noise.pedestrian_speed_spread");
-    if (last == "speed") return field("pedestrians[].speed");
-    if (last == "mode") return field("pedestrians[].mode");
-    if (last == "waypoints") return field("pedestrians[].waypoints");
-    return "the generator sets it for each of the spec's pedestrians";
-  }
-  return "";
+// For a `keys:` name the generator writes itself: how a spec sets it (its row's spec field or note; ""
+// for a key the generator does not write).
+std::string HowTheSpecSets(const std::string& name) {
+  const SceneKey* k = FindSceneKey(name);
+  if (!k) return "";
+  if (!k->spec_field.empty()) return "set it with the spec field " + k->spec_field;
+  return k->spec_note;
 }
+
+// A key's spec field inside its group ("lidar.rays": "rays").
+std::string SubField(const SceneKey& k) { return k.spec_field.substr(k.spec_field.find('.') + 1); }
+
+// "(0, 10000]" with the spec's number format.
+std::string RangeText(const KeyRange& r) {
+  return (r.lo_open ? "(" : "[") + Num(r.lo) + ", " + Num(r.hi) + (r.hi_open ? ")" : "]");
+}
+
+// "a, b or c"
+std::string OrList(const std::vector<std::string>& words) {
+  std::string out;
+  for (size_t i = 0; i < words.size(); ++i) out += (i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + words[i];
+  return out;
+}
+
+using S = SceneSettings;
+
+// The spec's lists: the fields of the keys the generator writes from them.
+const std::string& CarsField() { return AgentsKey().spec_field; }
+const std::string& ObstaclesField() { return KeyOf(&S::static_obstacles).spec_field; }
+const std::string& PedestriansField() { return KeyOf(&S::pedestrians).spec_field; }
 
 class SpecReader {
  public:
@@ -97,49 +83,46 @@ class SpecReader {
 
   SceneSpecFile Read(const YAML::Node& root) {
     if (!root.IsMap()) Fail(src_, "(top level)", "expected a YAML mapping (map:, cars:, ...)");
-    std::map<std::string, YAML::Node> top = Fields(
-        root, "", {"map", "layout", "seed", "control_rate", "time_limit", "planner", "policy", "lidar", "noise",
-                   "pedestrian_radius", "cars", "obstacles", "pedestrians", "keys"});
+    const SceneKey &map = KeyOf(&S::map_size), &layout = KeyOf(&S::layout), &seed = KeyOf(&S::layout_seed),
+                   &rate = KeyOf(&S::control_rate), &time_limit = KeyOf(&S::time_limit),
+                   &planner = KeyOf(&S::planner), &policy = KeyOf(&S::policy);
+    std::map<std::string, YAML::Node> top =
+        Fields(root, "", {map.spec_field, layout.spec_field, seed.spec_field, rate.spec_field, time_limit.spec_field,
+                          planner.spec_field, policy.spec_field, "lidar", "noise", "pedestrian_radius",
+                          CarsField(), ObstaclesField(), PedestriansField(), "keys"});
     SceneSpec& s = out_.settings;
     s.layout = "custom";
-    if (!top.count("map")) Fail(src_, "map", "required: the arena side L [m]");
-    s.map_size = Number(top["map"], "map");
-    if (!(s.map_size > 0.0 && s.map_size <= 1e4)) Fail(src_, "map", "must be a finite size in (0, 10000] m");
+    if (!top.count(map.spec_field)) Fail(src_, map.spec_field, "required: the arena side L [m]");
+    s.map_size = Number(top[map.spec_field], map.spec_field);
+    if (!map.range.Contains(s.map_size))
+      Fail(src_, map.spec_field, "must be a finite size in " + RangeText(map.range) + " " + map.unit);
     half_ = s.map_size / 2;
-    if (top.count("layout")) {
-      s.layout = Text(top["layout"], "layout");
-      if (s.layout != "circle" && s.layout != "random" && s.layout != "corridor" && s.layout != "custom")
-        Fail(src_, "layout", "must be circle, random, corridor or custom, not '" + s.layout + "'");
-    }
-    if (top.count("seed")) s.seed = Seed(top["seed"], "seed");
-    if (top.count("control_rate")) s.control_rate = InRange(top["control_rate"], "control_rate", 0, 1000, "Hz", true);
-    if (top.count("time_limit")) s.time_limit = InRange(top["time_limit"], "time_limit", 0, 1e6, "s", true);
-    if (top.count("planner")) {
-      s.planner = Text(top["planner"], "planner");
-      if (!FindPlanner(s.planner))
-        Fail(src_, "planner", "must be " + JoinNames(PlannerNames()) + ", not '" + s.planner + "'");
-    }
-    if (top.count("policy")) {
-      s.policy = Text(top["policy"], "policy");
-      if (s.policy.empty()) Fail(src_, "policy", "must name a policy file");
+    if (top.count(layout.spec_field)) s.layout = Choice(top[layout.spec_field], layout);
+    if (top.count(seed.spec_field)) s.seed = Seed(top[seed.spec_field], seed.spec_field);
+    if (top.count(rate.spec_field)) s.control_rate = KeyNumber(top[rate.spec_field], rate);
+    if (top.count(time_limit.spec_field)) s.time_limit = KeyNumber(top[time_limit.spec_field], time_limit);
+    if (top.count(planner.spec_field)) s.planner = Choice(top[planner.spec_field], planner);
+    if (top.count(policy.spec_field)) {
+      s.policy = Text(top[policy.spec_field], policy.spec_field);
+      if (s.policy.empty()) Fail(src_, policy.spec_field, "must name a policy file");
     }
     if (top.count("pedestrian_radius"))
       s.pedestrian_radius = InRange(top["pedestrian_radius"], "pedestrian_radius", 0, 0.85, "m", true, false);
     if (top.count("lidar")) ReadLidar(top["lidar"]);
     if (top.count("noise")) ReadNoise(top["noise"]);
-    if (!top.count("cars")) Fail(src_, "cars", "required: a list of cars ({start: [x, y], goal: [x, y]})");
-    const YAML::Node& cars = top["cars"];
-    ListOf(cars, "cars", 1);
-    for (size_t i = 0; i < cars.size(); ++i) ReadCar(cars[i], Indexed("cars", i));
-    if (top.count("obstacles")) {
-      const YAML::Node& obs = top["obstacles"];
-      ListOf(obs, "obstacles", 0);
-      for (size_t i = 0; i < obs.size(); ++i) ReadObstacle(obs[i], Indexed("obstacles", i));
+    if (!top.count(CarsField())) Fail(src_, CarsField(), "required: a list of cars ({start: [x, y], goal: [x, y]})");
+    const YAML::Node& cars = top[CarsField()];
+    ListOf(cars, CarsField(), 1);
+    for (size_t i = 0; i < cars.size(); ++i) ReadCar(cars[i], Indexed(CarsField(), i));
+    if (top.count(ObstaclesField())) {
+      const YAML::Node& obs = top[ObstaclesField()];
+      ListOf(obs, ObstaclesField(), 0);
+      for (size_t i = 0; i < obs.size(); ++i) ReadObstacle(obs[i], Indexed(ObstaclesField(), i));
     }
-    if (top.count("pedestrians")) {
-      const YAML::Node& peds = top["pedestrians"];
-      ListOf(peds, "pedestrians", 0);
-      for (size_t i = 0; i < peds.size(); ++i) ReadPedestrian(peds[i], Indexed("pedestrians", i));
+    if (top.count(PedestriansField())) {
+      const YAML::Node& peds = top[PedestriansField()];
+      ListOf(peds, PedestriansField(), 0);
+      for (size_t i = 0; i < peds.size(); ++i) ReadPedestrian(peds[i], Indexed(PedestriansField(), i));
     }
     CheckPlacement();
     if (top.count("keys")) ReadKeys(top["keys"]);
@@ -238,27 +221,45 @@ class SpecReader {
     return name;
   }
 
-  void ReadLidar(const YAML::Node& n) {
-    auto f = Fields(n, "lidar", {"rays", "range", "noise"});
-    CarSpec& c = out_.car;
-    if (f.count("rays")) c.lidar_rays = Integer(f["rays"], "lidar.rays", 1, 1000);
-    if (f.count("range")) c.lidar_range = InRange(f["range"], "lidar.range", 0, 100, "m", true);
-    if (f.count("noise")) c.lidar_noise = InRange(f["noise"], "lidar.noise", 0, 1, "m", false);
+  // A spec field that sets a numeric key: within the key's range (below the generator's bound).
+  double KeyNumber(const YAML::Node& n, const SceneKey& k) {
+    const KeyRange r = k.GeneratorRange();
+    if (k.type == KeyType::kInteger) return Integer(n, k.spec_field, static_cast<int>(r.lo), static_cast<int>(r.hi));
+    return InRange(n, k.spec_field, r.lo, r.hi, k.unit, r.lo_open, !r.hi_open);
   }
 
+  // A spec field that sets a choice key: one of its choices.
+  std::string Choice(const YAML::Node& n, const SceneKey& k) {
+    const std::string v = Text(n, k.spec_field);
+    if (std::find(k.choices.begin(), k.choices.end(), v) == k.choices.end())
+      Fail(src_, k.spec_field, "must be " + OrList(k.choices) + ", not '" + v + "'");
+    return v;
+  }
+
+  // lidar: the car's ring (its rays, range and noise keys).
+  void ReadLidar(const YAML::Node& n) {
+    const SceneKey &rays = KeyOf(&S::lidar_rays), &range = KeyOf(&S::lidar_range), &noise = KeyOf(&S::lidar_noise);
+    auto f = Fields(n, "lidar", {SubField(rays), SubField(range), SubField(noise)});
+    CarSpec& c = out_.car;
+    if (f.count(SubField(rays))) c.lidar_rays = static_cast<int>(KeyNumber(f[SubField(rays)], rays));
+    if (f.count(SubField(range))) c.lidar_range = KeyNumber(f[SubField(range)], range);
+    if (f.count(SubField(noise))) c.lidar_noise = KeyNumber(f[SubField(noise)], noise);
+  }
+
+  // noise: the localisation noise, the start jitter and the pedestrians' speed spread.
   void ReadNoise(const YAML::Node& n) {
-    auto f = Fields(n, "noise", {"position", "heading", "start_position", "start_heading", "pedestrian_speed_spread"});
     SceneSpec& s = out_.settings;
-    const std::pair<const char*, std::tuple<double*, double, const char*>> kNoise[] = {
-        {"position", {&s.localization_position_sigma, 0.5, "m"}},
-        {"heading", {&s.localization_heading_sigma, 0.5, "rad"}},
-        {"start_position", {&s.start_position_sigma, 0.2, "m"}},
-        {"start_heading", {&s.start_heading_sigma, 0.3, "rad"}},
-        {"pedestrian_speed_spread", {&s.pedestrian_speed_spread, 0.5, ""}}};
-    for (const auto& [key, target] : kNoise) {
-      const auto& [dst, hi, unit] = target;
-      if (f.count(key)) *dst = InRange(f[key], std::string("noise.") + key, 0, hi, unit, false);
-    }
+    const std::pair<const SceneKey&, double*> kNoise[] = {
+        {KeyOf(&S::localization, &LocalizationParams::position_sigma), &s.localization_position_sigma},
+        {KeyOf(&S::localization, &LocalizationParams::heading_sigma), &s.localization_heading_sigma},
+        {KeyOf(&S::start_position_sigma), &s.start_position_sigma},
+        {KeyOf(&S::start_heading_sigma), &s.start_heading_sigma},
+        {KeyOf(&PedestrianKeys::speed_spread), &s.pedestrian_speed_spread}};
+    std::vector<std::string> known;
+    for (const auto& [key, dst] : kNoise) known.push_back(SubField(key));
+    auto f = Fields(n, "noise", known);
+    for (const auto& [key, dst] : kNoise)
+      if (f.count(SubField(key))) *dst = KeyNumber(f[SubField(key)], key);
   }
 
   void ReadCar(const YAML::Node& n, const std::string& field) {
@@ -349,30 +350,30 @@ class SpecReader {
     const SceneLayout& l = out_.layout;
     const double footprint = CarFootprint(out_.car), r_ped = out_.settings.pedestrian_radius;
     for (size_t i = 0; i < l.cars.size(); ++i) {
-      const std::string at = Indexed("cars", i);
+      const std::string at = Indexed(CarsField(), i);
       for (size_t j = 0; j < i; ++j) {
         const double apart = Norm(l.cars[i].start - l.cars[j].start);
         if (apart < footprint)
-          Fail(src_, at + ".start", "overlaps " + Indexed("cars", j) + ": the starts are " + Num(apart) +
+          Fail(src_, at + ".start", "overlaps " + Indexed(CarsField(), j) + ": the starts are " + Num(apart) +
                                         " m apart, a car needs " + Num(footprint) + " m (its footprint)");
       }
       for (size_t k = 0; k < l.obstacles.size(); ++k) {
         if (Distance(l.cars[i].start, l.obstacles[k]) < footprint / 2)
           Fail(src_, at + ".start", "the car (a circle of radius " + Num(footprint / 2) + " m) overlaps " +
-                                        Indexed("obstacles", k));
+                                        Indexed(ObstaclesField(), k));
         if (Distance(l.cars[i].goal, l.obstacles[k]) <= 0.0)
-          Fail(src_, at + ".goal", "lies inside " + Indexed("obstacles", k));
+          Fail(src_, at + ".goal", "lies inside " + Indexed(ObstaclesField(), k));
       }
     }
     for (size_t i = 0; i < l.pedestrians.size(); ++i) {
-      const std::string at = Indexed("pedestrians", i) + ".start";
+      const std::string at = Indexed(PedestriansField(), i) + ".start";
       const Vec2 p = l.pedestrians[i].start;
       for (size_t k = 0; k < l.obstacles.size(); ++k)
-        if (Distance(p, l.obstacles[k]) < r_ped) Fail(src_, at, "overlaps " + Indexed("obstacles", k));
+        if (Distance(p, l.obstacles[k]) < r_ped) Fail(src_, at, "overlaps " + Indexed(ObstaclesField(), k));
       for (size_t j = 0; j < l.cars.size(); ++j)
-        if (Norm(p - l.cars[j].start) < r_ped + footprint / 2) Fail(src_, at, "overlaps " + Indexed("cars", j) + "'s start");
+        if (Norm(p - l.cars[j].start) < r_ped + footprint / 2) Fail(src_, at, "overlaps " + Indexed(CarsField(), j) + "'s start");
       for (size_t j = 0; j < i; ++j)
-        if (Norm(p - l.pedestrians[j].start) < 2 * r_ped) Fail(src_, at, "overlaps " + Indexed("pedestrians", j));
+        if (Norm(p - l.pedestrians[j].start) < 2 * r_ped) Fail(src_, at, "overlaps " + Indexed(PedestriansField(), j));
     }
   }
 

@@ -6,7 +6,8 @@
 
 #include "core/config.h"
 #include "sim/car_names.h"
-#include "sim/custom_keys.h"
+#include "keys/scene_settings.h"
+#include "sim/custom_section.h"
 #include "sim/mj_model.h"
 #include "sim/pedestrian_driver.h"
 
@@ -60,8 +61,8 @@ CheckReport CheckModel(mjModel* m, const CheckOptions& opt, const std::string& s
   for (size_t i = 0; i < peds.size(); ++i) peds[i].Reset(opt.seed * 1000003ULL + i);
   std::vector<int> drive;
   if (opt.drive && IsSwarmnavScene(keys)) {
-    const double wheel_radius = r.RequireNumber("car/wheel_radius");
-    for (const std::string& a : r.Names("agents")) {
+    const double wheel_radius = r.RequireNumber(KeyOf(&SceneSettings::car, &AckermannParams::wheel_radius).name);
+    for (const std::string& a : r.Names(AgentsKey().name)) {
       const CarNames n{a};
       for (const std::string& act : {n.ActDriveRL(), n.ActDriveRR()}) {
         const int id = mj_name2id(m, mjOBJ_ACTUATOR, act.c_str());

@@ -9,7 +9,7 @@
 
 #include "../plugin/test_scenes.h"
 #include "plugin/plugin_config.h"
-#include "sim/custom_keys.h"
+#include "sim/custom_section.h"
 #include "sim/mj_model.h"
 #include "sim/scene_config.h"
 

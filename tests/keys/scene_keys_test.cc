@@ -8,7 +8,7 @@
 
 #include "onboard/safety_filter.h"
 #include "core/config.h"
-#include "keys/custom_keys.h"
+#include "keys/key_reader.h"
 #include "keys/scene_keys.h"
 #include "perception/perception_params.h"
 #include "onboard/stuck_escape.h"

@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "sim/car_names.h"
-#include "sim/custom_keys.h"
+#include "sim/custom_section.h"
 #include "sim/mj_model.h"
 #include "sim/step_check.h"
 

@@ -7,7 +7,7 @@
 
 #include "core/config.h"
 #include "sim/car_spec.h"
-#include "sim/custom_keys.h"
+#include "sim/custom_section.h"
 #include "sim/mj_model.h"
 #include "sim/scene_config.h"
 #include "sim/step_check.h"

@@ -1,5 +1,5 @@
 // A scene's `swarmnav/` keys as values (MuJoCo-free), checked against the key table (keys/scene_keys.h),
-// and the one typed reader of them. sim/custom_keys.h gathers them from a model's <custom> section;
+// and the one typed reader of them. sim/custom_section.h gathers them from a model's <custom> section;
 // ApplyOptions lays `--set` / the C ABI's options on top.
 #pragma once
 
@@ -36,8 +36,9 @@ void ValidateKeys(const CustomKeys& keys);
 // Applies host options "key=value;key=value" on top of the scene's keys: each entry sets the key
 // "swarmnav/<key>"; a text key (by the table) keeps its value as text, any other key's value is a list
 // of numbers (spaces or commas), or text when it is not one (ValidateKeys then refuses it, naming the
-// option). "seed" is the run seed (swarmnav/run_seed; the scene's own swarmnav/seed is the
-// generator's). Throws InputError naming "options" for an entry without '='.
+// option). An option is the key's plugin attribute (SceneKey::PluginAttribute: "seed" is the run seed,
+// swarmnav/run_seed; the scene's own swarmnav/seed is the generator's). Throws InputError naming
+// "options" for an entry without '='.
 void ApplyOptions(const std::string& options, CustomKeys& keys);
 
 // Typed access to the keys. The constructor validates them (ValidateKeys). Names are given without the
@@ -70,6 +71,8 @@ class KeyReader {
   std::vector<double> RequireNumbers(const std::string& name) const;
   std::string RequireText(const std::string& name) const;
   std::vector<std::string> RequireNames(const std::string& name) const;
+  // The one of the above that fits the key's type (its value unused): refuses an absent key.
+  void Require(const std::string& name) const;
 
  private:
   static std::string Full(const std::string& name) { return "swarmnav/" + name; }

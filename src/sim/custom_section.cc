@@ -1,6 +1,8 @@
-#include "sim/custom_keys.h"
+#include "sim/custom_section.h"
 
 #include <cstring>
+
+#include "keys/scene_settings.h"
 
 namespace swarmnav {
 
@@ -22,6 +24,6 @@ CustomKeys ReadCustomKeys(const mjModel* m, const std::string& source) {
   return keys;
 }
 
-bool IsSwarmnavScene(const CustomKeys& keys) { return keys.Has("swarmnav/agents"); }
+bool IsSwarmnavScene(const CustomKeys& keys) { return keys.Has(AgentsKey().Full()); }
 
 }  // namespace swarmnav

@@ -1,4 +1,4 @@
-#include "keys/custom_keys.h"
+#include "keys/key_reader.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "core/config.h"
+#include "keys/scene_settings.h"
 
 namespace swarmnav {
 namespace {
@@ -24,22 +25,34 @@ std::string OrList(const std::vector<std::string>& words) {
   return out;
 }
 
+// A key's name after its group, and the placeholder segment that follows the group ("ped/<ped>/speed":
+// "speed" and "<ped>/"; "lidar/rays": "rays" and "").
+std::pair<std::string, std::string> AfterGroup(const SceneKey& k) {
+  std::string rest = k.name.substr(k.Group().size()), placeholder;
+  if (!rest.empty() && rest.front() == '<' && rest.find('/') != std::string::npos) {
+    placeholder = rest.substr(0, rest.find('/') + 1);
+    rest = rest.substr(placeholder.size());
+  }
+  return {rest, placeholder};
+}
+
 // The known names under a group ("lidar/": "rays, range, noise, height"), or the top level's names and
 // the groups, for the message about an unknown key.
 std::string KnownText(const std::string& group) {
-  std::string names, groups;
+  std::string names, groups, shown_group = group;
   std::set<std::string> seen_groups;
   for (const SceneKey& k : SceneKeyTable()) {
     const std::string g = k.Group();
+    const auto [rest, placeholder] = AfterGroup(k);
     if (g == group) {
-      const std::string rest = k.name.substr(group.size());
-      names += (names.empty() ? "" : ", ") + (rest.rfind("<ped>/", 0) == 0 ? rest.substr(6) : rest);
+      names += (names.empty() ? "" : ", ") + rest;
+      shown_group = group + placeholder;
     } else if (group.empty() && seen_groups.insert(g).second) {
-      groups += ", " + (g == "ped/" ? std::string("ped/<ped>/") : g);
+      groups += ", " + g + placeholder;
     }
   }
   if (group.empty()) return "known: " + names + groups;
-  return "known under swarmnav/" + (group == "ped/" ? std::string("ped/<ped>/") : group) + ": " + names;
+  return "known under swarmnav/" + shown_group + ": " + names;
 }
 
 // The group an undeclared name would belong to: its first segment when some key has that group.
@@ -62,10 +75,10 @@ void CheckOne(const CustomKeys& keys, const std::string& key, const std::vector<
   if (!k) throw InputError(where + ": unknown key (" + KnownText(GroupOf(name)) + ")");
   if (k->name.find("<car>") != std::string::npos &&
       std::find(agents.begin(), agents.end(), stood) == agents.end())
-    throw InputError(where + ": unknown key ('" + stood + "' is not in swarmnav/agents)");
+    throw InputError(where + ": unknown key ('" + stood + "' is not in " + AgentsKey().Full() + ")");
   if (k->name.find("<ped>") != std::string::npos &&
       std::find(pedestrians.begin(), pedestrians.end(), stood) == pedestrians.end())
-    throw InputError(where + ": unknown key ('" + stood + "' is not in swarmnav/pedestrians)");
+    throw InputError(where + ": unknown key ('" + stood + "' is not in " + KeyOf(&SceneSettings::pedestrians).Full() + ")");
   if (k->numeric()) {
     if (!numbers) throw InputError(where + " must be a number, got '" + *text + "'");
     const std::vector<double>& v = *numbers;
@@ -99,18 +112,20 @@ void CheckOne(const CustomKeys& keys, const std::string& key, const std::vector<
 std::string KeyWhere(const CustomKeys& keys, const std::string& key) {
   if (keys.from_options.count(key)) {
     std::string shown = key.rfind(kPrefix, 0) == 0 ? key.substr(std::strlen(kPrefix)) : key;
-    if (shown == "run_seed") shown = "seed";
+    const SceneKey* k = FindSceneKey(shown);
+    if (k && k->name == shown && !k->PluginAttribute().empty()) shown = k->PluginAttribute();  // run_seed: seed
     return keys.source + ": option \"" + shown + "\" (--set or the host's options)";
   }
   return keys.source + ": <custom> key \"" + key + "\"";
 }
 
 void ValidateKeys(const CustomKeys& keys) {
-  auto names = [&](const char* key) {
+  auto names = [&](const std::string& key) {
     auto it = keys.text.find(key);
     return it == keys.text.end() ? std::vector<std::string>{} : SplitWords(it->second);
   };
-  const std::vector<std::string> agents = names("swarmnav/agents"), pedestrians = names("swarmnav/pedestrians");
+  const std::vector<std::string> agents = names(AgentsKey().Full()),
+                                 pedestrians = names(KeyOf(&SceneSettings::pedestrians).Full());
   // Text keys first (the name lists), so that a repeated car is reported before its goal.
   for (const auto& [key, v] : keys.text)
     if (key.rfind(kPrefix, 0) == 0) CheckOne(keys, key, nullptr, &v, agents, pedestrians);
@@ -126,9 +141,8 @@ void ApplyOptions(const std::string& options, CustomKeys& keys) {
     entry = entry.substr(b, entry.find_last_not_of(" \t\n") - b + 1);
     const size_t eq = entry.find('=');
     if (eq == std::string::npos || eq == 0) throw InputError("options: entry '" + entry + "' is not key=value");
-    std::string name = entry.substr(0, eq);
+    const std::string name = OptionKeyName(entry.substr(0, eq));
     const std::string value = entry.substr(eq + 1);
-    if (name == "seed") name = "run_seed";
     const std::string key = kPrefix + name;
     const SceneKey* k = FindSceneKey(name);
     // A list of numbers (spaces or commas) is numeric, anything else text; a text key stays text.
@@ -227,6 +241,17 @@ std::vector<std::string> KeyReader::RequireNames(const std::string& name) const 
   const std::vector<std::string> n = Names(name);
   if (n.empty()) throw InputError(k_.source + ": <custom> has no <text name=\"" + Full(name) + "\"> listing them");
   return n;
+}
+
+void KeyReader::Require(const std::string& name) const {
+  const SceneKey& k = DeclaredKey(name);
+  if (k.type == KeyType::kNames) {
+    RequireNames(name);
+  } else if (k.numeric()) {
+    RequireNumbers(name);
+  } else {
+    RequireText(name);
+  }
 }
 
 std::vector<std::string> SplitWords(const std::string& text) {

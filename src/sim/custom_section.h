@@ -1,5 +1,5 @@
 // The one reader of a model's <custom> section: gathers every <numeric> and <text> element named
-// "swarmnav/..." into a CustomKeys table (keys/custom_keys.h), which KeyReader then checks against the
+// "swarmnav/..." into a CustomKeys table (keys/key_reader.h), which KeyReader then checks against the
 // key table (keys/scene_keys.h) and reads. Nothing else in SwarmNav looks at numeric_data or text_data.
 #pragma once
 
@@ -7,7 +7,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "keys/custom_keys.h"
+#include "keys/key_reader.h"
 
 namespace swarmnav {
 
