@@ -13,6 +13,7 @@
 #include <mujoco/mujoco.h>
 
 #include "keys/key_reader.h"
+#include "keys/scene_settings.h"
 
 namespace swarmnav {
 
@@ -20,8 +21,8 @@ class LidarRing {
  public:
   struct Config {
     std::string prefix;          // car prefix, e.g. "car0"
-    double range = 4.0;          // r_max [m]
-    double noise = 0.0;          // range noise std [m]
+    double range = SettingsProbe().lidar_range;  // r_max [m]
+    double noise = SettingsProbe().lidar_noise;  // range noise std [m]
     std::vector<int> site_id;    // the site ray k starts from, along its z axis
 
     // Rays from swarmnav/lidar/rays, range and noise from swarmnav/lidar/range and /noise; finds the

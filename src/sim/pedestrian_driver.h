@@ -13,6 +13,7 @@
 
 #include "core/vec2.h"
 #include "keys/key_reader.h"
+#include "keys/scene_settings.h"
 
 namespace swarmnav {
 
@@ -25,7 +26,7 @@ class PedestrianDriver {
     Mode mode = Mode::kWaypoints;
     double speed = 0.3;          // [m/s]
     std::vector<Vec2> waypoints; // visited in order, then from the first again (waypoints mode)
-    double turn_mean = 2.0;      // mean time between heading re-draws [s] (random mode)
+    double turn_mean = PedestrianKeys{}.turn_mean;  // mean time between heading re-draws [s] (random mode)
     double half_extent = 0.0;    // the walk reflects at |x|, |y| = half_extent - radius (random mode)
     double radius = 0.0;         // capsule radius [m]
     double switch_distance = 0.05;  // a waypoint counts as reached within this distance [m]

@@ -8,12 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "core/config.h"
 #include "core/vec2.h"
 #include "sim/car_spec.h"
 
 namespace swarmnav {
 
-inline constexpr double kSceneGoalRadius = 0.2;  // swarmnav/goal_radius of every scene: R_goal of Table I [m]
+inline constexpr double kSceneGoalRadius = TableI{}.R_goal;  // swarmnav/goal_radius of every scene [m]
 
 // One extra <custom> key of a scene (a YAML spec's `keys:`), written after the generator's own keys as
 // <numeric name="swarmnav/<name>"> (numbers) or <text name="swarmnav/<name>"> (text).
@@ -34,7 +35,7 @@ struct SceneSpec {
   std::string walk = "random";    // pedestrian mode: "random" (omnidirectional walk) | "waypoints"
   double pedestrian_speed = 0.3;  // [m/s] (Sec. V-C)
   double pedestrian_radius = 0.15;  // [m]
-  double control_rate = 10.0;     // [Hz] policy/sensor rate (the real cars' 10 Hz localisation)
+  double control_rate = SettingsProbe().control_rate;  // [Hz] policy/sensor rate (the real cars' 10 Hz localisation)
   std::string planner = "swarmnav";  // swarmnav/planner: what the plugin runs unless the host says otherwise
   std::string policy = "models/policies/swarmnav_statics.pt";  // the MuJoCo scenes' policy (src/policy/README.md)
   // Run-to-run variation, so that seeds vary a scene's runs (values and sources: models/scenes/README.md,

@@ -55,8 +55,9 @@ std::string HowTheSpecSets(const std::string& name) {
   return k->spec_note;
 }
 
-// A key's spec field inside its group ("lidar.rays": "rays").
+// A key's spec field inside its group, and the group ("lidar.rays": "rays", "lidar").
 std::string SubField(const SceneKey& k) { return k.spec_field.substr(k.spec_field.find('.') + 1); }
+std::string SpecGroup(const SceneKey& k) { return k.spec_field.substr(0, k.spec_field.find('.')); }
 
 // "(0, 10000]" with the spec's number format.
 std::string RangeText(const KeyRange& r) {
@@ -76,6 +77,9 @@ using S = SceneSettings;
 const std::string& CarsField() { return AgentsKey().spec_field; }
 const std::string& ObstaclesField() { return KeyOf(&S::static_obstacles).spec_field; }
 const std::string& PedestriansField() { return KeyOf(&S::pedestrians).spec_field; }
+// The spec's groups: lidar (the car's ring) and noise (a run's variation).
+std::string LidarGroup() { return SpecGroup(KeyOf(&S::lidar_rays)); }
+std::string NoiseGroup() { return SpecGroup(KeyOf(&S::start_position_sigma)); }
 
 class SpecReader {
  public:
@@ -88,7 +92,7 @@ class SpecReader {
                    &planner = KeyOf(&S::planner), &policy = KeyOf(&S::policy);
     std::map<std::string, YAML::Node> top =
         Fields(root, "", {map.spec_field, layout.spec_field, seed.spec_field, rate.spec_field, time_limit.spec_field,
-                          planner.spec_field, policy.spec_field, "lidar", "noise", "pedestrian_radius",
+                          planner.spec_field, policy.spec_field, LidarGroup(), NoiseGroup(), "pedestrian_radius",
                           CarsField(), ObstaclesField(), PedestriansField(), "keys"});
     SceneSpec& s = out_.settings;
     s.layout = "custom";
@@ -108,8 +112,8 @@ class SpecReader {
     }
     if (top.count("pedestrian_radius"))
       s.pedestrian_radius = InRange(top["pedestrian_radius"], "pedestrian_radius", 0, 0.85, "m", true, false);
-    if (top.count("lidar")) ReadLidar(top["lidar"]);
-    if (top.count("noise")) ReadNoise(top["noise"]);
+    if (top.count(LidarGroup())) ReadLidar(top[LidarGroup()]);
+    if (top.count(NoiseGroup())) ReadNoise(top[NoiseGroup()]);
     if (!top.count(CarsField())) Fail(src_, CarsField(), "required: a list of cars ({start: [x, y], goal: [x, y]})");
     const YAML::Node& cars = top[CarsField()];
     ListOf(cars, CarsField(), 1);
@@ -239,7 +243,7 @@ class SpecReader {
   // lidar: the car's ring (its rays, range and noise keys).
   void ReadLidar(const YAML::Node& n) {
     const SceneKey &rays = KeyOf(&S::lidar_rays), &range = KeyOf(&S::lidar_range), &noise = KeyOf(&S::lidar_noise);
-    auto f = Fields(n, "lidar", {SubField(rays), SubField(range), SubField(noise)});
+    auto f = Fields(n, LidarGroup(), {SubField(rays), SubField(range), SubField(noise)});
     CarSpec& c = out_.car;
     if (f.count(SubField(rays))) c.lidar_rays = static_cast<int>(KeyNumber(f[SubField(rays)], rays));
     if (f.count(SubField(range))) c.lidar_range = KeyNumber(f[SubField(range)], range);
@@ -257,7 +261,7 @@ class SpecReader {
         {KeyOf(&PedestrianKeys::speed_spread), &s.pedestrian_speed_spread}};
     std::vector<std::string> known;
     for (const auto& [key, dst] : kNoise) known.push_back(SubField(key));
-    auto f = Fields(n, "noise", known);
+    auto f = Fields(n, NoiseGroup(), known);
     for (const auto& [key, dst] : kNoise)
       if (f.count(SubField(key))) *dst = KeyNumber(f[SubField(key)], key);
   }
