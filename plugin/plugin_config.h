@@ -1,8 +1,8 @@
 // Everything one scene run needs, read from the scene's MJCF <custom> keys (models/scenes/README.md and
 // plugin/README.md) and the host's option string. MuJoCo-free: the host (mujoco_host.cc) gathers the
 // keys into a CustomKeys table (sim/custom_section.h) and applies the options (ApplyOptions), this file
-// interprets them: every key the table binds is a member of SceneSettings (keys/scene_settings.h), with
-// the default and range the table gives it.
+// interprets them: every scene-wide key is a member of SceneSettings (keys/scene_settings.h), read
+// through the key table (its default the member's, its range the table's).
 #pragma once
 
 #include <string>
