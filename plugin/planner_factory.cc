@@ -7,12 +7,13 @@
 namespace swarmnav {
 namespace {
 
-// A planner key's value as PluginConfig holds it (plugin_config.h): the keys a registered planner's
-// PlannerInfo::keys may name.
+// A planner key's value as PluginConfig holds it: its member of SceneSettings, which the key table binds
+// (keys/scene_settings.h); a registered planner's PlannerInfo::keys may name any numeric one.
 double PlannerKeyValue(const PluginConfig& c, const std::string& key) {
-  if (key == "orca/time_horizon") return c.orca_time_horizon;
-  if (key == "orca/time_horizon_obstacle") return c.orca_time_horizon_obstacle;
-  throw std::logic_error("planner key swarmnav/" + key + " is not read into PluginConfig (plugin/plugin_config.h)");
+  const SceneKey* k = FindSceneKey(key);
+  if (!k || !k->setting || (k->type != KeyType::kNumber && k->type != KeyType::kInteger))
+    throw std::logic_error("planner key swarmnav/" + key + " is not read into PluginConfig (plugin/plugin_config.h)");
+  return ValueOf(*k, c).numbers.at(0);
 }
 
 }  // namespace

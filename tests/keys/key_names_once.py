@@ -6,7 +6,7 @@ its name ("lidar/rays"), not its <custom> name ("swarmnav/lidar/rays"), not its 
 ("lidar.rays"), not the fixed part of a per-car or per-pedestrian key ("ped/"). A one-word key ("seed",
 "planner") counts only as a call's argument in code that handles keys, since the same words are JSON
 fields and CLI words elsewhere. A key named inside a sentence (a message, a help text) or in ALLOWED
-(documentation) is listed but allowed. Exit 1 when any key is spelled as code."""
+(below the keys library) is listed but allowed. Exit 1 when any key is spelled as code."""
 import os
 import re
 import subprocess
@@ -19,10 +19,14 @@ WORD = re.compile(r"[A-Za-z0-9_/.<>]+")
 USES_KEYS = re.compile(r"(?<!::)\b(KeyReader|CustomKeys|SceneKey|KeyOf|WriteCustomKey|ApplyOptions|ValidateKeys|CheckKeyValue|FindSceneKey|DeclaredKey)\b")
 
 
-# Spellings that stay: documentation in code that reads no keys.
+# Spellings that stay, in layers below the keys library (which cannot name a key by its member).
 ALLOWED = {
-    # README.md "Output files" (generated from the output schema): where a gap-study field comes from.
+    # docs/output-files.md (generated from the output schema): where a gap-study field comes from.
     (os.path.join("src", "eval", "output_schema.cc"), "swarmnav/localization/latency"),
+    # ORCA's PlannerInfo::keys: the scene keys a planner reads, each one checked to be a declared
+    # numeric key of SceneSettings (tests/keys/scene_settings_test.cc, PlannersReadDeclaredKeys).
+    (os.path.join("src", "planners", "builtin_planners.cc"), "orca/time_horizon"),
+    (os.path.join("src", "planners", "builtin_planners.cc"), "orca/time_horizon_obstacle"),
 }
 
 

@@ -9,6 +9,7 @@
 #include "core/config.h"
 #include "keys/key_reader.h"
 #include "keys/scene_settings.h"
+#include "planners/registry.h"
 
 namespace swarmnav {
 namespace {
@@ -209,6 +210,22 @@ TEST(SceneSettings, ReadsTheCarsInOrder) {
   EXPECT_EQ(cars[1].goal.x, -1.0);
   EXPECT_EQ(cars[1].goal.y, -2.0);
   EXPECT_EQ(seen, (std::vector<std::string>{"car0", "car1"}));
+}
+
+// A planner names the scene keys it reads (PlannerInfo::keys, below the keys library); the plugin hands
+// it their values from SceneSettings, so each is a declared numeric key bound there.
+TEST(SceneSettings, PlannersReadDeclaredKeys) {
+  int keys = 0;
+  for (const std::string& name : PlannerNames())
+    for (const std::string& key : FindPlanner(name)->keys) {
+      const SceneKey* k = FindSceneKey(key);
+      ASSERT_NE(k, nullptr) << name << ": " << key;
+      EXPECT_TRUE(k->setting) << name << ": " << key;
+      EXPECT_TRUE(k->type == KeyType::kNumber || k->type == KeyType::kInteger) << name << ": " << key;
+      ++keys;
+    }
+  EXPECT_EQ(keys, 2);  // ORCA's two time horizons
+  EXPECT_EQ(FindPlanner("orca")->keys.front(), KeyOf(&S::orca_time_horizon).name);
 }
 
 }  // namespace

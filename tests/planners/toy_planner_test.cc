@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "eval/evaluation.h"
-#include "keys/custom_keys.h"
+#include "keys/key_reader.h"
 #include "keys/scene_keys.h"
 #include "planners/factory.h"
 #include "planners/registry.h"
