@@ -8,12 +8,20 @@
 #include <nlohmann/json.hpp>
 
 #include "core/config.h"
+#include "eval/train_log.h"
 
 namespace swarmnav {
 namespace {
 
 std::vector<OutputField> SchemaMembers() {
   return {{"schema", "", "the schema id of this file"}, {"schema_version", "", "its version (fields change only with a new version)"}};
+}
+
+// train.csv's columns are declared with the writer of its rows (eval/train_log.h).
+std::vector<OutputField> TrainFields() {
+  std::vector<OutputField> f;
+  for (const TrainColumn& c : TrainColumns()) f.push_back({c.name, c.unit, c.doc});
+  return f;
 }
 
 std::vector<OutputField> EvalFields() {
@@ -249,28 +257,7 @@ std::vector<OutputSchema> MakeSchemas() {
         {"steering", "rad", "commanded bicycle-model steering angle"},
         {"kind", "", "car or pedestrian"},
         {"safety", "", "what the safety filter did: pass, adjusted, braking, recovering (empty for pedestrians)"}}},
-      {"swarmnav.train.csv", 1, "csv", "`train.csv` of `swarmnav train` (one row per epoch)",
-       {{"stage", "", "stage index (0 = the config's first)"},
-        {"stage_name", "", "the stage's name"},
-        {"epoch", "", "epoch within the stage"},
-        {"total_epochs", "", "epochs of the whole run so far"},
-        {"env_steps", "", "robot-steps collected so far"},
-        {"wall_s", "s", "wall time of this process's run so far"},
-        {"mean_reward", "", "mean per-step reward of the batch (before reward_scale)"},
-        {"episode_return", "", "mean return of the episodes that ended in the batch"},
-        {"episodes", "", "episodes that ended in the batch"},
-        {"train_success", "", "share of those episodes' worlds with every robot arrived"},
-        {"arrive_frac", "", "share of ended robot episodes that arrived"},
-        {"collide_frac", "", "share of ended robot episodes that collided"},
-        {"pg_loss", "", "PPO policy loss (last update epoch)"},
-        {"v_loss", "", "value loss"},
-        {"entropy", "", "policy entropy"},
-        {"approx_kl", "", "approximate KL of the update"},
-        {"clip_frac", "", "share of clipped ratios"},
-        {"explained_var", "", "explained variance of the value targets"},
-        {"rollout_s", "s", "wall time collecting the batch"},
-        {"update_s", "s", "wall time of the PPO update"},
-        {"eval_success", "", "success rate of this epoch's evaluation (nan: none this epoch)"}}},
+      {"swarmnav.train.csv", 1, "csv", "`train.csv` of `swarmnav train` (one row per epoch)", TrainFields()},
       {"swarmnav.rollout.events.csv", 1, "csv", "`events.csv` of `swarmnav rollout`",
        {{"time", "s", "simulated time"},
         {"agent", "", "car prefix"},

@@ -1,8 +1,10 @@
-// PPO for the shared SwarmNav actor-critic, CleanRL style: read it top to bottom.
-//   for each stage of the curriculum (Sec. IV-F):
-//     for each epoch: roll out `rollout_steps` steps in `envs` worlds (all robots, one batched forward per
-//     step) -> GAE -> `update_epochs` passes of clipped-objective minibatch updates (KL early stop) ->
-//     CSV row, progress line, periodic evaluation and checkpoints.
+// PPO for the shared SwarmNav actor-critic, CleanRL style: RunTraining at the bottom reads top to bottom.
+//   CheckInputs -> InitNetwork -> Resume -> InitOptimizer -> OpenLog; for each stage of the curriculum
+//   (Sec. IV-F) BeginStage, and for each epoch: SetLearningRates -> TrainEpoch (Collect: `rollout_steps`
+//   steps in `envs` worlds, all robots, one batched forward per step -> Advantages: GAE -> Update:
+//   `update_epochs` passes of clipped-objective minibatch updates, KL early stop) -> EvaluateEpoch ->
+//   EndEpoch (Log: train.csv's row and the progress line; Checkpoint: last.pt, <stage>.pt); Finish: final.pt.
+//   The state they share is one Run (and a StageRun per stage).
 #include <dlfcn.h>
 #include <torch/torch.h>
 
@@ -198,402 +200,543 @@ std::unique_ptr<RolloutEnv> MakeEnv(const PolicyConfig& pc, const StageParams& s
                                   VecEnvOptions::FromConfig(pc, stage, kCollectorThreads));
 }
 
-// train.csv's columns are declared once, with their meaning, in eval/output_schema.cc.
+// train.csv's columns are declared once, with their meaning, in eval/train_log.cc.
 constexpr const char* kTrainCsv = "swarmnav.train.csv";
 
-}  // namespace
+using Clock = std::chrono::steady_clock;
+double SecondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-TrainResult RunTraining(const TrainOptions& opt) {
-  const PolicyConfig pc = LoadPolicyConfig(opt.config_path);
+// ---- the training state ----
+
+// What the steps of a run share (one per process; under mpirun one per rank).
+struct Run {
+  explicit Run(const TrainOptions& o) : opt(o) {}
+  const TrainOptions& opt;
+  PolicyConfig pc;
+  bool root = true;  // rank 0: evaluates, logs and writes
+  int ranks = 1;
+  std::string last_path;  // <out>/last.pt
+  // The trainer's RNG: environment seeds, action noise, minibatch shuffles. Rank 0 draws from the run
+  // seed (a one-process run is unchanged); rank r from a seed derived from it.
+  std::mt19937_64 rng;
+  ActorCritic net{nullptr};
+  // Two learning rates: l_a for encoder + actor (group 0), l_v for the critic (group 1).
+  std::unique_ptr<torch::optim::Adam> optimizer;
+  std::vector<torch::Tensor> actor_params, critic_params;  // their gradients are clipped separately
+  // Where the run stands; --resume takes them from last.pt.
+  int start_stage = 0, start_epoch = 0, total_epochs = 0;
+  long long env_steps = 0;  // the job's robot-steps
+  double best = -1.0;       // the stage's best evaluation success so far (< 0: none)
+  std::string resume_path;       // the checkpoint --resume reads (last.pt, or its previous copy)
+  std::string resume_env_state;  // mid-stage: the worlds as last.pt saved them ("" when it has none)
+  std::ofstream csv;             // train.csv (rank 0)
+  TrainResult result;
+  int epochs_this_run = 0;
+  Clock::time_point t0;
+};
+
+// One stage's environment and rollout buffers: T steps of A slots (every robot of every world).
+struct StageRun {
+  int index = 0;
+  const StageParams* params = nullptr;
+  bool last = false;  // the config's last stage
+  std::unique_ptr<RolloutEnv> env;
+  int A = 0;
+  torch::Tensor obs, act, logp;          // [T, A, D], [T, A, 2], [T, A]
+  std::vector<float> values, rewards;    // [T * A]; rewards × training.reward_scale
+  std::vector<uint8_t> valid, done;      // [T * A]: the slot's robot acted; its episode ended there
+  std::vector<float> step_rewards, actions;  // one step's (A, 2A)
+  std::vector<uint8_t> step_dones;
+  std::normal_distribution<float> normal{0.0f, 1.0f};
+};
+
+// One epoch's rollout sums (valid robot-steps only; rewards before reward_scale).
+struct RolloutSums {
+  float reward = 0.0f;
+  long long steps = 0;
+};
+
+// The valid robot-steps of a rollout, flattened: what the PPO update reads.
+struct Batch {
+  torch::Tensor obs, act, logp, adv, ret, val;
+};
+
+// Sums over the minibatches of one epoch's update.
+struct UpdateSums {
+  double pg = 0, v = 0, entropy = 0, clip = 0;
+  double kl_last = 0;  // mean approx-KL of the last update epoch (over the ranks)
+  int minibatches = 0;
+};
+
+CheckpointMeta MakeMeta(const Run& run, int stage, int stage_epoch, double best) {
+  return MakeMeta(run.pc, run.opt, stage, stage_epoch, run.total_epochs, run.env_steps, best, run.rng);
+}
+
+// ---- setup ----
+
+// The config (the same file on every rank), --threads and each mujoco stage's scenes, checked before
+// anything is written.
+void CheckInputs(Run& run) {
+  const TrainOptions& opt = run.opt;
+  run.pc = LoadPolicyConfig(opt.config_path);
   // Data-parallel PPO under mpirun (dist/job.h): every rank collects in its own worlds, gradients are
   // averaged each minibatch, parameters start from rank 0's; only rank 0 evaluates, logs and writes.
   // This collective also keeps rank 0 from writing before every rank has checked its inputs.
   dist::RequireSame(Sha256File(opt.config_path), "the config file " + opt.config_path);
-  const bool root = dist::IsRoot();
-  const int ranks = dist::Size();
-  const TrainingParams& hp = pc.training;
-  const TableI& table = pc.base.table;
+  run.root = dist::IsRoot();
+  run.ranks = dist::Size();
   if (opt.threads < 1) throw InputError("--threads: must be >= 1");
-  for (size_t k = 0; k < pc.stages.size(); ++k) {
-    if (!pc.stages[k].mujoco()) continue;
+  for (size_t k = 0; k < run.pc.stages.size(); ++k) {
+    if (!run.pc.stages[k].mujoco()) continue;
     if (!opt.mujoco_env)
       throw InputError(opt.config_path + ": stages[" + std::to_string(k) +
                        "].backend: mujoco needs a build with the MuJoCo plugin (this trainer has none)");
-    const StageParams& st = pc.stages[k];
-    opt.mujoco_env(pc, st, {static_cast<int>(st.scenes.size()), 0, 1, 0});  // refuses a bad scene or key now
+    const StageParams& st = run.pc.stages[k];
+    opt.mujoco_env(run.pc, st, {static_cast<int>(st.scenes.size()), 0, 1, 0});  // refuses a bad scene or key now
   }
+}
+
+// torch's threads and seed, the trainer's RNG and the network: fresh, or --init's weights.
+void InitNetwork(Run& run) {
+  const TrainOptions& opt = run.opt;
   LimitBlasThreads();
   torch::set_num_threads(opt.threads);
   torch::manual_seed(opt.seed);
-  namespace fs = std::filesystem;
-  const std::string last_path = (fs::path(opt.out_dir) / "last.pt").string();
+  run.last_path = (std::filesystem::path(opt.out_dir) / "last.pt").string();
+  run.rng.seed(dist::Rank() == 0 ? opt.seed : TrialSeed(opt.seed, dist::Rank()));
+  const TableI& table = run.pc.base.table;
+  run.net = ActorCritic(run.pc.network, kSelfDim, kSurDim, table.m);
+  if (opt.init_checkpoint.empty()) return;
+  if (opt.resume) throw InputError("--init " + opt.init_checkpoint + " and --resume exclude each other");
+  CheckpointMeta meta;
+  run.net = LoadCheckpoint(opt.init_checkpoint, &meta);
+  CheckLayout(meta, table, opt.init_checkpoint);
+  const NetworkParams& n = meta.network;
+  const NetworkParams& want = run.pc.network;
+  if (n.gru_hidden != want.gru_hidden || n.actor_hidden != want.actor_hidden || n.critic_hidden != want.critic_hidden)
+    throw InputError(SidecarPath(opt.init_checkpoint) + ": network: sizes differ from " + opt.config_path +
+                     "'s network section");
+}
 
-  // ---- network, optimiser (two learning rates: l_a for encoder + actor, l_v for the critic) ----
-  // Rank 0 draws from the run seed (a one-process run is unchanged); rank r from a seed derived from it.
-  std::mt19937_64 rng(dist::Rank() == 0 ? opt.seed : TrialSeed(opt.seed, dist::Rank()));
-  int start_stage = 0, start_epoch = 0, total_epochs = 0;
-  long long env_steps = 0;
-  double best = -1.0;
-  ActorCritic net(pc.network, kSelfDim, kSurDim, table.m);
-  if (!opt.init_checkpoint.empty()) {
-    if (opt.resume) throw InputError("--init " + opt.init_checkpoint + " and --resume exclude each other");
-    CheckpointMeta meta;
-    net = LoadCheckpoint(opt.init_checkpoint, &meta);
-    CheckLayout(meta, table, opt.init_checkpoint);
-    const NetworkParams& n = meta.network;
-    if (n.gru_hidden != pc.network.gru_hidden || n.actor_hidden != pc.network.actor_hidden ||
-        n.critic_hidden != pc.network.critic_hidden)
-      throw InputError(SidecarPath(opt.init_checkpoint) + ": network: sizes differ from " + opt.config_path +
-                       "'s network section");
-  }
-  std::string resume_path = last_path;
-  std::string resume_env_state;
-  if (opt.resume) {
-    resume_path = ResumeCheckpoint(last_path);
-    CheckpointMeta meta;
-    net = LoadCheckpoint(resume_path, &meta);
-    CheckLayout(meta, table, resume_path);
-    start_stage = meta.stage;
-    start_epoch = meta.stage_epoch;
-    total_epochs = meta.total_epochs;
-    env_steps = meta.env_steps;
-    best = meta.best_success;
-    if (meta.world_size != ranks)
-      throw InputError(SidecarPath(last_path) + ": trainer.world_size: the run was trained on " +
-                       std::to_string(meta.world_size) + " rank(s); resume it with the same number (now " +
-                       std::to_string(ranks) + ")");
-    std::istringstream is(ranks > 1 && !meta.rank_rng_states.empty() ? meta.rank_rng_states[dist::Rank()] : meta.rng_state);
-    is >> rng;
-    if (!is) throw InputError(SidecarPath(last_path) + ": trainer.rng_state: unreadable");
-    // Mid-stage: the worlds as they were (one-process runs of the 2-D back-end save them), so the run goes
-    // on exactly; without them the stage's episodes start afresh from a new environment.
-    if (start_epoch > 0) resume_env_state = LoadEnvState(resume_path);
-  }
+// --resume: last.pt's network, counters and RNG states, and mid-stage the worlds as they were (one-process
+// runs of the 2-D back-end save them), so the run goes on exactly; without them the stage's episodes
+// start afresh from a new environment.
+void Resume(Run& run) {
+  run.resume_path = run.last_path;
+  if (!run.opt.resume) return;
+  run.resume_path = ResumeCheckpoint(run.last_path);
+  CheckpointMeta meta;
+  run.net = LoadCheckpoint(run.resume_path, &meta);
+  CheckLayout(meta, run.pc.base.table, run.resume_path);
+  run.start_stage = meta.stage;
+  run.start_epoch = meta.stage_epoch;
+  run.total_epochs = meta.total_epochs;
+  run.env_steps = meta.env_steps;
+  run.best = meta.best_success;
+  if (meta.world_size != run.ranks)
+    throw InputError(SidecarPath(run.last_path) + ": trainer.world_size: the run was trained on " +
+                     std::to_string(meta.world_size) + " rank(s); resume it with the same number (now " +
+                     std::to_string(run.ranks) + ")");
+  std::istringstream is(run.ranks > 1 && !meta.rank_rng_states.empty() ? meta.rank_rng_states[dist::Rank()]
+                                                                         : meta.rng_state);
+  is >> run.rng;
+  if (!is) throw InputError(SidecarPath(run.last_path) + ": trainer.rng_state: unreadable");
+  if (run.start_epoch > 0) run.resume_env_state = LoadEnvState(run.resume_path);
+}
+
+// Rank 0's parameters on every rank, then Adam (its state from last.pt on --resume).
+void InitOptimizer(Run& run) {
   if (dist::Active()) {
-    BroadcastParameters(net);
+    BroadcastParameters(run.net);
     int64_t n = 0;
-    for (const torch::Tensor& p : net->parameters()) n += p.numel();
-    if (root && !opt.quiet)
-      std::cerr << "[train] data-parallel PPO on " << ranks << " ranks: " << n << " parameters, a " << 4 * n
+    for (const torch::Tensor& p : run.net->parameters()) n += p.numel();
+    if (run.root && !run.opt.quiet)
+      std::cerr << "[train] data-parallel PPO on " << run.ranks << " ranks: " << n << " parameters, a " << 4 * n
                 << "-byte gradient summed on rank 0 and broadcast per minibatch" << std::endl;
   }
+  const PolicyConfig& pc = run.pc;
   std::vector<torch::optim::OptimizerParamGroup> groups;
-  groups.emplace_back(ActorParameters(net), std::make_unique<torch::optim::AdamOptions>(
-                                                torch::optim::AdamOptions(pc.lr_actor()).eps(1e-5)));
-  groups.emplace_back(CriticParameters(net), std::make_unique<torch::optim::AdamOptions>(
-                                                 torch::optim::AdamOptions(pc.lr_critic()).eps(1e-5)));
-  torch::optim::Adam optimizer(groups, torch::optim::AdamOptions(pc.lr_actor()).eps(1e-5));
+  groups.emplace_back(ActorParameters(run.net), std::make_unique<torch::optim::AdamOptions>(
+                                                    torch::optim::AdamOptions(pc.lr_actor()).eps(1e-5)));
+  groups.emplace_back(CriticParameters(run.net), std::make_unique<torch::optim::AdamOptions>(
+                                                     torch::optim::AdamOptions(pc.lr_critic()).eps(1e-5)));
+  run.optimizer = std::make_unique<torch::optim::Adam>(groups, torch::optim::AdamOptions(pc.lr_actor()).eps(1e-5));
   // A resume at the start of a stage that resets the optimiser needs no saved optimiser state.
-  const bool resume_into_reset = start_epoch == 0 && start_stage < static_cast<int>(pc.stages.size()) &&
-                                 pc.stages[start_stage].reset_optimizer;
-  if (opt.resume && !resume_into_reset) LoadOptimizer(resume_path, optimizer);
-  const std::vector<torch::Tensor> actor_params = ActorParameters(net), critic_params = CriticParameters(net);
+  const bool resume_into_reset = run.start_epoch == 0 && run.start_stage < static_cast<int>(pc.stages.size()) &&
+                                 pc.stages[run.start_stage].reset_optimizer;
+  if (run.opt.resume && !resume_into_reset) LoadOptimizer(run.resume_path, *run.optimizer);
+  run.actor_params = ActorParameters(run.net);
+  run.critic_params = CriticParameters(run.net);
+}
 
-  const std::string csv_path = (fs::path(opt.out_dir) / "train.csv").string();
-  std::ofstream csv;
-  if (root) {
-    std::error_code dir_error;
-    fs::create_directories(opt.out_dir, dir_error);  // only once the inputs have been read and checked
-    if (dir_error) throw InputError("--out " + opt.out_dir + ": cannot create the directory (" + dir_error.message() + ")");
-    const bool new_csv = !opt.resume || !fs::exists(csv_path);
-    // On --resume the log keeps the header and the epochs the checkpoint holds (rows written after it,
-    // before a kill, are dropped: the resumed run writes them again).
-    if (!new_csv) TruncateLog(csv_path, total_epochs);
-    csv.open(csv_path, new_csv ? std::ios::trunc : std::ios::app);
-    if (!csv) throw InputError(csv_path + ": cannot write");
-    if (new_csv) csv << CsvSchemaLine(kTrainCsv) << CsvHeader(kTrainCsv);
+// Rank 0: --out and train.csv, new, or on --resume the old log keeping its header and the epochs the
+// checkpoint holds (rows written after it, before a kill, are dropped: the resumed run writes them again).
+void OpenLog(Run& run) {
+  namespace fs = std::filesystem;
+  if (!run.root) return;
+  const std::string& out_dir = run.opt.out_dir;
+  const std::string csv_path = (fs::path(out_dir) / "train.csv").string();
+  std::error_code dir_error;
+  fs::create_directories(out_dir, dir_error);  // only once the inputs have been read and checked
+  if (dir_error) throw InputError("--out " + out_dir + ": cannot create the directory (" + dir_error.message() + ")");
+  const bool new_csv = !run.opt.resume || !fs::exists(csv_path);
+  if (!new_csv) TruncateLog(csv_path, run.total_epochs);
+  run.csv.open(csv_path, new_csv ? std::ios::trunc : std::ios::app);
+  if (!run.csv) throw InputError(csv_path + ": cannot write");
+  if (new_csv) run.csv << CsvSchemaLine(kTrainCsv) << CsvHeader(kTrainCsv);
+}
+
+// ---- one stage ----
+
+// The stage's environment and buffers. Its seed is drawn at the stage's start; a mid-stage resume with
+// the saved worlds draws nothing (the trainer's RNG was saved after that draw) and puts the worlds back.
+StageRun BeginStage(Run& run, int si) {
+  const PolicyConfig& pc = run.pc;
+  StageRun st;
+  st.index = si;
+  st.params = &pc.stages[si];
+  st.last = si + 1 == static_cast<int>(pc.stages.size());
+  const StageParams& stage = *st.params;
+  const bool mid_stage_resume = si == run.start_stage && run.start_epoch > 0;
+  const bool restore_env = mid_stage_resume && !run.resume_env_state.empty();
+  st.env = MakeEnv(pc, stage, run.opt, restore_env ? 0 : run.rng());
+  if (restore_env) {
+    try {
+      st.env->LoadState(run.resume_env_state);
+    } catch (const std::runtime_error& e) {
+      throw InputError(run.resume_path + ".env: " + e.what());
+    }
   }
+  if (stage.reset_optimizer && !mid_stage_resume) run.optimizer->state().clear();
+  if (stage.log_std && !mid_stage_resume) {
+    torch::NoGradGuard no_grad;
+    run.net->log_std.fill_(*stage.log_std);
+  }
+  const int A = st.A = st.env->slots();
+  const int T = pc.training.rollout_steps, D = kSelfDim + pc.base.table.m * kSurDim;
+  st.obs = torch::zeros({T, A, D});
+  st.act = torch::zeros({T, A, 2});
+  st.logp = torch::zeros({T, A});
+  const size_t n = static_cast<size_t>(T) * A;
+  st.values.resize(n);
+  st.rewards.resize(n);
+  st.valid.resize(n);
+  st.done.resize(n);
+  st.actions.resize(static_cast<size_t>(A) * 2);
+  return st;
+}
 
-  TrainResult result;
-  result.best_success = best;
-  int epochs_this_run = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  const int D = kSelfDim + table.m * kSurDim;
-  const int T = hp.rollout_steps;
+// The stage's learning rates in this epoch: its scale, optionally annealed linearly to 0 (CleanRL's anneal_lr).
+void SetLearningRates(Run& run, const StageParams& stage, int epoch) {
+  const PolicyConfig& pc = run.pc;
+  const bool anneal = stage.anneal_lr.value_or(pc.training.anneal_lr);
+  const double frac = stage.lr_scale * (anneal ? 1.0 - static_cast<double>(epoch) / stage.epochs : 1.0);
+  static_cast<torch::optim::AdamOptions&>(run.optimizer->param_groups()[0].options()).lr(pc.lr_actor() * frac);
+  static_cast<torch::optim::AdamOptions&>(run.optimizer->param_groups()[1].options()).lr(pc.lr_critic() * frac);
+}
 
-  for (int si = start_stage; si < static_cast<int>(pc.stages.size()); ++si) {
-    const StageParams& stage = pc.stages[si];
-    const bool last_stage = si + 1 == static_cast<int>(pc.stages.size());
-    // The environment's seed is drawn at the stage's start; a mid-stage resume with the saved worlds draws
-    // nothing (the trainer's RNG was saved after that draw) and puts the worlds back instead.
-    const bool restore_env = si == start_stage && start_epoch > 0 && !resume_env_state.empty();
-    const std::unique_ptr<RolloutEnv> env_ptr = MakeEnv(pc, stage, opt, restore_env ? 0 : rng());
-    RolloutEnv& env = *env_ptr;
-    if (restore_env) {
-      try {
-        env.LoadState(resume_env_state);
-      } catch (const std::runtime_error& e) {
-        throw InputError(resume_path + ".env: " + e.what());
-      }
+// ---- one epoch: collect, advantages, update ----
+
+// T steps in every world, one batched forward per step; actions drawn from the Gaussian policy.
+RolloutSums Collect(Run& run, StageRun& st) {
+  torch::NoGradGuard no_grad;
+  RolloutEnv& env = *st.env;
+  const int A = st.A, T = run.pc.training.rollout_steps, D = static_cast<int>(st.obs.size(2));
+  const torch::Tensor std_t = run.net->log_std.exp();
+  const float std0 = std_t[0].item<float>(), std1 = std_t[1].item<float>();
+  const float ls0 = run.net->log_std[0].item<float>(), ls1 = run.net->log_std[1].item<float>();
+  RolloutSums sums;
+  for (int t = 0; t < T; ++t) {
+    std::memcpy(st.obs[t].data_ptr<float>(), env.obs().data(), sizeof(float) * A * D);
+    auto [mean, value] = run.net->Forward(st.obs[t]);
+    const float* mp = mean.data_ptr<float>();
+    const float* vp = value.data_ptr<float>();
+    float* ap = st.act[t].data_ptr<float>();
+    float* lp = st.logp[t].data_ptr<float>();
+    for (int a = 0; a < A; ++a) {
+      const float n0 = st.normal(run.rng), n1 = st.normal(run.rng);
+      ap[2 * a] = st.actions[2 * a] = mp[2 * a] + std0 * n0;
+      ap[2 * a + 1] = st.actions[2 * a + 1] = mp[2 * a + 1] + std1 * n1;
+      // log N(a; mean, std) summed over the two components.
+      lp[a] = -0.5f * (n0 * n0 + n1 * n1) - ls0 - ls1 - static_cast<float>(kLog2Pi);
+      st.values[t * A + a] = vp[a];
+      st.valid[t * A + a] = env.active()[a];
     }
-    const bool stage_starts = !(si == start_stage && start_epoch > 0);  // not a mid-stage resume
-    if (stage.reset_optimizer && stage_starts) optimizer.state().clear();
-    if (stage.log_std && stage_starts) {
-      torch::NoGradGuard no_grad;
-      net->log_std.fill_(*stage.log_std);
-    }
-    const int A = env.slots();
-    torch::Tensor obs_buf = torch::zeros({T, A, D});
-    torch::Tensor act_buf = torch::zeros({T, A, 2});
-    torch::Tensor logp_buf = torch::zeros({T, A});
-    std::vector<float> values(static_cast<size_t>(T) * A), rewards_buf(static_cast<size_t>(T) * A);
-    std::vector<uint8_t> valid(static_cast<size_t>(T) * A), done_buf(static_cast<size_t>(T) * A);
-    std::vector<float> rewards, actions(static_cast<size_t>(A) * 2);
-    std::vector<uint8_t> dones;
-    std::normal_distribution<float> normal(0.0f, 1.0f);
-
-    for (int epoch = (si == start_stage ? start_epoch : 0); epoch < stage.epochs; ++epoch) {
-      // ---- learning rates: the stage's scale, optionally annealed linearly to 0 (CleanRL's anneal_lr) ----
-      {
-        const bool anneal = stage.anneal_lr.value_or(hp.anneal_lr);
-        const double frac = stage.lr_scale * (anneal ? 1.0 - static_cast<double>(epoch) / stage.epochs : 1.0);
-        static_cast<torch::optim::AdamOptions&>(optimizer.param_groups()[0].options()).lr(pc.lr_actor() * frac);
-        static_cast<torch::optim::AdamOptions&>(optimizer.param_groups()[1].options()).lr(pc.lr_critic() * frac);
-      }
-      // ---- rollout ----
-      const auto t_roll = std::chrono::steady_clock::now();
-      double rollout_s = 0;
-      float reward_sum = 0.0f;
-      long long valid_steps = 0;
-      {
-        torch::NoGradGuard no_grad;
-        const torch::Tensor std_t = net->log_std.exp();
-        const float std0 = std_t[0].item<float>(), std1 = std_t[1].item<float>();
-        const float ls0 = net->log_std[0].item<float>(), ls1 = net->log_std[1].item<float>();
-        for (int t = 0; t < T; ++t) {
-          std::memcpy(obs_buf[t].data_ptr<float>(), env.obs().data(), sizeof(float) * A * D);
-          auto [mean, value] = net->Forward(obs_buf[t]);
-          const float* mp = mean.data_ptr<float>();
-          const float* vp = value.data_ptr<float>();
-          float* ap = act_buf[t].data_ptr<float>();
-          float* lp = logp_buf[t].data_ptr<float>();
-          for (int a = 0; a < A; ++a) {
-            const float n0 = normal(rng), n1 = normal(rng);
-            ap[2 * a] = actions[2 * a] = mp[2 * a] + std0 * n0;
-            ap[2 * a + 1] = actions[2 * a + 1] = mp[2 * a + 1] + std1 * n1;
-            // log N(a; mean, std) summed over the two components.
-            lp[a] = -0.5f * (n0 * n0 + n1 * n1) - ls0 - ls1 - static_cast<float>(kLog2Pi);
-            values[t * A + a] = vp[a];
-            valid[t * A + a] = env.active()[a];
-          }
-          env.Step(actions, rewards, dones);
-          for (int a = 0; a < A; ++a) {
-            rewards_buf[t * A + a] = rewards[a] * static_cast<float>(hp.reward_scale);
-            done_buf[t * A + a] = dones[a];
-            if (valid[t * A + a]) {
-              reward_sum += rewards[a];
-              ++valid_steps;
-            }
-          }
-        }
-        // ---- GAE (a robot's episode ends with done; inactive steps contribute nothing) ----
-        torch::Tensor next_obs = torch::from_blob(const_cast<float*>(env.obs().data()), {A, D}).clone();
-        const torch::Tensor next_value = net->Value(next_obs);
-        const float* nv = next_value.data_ptr<float>();
-        std::vector<float> adv(static_cast<size_t>(T) * A, 0.0f), ret(static_cast<size_t>(T) * A, 0.0f);
-        for (int a = 0; a < A; ++a) {
-          float lastgae = 0.0f;
-          for (int t = T - 1; t >= 0; --t) {
-            const size_t k = static_cast<size_t>(t) * A + a;
-            if (!valid[k]) {
-              lastgae = 0.0f;
-              continue;
-            }
-            const float next_v = t == T - 1 ? nv[a] : values[k + A];
-            const float nonterminal = done_buf[k] ? 0.0f : 1.0f;
-            const float delta = rewards_buf[k] + hp.gamma * next_v * nonterminal - values[k];
-            lastgae = delta + hp.gamma * hp.gae_lambda * nonterminal * lastgae;
-            adv[k] = lastgae;
-            ret[k] = lastgae + values[k];
-          }
-        }
-        // Keep only the valid robot-steps.
-        std::vector<int64_t> idx;
-        for (size_t k = 0; k < valid.size(); ++k)
-          if (valid[k]) idx.push_back(static_cast<int64_t>(k));
-        env_steps += dist::SumToAll(static_cast<long long>(idx.size()));  // the job's robot-steps
-        const torch::Tensor sel = torch::tensor(idx, torch::kInt64);
-        const torch::Tensor b_obs = obs_buf.reshape({T * A, D}).index_select(0, sel);
-        const torch::Tensor b_act = act_buf.reshape({T * A, 2}).index_select(0, sel);
-        const torch::Tensor b_logp = logp_buf.reshape({T * A}).index_select(0, sel);
-        const torch::Tensor b_adv = torch::from_blob(adv.data(), {T * A}).index_select(0, sel);
-        const torch::Tensor b_ret = torch::from_blob(ret.data(), {T * A}).index_select(0, sel);
-        const torch::Tensor b_val = torch::from_blob(values.data(), {T * A}).index_select(0, sel);
-
-        // ---- PPO update ----
-        rollout_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_roll).count();
-        const auto t_upd = std::chrono::steady_clock::now();
-        torch::AutoGradMode grad(true);
-        const int64_t N = b_obs.size(0);
-        const int64_t mb_size = std::max<int64_t>(1, N / hp.minibatches);
-        // Every rank runs the same number of minibatches (the fewest of any rank), as gradients meet.
-        const int64_t n_mb_epoch = dist::MinToAll(N / mb_size), n_min = dist::MinToAll(N);
-        std::vector<int64_t> perm(N);
-        double pg_sum = 0, v_sum = 0, ent_sum = 0, kl_last = 0, clip_sum = 0;
-        int n_mb = 0;
-        const int update_epochs = pc.stage_update_epochs(stage);
-        for (int ue = 0; ue < update_epochs && n_min > 1; ++ue) {
-          std::iota(perm.begin(), perm.end(), 0);
-          std::shuffle(perm.begin(), perm.end(), rng);
-          double kl_sum = 0;
-          int kl_n = 0;
-          for (int64_t m = 0, start = 0; m < n_mb_epoch; ++m, start += mb_size) {
-            const torch::Tensor mb = torch::tensor(std::vector<int64_t>(perm.begin() + start, perm.begin() + start + mb_size));
-            auto [mean, value] = net->Forward(b_obs.index_select(0, mb));
-            const torch::Tensor act = b_act.index_select(0, mb);
-            const torch::Tensor log_std = net->log_std;
-            const torch::Tensor z = (act - mean) / log_std.exp();
-            const torch::Tensor newlogp = (-0.5 * z * z - log_std).sum(1) - kLog2Pi;
-            const torch::Tensor logratio = newlogp - b_logp.index_select(0, mb);
-            const torch::Tensor ratio = logratio.exp();
-            {
-              torch::NoGradGuard ng;
-              kl_sum += ((ratio - 1) - logratio).mean().item<double>();
-              ++kl_n;
-              clip_sum += ((ratio - 1.0).abs() > hp.clip_coef).to(torch::kFloat32).mean().item<double>();
-            }
-            torch::Tensor mb_adv = b_adv.index_select(0, mb);
-            if (hp.norm_adv) mb_adv = (mb_adv - mb_adv.mean()) / (mb_adv.std() + 1e-8);
-            // Clipped surrogate objective.
-            const torch::Tensor pg1 = -mb_adv * ratio;
-            const torch::Tensor pg2 = -mb_adv * torch::clamp(ratio, 1 - hp.clip_coef, 1 + hp.clip_coef);
-            const torch::Tensor pg_loss = torch::max(pg1, pg2).mean();
-            const torch::Tensor v_loss = 0.5 * (value - b_ret.index_select(0, mb)).pow(2).mean();
-            const torch::Tensor entropy = (log_std + 0.5 * (1.0 + kLog2Pi)).sum();  // state-independent
-            const torch::Tensor loss = pg_loss - hp.ent_coef * entropy + hp.vf_coef * v_loss;
-            optimizer.zero_grad();
-            loss.backward();
-            if (dist::Active()) AverageGradients(net, ranks);
-            // Actor and critic clipped separately, so a large value gradient cannot shrink the policy's.
-            torch::nn::utils::clip_grad_norm_(actor_params, hp.max_grad_norm);
-            torch::nn::utils::clip_grad_norm_(critic_params, hp.max_grad_norm);
-            optimizer.step();
-            pg_sum += pg_loss.item<double>();
-            v_sum += v_loss.item<double>();
-            ent_sum += entropy.item<double>();
-            ++n_mb;
-          }
-          kl_last = kl_n ? kl_sum / kl_n : 0.0;
-          if (dist::Active()) kl_last = dist::SumToAll(kl_last) / ranks;  // every rank stops at the same epoch
-          if (hp.target_kl > 0 && kl_last > hp.target_kl) break;  // KL early stop
-        }
-
-        // ---- statistics, log, evaluation, checkpoints ----
-        EpochStats s;
-        s.rollout_s = rollout_s;
-        s.update_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_upd).count();
-        s.stage = si;
-        s.epoch = epoch;
-        s.env_steps = env_steps;
-        s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        s.mean_reward = valid_steps ? reward_sum / valid_steps : 0.0;
-        const EpisodeStats es = env.TakeStats();
-        s.episodes = es.episodes;
-        s.episode_return = es.robots ? es.return_sum / es.robots : std::nan("");
-        s.train_success = es.episodes ? static_cast<double>(es.successes) / es.episodes : std::nan("");
-        s.arrive_frac = es.robots ? static_cast<double>(es.arrived) / es.robots : std::nan("");
-        s.collide_frac = es.robots ? static_cast<double>(es.collided) / es.robots : std::nan("");
-        if (n_mb) {
-          s.pg_loss = pg_sum / n_mb;
-          s.v_loss = v_sum / n_mb;
-          s.entropy = ent_sum / n_mb;
-        }
-        s.approx_kl = kl_last;
-        s.clip_frac = n_mb ? clip_sum / n_mb : 0.0;
-        {
-          torch::NoGradGuard ng;
-          const double var_y = b_ret.var().item<double>();
-          s.explained_var = var_y > 0 ? 1.0 - (b_ret - b_val).var().item<double>() / var_y : std::nan("");
-        }
-        ++total_epochs;
-        const bool stage_end = epoch + 1 == stage.epochs;
-        if ((hp.eval_every > 0 && (epoch + 1) % hp.eval_every == 0) || stage_end) {  // sharded over the ranks
-          s.eval_success = stage.mujoco() ? EvaluateInEnv(net, opt.mujoco_env, pc, stage, hp.eval_trials, opt.threads)
-                                          : Evaluate(net, pc, stage, hp.eval_trials, opt.threads).success_rate;
-          if (s.eval_success >= best) {
-            best = s.eval_success;
-            if (root)
-              SaveCheckpoint((fs::path(opt.out_dir) / ("best-" + stage.name + ".pt")).string(), net,
-                           MakeMeta(pc, opt, si, epoch + 1, total_epochs, env_steps, best, rng));
-          }
-        }
-        result.epochs.push_back(s);
-        result.best_success = best;
-        // last.pt's sidecar holds every rank's RNG state (a collective: every rank takes part).
-        ++epochs_this_run;
-        const bool stop_here = opt.stop_after_epochs > 0 && epochs_this_run >= opt.stop_after_epochs;
-        const bool save_last = (epoch + 1) % hp.checkpoint_every == 0 || stage_end || stop_here;
-        const std::vector<std::string> rank_rngs =
-            save_last && dist::Active() ? dist::AllGather(RngState(rng)) : std::vector<std::string>{};
-        if (save_last && dist::Active()) CheckRanksAgree(net, total_epochs);
-        if (!root) {  // the other ranks stop with rank 0
-          if (stop_here && !(stage_end && last_stage)) {
-            result.final_checkpoint = last_path;
-            result.stopped_early = true;
-            return result;
-          }
-          continue;
-        }
-        csv << si << ',' << stage.name << ',' << epoch << ',' << total_epochs << ',' << s.env_steps << ','
-            << s.wall_s << ',' << s.mean_reward << ',' << s.episode_return << ',' << s.episodes << ','
-            << s.train_success << ',' << s.arrive_frac << ',' << s.collide_frac << ',' << s.pg_loss << ','
-            << s.v_loss << ',' << s.entropy << ',' << s.approx_kl << ',' << s.clip_frac << ','
-            << s.explained_var << ',' << s.rollout_s << ',' << s.update_s << ',';
-        if (s.eval_success >= 0) csv << s.eval_success;
-        else csv << "nan";
-        csv << '\n';
-        csv.flush();
-        if (!opt.quiet) {
-          char line[400];
-          std::snprintf(line, sizeof line,
-                        "[%s %4d/%d] %5.0fs steps %.2fM rew %+.3f ret %+6.2f ep %3d succ %.2f arr %.2f col %.2f | "
-                        "pg %+.4f v %.3f kl %.4f ev %.2f | %.1fs+%.1fs",
-                        stage.name.c_str(), epoch + 1, stage.epochs, s.wall_s, s.env_steps / 1e6, s.mean_reward,
-                        s.episode_return, s.episodes, s.train_success, s.arrive_frac, s.collide_frac, s.pg_loss,
-                        s.v_loss, s.approx_kl, s.explained_var, s.rollout_s, s.update_s);
-          std::cerr << line;
-          if (s.eval_success >= 0) std::cerr << " | eval success " << s.eval_success;
-          std::cerr << std::endl;
-        }
-        // A new stage starts with its own best; the next stage resumes at epoch 0.
-        const int next_stage = stage_end ? si + 1 : si, next_epoch = stage_end ? 0 : epoch + 1;
-        const double best_to_save = stage_end ? -1.0 : best;
-        if (save_last) {
-          CheckpointMeta meta = MakeMeta(pc, opt, next_stage, next_epoch, total_epochs, env_steps, best_to_save, rng);
-          meta.rank_rng_states = rank_rngs;
-          // Mid-stage, the worlds go with it (one process only: under mpirun each rank has its own).
-          std::string env_state;
-          const bool with_env = !stage_end && !dist::Active() && env.SaveState(env_state);
-          SaveCheckpoint(last_path, net, meta, &optimizer, with_env ? &env_state : nullptr);
-        }
-        if (stage_end) {
-          SaveCheckpoint((fs::path(opt.out_dir) / (stage.name + ".pt")).string(), net,
-                         MakeMeta(pc, opt, next_stage, 0, total_epochs, env_steps, best, rng));
-          if (!last_stage) best = -1.0;
-        }
-        if (stop_here && !(stage_end && last_stage)) {
-          if (!opt.quiet)
-            std::cerr << "[train] stopped after " << epochs_this_run << " epochs as asked; --resume goes on from "
-                      << last_path << std::endl;
-          result.final_checkpoint = last_path;
-          result.stopped_early = true;
-          return result;
-        }
+    env.Step(st.actions, st.step_rewards, st.step_dones);
+    for (int a = 0; a < A; ++a) {
+      st.rewards[t * A + a] = st.step_rewards[a] * static_cast<float>(run.pc.training.reward_scale);
+      st.done[t * A + a] = st.step_dones[a];
+      if (st.valid[t * A + a]) {
+        sums.reward += st.step_rewards[a];
+        ++sums.steps;
       }
     }
   }
-  const std::string final_path = (fs::path(opt.out_dir) / "final.pt").string();
+  return sums;
+}
+
+// GAE over the rollout (a robot's episode ends with done; inactive steps contribute nothing), then the
+// valid robot-steps as one batch. Adds the job's robot-steps to env_steps (a collective).
+Batch Advantages(Run& run, const StageRun& st) {
+  torch::NoGradGuard no_grad;
+  const TrainingParams& hp = run.pc.training;
+  const int A = st.A, T = hp.rollout_steps, D = static_cast<int>(st.obs.size(2));
+  torch::Tensor next_obs = torch::from_blob(const_cast<float*>(st.env->obs().data()), {A, D}).clone();
+  const torch::Tensor next_value = run.net->Value(next_obs);
+  const float* nv = next_value.data_ptr<float>();
+  std::vector<float> adv(static_cast<size_t>(T) * A, 0.0f), ret(static_cast<size_t>(T) * A, 0.0f);
+  for (int a = 0; a < A; ++a) {
+    float lastgae = 0.0f;
+    for (int t = T - 1; t >= 0; --t) {
+      const size_t k = static_cast<size_t>(t) * A + a;
+      if (!st.valid[k]) {
+        lastgae = 0.0f;
+        continue;
+      }
+      const float next_v = t == T - 1 ? nv[a] : st.values[k + A];
+      const float nonterminal = st.done[k] ? 0.0f : 1.0f;
+      const float delta = st.rewards[k] + hp.gamma * next_v * nonterminal - st.values[k];
+      lastgae = delta + hp.gamma * hp.gae_lambda * nonterminal * lastgae;
+      adv[k] = lastgae;
+      ret[k] = lastgae + st.values[k];
+    }
+  }
+  std::vector<int64_t> idx;
+  for (size_t k = 0; k < st.valid.size(); ++k)
+    if (st.valid[k]) idx.push_back(static_cast<int64_t>(k));
+  run.env_steps += dist::SumToAll(static_cast<long long>(idx.size()));
+  const torch::Tensor sel = torch::tensor(idx, torch::kInt64);
+  Batch b;
+  b.obs = st.obs.reshape({T * A, D}).index_select(0, sel);
+  b.act = st.act.reshape({T * A, 2}).index_select(0, sel);
+  b.logp = st.logp.reshape({T * A}).index_select(0, sel);
+  b.adv = torch::from_blob(adv.data(), {T * A}).index_select(0, sel);
+  b.ret = torch::from_blob(ret.data(), {T * A}).index_select(0, sel);
+  b.val = torch::from_blob(const_cast<float*>(st.values.data()), {T * A}).index_select(0, sel);
+  return b;
+}
+
+// The clipped PPO objective on one minibatch, with its approx-KL and share of clipped ratios.
+struct MinibatchLoss {
+  torch::Tensor pg, v, entropy, total;
+  double kl = 0, clip_frac = 0;
+};
+MinibatchLoss Loss(Run& run, const Batch& b, const torch::Tensor& mb) {
+  const TrainingParams& hp = run.pc.training;
+  MinibatchLoss l;
+  auto [mean, value] = run.net->Forward(b.obs.index_select(0, mb));
+  const torch::Tensor act = b.act.index_select(0, mb);
+  const torch::Tensor log_std = run.net->log_std;
+  const torch::Tensor z = (act - mean) / log_std.exp();
+  const torch::Tensor newlogp = (-0.5 * z * z - log_std).sum(1) - kLog2Pi;
+  const torch::Tensor logratio = newlogp - b.logp.index_select(0, mb);
+  const torch::Tensor ratio = logratio.exp();
+  {
+    torch::NoGradGuard ng;
+    l.kl = ((ratio - 1) - logratio).mean().item<double>();
+    l.clip_frac = ((ratio - 1.0).abs() > hp.clip_coef).to(torch::kFloat32).mean().item<double>();
+  }
+  torch::Tensor mb_adv = b.adv.index_select(0, mb);
+  if (hp.norm_adv) mb_adv = (mb_adv - mb_adv.mean()) / (mb_adv.std() + 1e-8);
+  const torch::Tensor pg1 = -mb_adv * ratio;
+  const torch::Tensor pg2 = -mb_adv * torch::clamp(ratio, 1 - hp.clip_coef, 1 + hp.clip_coef);
+  l.pg = torch::max(pg1, pg2).mean();
+  l.v = 0.5 * (value - b.ret.index_select(0, mb)).pow(2).mean();
+  l.entropy = (log_std + 0.5 * (1.0 + kLog2Pi)).sum();  // state-independent
+  l.total = l.pg - hp.ent_coef * l.entropy + hp.vf_coef * l.v;
+  return l;
+}
+
+// The stage's update epochs of shuffled minibatch steps, stopped early once approx-KL exceeds target_kl.
+// Every rank runs the same number of minibatches (the fewest of any rank), as gradients meet.
+UpdateSums Update(Run& run, const StageParams& stage, const Batch& b) {
+  torch::AutoGradMode grad(true);
+  const TrainingParams& hp = run.pc.training;
+  const int64_t N = b.obs.size(0);
+  const int64_t mb_size = std::max<int64_t>(1, N / hp.minibatches);
+  const int64_t n_mb_epoch = dist::MinToAll(N / mb_size), n_min = dist::MinToAll(N);
+  std::vector<int64_t> perm(N);
+  UpdateSums u;
+  const int update_epochs = run.pc.stage_update_epochs(stage);
+  for (int ue = 0; ue < update_epochs && n_min > 1; ++ue) {
+    std::iota(perm.begin(), perm.end(), 0);
+    std::shuffle(perm.begin(), perm.end(), run.rng);
+    double kl_sum = 0;
+    int kl_n = 0;
+    for (int64_t m = 0, start = 0; m < n_mb_epoch; ++m, start += mb_size) {
+      const torch::Tensor mb = torch::tensor(std::vector<int64_t>(perm.begin() + start, perm.begin() + start + mb_size));
+      const MinibatchLoss l = Loss(run, b, mb);
+      kl_sum += l.kl;
+      ++kl_n;
+      u.clip += l.clip_frac;
+      run.optimizer->zero_grad();
+      l.total.backward();
+      if (dist::Active()) AverageGradients(run.net, run.ranks);
+      // Actor and critic clipped separately, so a large value gradient cannot shrink the policy's.
+      torch::nn::utils::clip_grad_norm_(run.actor_params, hp.max_grad_norm);
+      torch::nn::utils::clip_grad_norm_(run.critic_params, hp.max_grad_norm);
+      run.optimizer->step();
+      u.pg += l.pg.item<double>();
+      u.v += l.v.item<double>();
+      u.entropy += l.entropy.item<double>();
+      ++u.minibatches;
+    }
+    u.kl_last = kl_n ? kl_sum / kl_n : 0.0;
+    if (dist::Active()) u.kl_last = dist::SumToAll(u.kl_last) / run.ranks;  // every rank stops at the same epoch
+    if (hp.target_kl > 0 && u.kl_last > hp.target_kl) break;  // KL early stop
+  }
+  return u;
+}
+
+// Collect → Advantages → Update, and the epoch's statistics (train.csv's row but for total_epochs and
+// the evaluation).
+EpochStats TrainEpoch(Run& run, StageRun& st, int epoch) {
+  EpochStats s;
+  s.stage = st.index;
+  s.stage_name = st.params->name;
+  s.stage_epochs = st.params->epochs;
+  s.epoch = epoch;
+  const Clock::time_point t_roll = Clock::now();
+  const RolloutSums sums = Collect(run, st);
+  const Batch b = Advantages(run, st);
+  s.rollout_s = SecondsSince(t_roll);
+  const Clock::time_point t_upd = Clock::now();
+  const UpdateSums u = Update(run, *st.params, b);
+  s.update_s = SecondsSince(t_upd);
+  s.env_steps = run.env_steps;
+  s.wall_s = SecondsSince(run.t0);
+  s.mean_reward = sums.steps ? sums.reward / sums.steps : 0.0;
+  const EpisodeStats es = st.env->TakeStats();
+  s.episodes = es.episodes;
+  s.episode_return = es.robots ? es.return_sum / es.robots : std::nan("");
+  s.train_success = es.episodes ? static_cast<double>(es.successes) / es.episodes : std::nan("");
+  s.arrive_frac = es.robots ? static_cast<double>(es.arrived) / es.robots : std::nan("");
+  s.collide_frac = es.robots ? static_cast<double>(es.collided) / es.robots : std::nan("");
+  if (u.minibatches) {
+    s.pg_loss = u.pg / u.minibatches;
+    s.v_loss = u.v / u.minibatches;
+    s.entropy = u.entropy / u.minibatches;
+  }
+  s.approx_kl = u.kl_last;
+  s.clip_frac = u.minibatches ? u.clip / u.minibatches : 0.0;
+  torch::NoGradGuard ng;
+  const double var_y = b.ret.var().item<double>();
+  s.explained_var = var_y > 0 ? 1.0 - (b.ret - b.val).var().item<double>() / var_y : std::nan("");
+  return s;
+}
+
+// ---- after an epoch: evaluate, log, checkpoint ----
+
+// Every eval_every epochs and at the stage's end (sharded over the ranks): the success rate of the
+// actor's mean action on the stage's evaluation scenario; a new best writes best-<stage>.pt.
+void EvaluateEpoch(Run& run, const StageRun& st, int epoch, EpochStats& s) {
+  const TrainingParams& hp = run.pc.training;
+  const StageParams& stage = *st.params;
+  const bool stage_end = epoch + 1 == stage.epochs;
+  if (!((hp.eval_every > 0 && (epoch + 1) % hp.eval_every == 0) || stage_end)) return;
+  s.eval_success = stage.mujoco() ? EvaluateInEnv(run.net, run.opt.mujoco_env, run.pc, stage, hp.eval_trials, run.opt.threads)
+                                  : Evaluate(run.net, run.pc, stage, hp.eval_trials, run.opt.threads).success_rate;
+  if (!(s.eval_success >= run.best)) return;
+  run.best = s.eval_success;
+  if (run.root)
+    SaveCheckpoint((std::filesystem::path(run.opt.out_dir) / ("best-" + stage.name + ".pt")).string(), run.net,
+                   MakeMeta(run, st.index, epoch + 1, run.best));
+}
+
+// Rank 0: the epoch's train.csv row and progress line.
+void Log(Run& run, const EpochStats& s) {
+  WriteTrainCsvRow(run.csv, s);
+  run.csv.flush();
+  if (run.opt.quiet) return;
+  WriteTrainProgress(std::cerr, s);
+  std::cerr << std::endl;
+}
+
+// Rank 0: last.pt (every checkpoint_every epochs, at the stage's end and where the run stops; its
+// sidecar holds every rank's RNG state) and <stage>.pt at the stage's end. A new stage starts with its
+// own best; the next stage resumes at epoch 0.
+void Checkpoint(Run& run, const StageRun& st, int epoch, bool save_last, const std::vector<std::string>& rank_rngs) {
+  const bool stage_end = epoch + 1 == st.params->epochs;
+  const int next_stage = stage_end ? st.index + 1 : st.index, next_epoch = stage_end ? 0 : epoch + 1;
+  if (save_last) {
+    CheckpointMeta meta = MakeMeta(run, next_stage, next_epoch, stage_end ? -1.0 : run.best);
+    meta.rank_rng_states = rank_rngs;
+    // Mid-stage, the worlds go with it (one process only: under mpirun each rank has its own).
+    std::string env_state;
+    const bool with_env = !stage_end && !dist::Active() && st.env->SaveState(env_state);
+    SaveCheckpoint(run.last_path, run.net, meta, run.optimizer.get(), with_env ? &env_state : nullptr);
+  }
+  if (stage_end) {
+    SaveCheckpoint((std::filesystem::path(run.opt.out_dir) / (st.params->name + ".pt")).string(), run.net,
+                   MakeMeta(run, next_stage, 0, run.best));
+    if (!st.last) run.best = -1.0;
+  }
+}
+
+// The end of an epoch on every rank: the collectives of a checkpoint, then (rank 0) the log and the
+// checkpoints. True when --stop-after stops the run here (last.pt written; --resume goes on from it).
+bool EndEpoch(Run& run, const StageRun& st, int epoch, const EpochStats& s) {
+  const TrainOptions& opt = run.opt;
+  const bool stage_end = epoch + 1 == st.params->epochs;
+  ++run.epochs_this_run;
+  const bool stop_here = opt.stop_after_epochs > 0 && run.epochs_this_run >= opt.stop_after_epochs;
+  const bool stops = stop_here && !(stage_end && st.last);
+  const bool save_last = (epoch + 1) % run.pc.training.checkpoint_every == 0 || stage_end || stop_here;
+  const std::vector<std::string> rank_rngs =
+      save_last && dist::Active() ? dist::AllGather(RngState(run.rng)) : std::vector<std::string>{};
+  if (save_last && dist::Active()) CheckRanksAgree(run.net, run.total_epochs);
+  if (run.root) {  // the other ranks stop with rank 0
+    Log(run, s);
+    Checkpoint(run, st, epoch, save_last, rank_rngs);
+    if (stops && !opt.quiet)
+      std::cerr << "[train] stopped after " << run.epochs_this_run << " epochs as asked; --resume goes on from "
+                << run.last_path << std::endl;
+  }
+  if (stops) {
+    run.result.final_checkpoint = run.last_path;
+    run.result.stopped_early = true;
+  }
+  return stops;
+}
+
+// After the last stage: the ranks' parameters compared, final.pt.
+TrainResult Finish(Run& run) {
+  const std::string final_path = (std::filesystem::path(run.opt.out_dir) / "final.pt").string();
   if (dist::Active()) {
-    CheckRanksAgree(net, total_epochs);
-    if (root && !opt.quiet)
-      std::cerr << "[train] parameters bit-identical on " << ranks << " ranks (sha256 " << ParameterHash(net).substr(0, 16)
-                << ")" << std::endl;
+    CheckRanksAgree(run.net, run.total_epochs);
+    if (run.root && !run.opt.quiet)
+      std::cerr << "[train] parameters bit-identical on " << run.ranks << " ranks (sha256 "
+                << ParameterHash(run.net).substr(0, 16) << ")" << std::endl;
   }
-  if (root)
-    SaveCheckpoint(final_path, net,
-                   MakeMeta(pc, opt, static_cast<int>(pc.stages.size()), 0, total_epochs, env_steps, best, rng));
-  result.final_checkpoint = final_path;
-  return result;
+  if (run.root) SaveCheckpoint(final_path, run.net, MakeMeta(run, static_cast<int>(run.pc.stages.size()), 0, run.best));
+  run.result.final_checkpoint = final_path;
+  return std::move(run.result);
+}
+
+}  // namespace
+
+TrainResult RunTraining(const TrainOptions& opt) {
+  Run run(opt);
+  CheckInputs(run);
+  InitNetwork(run);
+  Resume(run);
+  InitOptimizer(run);
+  OpenLog(run);
+  run.result.best_success = run.best;
+  run.t0 = Clock::now();
+  for (int si = run.start_stage; si < static_cast<int>(run.pc.stages.size()); ++si) {
+    StageRun st = BeginStage(run, si);
+    for (int epoch = (si == run.start_stage ? run.start_epoch : 0); epoch < st.params->epochs; ++epoch) {
+      SetLearningRates(run, *st.params, epoch);
+      EpochStats s = TrainEpoch(run, st, epoch);
+      s.total_epochs = ++run.total_epochs;
+      EvaluateEpoch(run, st, epoch, s);
+      run.result.epochs.push_back(s);
+      run.result.best_success = run.best;
+      if (EndEpoch(run, st, epoch, s)) return std::move(run.result);
+    }
+  }
+  return Finish(run);
 }
 
 }  // namespace swarmnav

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/train_log.h"  // EpochStats: one epoch, as train.csv shows it
 #include "policy/rollout_env.h"
 
 namespace swarmnav {
@@ -27,19 +28,6 @@ struct TrainOptions {
   // RunTraining builds each such stage once with one world per scene before it writes anything, so a
   // bad scene or key is refused first.
   RolloutEnvFactory mujoco_env;
-};
-
-struct EpochStats {
-  int stage = 0, epoch = 0;  // stage index, epoch within the stage
-  long long env_steps = 0;   // robot-steps collected so far
-  double wall_s = 0;
-  double mean_reward = 0;    // per valid robot-step of this rollout
-  double episode_return = 0; // mean return of the robot-episodes finished in this rollout (NaN if none)
-  int episodes = 0;
-  double train_success = 0, arrive_frac = 0, collide_frac = 0;
-  double pg_loss = 0, v_loss = 0, entropy = 0, approx_kl = 0, clip_frac = 0, explained_var = 0;
-  double rollout_s = 0, update_s = 0;  // wall time of this epoch's rollout and PPO update
-  double eval_success = -1;  // < 0: no evaluation this epoch
 };
 
 struct TrainResult {
