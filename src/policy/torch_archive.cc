@@ -104,234 +104,275 @@ std::vector<int64_t> Ints(const PyPtr& t, const char* what) {
   return out;
 }
 
-// Runs the pickle in `b` (protocol 2, the opcodes torch::save writes) and returns its result. `python`:
-// a pickle of Python's torch.save(module), which also rebuilds parameters (_rebuild_parameter), builds
-// empty sets (a module's _non_persistent_buffers_set) and names cuda storages.
-PyPtr Unpickle(const std::string& b, bool python = false) {
-  std::vector<PyPtr> stack;
-  std::vector<size_t> marks;
-  std::map<uint32_t, PyPtr> memo;
-  size_t at = 0;
-  auto need = [&](size_t n) {
-    if (at + n > b.size()) throw Error("pickle: truncated");
-  };
-  auto byte = [&] {
-    need(1);
-    return static_cast<uint8_t>(b[at++]);
-  };
-  auto pop = [&] {
-    if (stack.empty() || (!marks.empty() && stack.size() == marks.back())) throw Error("pickle: stack underflow");
-    PyPtr v = stack.back();
-    stack.pop_back();
-    return v;
-  };
-  auto pop_mark = [&] {
-    if (marks.empty()) throw Error("pickle: no mark");
-    std::vector<PyPtr> items(stack.begin() + static_cast<std::ptrdiff_t>(marks.back()), stack.end());
-    stack.resize(marks.back());
-    marks.pop_back();
-    return items;
-  };
-  auto line = [&] {
-    const size_t end = b.find('\n', at);
-    if (end == std::string::npos) throw Error("pickle: truncated");
-    std::string s = b.substr(at, end - at);
-    at = end + 1;
-    return s;
-  };
-  auto uint = [&](int n) {
-    need(static_cast<size_t>(n));
-    uint32_t v = 0;
-    std::memcpy(&v, b.data() + at, static_cast<size_t>(n));
-    at += static_cast<size_t>(n);
-    return v;
-  };
-  auto tuple = [&](std::vector<PyPtr> items) {
-    PyPtr t = Make(Py::Kind::kTuple);
-    t->items = std::move(items);
-    stack.push_back(t);
-  };
-  auto set_items = [&](const PyPtr& dict, const std::vector<PyPtr>& kv) {
-    if (!dict || (dict->kind != Py::Kind::kDict)) throw Error("pickle: SETITEMS on a non-dict");
-    for (size_t k = 0; k + 1 < kv.size(); k += 2) dict->entries.emplace_back(kv[k], kv[k + 1]);
-  };
-  while (true) {
-    const uint8_t op = byte();
-    switch (op) {
-      case 0x80: byte(); break;  // PROTO
-      case '.': return pop();    // STOP
-      case '(': marks.push_back(stack.size()); break;  // MARK
-      case 'N': stack.push_back(Make(Py::Kind::kNone)); break;
-      case 0x88: case 0x89: {  // NEWTRUE, NEWFALSE
-        PyPtr v = Make(Py::Kind::kBool);
-        v->i = op == 0x88;
-        stack.push_back(v);
-        break;
+// The pickle machine (protocol 2, the opcodes torch::save writes): its stack, marks and memo over the
+// bytes of one pickle, each group of opcodes in its own step. `python`: a pickle of Python's
+// torch.save(module), which also rebuilds parameters (_rebuild_parameter), builds empty sets (a
+// module's _non_persistent_buffers_set) and names cuda storages.
+class Unpickler {
+ public:
+  Unpickler(const std::string& bytes, bool python) : b_(bytes), python_(python) {}
+
+  // Runs the pickle to its STOP and returns its result.
+  PyPtr Run() {
+    while (true) {
+      const uint8_t op = Byte();
+      if (op == 0x80) {  // PROTO
+        Byte();
+        continue;
       }
-      case 'K': case 'M': case 'J': {  // BININT1, BININT2, BININT
-        PyPtr v = Make(Py::Kind::kInt);
-        const uint32_t u = uint(op == 'K' ? 1 : op == 'M' ? 2 : 4);
-        v->i = op == 'J' ? static_cast<int64_t>(static_cast<int32_t>(u)) : static_cast<int64_t>(u);
-        stack.push_back(v);
-        break;
+      if (op == '.') return Pop();  // STOP
+      if (op == '(') {              // MARK
+        marks_.push_back(stack_.size());
+        continue;
       }
-      case 0x8a: {  // LONG1: a little-endian two's-complement integer of n bytes
-        const uint8_t n = byte();
-        if (n > 8) throw Error("pickle: an integer wider than 64 bits");
-        need(n);
-        uint64_t u = 0;
-        for (int k = 0; k < n; ++k) u |= static_cast<uint64_t>(static_cast<uint8_t>(b[at + k])) << (8 * k);
-        if (n > 0 && n < 8 && (u >> (8 * n - 1)) & 1) u |= ~0ULL << (8 * n);
-        at += n;
-        PyPtr v = Make(Py::Kind::kInt);
-        v->i = static_cast<int64_t>(u);
-        stack.push_back(v);
-        break;
-      }
-      case 'G': {  // BINFLOAT, big-endian
-        need(8);
-        uint64_t u = 0;
-        for (int k = 0; k < 8; ++k) u = (u << 8) | static_cast<uint8_t>(b[at + k]);
-        at += 8;
-        PyPtr v = Make(Py::Kind::kFloat);
-        v->f = std::bit_cast<double>(u);
-        stack.push_back(v);
-        break;
-      }
-      case 'X': {  // BINUNICODE
-        const uint32_t n = uint(4);
-        need(n);
-        PyPtr v = Make(Py::Kind::kStr);
-        v->s = b.substr(at, n);
-        at += n;
-        stack.push_back(v);
-        break;
-      }
-      case 'c': {  // GLOBAL
-        PyPtr v = Make(Py::Kind::kGlobal);
-        const std::string module = line();
-        v->s = module + "." + line();
-        stack.push_back(v);
-        break;
-      }
-      case 'q': case 'r': {  // BINPUT, LONG_BINPUT
-        const uint32_t k = uint(op == 'q' ? 1 : 4);
-        if (stack.empty()) throw Error("pickle: stack underflow");
-        memo[k] = stack.back();
-        break;
-      }
-      case 'h': case 'j': {  // BINGET, LONG_BINGET
-        const auto it = memo.find(uint(op == 'h' ? 1 : 4));
-        if (it == memo.end()) throw Error("pickle: a memo entry is read before it is written");
-        stack.push_back(it->second);
-        break;
-      }
-      case ')': tuple({}); break;                    // EMPTY_TUPLE
-      case 't': tuple(pop_mark()); break;            // TUPLE
-      case 0x85: case 0x86: case 0x87: {             // TUPLE1..3
-        std::vector<PyPtr> items(op - 0x84);
-        for (size_t k = items.size(); k-- > 0;) items[k] = pop();
-        tuple(std::move(items));
-        break;
-      }
-      case ']': stack.push_back(Make(Py::Kind::kList)); break;  // EMPTY_LIST
-      case '}': stack.push_back(Make(Py::Kind::kDict)); break;  // EMPTY_DICT
-      case 'a': {  // APPEND
-        PyPtr v = pop();
-        if (stack.empty() || stack.back()->kind != Py::Kind::kList) throw Error("pickle: APPEND on a non-list");
-        stack.back()->items.push_back(v);
-        break;
-      }
-      case 'e': {  // APPENDS
-        std::vector<PyPtr> items = pop_mark();
-        if (stack.empty() || stack.back()->kind != Py::Kind::kList) throw Error("pickle: APPENDS on a non-list");
-        for (PyPtr& v : items) stack.back()->items.push_back(v);
-        break;
-      }
-      case 's': {  // SETITEM
-        PyPtr v = pop(), k = pop();
-        if (stack.empty()) throw Error("pickle: stack underflow");
-        set_items(stack.back(), {k, v});
-        break;
-      }
-      case 'u': {  // SETITEMS
-        std::vector<PyPtr> kv = pop_mark();
-        if (stack.empty()) throw Error("pickle: stack underflow");
-        set_items(stack.back(), kv);
-        break;
-      }
-      case 0x81: {  // NEWOBJ: cls(*args), here a module object (its attributes come with BUILD)
-        pop();  // args
-        PyPtr cls = pop();
-        if (cls->kind != Py::Kind::kGlobal) throw Error("pickle: NEWOBJ of a non-class");
-        PyPtr o = Make(Py::Kind::kObject);
-        o->s = cls->s;
-        stack.push_back(o);
-        break;
-      }
-      case 'b': {  // BUILD: the object's state (a dict of attributes)
-        PyPtr state = pop();
-        if (stack.empty() || stack.back()->kind != Py::Kind::kObject || state->kind != Py::Kind::kDict)
-          throw Error("pickle: BUILD of something other than a module's attribute dict");
-        stack.back()->entries = state->entries;
-        break;
-      }
-      case 'Q': {  // BINPERSID: ('storage', storage class, key, device, numel)
-        PyPtr pid = pop();
-        if (pid->kind != Py::Kind::kTuple || pid->items.size() != 5 || pid->items[0]->kind != Py::Kind::kStr ||
-            pid->items[0]->s != "storage" || pid->items[1]->kind != Py::Kind::kGlobal ||
-            pid->items[2]->kind != Py::Kind::kStr || pid->items[3]->kind != Py::Kind::kStr ||
-            pid->items[4]->kind != Py::Kind::kInt)
-          throw Error("pickle: a persistent reference that is not a tensor storage");
-        PyPtr st = Make(Py::Kind::kStorage);
-        st->type = pid->items[1]->s;
-        st->s = pid->items[2]->s;
-        st->i = pid->items[4]->i;
-        if (st->i < 0 || st->i > (int64_t{1} << 40)) throw Error("storage " + st->s + ": an impossible element count");
-        if (st->type != "torch.FloatStorage") throw Error("storage " + st->s + " is a " + st->type + ", not float32");
-        const std::string& device = pid->items[3]->s;
-        // Python's torch.save writes a cuda storage's bytes as they are on the host: same layout.
-        if (device != "cpu" && !(python && device.rfind("cuda", 0) == 0))
-          throw Error("storage " + st->s + " is on device " + device);
-        stack.push_back(st);
-        break;
-      }
-      case 'R': {  // REDUCE: callable(*args)
-        PyPtr args = pop(), fn = pop();
-        if (fn->kind != Py::Kind::kGlobal || args->kind != Py::Kind::kTuple) throw Error("pickle: REDUCE of a non-callable");
-        if (fn->s == "collections.OrderedDict") {
-          stack.push_back(Make(Py::Kind::kDict));
-        } else if (python && fn->s == "torch._utils._rebuild_parameter") {
-          // (tensor, requires_grad, backward hooks): the parameter is its tensor
-          if (args->items.empty() || args->items[0]->kind != Py::Kind::kTensor)
-            throw Error("pickle: a parameter that is not a tensor");
-          stack.push_back(args->items[0]);
-        } else if (python && (fn->s == "__builtin__.set" || fn->s == "builtins.set")) {
-          stack.push_back(Make(Py::Kind::kList));  // a module's set of non-persistent buffer names: unused
-        } else if (fn->s == "torch._utils._rebuild_tensor_v2") {
-          // (storage, storage offset, size, stride, requires_grad, backward hooks[, metadata])
-          if (args->items.size() < 4 || args->items[0]->kind != Py::Kind::kStorage || args->items[1]->kind != Py::Kind::kInt)
-            throw Error("pickle: a tensor with unexpected arguments");
-          PyPtr t = Make(Py::Kind::kTensor);
-          t->storage = args->items[0];
-          t->i = args->items[1]->i;
-          t->shape = Ints(args->items[2], "size");
-          t->stride = Ints(args->items[3], "stride");
-          if (t->shape.size() != t->stride.size()) throw Error("pickle: a tensor's size and stride differ in length");
-          stack.push_back(t);
-        } else {
-          throw Error("pickle: unsupported callable " + fn->s);
-        }
-        break;
-      }
-      default: {
-        char hex[8];
-        std::snprintf(hex, sizeof hex, "0x%02x", op);
-        throw Error(std::string("pickle: unsupported opcode ") + hex + " at byte " + std::to_string(at - 1));
-      }
+      if (Scalar(op) || Memo(op) || Container(op) || Object(op)) continue;
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", op);
+      throw Error(std::string("pickle: unsupported opcode ") + hex + " at byte " + std::to_string(at_ - 1));
     }
   }
-}
+
+ private:
+  // ---- the opcodes' arguments ----
+  void Need(size_t n) const {
+    if (at_ + n > b_.size()) throw Error("pickle: truncated");
+  }
+  uint8_t Byte() {
+    Need(1);
+    return static_cast<uint8_t>(b_[at_++]);
+  }
+  std::string Line() {  // up to the next newline (GLOBAL's module and name)
+    const size_t end = b_.find('\n', at_);
+    if (end == std::string::npos) throw Error("pickle: truncated");
+    std::string s = b_.substr(at_, end - at_);
+    at_ = end + 1;
+    return s;
+  }
+  uint32_t Uint(int n) {  // little-endian, n <= 4 bytes
+    Need(static_cast<size_t>(n));
+    uint32_t v = 0;
+    std::memcpy(&v, b_.data() + at_, static_cast<size_t>(n));
+    at_ += static_cast<size_t>(n);
+    return v;
+  }
+
+  // ---- the stack ----
+  PyPtr Pop() {  // never below the innermost mark
+    if (stack_.empty() || (!marks_.empty() && stack_.size() == marks_.back())) throw Error("pickle: stack underflow");
+    PyPtr v = stack_.back();
+    stack_.pop_back();
+    return v;
+  }
+  std::vector<PyPtr> PopMark() {  // everything above the innermost mark, and the mark
+    if (marks_.empty()) throw Error("pickle: no mark");
+    std::vector<PyPtr> items(stack_.begin() + static_cast<std::ptrdiff_t>(marks_.back()), stack_.end());
+    stack_.resize(marks_.back());
+    marks_.pop_back();
+    return items;
+  }
+  PyPtr& Top(const char* what) {  // the object an APPEND/SETITEM-like opcode works on
+    if (stack_.empty()) throw Error(what);
+    return stack_.back();
+  }
+  void Push(PyPtr v) { stack_.push_back(std::move(v)); }
+  template <class T>
+  void Push(Py::Kind kind, T Py::*field, T value) {
+    PyPtr v = Make(kind);
+    (*v).*field = std::move(value);
+    Push(std::move(v));
+  }
+  void PushTuple(std::vector<PyPtr> items) { Push(Py::Kind::kTuple, &Py::items, std::move(items)); }
+
+  // ---- opcode groups: each returns false for an opcode that is not its own (nothing read then) ----
+
+  // None, booleans, integers, floats, strings, globals.
+  bool Scalar(uint8_t op) {
+    switch (op) {
+      case 'N': Push(Make(Py::Kind::kNone)); return true;
+      case 0x88: case 0x89: Push(Py::Kind::kBool, &Py::i, int64_t{op == 0x88}); return true;  // NEWTRUE, NEWFALSE
+      case 'K': case 'M': case 'J': {  // BININT1, BININT2, BININT
+        const uint32_t u = Uint(op == 'K' ? 1 : op == 'M' ? 2 : 4);
+        Push(Py::Kind::kInt, &Py::i, op == 'J' ? static_cast<int64_t>(static_cast<int32_t>(u)) : static_cast<int64_t>(u));
+        return true;
+      }
+      case 0x8a: {  // LONG1: a little-endian two's-complement integer of n bytes
+        const uint8_t n = Byte();
+        if (n > 8) throw Error("pickle: an integer wider than 64 bits");
+        Need(n);
+        uint64_t u = 0;
+        for (int k = 0; k < n; ++k) u |= static_cast<uint64_t>(static_cast<uint8_t>(b_[at_ + k])) << (8 * k);
+        if (n > 0 && n < 8 && (u >> (8 * n - 1)) & 1) u |= ~0ULL << (8 * n);
+        at_ += n;
+        Push(Py::Kind::kInt, &Py::i, static_cast<int64_t>(u));
+        return true;
+      }
+      case 'G': {  // BINFLOAT, big-endian
+        Need(8);
+        uint64_t u = 0;
+        for (int k = 0; k < 8; ++k) u = (u << 8) | static_cast<uint8_t>(b_[at_ + k]);
+        at_ += 8;
+        Push(Py::Kind::kFloat, &Py::f, std::bit_cast<double>(u));
+        return true;
+      }
+      case 'X': {  // BINUNICODE
+        const uint32_t n = Uint(4);
+        Need(n);
+        Push(Py::Kind::kStr, &Py::s, b_.substr(at_, n));
+        at_ += n;
+        return true;
+      }
+      case 'c': {  // GLOBAL
+        const std::string module = Line();
+        Push(Py::Kind::kGlobal, &Py::s, module + "." + Line());
+        return true;
+      }
+      default: return false;
+    }
+  }
+
+  // BINPUT, LONG_BINPUT, BINGET, LONG_BINGET.
+  bool Memo(uint8_t op) {
+    switch (op) {
+      case 'q': case 'r': {
+        const uint32_t k = Uint(op == 'q' ? 1 : 4);
+        memo_[k] = Top("pickle: stack underflow");
+        return true;
+      }
+      case 'h': case 'j': {
+        const auto it = memo_.find(Uint(op == 'h' ? 1 : 4));
+        if (it == memo_.end()) throw Error("pickle: a memo entry is read before it is written");
+        Push(it->second);
+        return true;
+      }
+      default: return false;
+    }
+  }
+
+  // Tuples, lists and dicts, and what fills them.
+  bool Container(uint8_t op) {
+    switch (op) {
+      case ')': PushTuple({}); return true;          // EMPTY_TUPLE
+      case 't': PushTuple(PopMark()); return true;   // TUPLE
+      case 0x85: case 0x86: case 0x87: {            // TUPLE1..3
+        std::vector<PyPtr> items(op - 0x84);
+        for (size_t k = items.size(); k-- > 0;) items[k] = Pop();
+        PushTuple(std::move(items));
+        return true;
+      }
+      case ']': Push(Make(Py::Kind::kList)); return true;  // EMPTY_LIST
+      case '}': Push(Make(Py::Kind::kDict)); return true;  // EMPTY_DICT
+      case 'a': {  // APPEND
+        PyPtr v = Pop();
+        if (stack_.empty() || stack_.back()->kind != Py::Kind::kList) throw Error("pickle: APPEND on a non-list");
+        stack_.back()->items.push_back(v);
+        return true;
+      }
+      case 'e': {  // APPENDS
+        std::vector<PyPtr> items = PopMark();
+        if (stack_.empty() || stack_.back()->kind != Py::Kind::kList) throw Error("pickle: APPENDS on a non-list");
+        for (PyPtr& v : items) stack_.back()->items.push_back(v);
+        return true;
+      }
+      case 's': {  // SETITEM
+        PyPtr v = Pop(), k = Pop();
+        SetItems(Top("pickle: stack underflow"), {k, v});
+        return true;
+      }
+      case 'u': {  // SETITEMS
+        std::vector<PyPtr> kv = PopMark();
+        SetItems(Top("pickle: stack underflow"), kv);
+        return true;
+      }
+      default: return false;
+    }
+  }
+  static void SetItems(const PyPtr& dict, const std::vector<PyPtr>& kv) {
+    if (!dict || (dict->kind != Py::Kind::kDict)) throw Error("pickle: SETITEMS on a non-dict");
+    for (size_t k = 0; k + 1 < kv.size(); k += 2) dict->entries.emplace_back(kv[k], kv[k + 1]);
+  }
+
+  // Module objects, their attributes, tensor storages and the callables that build tensors.
+  bool Object(uint8_t op) {
+    switch (op) {
+      case 0x81: {  // NEWOBJ: cls(*args), here a module object (its attributes come with BUILD)
+        Pop();  // args
+        PyPtr cls = Pop();
+        if (cls->kind != Py::Kind::kGlobal) throw Error("pickle: NEWOBJ of a non-class");
+        Push(Py::Kind::kObject, &Py::s, cls->s);
+        return true;
+      }
+      case 'b': {  // BUILD: the object's state (a dict of attributes)
+        PyPtr state = Pop();
+        if (stack_.empty() || stack_.back()->kind != Py::Kind::kObject || state->kind != Py::Kind::kDict)
+          throw Error("pickle: BUILD of something other than a module's attribute dict");
+        stack_.back()->entries = state->entries;
+        return true;
+      }
+      case 'Q': Push(Storage(Pop())); return true;  // BINPERSID
+      case 'R': {  // REDUCE: callable(*args)
+        PyPtr args = Pop(), fn = Pop();
+        Push(Reduce(fn, args));
+        return true;
+      }
+      default: return false;
+    }
+  }
+
+  // A persistent reference: ('storage', storage class, key, device, numel).
+  PyPtr Storage(const PyPtr& pid) const {
+    if (pid->kind != Py::Kind::kTuple || pid->items.size() != 5 || pid->items[0]->kind != Py::Kind::kStr ||
+        pid->items[0]->s != "storage" || pid->items[1]->kind != Py::Kind::kGlobal ||
+        pid->items[2]->kind != Py::Kind::kStr || pid->items[3]->kind != Py::Kind::kStr ||
+        pid->items[4]->kind != Py::Kind::kInt)
+      throw Error("pickle: a persistent reference that is not a tensor storage");
+    PyPtr st = Make(Py::Kind::kStorage);
+    st->type = pid->items[1]->s;
+    st->s = pid->items[2]->s;
+    st->i = pid->items[4]->i;
+    if (st->i < 0 || st->i > (int64_t{1} << 40)) throw Error("storage " + st->s + ": an impossible element count");
+    if (st->type != "torch.FloatStorage") throw Error("storage " + st->s + " is a " + st->type + ", not float32");
+    const std::string& device = pid->items[3]->s;
+    // Python's torch.save writes a cuda storage's bytes as they are on the host: same layout.
+    if (device != "cpu" && !(python_ && device.rfind("cuda", 0) == 0))
+      throw Error("storage " + st->s + " is on device " + device);
+    return st;
+  }
+
+  // The callables a module tree of float tensors calls; anything else is refused by name.
+  PyPtr Reduce(const PyPtr& fn, const PyPtr& args) const {
+    if (fn->kind != Py::Kind::kGlobal || args->kind != Py::Kind::kTuple) throw Error("pickle: REDUCE of a non-callable");
+    if (fn->s == "collections.OrderedDict") return Make(Py::Kind::kDict);
+    if (python_ && fn->s == "torch._utils._rebuild_parameter") {
+      // (tensor, requires_grad, backward hooks): the parameter is its tensor
+      if (args->items.empty() || args->items[0]->kind != Py::Kind::kTensor)
+        throw Error("pickle: a parameter that is not a tensor");
+      return args->items[0];
+    }
+    if (python_ && (fn->s == "__builtin__.set" || fn->s == "builtins.set"))
+      return Make(Py::Kind::kList);  // a module's set of non-persistent buffer names: unused
+    if (fn->s != "torch._utils._rebuild_tensor_v2") throw Error("pickle: unsupported callable " + fn->s);
+    // (storage, storage offset, size, stride, requires_grad, backward hooks[, metadata])
+    if (args->items.size() < 4 || args->items[0]->kind != Py::Kind::kStorage || args->items[1]->kind != Py::Kind::kInt)
+      throw Error("pickle: a tensor with unexpected arguments");
+    PyPtr t = Make(Py::Kind::kTensor);
+    t->storage = args->items[0];
+    t->i = args->items[1]->i;
+    t->shape = Ints(args->items[2], "size");
+    t->stride = Ints(args->items[3], "stride");
+    if (t->shape.size() != t->stride.size()) throw Error("pickle: a tensor's size and stride differ in length");
+    return t;
+  }
+
+  const std::string& b_;
+  const bool python_;
+  size_t at_ = 0;
+  std::vector<PyPtr> stack_;
+  std::vector<size_t> marks_;  // stack sizes at each MARK
+  std::map<uint32_t, PyPtr> memo_;
+};
+
+// Runs the pickle in `b` and returns its result (Unpickler).
+PyPtr Unpickle(const std::string& b, bool python = false) { return Unpickler(b, python).Run(); }
 
 // The values of tensor `t` (named `name`) from its storage entry, strides applied, bounds checked.
 template <class Entry>
