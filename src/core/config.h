@@ -86,4 +86,8 @@ Config LoadConfig(const std::string& path);
 // Checks ranges (positive radii, v_min < v_max, m ≥ 1, …); throws InputError naming `source`.
 void ValidateConfig(const Config& config);
 
+// The reference of the table_i and world keys (Markdown: a table per section, each key with its
+// default, allowed values and meaning), from the tables the reader and ValidateConfig use.
+std::string ConfigKeysMarkdown();
+
 }  // namespace swarmnav

@@ -1,41 +1,302 @@
 #include "core/strict_yaml.h"
 #include "policy/policy_config.h"
 
+#include "core/config_table.h"
 #include "core/yaml_fields.h"
 
+#include <algorithm>
 #include <cmath>
-#include <functional>
 #include <map>
 
 namespace swarmnav {
 namespace {
 
+using config_table::Field;
+using config_table::Key;
+using config_table::Span;
 using yaml_fields::As;
 using yaml_fields::Fail;
-using yaml_fields::Fields;
 using yaml_fields::ReadMap;
 
-// `key: 4` or `key: [4, 10]` (inclusive range).
-template <typename T>
-void ReadRange(const YAML::Node& n, const std::string& file, const std::string& field, T& lo, T& hi) {
-  if (n.IsSequence()) {
-    if (n.size() != 2) Fail(file, field, "expected a value or a [min, max] pair");
-    lo = As<T>(n[0], file, field);
-    hi = As<T>(n[1], file, field);
-  } else {
-    lo = hi = As<T>(n, file, field);
-  }
-  if (lo > hi) Fail(file, field, "min exceeds max");
+// ---- the keys of the policy sections, each declared once (core/config_table.h) ----
+
+// `observation:` as written; ReadPolicyConfig turns the names into ObservationParams.
+struct ObservationKeys {
+  std::string selection = NeighborSelectionName(ObservationParams{}.selection);
+  std::string features = ObservationFeaturesName(ObservationParams{}.features);
+  std::optional<double> risk_horizon;
+};
+
+const std::vector<Field<ObservationKeys>>& ObservationFields() {
+  using O = ObservationKeys;
+  static const std::vector<Field<O>> fields = {
+      Key("selection", &O::selection, "which m neighbours o_sur holds: the nearest (eq. 4) or those of highest risk")
+          .OneOf({NeighborSelectionName(NeighborSelection::kNearest), NeighborSelectionName(NeighborSelection::kHighestRisk)}),
+      Key("features", &O::features, "how o_sur's features are computed: eq. (4)-(5), or as RL-RVO's authors' code does")
+          .OneOf({ObservationFeaturesName(ObservationFeatures::kSwarmNav),
+                  ObservationFeaturesName(ObservationFeatures::kRlRvoCode)}),
+      Key("risk_horizon", &O::risk_horizon, "a neighbour whose time to collision is at least this has risk 0 [s]")
+          .In("> 0")
+          .What("must be a finite number > 0 [s] (leave it out for none)")
+          .Default("none"),
+  };
+  return fields;
 }
 
-template <typename T>
-std::function<void(const YAML::Node&, const std::string&)> Into(const std::string& file, T& out) {
-  return [&file, &out](const YAML::Node& n, const std::string& f) { out = As<T>(n, file, f); };
+// The choices first (kNetworkChoices), then the sizes.
+const std::vector<Field<NetworkParams>>& NetworkFields() {
+  using N = NetworkParams;
+  static const std::vector<Field<N>> fields = [] {
+    std::vector<Field<N>> f;
+    for (const NetworkChoice& c : kNetworkChoices)
+      f.push_back(Key(c.key, c.field, c.doc).OneOf(std::vector<std::string>(c.values.begin(), c.values.end())));
+    f.push_back(Key("log_std_init", &N::log_std_init, "initial state-independent log-std of the Gaussian action")
+                    .In("[-10, 10]")
+                    .What("must be a finite number in [-10, 10]"));
+    f.push_back(Key("gru_hidden", &N::gru_hidden, "hidden size of each GRU direction").In("[1, 1024]"));
+    f.push_back(Key("actor_hidden", &N::actor_hidden, "width of both hidden actor layers").In("[1, 4096]"));
+    f.push_back(Key("critic_hidden", &N::critic_hidden, "width of both hidden critic layers (ReLU)").In("[1, 4096]"));
+    return f;
+  }();
+  return fields;
 }
 
-void Check(bool ok, const std::string& file, const std::string& field, const std::string& what) {
-  if (!ok) Fail(file, field, what);
+std::string MinibatchesFit(const TrainingParams& t) {
+  if (t.minibatches >= 1 && t.minibatches <= t.envs * t.rollout_steps) return "";
+  return "must be in [1, envs × rollout_steps = " + std::to_string(t.envs * t.rollout_steps) + "]";
 }
+
+const std::vector<Field<TrainingParams>>& TrainingFields() {
+  using T = TrainingParams;
+  static const std::vector<Field<T>> fields = {
+      Key("method", &T::method, "the name the trained planner reports (rl-rvo-ours: our retrained RL-RVO)")
+          .OneOf({"swarmnav", "rl-rvo", "rl-rvo-ours"}),
+      Key("envs", &T::envs, "parallel worlds").In("[1, 256]"),
+      Key("rollout_steps", &T::rollout_steps, "steps per world per epoch").In("[1, 100000]"),
+      Key("gamma", &T::gamma, "discount factor").In("(0, 1]"),
+      Key("gae_lambda", &T::gae_lambda, "GAE's lambda").In("[0, 1]"),
+      Key("update_epochs", &T::update_epochs, "passes over each batch").In("[1, 1000]"),
+      Key("minibatches", &T::minibatches, "minibatches per pass")
+          .In("[1, envs × rollout_steps]")
+          .Checked(MinibatchesFit),
+      Key("clip_coef", &T::clip_coef, "PPO's ratio clip").In("(0, 10]"),
+      Key("vf_coef", &T::vf_coef, "weight of the value loss").In("[0, 1000]"),
+      Key("ent_coef", &T::ent_coef, "weight of the entropy bonus").In("[0, 1000]"),
+      Key("max_grad_norm", &T::max_grad_norm, "gradient norm clip (actor and critic each)").In("(0, 1e6]"),
+      Key("target_kl", &T::target_kl, "the update epochs stop once approx-KL exceeds this")
+          .In("<= 1000")
+          .Note("<= 0: no early stop"),
+      Key("lr_actor", &T::lr_actor, "learning rate of encoder and actor")
+          .In("(0, 1]")
+          .Note("leave it out for Table I's l_a")
+          .WhenGiven()
+          .Default("Table I's l_a"),
+      Key("lr_critic", &T::lr_critic, "learning rate of the critic")
+          .In("(0, 1]")
+          .Note("leave it out for Table I's l_v")
+          .WhenGiven()
+          .Default("Table I's l_v"),
+      Key("action_clip", &T::action_clip, "each component of a = Δv is clipped to ±this [m/s]").In("(0, 100]"),
+      Key("norm_adv", &T::norm_adv, "advantages normalised per minibatch"),
+      Key("anneal_lr", &T::anneal_lr, "learning rates decay linearly to 0 over each stage"),
+      Key("reward_scale", &T::reward_scale, "rewards are multiplied by this before GAE").In("(0, 1000]"),
+      Key("collision_penalty", &T::collision_penalty, "|r_c| of eq. (14) in training")
+          .In("(0, 1e6]")
+          .Note("leave it out for Table I's g")
+          .WhenGiven()
+          .Default("Table I's g"),
+      Key("collision_margin", &T::collision_margin, "surface gap below which a training robot counts as collided")
+          .In("[0, 1]")
+          .Unit("m"),
+      Key("reward", &T::reward, "the training reward: eq. (15), or RL-RVO's authors' r_rvo (core/reward.h)")
+          .OneOf({"swarmnav", "rl-rvo"}),
+      Key("on_collision", &T::on_collision, "a collided robot's episode ends, or it restarts from its start")
+          .OneOf({"end", "restart"}),
+      Key("max_episode_steps", &T::max_episode_steps, "a robot's episode is cut after this many steps")
+          .In("[0, 1000000]")
+          .Note("0: no limit"),
+      Key("on_arrival", &T::on_arrival, "an arrived robot's episode ends, or it stays at its goal, acting")
+          .OneOf({"end", "stay"}),
+      Key("eval_every", &T::eval_every, "epochs between evaluations (0: at each stage's end only)").In("[0, 1000000]"),
+      Key("eval_trials", &T::eval_trials, "trials of each evaluation").In("[1, 100000]"),
+      Key("checkpoint_every", &T::checkpoint_every, "epochs between periodic checkpoints (last.pt)").In("[1, 1000000]"),
+  };
+  return fields;
+}
+
+// Rules between keys of the training section, checked after its keys.
+struct TrainingRule {
+  const char* key;
+  bool (*ok)(const TrainingParams&);
+  const char* what;
+};
+const TrainingRule kTrainingRules[] = {
+    {"max_episode_steps", [](const TrainingParams& t) { return t.max_episode_steps == 0 || t.restart_on_collision(); },
+     "needs training.on_collision: restart (a cut robot is put back on its start)"},
+    {"collision_penalty", [](const TrainingParams& t) { return !t.rl_rvo_reward() || t.collision_penalty < 0; },
+     "RL-RVO's reward (training.reward: rl-rvo) has no collision term"},
+};
+
+const std::array<std::string, 3> kLayouts = {"circle", "random", "corridor"};
+
+// The name becomes file names in --out (<name>.pt, best-<name>.pt): letters, digits, '_', '-', '.'.
+std::string NameFits(const StageParams& s) {
+  if (!s.name.empty() && s.name.size() <= 64 && s.name.front() != '.' &&
+      s.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") == std::string::npos)
+    return "";
+  return "must be 1-64 letters, digits, '_', '-' or '.', not starting with '.' (got '" + s.name + "')";
+}
+
+std::string LayoutsKnown(const StageParams& s) {
+  for (const std::string& l : s.layouts)
+    if (std::find(kLayouts.begin(), kLayouts.end(), l) == kLayouts.end()) return "unknown layout '" + l + "'";
+  return "";
+}
+
+// reward: {b: 0.5, ...}: Table I's reward constants in the stage's training worlds (kStageRewardKeys).
+void ReadStageReward(const YAML::Node& v, const std::string& file, const std::string& f, StageParams& s) {
+  yaml_fields::Fields weights;
+  for (const StageRewardKey& k : kStageRewardKeys)
+    weights[k.name] = [&, key = std::string(k.name)](const YAML::Node& w, const std::string& wf) {
+      const double x = As<double>(w, file, wf);
+      // f divides in eq. (10) (1/(ξ + f)); the others are weights.
+      if (key == "f" && !(x > 0 && x <= 100)) Fail(file, wf, "must be in (0, 100]");
+      if (key != "f" && !(std::abs(x) <= 1e6)) Fail(file, wf, "must be a finite number with |value| <= 1e6");
+      s.reward[key] = x;
+    };
+  if (!v.IsMap()) Fail(file, f, "expected a mapping of Table I reward constants (a_1, b, a_2, c_1, c_2, f, h, g)");
+  ReadMap(v, file, f, weights);
+}
+
+// obstacle_speed: v or [min, max], the dynamic obstacles' speed range in the stage's training worlds.
+void ReadObstacleSpeed(const YAML::Node& v, const std::string& file, const std::string& f, StageParams& s) {
+  double lo = 0, hi = 0;
+  config_table::detail::ReadRange(v, file, f, lo, hi);
+  if (!(lo >= 0 && hi > 0 && hi <= 100)) Fail(file, f, "must be in [0, 100] m/s with a maximum > 0");
+  s.obstacle_speed_min = lo;
+  s.obstacle_speed_max = hi;
+}
+
+// In the order they are checked.
+const std::vector<Field<StageParams>>& StageFields() {
+  using S = StageParams;
+  static const std::vector<Field<S>> fields = {
+      Key("epochs", &S::epochs, "the stage's epochs").In("[1, 1000000]").Default("required"),
+      Key("name", &S::name, "names its checkpoints: <name>.pt, best-<name>.pt")
+          .Checked(NameFits)
+          .What("must be 1-64 letters, digits, '_', '-' or '.', not starting with '.'")
+          .Default("stage<k>"),
+      Key("lr_scale", &S::lr_scale, "both learning rates × this in this stage").In("(0, 100]"),
+      Key("envs", &S::envs, "overrides training.envs").In("[1, 256]").Unset(0).Note("or absent").Default("training.envs"),
+      Key("update_epochs", &S::update_epochs, "overrides training.update_epochs")
+          .In("[1, 1000]")
+          .Unset(0)
+          .Note("or absent")
+          .Default("training.update_epochs"),
+      Key("collision_penalty", &S::collision_penalty, "overrides training.collision_penalty")
+          .In("(0, 1e6]")
+          .Unset(-1)
+          .Default("training's"),
+      Key("collision_margin", &S::collision_margin, "overrides training.collision_margin")
+          .In("[0, 1]")
+          .Unit("m")
+          .Unset(-1)
+          .Default("training's"),
+      Key("obstacle_margin", &S::obstacle_margin, "the margin against obstacles (else collision_margin)")
+          .In("[0, 1]")
+          .Unit("m")
+          .Unset(-1)
+          .Default("collision_margin"),
+      Key("robots", Span<S, int>{&S::robots_min, &S::robots_max}, "robots per world: n or [min, max]").In("[1, 1000]"),
+      Key("obstacles", Span<S, int>{&S::obstacles_min, &S::obstacles_max}, "dynamic obstacles per world").In("[0, 1000]"),
+      Key("static_obstacles", Span<S, int>{&S::statics_min, &S::statics_max}, "static discs (radius 0.2-0.4 m)")
+          .In("[0, 1000]"),
+      Key("eval_static_obstacles", &S::eval_static_obstacles, "static obstacles of the evaluation").In("[0, 1000]"),
+      Key("map_size", Span<S, double>{&S::map_min, &S::map_max}, "arena side").In("(0, 1000]").Unit("m"),
+      Key("layouts", &S::layouts, "each episode's layout, drawn from this list")
+          .Checked(LayoutsKnown)
+          .What("each one of " + kLayouts[0] + ", " + kLayouts[1] + " or " + kLayouts[2]),
+      Key("eval_layout", &S::eval_layout, "layout of the evaluation").OneOf({kLayouts.begin(), kLayouts.end()}).What("unknown layout"),
+      Key("eval_map", &S::eval_map, "arena side of the evaluation").In("(0, 1000]").Unit("m"),
+      Key("eval_robots", &S::eval_robots, "robots of the evaluation")
+          .In("[1, 1000]")
+          .IfAbsent([](S& s) { s.eval_robots = s.robots_max; })
+          .Default("robots' max"),
+      Key("eval_obstacles", &S::eval_obstacles, "dynamic obstacles of the evaluation")
+          .In("[0, 1000]")
+          .IfAbsent([](S& s) { s.eval_obstacles = s.obstacles_max; })
+          .Default("obstacles' max"),
+      Key("backend", &S::backend, "2-D worlds, or MuJoCo scenes through the plugin").OneOf({"2d", "mujoco"}),
+      Key("scenes", &S::scenes, "mujoco: MJCF files, world e runs scenes[e % count]").ListOf("MJCF files"),
+      Key("scene_options", &S::scene_options, "mujoco: host options \"key=value;...\" for every scene"),
+      Key("friction", Span<S, double>{&S::friction_min, &S::friction_max}, "mujoco: sliding friction scaled by a factor drawn from this")
+          .In("[0.1, 10]")
+          .Note("a scale factor"),
+      Key("mass", Span<S, double>{&S::mass_min, &S::mass_max}, "mujoco: car masses scaled by a factor drawn from this")
+          .In("[0.1, 10]")
+          .Note("a scale factor"),
+      Key("use_ap", &S::use_ap, "adds r_ap of eq. (12) (goal-region amplification)"),
+      Key("anneal_lr", &S::anneal_lr, "overrides training.anneal_lr").Default("training.anneal_lr"),
+      Key("reset_optimizer", &S::reset_optimizer, "the stage starts with a fresh optimiser"),
+      Key("log_std", &S::log_std, "the actor's log-std is put to this at the stage's start")
+          .In("[-10, 2]")
+          .Note("a log-std")
+          .WhenGiven()
+          .Default("unchanged"),
+      Key<S>("reward", &ReadStageReward, "Table I reward constants in the training worlds: {b: 0.5, ...}"),
+      Key<S>("obstacle_speed", &ReadObstacleSpeed, "dynamic obstacles' speed range in the training worlds [m/s]")
+          .Default("world's"),
+      Key("obstacle_turn_mean", &S::obstacle_turn_mean, "their mean time between turns in the training worlds")
+          .In("(0, 1e4]")
+          .Unit("s")
+          .WhenGiven()
+          .Default("world's"),
+      Key("sensing_noise", &S::sensing_noise, "world.sensing_noise in the training worlds")
+          .In("[0, 1]")
+          .Unit("m")
+          .WhenGiven()
+          .Default("world's"),
+  };
+  return fields;
+}
+
+// Rules between a stage's keys (and the training section's), checked after its keys.
+struct StageRule {
+  const char* key;
+  bool (*ok)(const StageParams&, const TrainingParams&);
+  const char* what;
+};
+const StageRule kStageRules[] = {
+    // The rollout buffers hold envs × robots_max slots × rollout_steps steps of observations.
+    {"robots",
+     [](const StageParams& s, const TrainingParams& t) {
+       return static_cast<long long>(s.envs > 0 ? s.envs : t.envs) * s.robots_max * t.rollout_steps <= 20000000LL;
+     },
+     "envs × robots × training.rollout_steps must be <= 2e7 robot-steps per epoch (the rollout buffers)"},
+    {"scenes", [](const StageParams& s, const TrainingParams&) { return !s.mujoco() || !s.scenes.empty(); },
+     "a mujoco stage needs a list of MJCF scenes"},
+    {"scenes",
+     [](const StageParams& s, const TrainingParams&) { return s.mujoco() || (s.scenes.empty() && s.scene_options.empty()); },
+     "scenes and scene_options belong to a stage with backend: mujoco"},
+    {"friction",
+     [](const StageParams& s, const TrainingParams&) { return s.mujoco() || (s.friction_min == 1 && s.friction_max == 1); },
+     "domain randomisation belongs to a stage with backend: mujoco"},
+    {"mass", [](const StageParams& s, const TrainingParams&) { return s.mujoco() || (s.mass_min == 1 && s.mass_max == 1); },
+     "domain randomisation belongs to a stage with backend: mujoco"},
+    {"reward", [](const StageParams& s, const TrainingParams&) { return !s.mujoco() || s.reward.empty(); },
+     "reward and obstacle overrides belong to a 2-D stage (a mujoco stage runs its scenes)"},
+    {"obstacle_speed",
+     [](const StageParams& s, const TrainingParams&) { return !s.mujoco() || (!s.obstacle_speed_min && !s.obstacle_turn_mean); },
+     "reward and obstacle overrides belong to a 2-D stage (a mujoco stage runs its scenes)"},
+    {"use_ap",
+     [](const StageParams& s, const TrainingParams& t) { return !s.use_ap || (t.method != "rl-rvo" && t.method != "rl-rvo-ours"); },
+     "RL-RVO has no goal-region amplification"},
+    {"use_ap", [](const StageParams& s, const TrainingParams& t) { return !s.use_ap || !t.rl_rvo_reward(); },
+     "RL-RVO's reward (training.reward: rl-rvo) has no r_ap"},
+    {"collision_penalty",
+     [](const StageParams& s, const TrainingParams& t) { return !t.rl_rvo_reward() || s.collision_penalty < 0; },
+     "RL-RVO's reward (training.reward: rl-rvo) has no collision term"},
+};
 
 }  // namespace
 
@@ -73,6 +334,21 @@ std::vector<StageParams> DefaultStages(const TableI& t) {
   return {s1, s2};
 }
 
+std::string PolicyConfigKeysMarkdown() {
+  std::string md = ConfigKeysMarkdown();
+  md += "\n### `observation`\n\n" + config_table::Markdown(ObservationFields(), ObservationKeys{});
+  md += "\n### `network`\n\n" + config_table::Markdown(NetworkFields(), NetworkParams{});
+  md += "\n### `training`\n\n" + config_table::Markdown(TrainingFields(), TrainingParams{});
+  md += "\nBetween keys:\n\n";
+  for (const TrainingRule& r : kTrainingRules) md += std::string("- `training.") + r.key + "`: " + r.what + "\n";
+  md += "\n### `stages` (a list; each stage a mapping)\n\n" + config_table::Markdown(StageFields(), StageParams{});
+  md += "\nA stage's `reward` keys: ";
+  for (const StageRewardKey& k : kStageRewardKeys) md += std::string(k.name == kStageRewardKeys[0].name ? "`" : ", `") + k.name + "`";
+  md += ". Between keys:\n\n";
+  for (const StageRule& r : kStageRules) md += std::string("- `") + r.key + "`: " + r.what + "\n";
+  return md;
+}
+
 namespace {
 PolicyConfig ReadPolicyConfig(const std::string& path);
 }  // namespace
@@ -94,254 +370,39 @@ PolicyConfig ReadPolicyConfig(const std::string& path) {
   const YAML::Node root = LoadStrictYamlFile(path);
   const std::string& file = path;
 
-  ObservationParams& o = pc.observation;
-  std::string selection = NeighborSelectionName(o.selection), features = ObservationFeaturesName(o.features);
-  bool have_horizon = false;
-  ReadMap(root["observation"], file, "observation",
-          {{"selection", Into(file, selection)},
-           {"features", Into(file, features)},
-           {"risk_horizon", [&](const YAML::Node& v, const std::string& f) {
-              o.risk_horizon = As<double>(v, file, f);
-              have_horizon = true;
-            }}});
-  Check(selection == "nearest" || selection == "highest_risk", file, "observation.selection",
-        "expected nearest or highest_risk");
-  o.selection = selection == "highest_risk" ? NeighborSelection::kHighestRisk : NeighborSelection::kNearest;
-  Check(ParseObservationFeatures(features, &o.features), file, "observation.features", "expected swarmnav or rl_rvo_code");
-  if (have_horizon)
-    Check(std::isfinite(o.risk_horizon) && o.risk_horizon > 0, file, "observation.risk_horizon",
-          "must be a finite number > 0 [s] (leave it out for none)");
+  ObservationKeys o;
+  config_table::Read(root["observation"], file, "observation", ObservationFields(), o);
+  config_table::Validate(o, file, "observation", ObservationFields());
+  pc.observation.selection = o.selection == NeighborSelectionName(NeighborSelection::kHighestRisk)
+                                 ? NeighborSelection::kHighestRisk
+                                 : NeighborSelection::kNearest;
+  ParseObservationFeatures(o.features, &pc.observation.features);
+  if (o.risk_horizon) pc.observation.risk_horizon = *o.risk_horizon;
 
-  NetworkParams& n = pc.network;
-  ReadMap(root["network"], file, "network",
-          {{"gru_hidden", Into(file, n.gru_hidden)},
-           {"actor_hidden", Into(file, n.actor_hidden)},
-           {"critic_hidden", Into(file, n.critic_hidden)},
-           {"log_std_init", Into(file, n.log_std_init)},
-           {"mean_activation", Into(file, n.mean_activation)},
-           {"actor_activation", Into(file, n.actor_activation)},
-           {"gru_merge", Into(file, n.gru_merge)},
-           {"sequence", Into(file, n.sequence)}});
-  for (const NetworkChoice& c : kNetworkChoices) {
-    const std::string error = NetworkChoiceError(c, n.*c.field);
-    Check(error.empty(), file, std::string("network.") + c.key, error);
-  }
-  Check(std::isfinite(n.log_std_init) && std::abs(n.log_std_init) <= 10, file, "network.log_std_init",
-        "must be a finite number in [-10, 10]");
-  Check(n.gru_hidden >= 1 && n.gru_hidden <= 1024, file, "network.gru_hidden", "must be in [1, 1024]");
-  Check(n.actor_hidden >= 1 && n.actor_hidden <= 4096, file, "network.actor_hidden", "must be in [1, 4096]");
-  Check(n.critic_hidden >= 1 && n.critic_hidden <= 4096, file, "network.critic_hidden", "must be in [1, 4096]");
+  config_table::Read(root["network"], file, "network", NetworkFields(), pc.network);
+  config_table::Validate(pc.network, file, "network", NetworkFields());
 
   TrainingParams& t = pc.training;
-  ReadMap(root["training"], file, "training",
-          {{"method", Into(file, t.method)},
-           {"envs", Into(file, t.envs)},
-           {"rollout_steps", Into(file, t.rollout_steps)},
-           {"gamma", Into(file, t.gamma)},
-           {"gae_lambda", Into(file, t.gae_lambda)},
-           {"update_epochs", Into(file, t.update_epochs)},
-           {"minibatches", Into(file, t.minibatches)},
-           {"clip_coef", Into(file, t.clip_coef)},
-           {"vf_coef", Into(file, t.vf_coef)},
-           {"ent_coef", Into(file, t.ent_coef)},
-           {"max_grad_norm", Into(file, t.max_grad_norm)},
-           {"target_kl", Into(file, t.target_kl)},
-           {"lr_actor", [&](const YAML::Node& v, const std::string& f) {
-              t.lr_actor = As<double>(v, file, f);
-              Check(t.lr_actor > 0 && t.lr_actor <= 1, file, f, "must be in (0, 1] (leave it out for Table I's l_a)");
-            }},
-           {"lr_critic", [&](const YAML::Node& v, const std::string& f) {
-              t.lr_critic = As<double>(v, file, f);
-              Check(t.lr_critic > 0 && t.lr_critic <= 1, file, f, "must be in (0, 1] (leave it out for Table I's l_v)");
-            }},
-           {"action_clip", Into(file, t.action_clip)},
-           {"norm_adv", Into(file, t.norm_adv)},
-           {"anneal_lr", Into(file, t.anneal_lr)},
-           {"reward_scale", Into(file, t.reward_scale)},
-           {"collision_penalty", [&](const YAML::Node& v, const std::string& f) {
-              t.collision_penalty = As<double>(v, file, f);
-              Check(t.collision_penalty > 0 && t.collision_penalty <= 1e6, file, f,
-                    "must be in (0, 1e6] (leave it out for Table I's g)");
-            }},
-           {"collision_margin", Into(file, t.collision_margin)},
-           {"reward", Into(file, t.reward)},
-           {"on_collision", Into(file, t.on_collision)},
-           {"max_episode_steps", Into(file, t.max_episode_steps)},
-           {"on_arrival", Into(file, t.on_arrival)},
-           {"eval_every", Into(file, t.eval_every)},
-           {"eval_trials", Into(file, t.eval_trials)},
-           {"checkpoint_every", Into(file, t.checkpoint_every)}});
-  Check(t.method == "swarmnav" || t.method == "rl-rvo" || t.method == "rl-rvo-ours", file, "training.method",
-        "expected swarmnav, rl-rvo or rl-rvo-ours");
-  Check(t.envs >= 1 && t.envs <= 256, file, "training.envs", "must be in [1, 256]");
-  Check(t.rollout_steps >= 1 && t.rollout_steps <= 100000, file, "training.rollout_steps", "must be in [1, 100000]");
-  Check(t.gamma > 0 && t.gamma <= 1, file, "training.gamma", "must be in (0, 1]");
-  Check(t.gae_lambda >= 0 && t.gae_lambda <= 1, file, "training.gae_lambda", "must be in [0, 1]");
-  Check(t.update_epochs >= 1 && t.update_epochs <= 1000, file, "training.update_epochs", "must be in [1, 1000]");
-  Check(t.minibatches >= 1 && t.minibatches <= t.envs * t.rollout_steps, file, "training.minibatches",
-        "must be in [1, envs × rollout_steps = " + std::to_string(t.envs * t.rollout_steps) + "]");
-  Check(t.clip_coef > 0 && t.clip_coef <= 10, file, "training.clip_coef", "must be in (0, 10]");
-  Check(t.vf_coef >= 0 && t.vf_coef <= 1000, file, "training.vf_coef", "must be in [0, 1000]");
-  Check(t.ent_coef >= 0 && t.ent_coef <= 1000, file, "training.ent_coef", "must be in [0, 1000]");
-  Check(t.max_grad_norm > 0 && t.max_grad_norm <= 1e6, file, "training.max_grad_norm", "must be in (0, 1e6]");
-  Check(t.target_kl <= 1000, file, "training.target_kl", "must be <= 1000 (<= 0: no early stop)");
-  Check(t.action_clip > 0 && t.action_clip <= 100, file, "training.action_clip", "must be in (0, 100]");
-  Check(t.reward_scale > 0 && t.reward_scale <= 1000, file, "training.reward_scale", "must be in (0, 1000]");
-  Check(t.collision_margin >= 0 && t.collision_margin <= 1.0, file, "training.collision_margin",
-        "must be in [0, 1] m");
-  Check(t.reward == "swarmnav" || t.reward == "rl-rvo", file, "training.reward", "expected swarmnav or rl-rvo");
-  Check(t.on_collision == "end" || t.on_collision == "restart", file, "training.on_collision",
-        "expected end or restart");
-  Check(t.max_episode_steps >= 0 && t.max_episode_steps <= 1000000, file, "training.max_episode_steps",
-        "must be in [0, 1000000] (0: no limit)");
-  Check(t.on_arrival == "end" || t.on_arrival == "stay", file, "training.on_arrival", "expected end or stay");
-  Check(t.max_episode_steps == 0 || t.restart_on_collision(), file, "training.max_episode_steps",
-        "needs training.on_collision: restart (a cut robot is put back on its start)");
-  Check(!t.rl_rvo_reward() || t.collision_penalty < 0, file, "training.collision_penalty",
-        "RL-RVO's reward (training.reward: rl-rvo) has no collision term");
-  Check(t.eval_every >= 0 && t.eval_every <= 1000000, file, "training.eval_every", "must be in [0, 1000000]");
-  Check(t.eval_trials >= 1 && t.eval_trials <= 100000, file, "training.eval_trials", "must be in [1, 100000]");
-  Check(t.checkpoint_every >= 1 && t.checkpoint_every <= 1000000, file, "training.checkpoint_every",
-        "must be in [1, 1000000]");
+  config_table::Read(root["training"], file, "training", TrainingFields(), t);
+  config_table::Validate(t, file, "training", TrainingFields());
+  for (const TrainingRule& r : kTrainingRules)
+    if (!r.ok(t)) Fail(file, std::string("training.") + r.key, r.what);
 
   const YAML::Node stages = root["stages"];
   if (!stages) {
     pc.stages = DefaultStages(pc.base.table);
-  } else {
-    if (!stages.IsSequence() || stages.size() == 0) Fail(file, "stages", "expected a non-empty list of stages");
-    for (size_t k = 0; k < stages.size(); ++k) {
-      StageParams s;
-      s.name = "stage" + std::to_string(k + 1);
-      const std::string sec = "stages[" + std::to_string(k) + "]";
-      bool have_eval_robots = false, have_eval_obstacles = false;
-      ReadMap(stages[k], file, sec,
-              {{"name", Into(file, s.name)},
-               {"epochs", Into(file, s.epochs)},
-               {"robots", [&](const YAML::Node& v, const std::string& f) { ReadRange(v, file, f, s.robots_min, s.robots_max); }},
-               {"obstacles", [&](const YAML::Node& v, const std::string& f) { ReadRange(v, file, f, s.obstacles_min, s.obstacles_max); }},
-               {"static_obstacles", [&](const YAML::Node& v, const std::string& f) { ReadRange(v, file, f, s.statics_min, s.statics_max); }},
-               {"map_size", [&](const YAML::Node& v, const std::string& f) { ReadRange(v, file, f, s.map_min, s.map_max); }},
-               {"layouts", [&](const YAML::Node& v, const std::string& f) {
-                  if (!v.IsSequence() || v.size() == 0) Fail(file, f, "expected a non-empty list");
-                  s.layouts.clear();
-                  for (const auto& l : v) s.layouts.push_back(As<std::string>(l, file, f));
-                }},
-               {"use_ap", Into(file, s.use_ap)},
-               {"lr_scale", Into(file, s.lr_scale)},
-               {"envs", Into(file, s.envs)},
-               {"update_epochs", Into(file, s.update_epochs)},
-               {"collision_penalty", Into(file, s.collision_penalty)},
-               {"collision_margin", Into(file, s.collision_margin)},
-               {"obstacle_margin", Into(file, s.obstacle_margin)},
-               {"reset_optimizer", Into(file, s.reset_optimizer)},
-               {"log_std", [&](const YAML::Node& v, const std::string& f) {
-                  const double x = As<double>(v, file, f);
-                  Check(std::isfinite(x) && x >= -10 && x <= 2, file, f, "must be in [-10, 2] (a log-std)");
-                  s.log_std = x;
-                }},
-               {"reward", [&](const YAML::Node& v, const std::string& f) {
-                  Fields weights;
-                  for (const StageRewardKey& k : kStageRewardKeys)
-                    weights[k.name] = [&, key = std::string(k.name)](const YAML::Node& w, const std::string& wf) {
-                      const double x = As<double>(w, file, wf);
-                      // f divides in eq. (10) (1/(ξ + f)); the others are weights.
-                      if (key == "f")
-                        Check(std::isfinite(x) && x > 0 && x <= 100, file, wf, "must be in (0, 100]");
-                      else
-                        Check(std::isfinite(x) && std::abs(x) <= 1e6, file, wf, "must be a finite number with |value| <= 1e6");
-                      s.reward[key] = x;
-                    };
-                  if (!v.IsMap()) Fail(file, f, "expected a mapping of Table I reward constants (a_1, b, a_2, c_1, c_2, f, h, g)");
-                  ReadMap(v, file, f, weights);
-                }},
-               {"obstacle_speed", [&](const YAML::Node& v, const std::string& f) {
-                  double lo = 0, hi = 0;
-                  ReadRange(v, file, f, lo, hi);
-                  Check(std::isfinite(lo) && std::isfinite(hi) && lo >= 0 && hi > 0 && hi <= 100, file, f,
-                        "must be in [0, 100] m/s with a maximum > 0");
-                  s.obstacle_speed_min = lo;
-                  s.obstacle_speed_max = hi;
-                }},
-               {"obstacle_turn_mean", [&](const YAML::Node& v, const std::string& f) {
-                  const double x = As<double>(v, file, f);
-                  Check(std::isfinite(x) && x > 0 && x <= 1e4, file, f, "must be in (0, 1e4] s");
-                  s.obstacle_turn_mean = x;
-                }},
-               {"sensing_noise", [&](const YAML::Node& v, const std::string& f) {
-                  const double x = As<double>(v, file, f);
-                  Check(std::isfinite(x) && x >= 0 && x <= 1, file, f, "must be in [0, 1] m");
-                  s.sensing_noise = x;
-                }},
-               {"anneal_lr", [&](const YAML::Node& v, const std::string& f) { s.anneal_lr = As<bool>(v, file, f); }},
-               {"eval_layout", Into(file, s.eval_layout)},
-               {"eval_map", Into(file, s.eval_map)},
-               {"eval_robots", [&](const YAML::Node& v, const std::string& f) { s.eval_robots = As<int>(v, file, f); have_eval_robots = true; }},
-               {"eval_obstacles", [&](const YAML::Node& v, const std::string& f) { s.eval_obstacles = As<int>(v, file, f); have_eval_obstacles = true; }},
-               {"eval_static_obstacles", Into(file, s.eval_static_obstacles)},
-               {"backend", Into(file, s.backend)},
-               {"scenes", [&](const YAML::Node& v, const std::string& f) {
-                  if (!v.IsSequence() || v.size() == 0) Fail(file, f, "expected a non-empty list of MJCF files");
-                  s.scenes.clear();
-                  for (const auto& l : v) s.scenes.push_back(As<std::string>(l, file, f));
-                }},
-               {"scene_options", Into(file, s.scene_options)},
-               {"friction", [&](const YAML::Node& v, const std::string& f) { ReadRange(v, file, f, s.friction_min, s.friction_max); }},
-               {"mass", [&](const YAML::Node& v, const std::string& f) { ReadRange(v, file, f, s.mass_min, s.mass_max); }}});
-      if (!have_eval_robots) s.eval_robots = s.robots_max;
-      if (!have_eval_obstacles) s.eval_obstacles = s.obstacles_max;
-      Check(s.epochs >= 1 && s.epochs <= 1000000, file, sec + ".epochs", "must be in [1, 1000000]");
-      // The name becomes file names in --out (<name>.pt, best-<name>.pt): letters, digits, '_', '-', '.'.
-      Check(!s.name.empty() && s.name.size() <= 64 && s.name.front() != '.' &&
-                s.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") ==
-                    std::string::npos,
-            file, sec + ".name", "must be 1-64 letters, digits, '_', '-' or '.', not starting with '.' (got '" + s.name + "')");
-      Check(s.lr_scale > 0 && s.lr_scale <= 100, file, sec + ".lr_scale", "must be in (0, 100]");
-      Check(s.envs >= 0 && s.envs <= 256, file, sec + ".envs", "must be in [1, 256] (or absent)");
-      Check(s.update_epochs >= 0 && s.update_epochs <= 1000, file, sec + ".update_epochs",
-            "must be in [1, 1000] (or absent)");
-      Check(s.collision_penalty == -1.0 || (s.collision_penalty > 0 && s.collision_penalty <= 1e6), file,
-            sec + ".collision_penalty", "must be in (0, 1e6]");
-      Check(s.collision_margin == -1.0 || (s.collision_margin >= 0 && s.collision_margin <= 1.0), file,
-            sec + ".collision_margin", "must be in [0, 1] m");
-      Check(s.obstacle_margin == -1.0 || (s.obstacle_margin >= 0 && s.obstacle_margin <= 1.0), file,
-            sec + ".obstacle_margin", "must be in [0, 1] m");
-      Check(s.robots_min >= 1 && s.robots_max <= 1000, file, sec + ".robots", "must be in [1, 1000]");
-      Check(s.obstacles_min >= 0 && s.obstacles_max <= 1000, file, sec + ".obstacles", "must be in [0, 1000]");
-      Check(s.statics_min >= 0 && s.statics_max <= 1000, file, sec + ".static_obstacles", "must be in [0, 1000]");
-      Check(s.eval_static_obstacles >= 0 && s.eval_static_obstacles <= 1000, file, sec + ".eval_static_obstacles",
-            "must be in [0, 1000]");
-      Check(s.map_min > 0 && s.map_max <= 1000, file, sec + ".map_size", "must be in (0, 1000] m");
-      // The rollout buffers hold envs × robots_max slots × rollout_steps steps of observations.
-      const long long slots = static_cast<long long>(s.envs > 0 ? s.envs : t.envs) * s.robots_max;
-      Check(slots * t.rollout_steps <= 20000000LL, file, sec + ".robots",
-            "envs × robots × training.rollout_steps must be <= 2e7 robot-steps per epoch (the rollout buffers)");
-      for (const std::string& l : s.layouts)
-        Check(l == "circle" || l == "random" || l == "corridor", file, sec + ".layouts", "unknown layout '" + l + "'");
-      Check(s.eval_layout == "circle" || s.eval_layout == "random" || s.eval_layout == "corridor", file, sec + ".eval_layout", "unknown layout");
-      Check(s.eval_map > 0 && s.eval_map <= 1000, file, sec + ".eval_map", "must be in (0, 1000] m");
-      Check(s.eval_robots >= 1 && s.eval_robots <= 1000, file, sec + ".eval_robots", "must be in [1, 1000]");
-      Check(s.eval_obstacles >= 0 && s.eval_obstacles <= 1000, file, sec + ".eval_obstacles", "must be in [0, 1000]");
-      Check(s.backend == "2d" || s.backend == "mujoco", file, sec + ".backend", "expected 2d or mujoco");
-      Check(!s.mujoco() || !s.scenes.empty(), file, sec + ".scenes", "a mujoco stage needs a list of MJCF scenes");
-      Check(s.mujoco() || (s.scenes.empty() && s.scene_options.empty()), file, sec + ".scenes",
-            "scenes and scene_options belong to a stage with backend: mujoco");
-      Check(s.friction_min >= 0.1 && s.friction_max <= 10, file, sec + ".friction", "must be in [0.1, 10] (a scale factor)");
-      Check(s.mass_min >= 0.1 && s.mass_max <= 10, file, sec + ".mass", "must be in [0.1, 10] (a scale factor)");
-      Check(s.mujoco() || (s.friction_min == 1 && s.friction_max == 1), file, sec + ".friction",
-            "domain randomisation belongs to a stage with backend: mujoco");
-      Check(s.mujoco() || (s.mass_min == 1 && s.mass_max == 1), file, sec + ".mass",
-            "domain randomisation belongs to a stage with backend: mujoco");
-      Check(!s.mujoco() || (s.reward.empty() && !s.obstacle_speed_min && !s.obstacle_turn_mean), file,
-            sec + (s.reward.empty() ? ".obstacle_speed" : ".reward"),
-            "reward and obstacle overrides belong to a 2-D stage (a mujoco stage runs its scenes)");
-      if (t.method == "rl-rvo" || t.method == "rl-rvo-ours") Check(!s.use_ap, file, sec + ".use_ap", "RL-RVO has no goal-region amplification");
-      if (t.rl_rvo_reward()) {
-        Check(!s.use_ap, file, sec + ".use_ap", "RL-RVO's reward (training.reward: rl-rvo) has no r_ap");
-        Check(s.collision_penalty < 0, file, sec + ".collision_penalty",
-              "RL-RVO's reward (training.reward: rl-rvo) has no collision term");
-      }
-      pc.stages.push_back(s);
-    }
+    return pc;
+  }
+  if (!stages.IsSequence() || stages.size() == 0) Fail(file, "stages", "expected a non-empty list of stages");
+  for (size_t k = 0; k < stages.size(); ++k) {
+    StageParams s;
+    s.name = "stage" + std::to_string(k + 1);
+    const std::string sec = "stages[" + std::to_string(k) + "]";
+    config_table::Read(stages[k], file, sec, StageFields(), s);
+    config_table::Validate(s, file, sec, StageFields());
+    for (const StageRule& r : kStageRules)
+      if (!r.ok(s, t)) Fail(file, sec + "." + r.key, r.what);
+    pc.stages.push_back(s);
   }
   return pc;
 }

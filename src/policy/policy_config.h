@@ -47,12 +47,13 @@ struct NetworkChoice {
   const char* key;
   std::string NetworkParams::*field;
   std::array<const char*, 2> values;
+  const char* doc;
 };
 inline const std::array<NetworkChoice, 4> kNetworkChoices = {{
-    {"mean_activation", &NetworkParams::mean_activation, {"linear", "tanh"}},
-    {"actor_activation", &NetworkParams::actor_activation, {"tanh", "relu"}},
-    {"gru_merge", &NetworkParams::gru_merge, {"concat", "sum"}},
-    {"sequence", &NetworkParams::sequence, {"padded", "packed"}},
+    {"mean_activation", &NetworkParams::mean_activation, {"linear", "tanh"}, "the actor's mean: linear, or tanh (RL-RVO's code)"},
+    {"actor_activation", &NetworkParams::actor_activation, {"tanh", "relu"}, "the actor's hidden layers: tanh, or relu (RL-RVO's code)"},
+    {"gru_merge", &NetworkParams::gru_merge, {"concat", "sum"}, "the BiGRU's two final states: concatenated, or summed (RL-RVO's code)"},
+    {"sequence", &NetworkParams::sequence, {"padded", "packed"}, "the BiGRU reads all m o_sur rows, or only the real ones (RL-RVO's code)"},
 }};
 // "" when `value` is one of `choice`'s values, else "expected A or B".
 std::string NetworkChoiceError(const NetworkChoice& choice, const std::string& value);
@@ -195,6 +196,11 @@ struct PolicyConfig {
 // types and bad values raise InputError naming the file and the field. Without a `stages:` section the
 // two stages of Sec. IV-F are built from Table I (e_1, n_1; e_2, n_2, n_3).
 PolicyConfig LoadPolicyConfig(const std::string& path);
+
+// The reference of every config key (Markdown: table_i and world, then observation, network, training
+// and stages, each key with its default, allowed values and meaning, and the rules between keys), from
+// the tables LoadPolicyConfig reads and checks with (`swarmnav config-keys`).
+std::string PolicyConfigKeysMarkdown();
 
 // The default two-stage curriculum of Sec. IV-F from Table I.
 std::vector<StageParams> DefaultStages(const TableI& t);

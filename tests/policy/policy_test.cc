@@ -263,6 +263,72 @@ TEST(PolicyConfig, RlRvoOptionsParseAndBadValuesNameTheField) {
   ExpectEachRefused(dir, bad);
 }
 
+// Every key of the tables given once, each with a value inside its range (so every declared range
+// is read and checked), lands in its member; the reference shows each key with its default and range.
+TEST(PolicyConfig, EveryDeclaredKeyReadsAndIsDocumented) {
+  const std::string dir = TempDir("every_key");
+  const PolicyConfig pc = LoadPolicyConfig(WriteFile(dir, "all.yaml",
+      "observation:\n  selection: highest_risk\n  features: rl_rvo_code\n  risk_horizon: 5\n"
+      "network:\n  gru_hidden: 4\n  actor_hidden: 5\n  critic_hidden: 6\n  log_std_init: -2\n"
+      "  mean_activation: tanh\n  actor_activation: relu\n  gru_merge: sum\n  sequence: packed\n"
+      "training:\n  method: rl-rvo-ours\n  envs: 3\n  rollout_steps: 7\n  gamma: 0.9\n  gae_lambda: 0.8\n"
+      "  update_epochs: 2\n  minibatches: 21\n  clip_coef: 0.1\n  vf_coef: 2\n  ent_coef: 0.01\n  max_grad_norm: 1\n"
+      "  target_kl: -1\n  lr_actor: 0.001\n  lr_critic: 0.002\n  action_clip: 1\n  norm_adv: false\n  anneal_lr: true\n"
+      "  reward_scale: 0.5\n  collision_penalty: 20\n  collision_margin: 0.1\n  reward: swarmnav\n"
+      "  on_collision: restart\n  max_episode_steps: 150\n  on_arrival: stay\n  eval_every: 3\n  eval_trials: 4\n"
+      "  checkpoint_every: 5\n"
+      "stages:\n  - epochs: 2\n    name: s.1\n    lr_scale: 0.5\n    envs: 2\n    update_epochs: 3\n"
+      "    collision_penalty: 30\n    collision_margin: 0.2\n    obstacle_margin: 0.3\n    robots: [2, 3]\n"
+      "    obstacles: [0, 1]\n    static_obstacles: 2\n    eval_static_obstacles: 1\n    map_size: [4, 5]\n"
+      "    layouts: [random, corridor]\n    eval_layout: random\n    eval_map: 6\n    eval_robots: 5\n"
+      "    eval_obstacles: 2\n    backend: 2d\n    use_ap: false\n    anneal_lr: false\n    reset_optimizer: true\n"
+      "    log_std: -1.5\n    reward: {b: 0.5, f: 0.3}\n    obstacle_speed: [0.2, 0.4]\n    obstacle_turn_mean: 3\n"
+      "    sensing_noise: 0.01\n"));
+  EXPECT_EQ(pc.observation.selection, NeighborSelection::kHighestRisk);
+  EXPECT_EQ(pc.observation.features, ObservationFeatures::kRlRvoCode);
+  EXPECT_EQ(pc.observation.risk_horizon, 5.0);
+  EXPECT_EQ(pc.network.critic_hidden, 6);
+  EXPECT_EQ(pc.network.sequence, "packed");
+  const TrainingParams& t = pc.training;
+  EXPECT_EQ(t.method, "rl-rvo-ours");
+  EXPECT_EQ(t.minibatches, 21);  // envs × rollout_steps = 21, the largest allowed
+  EXPECT_EQ(t.target_kl, -1.0);
+  EXPECT_EQ(t.lr_critic, 0.002);
+  EXPECT_FALSE(t.norm_adv);
+  EXPECT_EQ(t.max_episode_steps, 150);
+  EXPECT_EQ(t.checkpoint_every, 5);
+  ASSERT_EQ(pc.stages.size(), 1u);
+  const StageParams& s = pc.stages[0];
+  EXPECT_EQ(s.name, "s.1");
+  EXPECT_EQ(s.obstacle_margin, 0.3);
+  EXPECT_EQ(s.statics_min, 2);
+  EXPECT_EQ(s.statics_max, 2);
+  EXPECT_EQ(s.map_max, 5.0);
+  EXPECT_EQ(s.layouts, (std::vector<std::string>{"random", "corridor"}));
+  EXPECT_EQ(s.eval_robots, 5);
+  EXPECT_EQ(s.anneal_lr, std::optional<bool>(false));
+  EXPECT_EQ(s.log_std, std::optional<double>(-1.5));
+  EXPECT_EQ(s.reward.at("f"), 0.3);
+  EXPECT_EQ(s.obstacle_speed_max, std::optional<double>(0.4));
+  EXPECT_EQ(s.sensing_noise, std::optional<double>(0.01));
+
+  const std::string md = PolicyConfigKeysMarkdown();
+  for (const char* row : {"| `envs` | `8` | must be in [1, 256] | parallel worlds |",
+                          "| `envs` | `training.envs` | must be in [1, 256] (or absent) | overrides training.envs |",
+                          "| `target_kl` | `0.03` | must be <= 1000 (<= 0: no early stop) |",
+                          "| `lr_actor` | `Table I's l_a` | must be in (0, 1] (leave it out for Table I's l_a) |",
+                          "| `method` | `swarmnav` | expected swarmnav, rl-rvo or rl-rvo-ours |",
+                          "| `mean_activation` | `linear` | expected linear or tanh |",
+                          "| `robots` | `4` | must be in [1, 1000] |",
+                          "| `map_size` | `10` | must be in (0, 1000] m |",
+                          "| `layouts` | `[circle]` | each one of circle, random or corridor |",
+                          "| `eval_layout` | `circle` | expected circle, random or corridor |",
+                          "| `R_c` | `0.3` | must be in (0, 10] | virtual radius [m] |",
+                          "- `training.max_episode_steps`: needs training.on_collision: restart",
+                          "- `scenes`: a mujoco stage needs a list of MJCF scenes"})
+    EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
+}
+
 TEST(PolicyConfig, RangesParse) {
   const std::string dir = TempDir("range");
   const std::string path =
