@@ -143,8 +143,7 @@ Field<S> Key(std::string key, Span<S, T> span, std::string doc) {
   return Key<S, Span<S, T>>(std::move(key), span, std::move(doc));
 }
 
-namespace detail {
-
+// `v` or `[min, max]` into lo and hi (a Span row's reader; also for readers of their own).
 template <class T>
 void ReadRange(const YAML::Node& n, const std::string& file, const std::string& field, T& lo, T& hi) {
   if (n.IsSequence()) {
@@ -156,6 +155,8 @@ void ReadRange(const YAML::Node& n, const std::string& file, const std::string& 
   }
   if (lo > hi) yaml_fields::Fail(file, field, "min exceeds max");
 }
+
+namespace detail {
 
 // The row's value check on `s`: "" when it passes (or the row checks nothing).
 template <class S>
@@ -201,7 +202,7 @@ void Read(const YAML::Node& section, const std::string& file, const std::string&
             using M = std::decay_t<decltype(m)>;
             if constexpr (std::is_same_v<M, Reader<S>>) m(v, file, field, out);
             else if constexpr (std::is_same_v<M, Span<S, int>> || std::is_same_v<M, Span<S, double>>)
-              detail::ReadRange(v, file, field, out.*m.lo, out.*m.hi);
+              ReadRange(v, file, field, out.*m.lo, out.*m.hi);
             else if constexpr (std::is_same_v<M, std::vector<std::string> S::*>) {
               if (!v.IsSequence() || v.size() == 0)
                 yaml_fields::Fail(file, field, "expected a non-empty list" + (f.list_of.empty() ? "" : " of " + f.list_of));
@@ -274,9 +275,13 @@ std::string Markdown(const std::vector<Field<S>>& fields, const S& defaults) {
     std::string allowed;
     if (!f.choices.empty()) allowed = Field<S>(f).What("").Requirement();  // the choices, whatever the message
     else if (!f.range.empty() || !f.what.empty()) allowed = f.Requirement();
-    auto cell = [](std::string text) {  // a '|' inside a cell ("|value|") would end it
-      for (size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2)) text.insert(at, "\\");
-      return text;
+    auto cell = [](const std::string& text) {  // a '|' inside a cell ("|value|") would end it
+      std::string out;
+      for (const char ch : text) {
+        if (ch == '|') out += '\\';
+        out += ch;
+      }
+      return out;
     };
     os << "| `" << f.key << "` | " << (value.empty() ? "" : "`" + value + "`") << " | " << cell(allowed) << " | "
        << cell(f.doc) << " |\n";

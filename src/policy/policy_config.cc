@@ -171,7 +171,7 @@ void ReadStageReward(const YAML::Node& v, const std::string& file, const std::st
 // obstacle_speed: v or [min, max], the dynamic obstacles' speed range in the stage's training worlds.
 void ReadObstacleSpeed(const YAML::Node& v, const std::string& file, const std::string& f, StageParams& s) {
   double lo = 0, hi = 0;
-  config_table::detail::ReadRange(v, file, f, lo, hi);
+  config_table::ReadRange(v, file, f, lo, hi);
   if (!(lo >= 0 && hi > 0 && hi <= 100)) Fail(file, f, "must be in [0, 100] m/s with a maximum > 0");
   s.obstacle_speed_min = lo;
   s.obstacle_speed_max = hi;
