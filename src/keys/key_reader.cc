@@ -26,7 +26,7 @@ std::string OrList(const std::vector<std::string>& words) {
 }
 
 // A key's name after its group, and the placeholder segment that follows the group ("ped/<ped>/speed":
-// "speed" and "<ped>/"; "lidar/rays": "rays" and "").
+// "speed" and "<ped>/"; lidar/rays: "rays" and "").
 std::pair<std::string, std::string> AfterGroup(const SceneKey& k) {
   std::string rest = k.name.substr(k.Group().size()), placeholder;
   if (!rest.empty() && rest.front() == '<' && rest.find('/') != std::string::npos) {

@@ -131,6 +131,36 @@ void WriteSidecar(const std::string& checkpoint_path, const CheckpointMeta& m) {
   WriteFileAtomic(SidecarPath(checkpoint_path), j.dump(2) + "\n");
 }
 
+namespace {
+
+// The trainer section: where a resume goes on (stage, epochs, steps, best success, RNG states), each
+// count checked where it is read. `field` names what is being read (the caller's type-error message).
+void ReadTrainer(const json& t, const std::string& path, std::string& field, CheckpointMeta& m) {
+  m.stage = t.value("stage", 0);
+  m.stage_epoch = t.value("stage_epoch", 0);
+  m.total_epochs = t.value("total_epochs", 0);
+  m.env_steps = t.value("env_steps", 0LL);
+  m.best_success = t.value("best_success", -1.0);
+  // Resume counters: a negative count or a success outside [0, 1] (-1: none yet) is a damaged sidecar,
+  // which a resume would otherwise act on (e.g. cut train.csv back to a negative epoch).
+  for (const auto& [name, value] : {std::pair<const char*, long long>{"stage", m.stage}, {"stage_epoch", m.stage_epoch},
+                                    {"total_epochs", m.total_epochs}, {"env_steps", m.env_steps}})
+    if (value < 0) throw InputError(path + ": trainer." + name + ": must be >= 0, got " + std::to_string(value));
+  if (!(m.best_success == -1.0 || (m.best_success >= 0.0 && m.best_success <= 1.0)))
+    throw InputError(path + ": trainer.best_success: must be -1 (none yet) or in [0, 1], got " + std::to_string(m.best_success));
+  m.rng_state = t.value("rng_state", "");
+  field = "trainer.world_size";
+  m.world_size = t.value("world_size", 1);
+  if (m.world_size < 1 || m.world_size > 1000000) throw InputError(path + ": trainer.world_size: must be in [1, 1000000]");
+  field = "trainer.rank_rng_states";
+  m.rank_rng_states = t.value("rank_rng_states", std::vector<std::string>{});
+  if (!m.rank_rng_states.empty() && static_cast<int>(m.rank_rng_states.size()) != m.world_size)
+    throw InputError(path + ": trainer.rank_rng_states: " + std::to_string(m.rank_rng_states.size()) +
+                     " states for world_size " + std::to_string(m.world_size));
+}
+
+}  // namespace
+
 CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
   CheckInputFile(checkpoint_path, "checkpoint file", std::size_t{1} << 30);  // not a FIFO, a directory, ...
   const std::string path = SidecarPath(checkpoint_path);
@@ -199,30 +229,7 @@ CheckpointMeta ReadSidecar(const std::string& checkpoint_path) {
     if (j.contains("config") && j["config"].contains("table_i") && j["config"]["table_i"].contains("v_max"))
       m.trained_v_max = j["config"]["table_i"]["v_max"].get<double>();
     field = "trainer";
-    if (j.contains("trainer")) {
-      const json& t = j["trainer"];
-      m.stage = t.value("stage", 0);
-      m.stage_epoch = t.value("stage_epoch", 0);
-      m.total_epochs = t.value("total_epochs", 0);
-      m.env_steps = t.value("env_steps", 0LL);
-      m.best_success = t.value("best_success", -1.0);
-      // Resume counters: a negative count or a success outside [0, 1] (-1: none yet) is a damaged sidecar,
-      // which a resume would otherwise act on (e.g. cut train.csv back to a negative epoch).
-      for (const auto& [name, value] : {std::pair<const char*, long long>{"stage", m.stage}, {"stage_epoch", m.stage_epoch},
-                                        {"total_epochs", m.total_epochs}, {"env_steps", m.env_steps}})
-        if (value < 0) throw InputError(path + ": trainer." + name + ": must be >= 0, got " + std::to_string(value));
-      if (!(m.best_success == -1.0 || (m.best_success >= 0.0 && m.best_success <= 1.0)))
-        throw InputError(path + ": trainer.best_success: must be -1 (none yet) or in [0, 1], got " + std::to_string(m.best_success));
-      m.rng_state = t.value("rng_state", "");
-      field = "trainer.world_size";
-      m.world_size = t.value("world_size", 1);
-      if (m.world_size < 1 || m.world_size > 1000000) throw InputError(path + ": trainer.world_size: must be in [1, 1000000]");
-      field = "trainer.rank_rng_states";
-      m.rank_rng_states = t.value("rank_rng_states", std::vector<std::string>{});
-      if (!m.rank_rng_states.empty() && static_cast<int>(m.rank_rng_states.size()) != m.world_size)
-        throw InputError(path + ": trainer.rank_rng_states: " + std::to_string(m.rank_rng_states.size()) +
-                         " states for world_size " + std::to_string(m.world_size));
-    }
+    if (j.contains("trainer")) ReadTrainer(j["trainer"], path, field, m);
     field = "files";
     // The weights' SHA-256 ties the sidecar to its .pt: without it a sidecar would vouch for any file.
     if (!j.contains("files") || !j["files"].is_object() || !j["files"].contains("pt_sha256"))
