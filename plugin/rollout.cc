@@ -352,8 +352,7 @@ void WriteRollout(const RolloutResult& r, const std::string& dir) {
 
   std::ostringstream traj;
   traj << std::setprecision(6) << std::fixed;
-  traj << CsvSchemaLine("swarmnav.rollout.trajectories.csv")
-       << "time,agent,x,y,heading,cmd_vx,cmd_vy,vx,vy,speed,steering,kind,safety\n";
+  traj << CsvSchemaLine("swarmnav.rollout.trajectories.csv") << CsvHeader("swarmnav.rollout.trajectories.csv");
   for (const auto& row : r.trajectory)
     traj << row.time << "," << (row.pedestrian ? r.pedestrians[row.agent] : r.agents[row.agent].name) << ","
          << row.x << "," << row.y << "," << row.heading << "," << row.cmd_vx << "," << row.cmd_vy << "," << row.vx
@@ -361,7 +360,7 @@ void WriteRollout(const RolloutResult& r, const std::string& dir) {
          << "," << (row.pedestrian ? "" : SafetyActionName(row.safety)) << "\n";
 
   std::ostringstream ev;
-  ev << std::setprecision(4) << std::fixed << CsvSchemaLine("swarmnav.rollout.events.csv") << "time,agent,event,other\n";
+  ev << std::setprecision(4) << std::fixed << CsvSchemaLine("swarmnav.rollout.events.csv") << CsvHeader("swarmnav.rollout.events.csv");
   for (const RolloutEvent& e : r.events) ev << e.time << "," << e.agent << "," << e.type << "," << e.other << "\n";
 
   nlohmann::json j;
