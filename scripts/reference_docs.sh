@@ -4,6 +4,7 @@
 #   plugin/README.md, between "attributes:begin" and "attributes:end": the plugin's attributes (the keys
 #     with a "Plugin attribute"), grouped, with their defaults, from `swarmnav keys`
 #   docs/output-files.md, between "schemas:begin" and "schemas:end": `swarmnav schemas` (src/eval/output_schema.cc)
+#   docs/config-keys.md, between "config:begin" and "config:end": `swarmnav config-keys` (the config tables)
 # With --check, changes nothing and exits 1 when a section differs from its table (ctest
 # cli.reference_docs).
 # Usage: scripts/reference_docs.sh [--check] [path/to/swarmnav]   (from anywhere)
@@ -61,4 +62,5 @@ section() {  # section FILE NAME FILTER COMMAND... (FILTER: cat, or a function r
 section "$root/docs/scene-keys.md" keys cat keys
 section "$root/plugin/README.md" attributes attributes keys
 section "$root/docs/output-files.md" schemas cat schemas
+section "$root/docs/config-keys.md" config cat config-keys
 exit $status
