@@ -1,6 +1,6 @@
 // swarmnav keys [NAME...]: the scene-key table (keys/scene_keys.h) as Markdown — every swarmnav/ key a
 // scene's <custom>, `--set` or the C ABI's options may hold, with type, unit, default, allowed values,
-// when it is required and what it means. plugin/README.md's key reference is this output
+// when it is required and what it means. docs/scene-keys.md is this output
 // (scripts/reference_docs.sh writes it; the ctest cli.reference_docs keeps them equal).
 #include <iostream>
 #include <memory>

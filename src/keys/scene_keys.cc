@@ -261,7 +261,7 @@ Row Names(std::string name, At<S, std::vector<std::string>> at, std::string doc)
   return k;
 }
 
-// The keys, section by section (the order `swarmnav keys` and plugin/README.md show).
+// The keys, section by section (the order `swarmnav keys` and docs/scene-keys.md show).
 std::vector<Row> RunKeys() {
   return {
       // The run. The car list and the goals are no member of the settings: ReadAgents reads them.

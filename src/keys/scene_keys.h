@@ -3,7 +3,7 @@
 // required, a one-line doc, the member of SceneSettings it sets (keys/scene_settings.h, where its
 // default comes from), the YAML spec field and the `swarmnav scene` option that set it. MuJoCo-free.
 // Everything that reads a key goes through `KeyReader` (keys/key_reader.h), which checks the key against
-// this table; `swarmnav keys` prints it and the key reference in plugin/README.md is generated from it
+// this table; `swarmnav keys` prints it and the key reference docs/scene-keys.md is generated from it
 // (scripts/reference_docs.sh; a test keeps them equal).
 #pragma once
 
@@ -125,7 +125,7 @@ void CheckKeyValue(const std::string& name, double value, const std::string& whe
 // The key an option of the host's option string sets ("seed": run_seed, else the key of that name).
 std::string OptionKeyName(const std::string& option);
 
-// The table as Markdown (the key reference of plugin/README.md).
+// The table as Markdown (the key reference docs/scene-keys.md).
 std::string SceneKeysMarkdown();
 
 }  // namespace swarmnav
