@@ -177,20 +177,8 @@ class MujocoScene {
 };
 #endif
 
-}  // namespace
-}  // namespace swarmnav
-
-NB_MODULE(_swarmnav, m) {
-  using namespace swarmnav;
-  m.doc() = "SwarmNav's C++ core: the 2-D world as a multi-agent environment and the torch-free policy.";
-  nb::register_exception_translator([](const std::exception_ptr& p, void*) {
-    try {
-      std::rethrow_exception(p);
-    } catch (const InputError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
-    }
-  });
-
+// The bindings, one class each (NB_MODULE below lists them).
+void BindWorld2D(nb::module_& m) {
   nb::class_<ParallelWorldEnv>(m, "World2D",
                                "One 2-D world: every robot an agent (observation eq. 4, action Δv of eq. 6, reward eq. 15).")
       .def("__init__",
@@ -263,7 +251,9 @@ NB_MODULE(_swarmnav, m) {
         return out;
       })
       .def_prop_ro("map_size", [](const ParallelWorldEnv& e) { return e.spec().scenario.map_size; });
+}
 
+void BindBatchWorld(nb::module_& m) {
   nb::class_<BatchWorldEnv>(m, "BatchWorld",
                             "Many 2-D worlds stepped together on threads; slot s = world s // robots, robot s % robots.")
       .def("__init__",
@@ -303,8 +293,10 @@ NB_MODULE(_swarmnav, m) {
       .def_prop_ro("rewards", [](const BatchWorldEnv& e) { return ToNumpy(e.rewards(), e.slots(), 1); }, nb::rv_policy::move)
       .def_prop_ro("terminated", [](const BatchWorldEnv& e) { return ToNumpy(e.terminated()); }, nb::rv_policy::move)
       .def_prop_ro("truncated", [](const BatchWorldEnv& e) { return ToNumpy(e.truncated()); }, nb::rv_policy::move);
+}
 
 #ifdef SWARMNAV_PYTHON_MUJOCO
+void BindMujocoScene(nb::module_& m) {
   // Importing swarmnav registers the engine plugin (with the learned policy's planners), as loading
   // libswarmnav_mujoco.so does: the mujoco bindings then load the shipped scenes.
   RegisterEnginePlugin(MakePolicyOrDefaultPlanner);
@@ -341,12 +333,35 @@ NB_MODULE(_swarmnav, m) {
             return nb::ndarray<nb::numpy, uint8_t>(data->data(), 3, shape, owner);
           },
           "width"_a = 640, "height"_a = 480, "camera"_a = "top", nb::rv_policy::move);
+}
 #endif
 
+void BindPolicy(nb::module_& m) {
   nb::class_<Policy>(m, "Policy", "A SwarmNav policy checkpoint, run torch-free as swarmnav eval runs it.")
       .def(nb::init<const std::string&>(), "path"_a)
       .def("mean", &Policy::Mean, "obs"_a, "The mean action of each observation row.")
       .def_prop_ro("obs_dim", &Policy::obs_dim)
       .def_prop_ro("path", &Policy::path)
       .def_prop_ro("method", &Policy::method);
+}
+
+}  // namespace
+}  // namespace swarmnav
+
+NB_MODULE(_swarmnav, m) {
+  using namespace swarmnav;
+  m.doc() = "SwarmNav's C++ core: the 2-D world as a multi-agent environment and the torch-free policy.";
+  nb::register_exception_translator([](const std::exception_ptr& p, void*) {
+    try {
+      std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+  BindWorld2D(m);
+  BindBatchWorld(m);
+#ifdef SWARMNAV_PYTHON_MUJOCO
+  BindMujocoScene(m);
+#endif
+  BindPolicy(m);
 }
