@@ -29,7 +29,7 @@ SWARMNAV_COMMAND("check", "Load MJCF models and step them, reporting MuJoCo warn
   sub.add_option("--drive", a->options.drive_speed, "drive every car straight at this speed [m/s]")
       ->capture_default_str();
   sub.add_option("--sensor-rate", a->options.sensor_rate, "sensor evaluation rate [Hz]")->capture_default_str();
-  sub.add_option("--seed", a->options.seed, "pedestrian walk seed")->capture_default_str()->check(::swarmnav::cli::SeedDigits());
+  sub.add_option("--seed", a->options.seed, "pedestrian walk seed")->capture_default_str()->transform(::swarmnav::cli::SeedDigits());
   return [a]() {
     const swarmnav::CheckOptions& o = a->options;
     if (!std::isfinite(o.seconds) || o.seconds <= 0 || o.seconds > 1e5)

@@ -2,6 +2,7 @@
 // with a static SWARMNAV_COMMAND(...) object, so adding one touches only its file and CMakeLists.txt.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -25,13 +26,20 @@ struct CommandSpec {
 
 std::vector<CommandSpec>& Registry();
 
-// For every --seed: decimal digits only. CLI11 reads "-1" into an unsigned seed as 2^64 − 1, which
-// would run silently with another seed than the user meant.
+// For every --seed, as ->transform (the digits it keeps are what CLI11 converts): decimal digits only,
+// at most 2^64 - 1, leading zeros dropped. CLI11 alone reads "-1" into an unsigned seed as 2^64 - 1,
+// saturates a larger number to it, and reads "010" as octal 8: each would run silently with another
+// seed than the user meant.
 inline const CLI::Validator& SeedDigits() {
   static const CLI::Validator v(
       [](std::string& s) -> std::string {
-        if (s.empty() || s.size() > 20 || s.find_first_not_of("0123456789") != std::string::npos)
+        if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
           return "must be a non-negative integer (decimal digits), got '" + s + "'";
+        const size_t first = std::min(s.find_first_not_of('0'), s.size() - 1);  // leading zeros do not count
+        const std::string digits = s.substr(first);
+        if (digits.size() > 20 || (digits.size() == 20 && digits > "18446744073709551615"))
+          return "must be at most 18446744073709551615 (2^64 - 1), got '" + s + "'";
+        s = digits;  // decimal, whatever CLI11 makes of a leading 0
         return "";
       },
       "UINT");

@@ -98,7 +98,7 @@ SWARMNAV_COMMAND("eval", "Run trials of one method and write metrics (JSON)", []
                  "circle: each start moved within a disc of this radius [m], goal kept opposite (0: exact circle)")
       ->capture_default_str();
   sub.add_option("--trials", a->spec.trials, "independent trials")->capture_default_str();
-  sub.add_option("--seed", a->spec.seed, "base seed (trial k uses a seed derived from it)")->capture_default_str()->check(::swarmnav::cli::SeedDigits());
+  sub.add_option("--seed", a->spec.seed, "base seed (trial k uses a seed derived from it)")->capture_default_str()->transform(::swarmnav::cli::SeedDigits());
   sub.add_option("--threads", a->spec.threads, "worker threads")->capture_default_str();
   sub.add_option("--json", a->json, "write the metrics JSON here");
   sub.add_option("--trace", a->trace, "write trial 0's trajectories (CSV) here");

@@ -117,7 +117,7 @@ SWARMNAV_COMMAND("gap", "Dynamics-gap study: the same episodes in the 2-D world 
                    auto a = std::make_shared<GapArgs>();
                    sub.add_option("--scenes", a->scenes, "comma-separated MJCF scenes")->capture_default_str();
                    sub.add_option("--seeds", a->seeds, "seeds per scene")->capture_default_str();
-                   sub.add_option("--first-seed", a->first_seed, "first seed")->capture_default_str()->check(SeedDigits());
+                   sub.add_option("--first-seed", a->first_seed, "first seed")->capture_default_str()->transform(SeedDigits());
                    sub.add_option("--out", a->out, "output directory (gap.json, gap.md, overlays)")->required();
                    sub.add_option("--planner", a->planner, "planner for both worlds (default: each scene's)");
                    sub.add_option("--policy", a->policy, "policy checkpoint (default: each scene's)");

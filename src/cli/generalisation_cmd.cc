@@ -207,7 +207,7 @@ SWARMNAV_COMMAND("generalisation",
                        ->capture_default_str();
                    sub.add_option("--policy", a->policy, "checkpoint of the swarmnav method (default models/policies/swarmnav.pt)");
                    sub.add_option("--trials", a->trials, "trials per cell")->capture_default_str();
-                   sub.add_option("--seed", a->seed, "base seed")->capture_default_str()->check(SeedDigits());
+                   sub.add_option("--seed", a->seed, "base seed")->capture_default_str()->transform(SeedDigits());
                    sub.add_option("--threads", a->threads, "worker threads")->capture_default_str();
                    sub.add_option("--config", a->config, "YAML config")->capture_default_str();
                    sub.add_option("--out", a->out, "output directory")->capture_default_str();

@@ -112,7 +112,7 @@ std::function<int()> Setup(CLI::App& sub) {
   CLI::App* rec = sub.add_subcommand("record", "Run scenes x seeds and write their metrics to a golden file");
   rec->add_option("--scenes", r->scenes, "comma-separated MJCF scenes")->required();
   rec->add_option("--seeds", r->seeds, "seeds per scene")->capture_default_str();
-  rec->add_option("--first-seed", r->first_seed, "first seed")->check(SeedDigits())->capture_default_str();
+  rec->add_option("--first-seed", r->first_seed, "first seed")->transform(SeedDigits())->capture_default_str();
   rec->add_option("--planner", r->planner, PlannerChoices() + " (default: each scene's swarmnav/planner; listed below)");
   rec->add_option("--policy", r->policy,
                   "checkpoint for " + JoinNames(PlannerNames(true), " / ", " / ") + " (default: each scene's swarmnav/policy)");

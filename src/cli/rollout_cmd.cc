@@ -105,7 +105,7 @@ SWARMNAV_COMMAND("rollout", "Run a MuJoCo scene headless with the plugin; trajec
   sub.add_option("--policy", a->options.policy, "learned policy checkpoint (implies --planner swarmnav)");
   sub.add_option("--seconds", a->options.seconds,
                  "simulated time limit [s] (default: the scene's swarmnav/time_limit, 30 s if it has none)")->check(::swarmnav::cli::SimulatedSeconds());
-  sub.add_option("--seed", a->options.seed, "run seed: sensor noise, pedestrian walks")->capture_default_str()->check(::swarmnav::cli::SeedDigits());
+  sub.add_option("--seed", a->options.seed, "run seed: sensor noise, pedestrian walks")->capture_default_str()->transform(::swarmnav::cli::SeedDigits());
   sub.add_option("--set", a->options.extra_options,
                  "extra plugin options key=value;... (e.g. \"perception/gate=0.5;localization/latency=0.1\")");
   sub.add_flag("--full-time", a->full_time, "keep stepping after every car has arrived");

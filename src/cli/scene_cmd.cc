@@ -43,7 +43,7 @@ std::function<int()> SetupScene(CLI::App& sub) {
   sub.add_option(KeyOf(&S::map_size).flag, a->spec.map_size, "arena side L [m]")->capture_default_str();
   sub.add_option(KeyOf(&S::layout_seed).flag, a->spec.seed, "layout seed")
       ->capture_default_str()
-      ->check(::swarmnav::cli::SeedDigits());
+      ->transform(::swarmnav::cli::SeedDigits());
   sub.add_option("--walk", a->spec.walk, "pedestrian mode: random | waypoints")->capture_default_str();
   sub.add_option("--pedestrian-speed", a->spec.pedestrian_speed, "[m/s]")->capture_default_str();
   sub.add_option("--pedestrian-radius", a->spec.pedestrian_radius, "[m]")->capture_default_str();

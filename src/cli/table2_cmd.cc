@@ -94,7 +94,7 @@ SWARMNAV_COMMAND("table2", "Run the paper's Table II environments and write tabl
   auto a = std::make_shared<Table2Args>();
   sub.add_option("--methods", a->methods, MethodListHelp())->capture_default_str();
   sub.add_option("--trials", a->trials, "trials per cell")->capture_default_str();
-  sub.add_option("--seed", a->seed, "base seed")->capture_default_str()->check(::swarmnav::cli::SeedDigits());
+  sub.add_option("--seed", a->seed, "base seed")->capture_default_str()->transform(::swarmnav::cli::SeedDigits());
   sub.add_option("--threads", a->threads, "worker threads")->capture_default_str();
   sub.add_option("--config", a->config, "YAML config")->capture_default_str();
   sub.add_option("--paper", a->paper, "the paper's Table II as CSV")->capture_default_str();

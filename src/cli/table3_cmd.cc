@@ -147,7 +147,7 @@ SWARMNAV_COMMAND("table3", "Run the paper's Table III (40 and 60 robots, circle)
       ->capture_default_str();
   sub.add_option("--obstacles", a->obstacles, "dynamic obstacles")->capture_default_str();
   sub.add_option("--trials", a->trials, "trials per cell")->capture_default_str();
-  sub.add_option("--seed", a->seed, "base seed")->capture_default_str()->check(::swarmnav::cli::SeedDigits());
+  sub.add_option("--seed", a->seed, "base seed")->capture_default_str()->transform(::swarmnav::cli::SeedDigits());
   sub.add_option("--threads", a->threads, "worker threads")->capture_default_str();
   sub.add_option("--config", a->config, "YAML config")->capture_default_str();
   sub.add_option("--paper", a->paper, "the paper's Table III as CSV")->capture_default_str();

@@ -36,7 +36,7 @@ SWARMNAV_COMMAND("train", "Train the SwarmNav (or RL-RVO) policy with PPO and th
   sub.add_option("--config", o->config_path, "YAML config (table_i, world, network, training, stages)")
       ->capture_default_str();
   sub.add_option("--out", o->out_dir, "output directory (train.csv, last.pt, best-<stage>.pt, final.pt)")->required();
-  sub.add_option("--seed", o->seed, "training seed")->capture_default_str()->check(::swarmnav::cli::SeedDigits());
+  sub.add_option("--seed", o->seed, "training seed")->capture_default_str()->transform(::swarmnav::cli::SeedDigits());
   auto* resume = sub.add_flag("--resume", o->resume, "continue from <out>/last.pt");
   sub.add_option("--init", o->init_checkpoint,
                  "start from this checkpoint's weights (fine-tuning: the config's stages from stage 1, fresh optimiser)")

@@ -23,6 +23,13 @@ swarmnav_cli_test(huge_map 2 "--map: must be a finite size <= 10000 m" eval --ma
 swarmnav_cli_test(too_many_robots 2 "--robots: must be <= 10000" eval --robots 2000000000 --trials 1)
 swarmnav_cli_test(too_many_trials 2 "--trials: must be in [1, 1000000]" eval --trials 2000000000)
 swarmnav_cli_test(negative_seed 2 "--seed" eval --seed -1 --trials 1)
+# 2^64 would saturate to 2^64 - 1 (another seed than asked for); the largest seed itself is a seed.
+swarmnav_cli_test(seed_past_2_64 2 "must be at most 18446744073709551615 (2^64 - 1), got '18446744073709551616'"
+                  eval --seed 18446744073709551616 --trials 1)
+swarmnav_cli_test(seed_2_64_minus_1 0 "\"seed\": 18446744073709551615"
+                  eval --seed 018446744073709551615 --trials 1 --robots 2 --json /dev/stdout)
+# A leading zero is decimal, not octal (CLI11 alone read 010 as 8).
+swarmnav_cli_test(seed_leading_zero 0 "\"seed\": 10," eval --seed 010 --trials 1 --robots 2 --json /dev/stdout)
 swarmnav_cli_test(yaml_infinite_vmax 2 "bad_inf_vmax.yaml: table_i.v_max: must be a finite number"
                   eval --config tests/cli/data/bad_inf_vmax.yaml --trials 1)
 swarmnav_cli_test(yaml_huge_dt 2 "bad_dt.yaml: world.dt: must be in [0.001, 1]" eval --config tests/cli/data/bad_dt.yaml --trials 1)
