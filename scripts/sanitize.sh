@@ -20,7 +20,12 @@ export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:detect_odr_violation=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd "$dir"
 status=0
-ctest --output-on-failure -j "$(nproc)" "$@" || status=$?
+# The Python tests that load the instrumented libraries into the system's (uninstrumented) python need
+# the sanitizer runtimes loaded first; python.pip_install builds its own, uninstrumented module.
+hosted='^python\.(engine_plugin|envs|examples)$'
+ctest --output-on-failure -j "$(nproc)" -E "$hosted" "$@" || status=$?
+LD_PRELOAD="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)" \
+  ctest --output-on-failure -j "$(nproc)" -R "$hosted" "$@" || status=$?
 end=$(date +%s)
 echo "sanitize: build $((built - start)) s, tests $((end - built)) s, exit $status" >&2
 exit $status
