@@ -93,6 +93,11 @@
     <numeric name="swarmnav/lidar/range" data="4"/>
     <numeric name="swarmnav/lidar/noise" data="0.02"/>
     <numeric name="swarmnav/lidar/height" data="0.15"/>
+    <numeric name="swarmnav/safety/half_length" data="0.15"/>
+    <numeric name="swarmnav/safety/half_width" data="0.1"/>
+    <numeric name="swarmnav/safety/wheel_half_width" data="0.015"/>
+    <numeric name="swarmnav/approach/half_length" data="0.15"/>
+    <numeric name="swarmnav/sensing/radius" data="0.3"/>
     <text name="swarmnav/pedestrians" data="ped0 ped1 ped2 ped3 ped4"/>
     <text name="swarmnav/ped/ped0/mode" data="random"/>
     <numeric name="swarmnav/ped/ped0/speed" data="0.3"/>

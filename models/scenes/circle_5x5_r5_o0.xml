@@ -78,6 +78,11 @@
     <numeric name="swarmnav/lidar/range" data="4"/>
     <numeric name="swarmnav/lidar/noise" data="0.02"/>
     <numeric name="swarmnav/lidar/height" data="0.15"/>
+    <numeric name="swarmnav/safety/half_length" data="0.15"/>
+    <numeric name="swarmnav/safety/half_width" data="0.1"/>
+    <numeric name="swarmnav/safety/wheel_half_width" data="0.015"/>
+    <numeric name="swarmnav/approach/half_length" data="0.15"/>
+    <numeric name="swarmnav/sensing/radius" data="0.3"/>
     <numeric name="swarmnav/localization/position_sigma" data="0.01"/>
     <numeric name="swarmnav/localization/heading_sigma" data="0.01"/>
     <numeric name="swarmnav/start/position_sigma" data="0.03"/>

@@ -342,8 +342,8 @@ std::vector<Row> StartLidarAndCarKeys() {
       Numbers("car/limits", "m/s, rad/s, m/s^2", Above(0),
               {M(&S::car, &AckermannParams::max_speed), M(&S::car, &AckermannParams::max_yaw_rate),
                M(&S::car, &AckermannParams::max_accel)},
-              "v_max, omega_max, a_max (the paper's real cars)")
-          .SpecNote(kFromUrdf),
+              "v_max, omega_max, a_max: the paper's real cars' (0.6, 1.1, 0.5), lowered by the generator to "
+              "what the URDF's car can do (wheel speed limit x wheel radius; the yaw rate of its tightest turn)"),
   };
 }
 
@@ -400,7 +400,7 @@ std::vector<Row> ApproachEscapeAndKeepRightKeys() {
              "a manoeuvre is skipped while an object is this close to the swept centre line (0: only one across it)"),
       Number("approach/sweep", "m", M(&S::approach, &A::sweep), AtLeast(0), "length of a back-out / pull-out checked for clearance"),
       Number("approach/half_length", "m", M(&S::approach, &A::half_length), AtLeast(0),
-             "the car's half-length, added to the swept segment"),
+             "the car's half-length, added to the swept segment (the generator writes the car's outline)"),
       // StuckEscape (onboard/stuck_escape.h).
       Integer("escape/enabled", M(&S::stages, &OnboardStages::stuck_escape), Closed(0, 1),
               "1: the stuck-escape stage runs; 0: the planner always steers for the goal"),
@@ -436,7 +436,8 @@ std::vector<Row> SafetyKeys() {
              "SafetyFilter checks scan returns this close to the chassis centre (0: off)"),
       Number("safety/margin", "m", M(&S::safety, &F::margin), AtLeast(0), "clearance kept around the car's rectangle"),
       Number("safety/half_length", "m", M(&S::safety, &F::half_length), Above(0),
-             "the car's rectangle about the chassis centre: half-length"),
+             "the car's rectangle about the chassis centre, shell and wheels (the generator writes the car's "
+             "outline): half-length"),
       Number("safety/half_width", "m", M(&S::safety, &F::half_width), Above(0), "... half-width"),
       Number("safety/sample_time", "s", M(&S::safety, &F::sample_time), Closed(1e-3, 1), "collision-check step along a predicted path"),
       Number("safety/recovery_time", "s", M(&S::safety, &F::recovery_time), Above(0), "a blocked, stopped car backs off this long"),
@@ -523,7 +524,9 @@ std::vector<Row> LocalizationSensingAndOrcaKeys() {
       // What the planner senses.
       Integer("sensing/max_neighbors", M(&S::sensing, &SensingParams::max_neighbors), Closed(1, 1000),
               "objects in the planner's view (a policy still reads Table I's m = 5)"),
-      Number("sensing/radius", "m", M(&S::sensing, &SensingParams::radius), Above(0), "the virtual radius used for avoidance")
+      Number("sensing/radius", "m", M(&S::sensing, &SensingParams::radius), Above(0),
+             "the virtual radius used for avoidance (the generator writes R_c plus the growth of the car's "
+             "circumscribed radius beyond the shipped car's)")
           .Derived("R_c of Table I (0.3)", [](S& s) { s.sensing.radius = TableI{}.R_c; }),
       Number("sensing/max_speed", "m/s", M(&S::sensing, &SensingParams::max_speed), Above(0), "the planner's speed limit")
           .Derived("car/limits v_max", [](S& s) { s.sensing.max_speed = s.car.max_speed; }),

@@ -23,6 +23,13 @@ namespace {
 
 std::string Folder(const std::string& file) { return fs::path(file).parent_path().string(); }
 
+// Both name one existing file (or are both empty).
+bool SameFile(const std::string& a, const std::string& b) {
+  if (a.empty() || b.empty()) return a.empty() && b.empty();
+  std::error_code ec;
+  return fs::equivalent(a, b, ec) && !ec;
+}
+
 std::string Stem(const std::string& path) { return fs::path(path).stem().string(); }
 
 RolloutOptions Options(const std::string& scene, const RunSettings& s, const std::string& policy, uint64_t seed,
@@ -135,7 +142,8 @@ CheckReport Check(const GoldenFile& golden, const std::string& golden_path, cons
                        " now); after a deliberate change re-record with: swarmnav regress check " + golden_path +
                        " --update");
     sc.policy_sha256 = policy_sha;
-    if (golden.settings.policy.empty()) sc.policy = loaded.empty() ? "" : StorePath(named, dir);
+    if (golden.settings.policy.empty() && !SameFile(LoadPath(sc.policy, dir), loaded))
+      sc.policy = loaded.empty() ? "" : StorePath(named, dir);  // an unchanged checkpoint keeps its spelling
     paths[sc.name] = path;
   }
   std::vector<std::pair<std::string, uint64_t>> jobs;

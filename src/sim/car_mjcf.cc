@@ -1,5 +1,6 @@
 #include "sim/car_mjcf.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -154,9 +155,16 @@ void WriteCarSensors(std::ostream& os, const CarSpec& s, const std::string& pref
      << "    <jointvel name=\"" << n.Name("spin_rr_vel") << "\" joint=\"" << n.SpinRR() << "\"/>\n";
 }
 
-void WriteCarCustom(std::ostream& os, const CarSpec& s) {
+double AvoidanceRadius(const CarOutline& o) {
+  const SafetyFilterParams reference;  // the shipped car's rectangle (0.3 x 0.2 m)
+  const double grown = std::hypot(o.half_length, o.half_width) - std::hypot(reference.half_length, reference.half_width);
+  return TableI{}.R_c + std::max(0.0, grown);
+}
+
+void WriteCarCustom(std::ostream& os, const CarSpec& s, const std::vector<std::string>& set_elsewhere) {
   using S = SceneSettings;
   using Car = AckermannParams;
+  const CarOutline o = OutlineOf(s);
   for (const auto& [key, data] : std::initializer_list<std::pair<const SceneKey&, std::string>>{
            {KeyOf(&S::car, &Car::wheelbase), Num(s.wheelbase)},
            {KeyOf(&S::car, &Car::track), Num(s.track)},
@@ -169,8 +177,15 @@ void WriteCarCustom(std::ostream& os, const CarSpec& s) {
            {KeyOf(&S::lidar_rays), Num(s.lidar_rays)},
            {KeyOf(&S::lidar_range), Num(s.lidar_range)},
            {KeyOf(&S::lidar_noise), Num(s.lidar_noise)},
-           {KeyOf(&S::lidar_height), Num(s.lidar_height)}})
-    WriteCustomKey(os, key, data);
+           {KeyOf(&S::lidar_height), Num(s.lidar_height)},
+           // The car's outline for the onboard layers (the shipped car's values are their defaults).
+           {KeyOf(&S::safety, &SafetyFilterParams::half_length), Num(o.half_length)},
+           {KeyOf(&S::safety, &SafetyFilterParams::half_width), Num(o.half_width)},
+           {KeyOf(&S::safety, &SafetyFilterParams::wheel_half_width), Num(o.wheel_half_width)},
+           {KeyOf(&S::approach, &GoalApproachParams::half_length), Num(o.half_length)},
+           {KeyOf(&S::sensing, &SensingParams::radius), Num(AvoidanceRadius(o))}})
+    if (std::find(set_elsewhere.begin(), set_elsewhere.end(), key.name) == set_elsewhere.end())
+      WriteCustomKey(os, key, data);
 }
 
 void WriteArenaAssets(std::ostream& os) {

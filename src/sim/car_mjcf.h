@@ -1,11 +1,12 @@
 // MJCF for the Ackermann car, generated from a CarSpec (the URDF's numbers). A scene writes the pieces
 // into its own sections: the default classes once, then per car its body tree (in <worldbody>), contact
-// excludes, actuators and sensors, all named "<prefix>_<part>" (sim/car_names.h). MuJoCo 2.2.2's
-// <include> cannot rename bodies, so cars are written inline.
+// excludes, actuators and sensors, all named "<prefix>_<part>" (sim/car_names.h); each car is written
+// inline, so a scene file stands alone.
 #pragma once
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "sim/car_spec.h"
 
@@ -44,8 +45,14 @@ void WriteCarActuators(std::ostream& os, const CarSpec& spec, const std::string&
                        const CarGains& gains = {});
 // Sensors, inside <sensor>.
 void WriteCarSensors(std::ostream& os, const CarSpec& spec, const std::string& prefix);
-// The car-wide <custom> keys (swarmnav/car/*, swarmnav/lidar/*), inside <custom>.
-void WriteCarCustom(std::ostream& os, const CarSpec& spec);
+// The car-wide <custom> keys, inside <custom>: its geometry and limits (swarmnav/car/*), its LiDAR
+// (swarmnav/lidar/*), and its outline as the onboard layers' sizes: safety/half_length, half_width and
+// wheel_half_width and approach/half_length from OutlineOf, sensing/radius = R_c plus the growth of the
+// outline's circumscribed radius beyond the shipped car's (never below R_c). Keys named in
+// `set_elsewhere` (a spec's own `keys:`) are left to the caller.
+void WriteCarCustom(std::ostream& os, const CarSpec& spec, const std::vector<std::string>& set_elsewhere = {});
+// The avoidance radius (sensing/radius) of a car of outline `outline` (see WriteCarCustom) [m].
+double AvoidanceRadius(const CarOutline& outline);
 // <asset> with the floor material, and the floor plane + light (inside <worldbody>) for a square
 // arena of side `size` [m].
 void WriteArenaAssets(std::ostream& os);

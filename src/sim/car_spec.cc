@@ -5,6 +5,7 @@
 
 #include <console_bridge/console.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -73,6 +74,17 @@ struct Reader {
 };
 
 }  // namespace
+
+CarOutline OutlineOf(const CarSpec& s) {
+  const double axle = std::max(std::abs(s.axle_x_front), std::abs(s.axle_x_rear));
+  CarOutline o;
+  o.half_length = std::max(std::abs(s.shell_center[0]) + s.shell_size[0] / 2, axle + s.wheel_radius);
+  o.half_width = std::max(std::abs(s.shell_center[1]) + s.shell_size[1] / 2, s.track / 2 + s.wheel_width / 2);
+  o.wheel_half_width = s.wheel_width / 2;
+  return o;
+}
+
+double MinTurnRadius(const CarSpec& s) { return s.wheelbase / std::tan(s.steer_limit) + s.track / 2; }
 
 void ValidateCarSpec(const CarSpec& s) {
   auto fail = [&](const std::string& what) { throw InputError(s.source + ": " + what); };
@@ -197,6 +209,12 @@ CarSpec CarSpecFromUrdf(const std::string& path) {
   if (std::abs(io[0]) + std::abs(io[1]) > kTol) r.Fail("joint 'imu_joint': the IMU must sit at x = y = 0");
   s.lidar_height = lo[2];
   s.imu_height = io[2];
+  // The paper's limits where this car reaches them, else its own: the drive wheels' speed limit, and
+  // the yaw rate of its tightest turn at that speed (the shipped car: 0.8 m/s, 1.33 rad/s; the paper's).
+  if (s.wheelbase > 0.0 && s.steer_limit > 0.0 && s.steer_limit < M_PI / 2) {
+    s.v_max = std::min(kPaperVMax, s.wheel_speed_limit * s.wheel_radius);
+    s.omega_max = std::min(kPaperOmegaMax, s.v_max / MinTurnRadius(s));
+  }
   ValidateCarSpec(s);
   return s;
 }

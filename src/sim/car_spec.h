@@ -17,6 +17,9 @@ struct LinkInertial {
   std::array<double, 3> inertia{};
 };
 
+inline constexpr double kPaperVMax = 0.6;      // the paper's real cars (Sec. V-C) [m/s]
+inline constexpr double kPaperOmegaMax = 1.1;  // [rad/s]
+
 struct CarSpec {
   std::string source;  // URDF path, for messages
   // Chassis shell box in base_link (origin on the ground under the geometric centre; x forward, z up).
@@ -37,16 +40,30 @@ struct CarSpec {
   double drive_torque = 0.0;       // rear wheel motor torque limit [N m]
   double lidar_height = 0.0;   // scan plane above the ground [m]
   double imu_height = 0.0;     // [m]
-  // Vehicle limits of the paper's real cars (Sec. V-C); not URDF fields, fixed here.
-  double v_max = 0.6;          // [m/s]
-  double omega_max = 1.1;      // [rad/s]
-  double a_max = 0.5;          // [m/s^2]
+  // Vehicle limits: the paper's real cars' (Sec. V-C), lowered by CarSpecFromUrdf to what this car can
+  // do (v_max <= wheel speed limit x wheel radius, omega_max <= v_max / MinTurnRadius).
+  double v_max = kPaperVMax;          // [m/s]
+  double omega_max = kPaperOmegaMax;  // [rad/s]
+  double a_max = 0.5;                 // [m/s^2]
   // LiDAR ring (a horizontal slice of the Mid-360): rays evenly spaced over 360 deg from +x, CCW. The
   // ray count and range default to the scene keys' (swarmnav/lidar/*, keys/scene_settings.h).
   int lidar_rays = SettingsProbe().lidar_rays;
   double lidar_range = SettingsProbe().lidar_range;  // r_max [m]; a farther hit reads as -1 (see sim/lidar.h)
   double lidar_noise = 0.02;   // Gaussian range noise std [m]: the Livox Mid-360's 1-2 cm (models/scenes/README.md); 0 = off
 };
+
+// The car's outline about the base_link origin (the chassis centre the onboard layers use): the
+// rectangle that holds the chassis shell and the wheels, and the tyres' half-width.
+struct CarOutline {
+  double half_length = 0.0;       // [m]
+  double half_width = 0.0;        // [m]
+  double wheel_half_width = 0.0;  // [m]
+};
+CarOutline OutlineOf(const CarSpec& spec);
+
+// The tightest turn of the rear-axle centre: L / tan(steer_limit) + track / 2 (the inner knuckle at its
+// limit; the front track equals the rear's, see CarSpecFromUrdf) [m].
+double MinTurnRadius(const CarSpec& spec);
 
 // Parses `path` with urdfdom. Expects the links base_link, steer_{fl,fr}_link, wheel_{fl,fr,rl,rr}_link,
 // lidar_link, imu_link and the joints steer_fl, steer_fr (revolute about z), wheel_fl, wheel_fr

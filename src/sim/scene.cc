@@ -222,7 +222,9 @@ void WriteSceneCustom(std::ostream& os, const SceneSpec& spec, const SceneLayout
   WriteCustomKey(os, KeyOf(&S::policy), spec.policy);
   WriteCustomKey(os, AgentsKey(), Join(cars));
   for (const SceneCar& c : lay.cars) WriteCustomKey(os, GoalKey(), Nums({c.goal.x, c.goal.y}), c.name);
-  WriteCarCustom(os, car);
+  std::vector<std::string> spec_keys;  // a spec's own value of a car key replaces the car's
+  for (const ExtraKey& k : spec.keys) spec_keys.push_back(k.name);
+  WriteCarCustom(os, car, spec_keys);
   if (!obstacles.empty()) WriteCustomKey(os, KeyOf(&S::static_obstacles), Join(obstacles));
   if (!peds.empty()) {
     WriteCustomKey(os, KeyOf(&S::pedestrians), Join(peds));

@@ -7,7 +7,7 @@ add_executable(regress_test regress_test.cc)
 target_link_libraries(regress_test PRIVATE swarmnav_regress swarmnav_core GTest::gtest_main)
 gtest_discover_tests(regress_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regress)
 
-foreach(case record_check collision drift scene_edited bad_input)
+foreach(case record_check collision drift scene_edited update_keeps_paths bad_input)
   add_test(NAME regress.cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_cli.sh $<TARGET_FILE:swarmnav>
            ${PROJECT_SOURCE_DIR} ${case})
   set_tests_properties(regress.cli.${case} PROPERTIES LABELS regress ENVIRONMENT "OPENBLAS_NUM_THREADS=1")

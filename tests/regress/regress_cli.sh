@@ -6,6 +6,7 @@
 #   collision     a setting that makes cars collide fails with exit 1 naming scene, seed and metric
 #   drift         a drift within its tolerance passes, one beyond fails, a tolerance file widens it
 #   scene_edited  an edited scene is exit 2 "changed since recording"; --update re-records, then it holds
+#   update_keeps_paths  --update from another directory keeps a scene's data-path checkpoint as stored
 #   bad_input     exit 2 naming the file and field, no file written
 set -uo pipefail
 sn=$1; root=$2; case=$3
@@ -80,6 +81,16 @@ expect 2 "excludes" regress check g/golden.json --allow-changed --update
 expect 0 "updated g/golden.json: 2 runs re-recorded" regress check g/golden.json --update
 cmp -s g/golden.json g/before.json && fail "--update did not rewrite the golden file"
 expect 0 "2 runs, 2 hold, 0 failed" regress check g/golden.json
+;;
+update_keeps_paths)
+# real_random names its checkpoint by a data path (models/policies/...). Re-recorded from the repository
+# root, where that path also exists relative to the working directory, it must stay a data path.
+cp "$root/models/scenes/real_random.xml" random.xml
+expect 0 "recorded 1 runs" regress record --scenes random.xml --seeds 1 --first-seed 1 -o g/pol.json
+grep -qF '"policy": "models/policies/swarmnav_statics.pt"' g/pol.json || fail "recorded policy path: $(grep '"policy"' g/pol.json)"
+echo "<!-- edited -->" >> random.xml
+out=$(cd "$root" && "$sn" regress check "$d/g/pol.json" --update 2>&1) || fail "--update from the root: $out"
+grep -qF '"policy": "models/policies/swarmnav_statics.pt"' g/pol.json || fail "--update rewrote the checkpoint path: $(grep '"policy"' g/pol.json)"
 ;;
 bad_input)
 mv scene.xml scene.gone

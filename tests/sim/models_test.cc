@@ -73,6 +73,50 @@ TEST(Models, UrdfNumbers) {
   EXPECT_GE(s.wheel_speed_limit * s.wheel_radius, s.v_max);
 }
 
+// The shipped car's outline and limits are the onboard layers' defaults, so writing them changes no run.
+TEST(Models, ShippedCarsOutlineIsTheOnboardDefaults) {
+  const CarSpec s = CarSpecFromUrdf(kUrdf);
+  const CarOutline o = OutlineOf(s);
+  const SafetyFilterParams safety;
+  const GoalApproachParams approach;
+  EXPECT_DOUBLE_EQ(o.half_length, safety.half_length);  // the 0.3 m shell; the wheels reach 0.1 + 0.04
+  EXPECT_DOUBLE_EQ(o.half_width, safety.half_width);    // the 0.2 m shell; the wheels 0.085 + 0.015
+  EXPECT_DOUBLE_EQ(o.wheel_half_width, safety.wheel_half_width);
+  EXPECT_DOUBLE_EQ(o.half_length, approach.half_length);
+  EXPECT_DOUBLE_EQ(AvoidanceRadius(o), TableI{}.R_c);
+  // 20 rad/s x 0.04 m = 0.8 m/s and 0.6 / (0.2 / tan 0.5 + 0.085) = 1.33 rad/s: the paper's limits stand.
+  EXPECT_DOUBLE_EQ(s.v_max, 0.6);
+  EXPECT_DOUBLE_EQ(s.omega_max, 1.1);
+  EXPECT_NEAR(MinTurnRadius(s), 0.2 / std::tan(0.5) + 0.085, 1e-12);
+}
+
+// Another URDF's car (tests/sim/data/long_car.urdf) gets its own outline and limits in the scene.
+TEST(Models, AnotherCarsOutlineAndLimitsAreItsOwn) {
+  const CarSpec s = CarSpecFromUrdf(kRoot + "/tests/sim/data/long_car.urdf");
+  const CarOutline o = OutlineOf(s);
+  EXPECT_DOUBLE_EQ(o.half_length, 0.35);  // the 0.7 m shell (the wheels reach 0.25 + 0.08 = 0.33)
+  EXPECT_DOUBLE_EQ(o.half_width, 0.21);   // the wheels: 0.36 / 2 + 0.06 / 2 (the shell 0.2)
+  EXPECT_DOUBLE_EQ(o.wheel_half_width, 0.03);
+  // R_c + hypot(0.35, 0.21) - hypot(0.15, 0.10) = 0.3 + 0.408167 - 0.180278.
+  EXPECT_NEAR(AvoidanceRadius(o), 0.527889, 1e-6);
+  // v_max = min(0.6, 12 x 0.08 = 0.96); omega_max = min(1.1, 0.6 / (0.5 / tan 0.5 + 0.18) = 0.547823).
+  EXPECT_DOUBLE_EQ(s.v_max, 0.6);
+  EXPECT_NEAR(s.omega_max, 0.547823, 1e-6);
+  EXPECT_DOUBLE_EQ(s.a_max, 0.5);
+  SceneSpec spec;
+  spec.layout = "circle";
+  spec.cars = 4;
+  spec.map_size = 8;
+  const std::string xml = SceneXml(spec, s);
+  for (const char* line : {"<numeric name=\"swarmnav/safety/half_length\" data=\"0.35\"/>",
+                           "<numeric name=\"swarmnav/safety/half_width\" data=\"0.21\"/>",
+                           "<numeric name=\"swarmnav/safety/wheel_half_width\" data=\"0.03\"/>",
+                           "<numeric name=\"swarmnav/approach/half_length\" data=\"0.35\"/>",
+                           "<numeric name=\"swarmnav/sensing/radius\" data=\"0.527889",
+                           "<numeric name=\"swarmnav/car/limits\" data=\"0.6 0.547823"})
+    EXPECT_NE(xml.find(line), std::string::npos) << line;
+}
+
 struct SceneCase {
   const char* file;
   const char* layout;

@@ -318,6 +318,25 @@ TEST(SceneSpecYaml, RefusesKeysTheGeneratorWritesNamingTheSpecField) {
                  "keys.ped/ped0/speed: the generator writes swarmnav/ped/ped0/speed; set it with the spec field pedestrians[].speed");
 }
 
+// The car's outline keys and limits are the URDF's unless the spec's `keys:` sets them: then the spec's
+// value is the one element of that name, and MuJoCo and the plugin's reader see it.
+TEST(SceneSpecYaml, KeysReplaceTheCarsOutlineAndLimits) {
+  const SceneSpecFile f = Parse(std::string(kOneCar) + "keys: {safety/half_length: 0.2, car/limits: [0.4, 0.8, 0.3]}\n");
+  const std::string xml = SceneXml(f.settings, f.layout, f.car);
+  auto count = [&](const std::string& text) {
+    size_t n = 0;
+    for (size_t at = xml.find(text); at != std::string::npos; at = xml.find(text, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("swarmnav/safety/half_length\""), 1u);
+  EXPECT_EQ(count("<numeric name=\"swarmnav/safety/half_length\" data=\"0.2\"/>"), 1u);
+  EXPECT_EQ(count("swarmnav/car/limits\""), 1u);
+  EXPECT_EQ(count("<numeric name=\"swarmnav/car/limits\" data=\"0.4 0.8 0.3\"/>"), 1u);
+  EXPECT_EQ(count("<numeric name=\"swarmnav/safety/half_width\" data=\"0.1\"/>"), 1u);  // the URDF's
+  MjModelPtr m = LoadModelFromString(xml, "keys.xml");
+  EXPECT_DOUBLE_EQ(SceneConfig::FromModel(m.get(), "keys.xml").car.max_speed, 0.4);
+}
+
 TEST(SceneSpecYaml, RefusesMalformedKeys) {
   EXPECT_REFUSED(std::string(kOneCar) + "keys: {swarmnav/safety/range: 1}\n", "keys.swarmnav/safety/range: write the key without the swarmnav/ prefix");
   EXPECT_REFUSED(std::string(kOneCar) + "keys: {safety range: 1}\n", "keys.safety range: not a plugin key name");
