@@ -18,3 +18,4 @@ foreach(layer core dist world planners eval plot policy perception control onboa
     add_subdirectory(${layer})
   endif()
 endforeach()
+include(fuzz/replay.cmake)

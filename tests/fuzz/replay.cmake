@@ -1,0 +1,20 @@
+# The fuzz corpora (tests/fuzz/corpus/<name>: the seeds and every input a scripts/fuzz.sh run found worth
+# keeping, reproducers of fixed findings included) replayed in every ctest run through the fuzz targets'
+# own entry points, linked against the project's libraries with a plain main (replay_main.cc).
+set(fuzz_dir ${CMAKE_CURRENT_LIST_DIR})
+function(swarmnav_fuzz_replay name)
+  add_executable(fuzz_replay_${name} ${fuzz_dir}/fuzz_${name}.cc ${fuzz_dir}/replay_main.cc)
+  target_include_directories(fuzz_replay_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fuzz_replay_${name} PRIVATE ${ARGN})
+  add_test(NAME fuzz.replay_${name} COMMAND fuzz_replay_${name} ${fuzz_dir}/corpus/${name})
+  set_tests_properties(fuzz.replay_${name} PROPERTIES LABELS fuzz TIMEOUT 120 PASS_REGULAR_EXPRESSION "replayed [0-9]+ inputs")
+endfunction()
+if(TARGET swarmnav_policy)
+  swarmnav_fuzz_replay(config swarmnav_policy)
+  swarmnav_fuzz_replay(sidecar swarmnav_policy)
+  swarmnav_fuzz_replay(torch_archive swarmnav_policy)
+endif()
+if(SWARMNAV_WITH_MUJOCO)
+  swarmnav_fuzz_replay(custom_keys swarmnav_plugin)
+  swarmnav_fuzz_replay(golden swarmnav_regress)
+endif()
