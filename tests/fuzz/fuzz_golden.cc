@@ -2,27 +2,21 @@
 // tolerance-file reader (LoadTolerances: strict YAML) on arbitrary bytes. Every input must be read or
 // refused with InputError. Run by scripts/fuzz.sh.
 #include <cstdint>
-#include <fstream>
-#include <string>
-#include <unistd.h>
 
 #include "core/config.h"
 #include "regress/compare.h"
 #include "regress/golden.h"
+#include "tests/fuzz/scratch_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const std::string base = "/tmp/swarmnav_fuzz_golden_" + std::to_string(getpid());
-  const std::string bytes(reinterpret_cast<const char*>(data), size);
-  for (const std::string& path : {base + ".json", base + ".yaml"}) {
-    {
-      std::ofstream out(path, std::ios::binary | std::ios::trunc);
-      out << bytes;
-    }
-    try {
-      if (path.back() == 'n') swarmnav::regress::ReadGolden(path);
-      else swarmnav::regress::LoadTolerances(path);
-    } catch (const swarmnav::InputError&) {
-    }
+  static const swarmnav::fuzz::ScratchFile golden("_golden.json"), tolerances("_golden.yaml");
+  try {
+    swarmnav::regress::ReadGolden(golden.Write(data, size));
+  } catch (const swarmnav::InputError&) {
+  }
+  try {
+    swarmnav::regress::LoadTolerances(tolerances.Write(data, size));
+  } catch (const swarmnav::InputError&) {
   }
   return 0;
 }

@@ -2,21 +2,15 @@
 // Every input must be read or refused with std::runtime_error (what LoadPolicyWeights turns into an
 // InputError naming the file). Run by scripts/fuzz.sh.
 #include <cstdint>
-#include <fstream>
 #include <stdexcept>
-#include <string>
-#include <unistd.h>
 
 #include "policy/torch_archive.h"
+#include "tests/fuzz/scratch_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const std::string pt = "/tmp/swarmnav_fuzz_torch_archive_" + std::to_string(getpid()) + ".pt";
-  {
-    std::ofstream out(pt, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  }
+  static const swarmnav::fuzz::ScratchFile pt("_torch_archive.pt");
   try {
-    swarmnav::ReadTorchArchive(pt);
+    swarmnav::ReadTorchArchive(pt.Write(data, size));
   } catch (const std::runtime_error&) {
   }
   return 0;
