@@ -155,12 +155,6 @@ void WriteCarSensors(std::ostream& os, const CarSpec& s, const std::string& pref
      << "    <jointvel name=\"" << n.Name("spin_rr_vel") << "\" joint=\"" << n.SpinRR() << "\"/>\n";
 }
 
-double AvoidanceRadius(const CarOutline& o) {
-  const SafetyFilterParams reference;  // the shipped car's rectangle (0.3 x 0.2 m)
-  const double grown = std::hypot(o.half_length, o.half_width) - std::hypot(reference.half_length, reference.half_width);
-  return TableI{}.R_c + std::max(0.0, grown);
-}
-
 void WriteCarCustom(std::ostream& os, const CarSpec& s, const std::vector<std::string>& set_elsewhere) {
   using S = SceneSettings;
   using Car = AckermannParams;

@@ -47,12 +47,10 @@ void WriteCarActuators(std::ostream& os, const CarSpec& spec, const std::string&
 void WriteCarSensors(std::ostream& os, const CarSpec& spec, const std::string& prefix);
 // The car-wide <custom> keys, inside <custom>: its geometry and limits (swarmnav/car/*), its LiDAR
 // (swarmnav/lidar/*), and its outline as the onboard layers' sizes: safety/half_length, half_width and
-// wheel_half_width and approach/half_length from OutlineOf, sensing/radius = R_c plus the growth of the
-// outline's circumscribed radius beyond the shipped car's (never below R_c). Keys named in
-// `set_elsewhere` (a spec's own `keys:`) are left to the caller.
+// wheel_half_width and approach/half_length from OutlineOf, sensing/radius from AvoidanceRadius (all
+// in sim/car_spec.h). Keys named in `set_elsewhere` (a spec's own `keys:`) are left to the caller.
 void WriteCarCustom(std::ostream& os, const CarSpec& spec, const std::vector<std::string>& set_elsewhere = {});
-// The avoidance radius (sensing/radius) of a car of outline `outline` (see WriteCarCustom) [m].
-double AvoidanceRadius(const CarOutline& outline);
+
 // <asset> with the floor material, and the floor plane + light (inside <worldbody>) for a square
 // arena of side `size` [m].
 void WriteArenaAssets(std::ostream& os);

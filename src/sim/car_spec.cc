@@ -84,6 +84,12 @@ CarOutline OutlineOf(const CarSpec& s) {
   return o;
 }
 
+double AvoidanceRadius(const CarOutline& o) {
+  const SafetyFilterParams reference;  // the shipped car's rectangle (0.3 x 0.2 m)
+  const double grown = std::hypot(o.half_length, o.half_width) - std::hypot(reference.half_length, reference.half_width);
+  return TableI{}.R_c + std::max(0.0, grown);
+}
+
 double MinTurnRadius(const CarSpec& s) { return s.wheelbase / std::tan(s.steer_limit) + s.track / 2; }
 
 void ValidateCarSpec(const CarSpec& s) {

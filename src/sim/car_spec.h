@@ -61,6 +61,10 @@ struct CarOutline {
 };
 CarOutline OutlineOf(const CarSpec& spec);
 
+// The avoidance radius (sensing/radius) of a car of that outline: R_c plus the growth of its
+// circumscribed radius beyond the shipped car's (never below R_c) [m].
+double AvoidanceRadius(const CarOutline& outline);
+
 // The tightest turn of the rear-axle centre: L / tan(steer_limit) + track / 2 (the inner knuckle at its
 // limit; the front track equals the rear's, see CarSpecFromUrdf) [m].
 double MinTurnRadius(const CarSpec& spec);
